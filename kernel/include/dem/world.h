@@ -1,0 +1,98 @@
+#pragma once
+/// The DEM world: one caller-provided block of memory holding every array, stepped in place.
+///
+///   Capacity cap = CapacityForScene(scene);
+///   std::size_t bytes = World::RequiredBytes(scene, cap);
+///   void* block = std::aligned_alloc(World::cAlignment, bytes);
+///   World* world = World::Create(scene, cap, block, bytes);   // throws SceneError on bad input
+///   StepStatus s = world->Step(1000);                          // never allocates, never throws
+///   world->~World(); std::free(block);
+
+#include <cstddef>
+#include <cstdint>
+#include <stdexcept>
+
+#include "dem/capacity.h"
+#include "dem/scene_desc.h"
+#include "dem/step_status.h"
+#include "dem/vec3.h"
+
+namespace dem {
+
+/// A scene the kernel cannot build; what() names the field at fault (e.g. "bodies[3].radius").
+class SceneError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// State of one rigid body, world frame.
+struct BodyState {
+  Vec3 position;         ///< (unit: m)
+  Vec3 velocity;         ///< (unit: m/s)
+  Vec3 angularVelocity;  ///< (unit: rad/s)
+  Quat orientation;      ///< body-to-world
+  double radius = 0.0;   ///< bounding radius about the position (unit: m)
+  double mass = 0.0;     ///< (unit: kg)
+};
+
+/// One active sphere-sphere or sphere-wall contact, as last computed (see SceneDesc notes).
+struct ContactRecord {
+  std::int64_t bodyA = -1;     ///< stable body id
+  std::int64_t bodyB = -1;     ///< stable body id, or -1 - wall index for a wall
+  double overlap = 0.0;        ///< delta_n (unit: m)
+  double normalForce = 0.0;    ///< |F_n + F_nd| (unit: N)
+  double tangentialForce = 0.0;  ///< |F_t| (unit: N)
+  double staticFriction = 0.0;   ///< mu_s of the pair
+};
+
+/// High-water marks since Create, to size a Capacity.
+struct PeakUsage {
+  std::int64_t pairs = 0;
+  std::int64_t cells = 0;
+};
+
+class WorldImpl;
+
+class World {
+ public:
+  static constexpr std::size_t cAlignment = 64;
+
+  /// Bytes of the block World::Create needs for this scene and capacity.
+  static std::size_t RequiredBytes(const SceneDesc& scene, const Capacity& cap);
+
+  /// Builds the world inside `memory` (cAlignment-aligned, at least RequiredBytes). Throws SceneError.
+  static World* Create(const SceneDesc& scene, const Capacity& cap, void* memory, std::size_t bytes);
+
+  ~World();
+  World(const World&) = delete;
+  World& operator=(const World&) = delete;
+
+  /// Advances `count` steps; stops early at the first step whose status is not Ok.
+  StepStatus Step(std::int64_t count = 1);
+
+  double Time() const;            ///< simulated time (unit: s)
+  std::int64_t StepCount() const;
+  double Dt() const;              ///< (unit: s)
+  std::int64_t BodyCount() const;
+  std::int64_t SphereCount() const;
+  BodyState Body(std::int64_t id) const;  ///< by stable id, 0 .. BodyCount()-1
+  Vec3 WallOffset(int wall) const;  ///< displacement of a wall from its scene position (unit: m)
+  double KineticEnergy() const;     ///< translational + rotational (unit: J)
+
+  /// Copies up to `max` active contacts into `out`; returns how many there are in all.
+  /// Forces are those of the last step; only filled when SceneDesc::recordContacts is set.
+  std::int64_t Contacts(ContactRecord* out, std::int64_t max) const;
+
+  PeakUsage Peak() const;
+  std::size_t ArenaBytes() const;   ///< bytes of the block in use
+  std::int64_t NeighbourRebuilds() const;
+
+ private:
+  explicit World(WorldImpl* impl) : mImpl(impl) {}
+  WorldImpl* mImpl;
+};
+
+/// ISA, precision and determinism settings of this build, e.g. "simd=scalar precision=double fp-contract=off".
+const char* BuildConfigString();
+
+}  // namespace dem
