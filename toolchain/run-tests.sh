@@ -1,0 +1,40 @@
+#!/usr/bin/env bash
+# The test command: installs dependencies, then configures, builds and tests the `asan` preset
+# (AddressSanitizer + UndefinedBehaviorSanitizer) and the `release` preset, release last so that
+# the final ctest summary is the release one. Exits non-zero if any step fails; a failure in the
+# asan stage is reported but the release stage still runs.
+set -euo pipefail
+cd "$(dirname "${BASH_SOURCE[0]}")/.."
+
+jobs=2  # the build machine has two cores
+failed=()
+
+./toolchain/install-deps.sh
+
+# Stop at the first sanitizer report, with a stack trace; leak checking stays on. Values already
+# in the environment win.
+export ASAN_OPTIONS="${ASAN_OPTIONS:-halt_on_error=1:detect_leaks=1:detect_stack_use_after_return=1:check_initialization_order=1:strict_init_order=1}"
+export UBSAN_OPTIONS="${UBSAN_OPTIONS:-halt_on_error=1:print_stacktrace=1}"
+
+# Configure, build and test one preset; records the first step that fails.
+run_preset() {
+  local preset="$1"
+  echo "== run-tests: ${preset} =="
+  if ! cmake --preset "$preset"; then
+    failed+=("${preset}: configure"); return
+  fi
+  if ! cmake --build --preset "$preset" -j "$jobs"; then
+    failed+=("${preset}: build"); return
+  fi
+  if ! ctest --preset "$preset" --output-on-failure -j "$jobs"; then
+    failed+=("${preset}: test")
+  fi
+}
+
+run_preset asan
+run_preset release
+
+if [ "${#failed[@]}" -ne 0 ]; then
+  printf 'run-tests: FAILED (%s)\n' "$(IFS=','; echo "${failed[*]}")" >&2
+  exit 1
+fi
