@@ -1,0 +1,175 @@
+// Sphere-sphere and sphere-wall force passes.
+//
+// Data flow per contact: gather the two bodies' kinematics, build the contact frame (normal n
+// from i to j, overlap, lever arms R - dn/2 to the contact point on the line of centres), call
+// the contact law of hertz_mindlin.h, store the new tangential history, scatter force, torque and
+// rolling-friction magnitude onto the bodies. No physics constants live here.
+//
+// Determinism: contacts are visited in pair-list order (fixed by the cell sort) and walls in
+// scene order, and each sphere's sums are taken in that order, so the same state gives the same
+// bits. The rolling torque is not applied here: its size is summed in rollSum and the integrator
+// applies it along the body's spin with the no-reversal limit (see integrate.cpp).
+#include "contact/contact_pass.h"
+
+#include <cmath>
+
+#include "contact/hertz_mindlin.h"
+
+namespace dem {
+
+namespace {
+
+inline ContactLaw<double> LawOf(const PairParams& p) {
+  return {p.eStar, p.gStar, p.dampFactor, p.muS};
+}
+
+/// Adds a contact's force on i and the torque of its tangential part about i's centre.
+inline void ApplyToSphere(ParticleStore& s, std::int32_t i, double sign, const V3<double>& force,
+                          const V3<double>& torque) {
+  s.forceX[i] += sign * force.x;
+  s.forceY[i] += sign * force.y;
+  s.forceZ[i] += sign * force.z;
+  s.torqueX[i] += torque.x;
+  s.torqueY[i] += torque.y;
+  s.torqueZ[i] += torque.z;
+}
+
+template <bool kRolling, bool kRecord>
+void PairPass(ParticleStore& s, PairList& pairs, const MaterialTable& materials, double dt) {
+  for (std::int64_t p = 0; p < pairs.count; ++p) {
+    const std::int32_t i = pairs.a[p], j = pairs.b[p];
+    const V3<double> d{s.posX[j] - s.posX[i], s.posY[j] - s.posY[i], s.posZ[j] - s.posZ[i]};
+    const double sumR = s.radius[i] + s.radius[j];
+    const double dist2 = Dot(d, d);
+    if (!(dist2 < sumR * sumR)) {
+      pairs.histX[p] = pairs.histY[p] = pairs.histZ[p] = 0.0;
+      if constexpr (kRecord) pairs.overlap[p] = 0.0;
+      continue;
+    }
+    const double dist = std::sqrt(dist2);
+    const V3<double> n = (1.0 / dist) * d;
+    const double dn = sumR - dist;
+    const double armI = s.radius[i] - 0.5 * dn, armJ = s.radius[j] - 0.5 * dn;
+    const V3<double> vi{s.velX[i], s.velY[i], s.velZ[i]}, vj{s.velX[j], s.velY[j], s.velZ[j]};
+    const V3<double> wi{s.angX[i], s.angY[i], s.angZ[i]}, wj{s.angX[j], s.angY[j], s.angZ[j]};
+    // Contact-point velocities: r_i = armI n from i, r_j = -armJ n from j.
+    const V3<double> vRel = (vj - armJ * Cross(wj, n)) - (vi + armI * Cross(wi, n));
+    const double rStar = s.radius[i] * s.radius[j] / sumR;
+    const double mStar = 1.0 / (s.invMass[i] + s.invMass[j]);
+    const PairParams& law = materials.Pair(s.material[i], s.material[j]);
+    const ContactForce<double> c = HertzMindlin(n, dn, vRel, rStar, mStar, LawOf(law),
+                                                V3<double>{pairs.histX[p], pairs.histY[p], pairs.histZ[p]}, dt);
+    pairs.histX[p] = c.history.x, pairs.histY[p] = c.history.y, pairs.histZ[p] = c.history.z;
+    const V3<double> nCrossFt = Cross(n, c.tangential);
+    ApplyToSphere(s, i, 1.0, c.force, armI * nCrossFt);
+    ApplyToSphere(s, j, -1.0, c.force, armJ * nCrossFt);
+    if constexpr (kRolling) {
+      const double rolling = law.muR * c.normalElastic;
+      s.rollSum[i] += rolling * armI;
+      s.rollSum[j] += rolling * armJ;
+    }
+    if constexpr (kRecord) {
+      pairs.overlap[p] = dn;
+      pairs.normalForce[p] = c.normalTotal;
+      pairs.tangentialForce[p] = std::sqrt(Dot(c.tangential, c.tangential));
+    }
+  }
+}
+
+/// Nearest point of a wall to a sphere centre as (unit normal from the centre to it, distance);
+/// false when the wall is out of reach or the direction is undefined.
+inline bool WallContact(const Wall& w, const V3<double>& x, double reach, V3<double>& outN,
+                        double& outDist) {
+  const V3<double> origin{w.px + w.ox, w.py + w.oy, w.pz + w.oz};
+  const V3<double> axis{w.nx, w.ny, w.nz};
+  const V3<double> rel = x - origin;
+  if (w.type == EWallType::Plane) {
+    outDist = Dot(rel, axis);
+    outN = {-axis.x, -axis.y, -axis.z};
+    return outDist < reach;
+  }
+  // Open tube: the nearest point is on the shell at the clamped axial height, so it lies on the
+  // inner or outer surface inside the tube's length and on a rim circle beyond it.
+  const double along = Dot(rel, axis);
+  const V3<double> radial = rel - along * axis;
+  const double r = std::sqrt(Dot(radial, radial));
+  if (r < 1e-12 * (w.radius + reach)) return false;
+  const double clamped = along < 0.0 ? 0.0 : (along > w.height ? w.height : along);
+  const V3<double> toSurface = (w.radius / r) * radial + clamped * axis;
+  const V3<double> gap = toSurface - rel;
+  const double dist2 = Dot(gap, gap);
+  if (!(dist2 < reach * reach) || dist2 == 0.0) return false;
+  outDist = std::sqrt(dist2);
+  outN = (1.0 / outDist) * gap;
+  return true;
+}
+
+template <bool kRolling, bool kRecord>
+void WallPass(ParticleStore& s, const WallStore& walls, const MaterialTable& materials, double dt) {
+  for (int w = 0; w < walls.count; ++w) {
+    const Wall& wall = walls.walls[w];
+    double* hx = s.wallHistX[w];
+    double* hy = s.wallHistY[w];
+    double* hz = s.wallHistZ[w];
+    const V3<double> wallVel{wall.vx, wall.vy, wall.vz};
+    for (std::int64_t i = 0; i < s.count; ++i) {
+      const double radius = s.radius[i];
+      V3<double> n;
+      double dist = 0.0;
+      if (!WallContact(wall, V3<double>{s.posX[i], s.posY[i], s.posZ[i]}, radius, n, dist)) {
+        hx[i] = hy[i] = hz[i] = 0.0;
+        if constexpr (kRecord) s.wallOverlap[w][i] = 0.0;
+        continue;
+      }
+      const double dn = radius - dist;
+      const double arm = radius - 0.5 * dn;
+      const V3<double> vi{s.velX[i], s.velY[i], s.velZ[i]};
+      const V3<double> wi{s.angX[i], s.angY[i], s.angZ[i]};
+      const V3<double> vRel = wallVel - (vi + arm * Cross(wi, n));
+      const PairParams& law = materials.Pair(s.material[i], wall.material);
+      // A wall has infinite radius and mass: R* = R_i, m* = m_i.
+      const ContactForce<double> c = HertzMindlin(n, dn, vRel, radius, s.mass[i], LawOf(law),
+                                                  V3<double>{hx[i], hy[i], hz[i]}, dt);
+      hx[i] = c.history.x, hy[i] = c.history.y, hz[i] = c.history.z;
+      ApplyToSphere(s, static_cast<std::int32_t>(i), 1.0, c.force, arm * Cross(n, c.tangential));
+      if constexpr (kRolling) s.rollSum[i] += law.muR * c.normalElastic * arm;
+      if constexpr (kRecord) {
+        s.wallOverlap[w][i] = dn;
+        s.wallNormalForce[w][i] = c.normalTotal;
+        s.wallTangentialForce[w][i] = std::sqrt(Dot(c.tangential, c.tangential));
+      }
+    }
+  }
+}
+
+template <bool kRolling>
+void DispatchRecord(bool record, ParticleStore& s, PairList* pairs, const WallStore* walls,
+                    const MaterialTable& materials, double dt) {
+  if (record) {
+    if (pairs) PairPass<kRolling, true>(s, *pairs, materials, dt);
+    if (walls) WallPass<kRolling, true>(s, *walls, materials, dt);
+  } else {
+    if (pairs) PairPass<kRolling, false>(s, *pairs, materials, dt);
+    if (walls) WallPass<kRolling, false>(s, *walls, materials, dt);
+  }
+}
+
+}  // namespace
+
+void ComputePairForces(ParticleStore& ioStore, PairList& ioPairs, const MaterialTable& materials,
+                       double dt, ContactFeatures features) {
+  if (features.rolling)
+    DispatchRecord<true>(features.recordContacts, ioStore, &ioPairs, nullptr, materials, dt);
+  else
+    DispatchRecord<false>(features.recordContacts, ioStore, &ioPairs, nullptr, materials, dt);
+}
+
+void ComputeWallForces(ParticleStore& ioStore, const WallStore& walls, const MaterialTable& materials,
+                       double dt, ContactFeatures features) {
+  if (features.rolling)
+    DispatchRecord<true>(features.recordContacts, ioStore, nullptr, &walls, materials, dt);
+  else
+    DispatchRecord<false>(features.recordContacts, ioStore, nullptr, &walls, materials, dt);
+}
+
+}  // namespace dem

@@ -1,0 +1,27 @@
+#pragma once
+/// The force passes: sphere-sphere over the pair list, then sphere-wall over the walls. They add
+/// into the store's force, torque and (rolling scenes) rollSum arrays, which the integrator has
+/// reset to gravity first. Each pass is instantiated per feature set, so a scene without rolling
+/// friction or contact recording runs code without either.
+
+#include "contact/material_table.h"
+#include "contact/pair_list.h"
+#include "store/particle_store.h"
+#include "store/wall_store.h"
+
+namespace dem {
+
+struct ContactFeatures {
+  bool rolling = false;         ///< some pair has mu_r > 0
+  bool recordContacts = false;  ///< keep force magnitudes for World::Contacts
+};
+
+/// Sphere-sphere contact forces for every pair of the list, scattered in pair order.
+void ComputePairForces(ParticleStore& ioStore, PairList& ioPairs, const MaterialTable& materials,
+                       double dt, ContactFeatures features);
+
+/// Sphere-wall contact forces for every sphere and wall, wall by wall, in slot order.
+void ComputeWallForces(ParticleStore& ioStore, const WallStore& walls, const MaterialTable& materials,
+                       double dt, ContactFeatures features);
+
+}  // namespace dem

@@ -1,0 +1,85 @@
+#pragma once
+/// The Hertz-Mindlin (no-slip) contact law of design.md section 1, written once for any lane
+/// type T (double, float, and the wide types of simd/). No loops, no memory access, no libm
+/// beyond sqrt: the caller gathers the kinematics and scatters the result.
+///
+/// Conventions: n is the unit normal from body i towards body j (or the wall); vRel is the
+/// velocity of j's contact point minus i's; every force returned acts on i (j gets its negative).
+
+#include "simd/lane_math.h"
+
+namespace dem {
+
+/// Material-pair constants of a contact (see MaterialTable).
+template <class T>
+struct ContactLaw {
+  T eStar;       ///< (unit: Pa)
+  T gStar;       ///< (unit: Pa)
+  T dampFactor;  ///< 2 sqrt(5/6) |beta| (unit: 1)
+  T muS;         ///< (unit: 1)
+};
+
+template <class T>
+struct ContactForce {
+  V3<T> force;       ///< F_n + F_nd + F_t on i (unit: N)
+  V3<T> tangential;  ///< F_t on i (unit: N)
+  V3<T> history;     ///< updated tangential displacement delta_t (unit: m)
+  T normalElastic;   ///< |F_n|, the Hertz part, which scales rolling friction (unit: N)
+  T normalTotal;     ///< |F_n + F_nd| (unit: N)
+};
+
+/// One contact: overlap dn (no force unless dn > 0), equivalent radius and mass, the old
+/// tangential displacement and the step dt.
+template <class T>
+inline ContactForce<T> HertzMindlin(const V3<T>& n, const T& dn, const V3<T>& vRel, const T& rStar,
+                                    const T& mStar, const ContactLaw<T>& law, const V3<T>& history,
+                                    const T& dt) {
+  const T zero = T(0.0);
+  const auto touching = dn > zero;
+  const T overlap = Max(dn, zero);
+  const T sqrtRd = Sqrt(rStar * overlap);
+
+  // Hertz normal force and its damping (design.md section 1; Tsuji et al. 1992 form with the
+  // EDEM/LIGGGHTS factor 2 sqrt(5/6), which keeps the restitution equal to e at every speed).
+  const T normalStiffness = T(2.0) * law.eStar * sqrtRd;
+  const T tangentialStiffness = T(8.0) * law.gStar * sqrtRd;
+  const T elastic = T(4.0 / 3.0) * law.eStar * sqrtRd * overlap;
+  const T vn = Dot(vRel, n);
+  const T normalDamping = law.dampFactor * Sqrt(normalStiffness * mStar);
+  const T normalAlongN = normalDamping * vn - elastic;  // on i, along n: repulsion is negative
+  const V3<T> vt = vRel - vn * n;
+
+  // Mindlin tangential spring: rotate the old displacement into the current tangent plane keeping
+  // its length (the rigid-rotation correction of LIGGGHTS' tangential history), then integrate.
+  const T oldLength2 = Dot(history, history);
+  const V3<T> projected = history - Dot(history, n) * n;
+  const T projectedLength2 = Dot(projected, projected);
+  const T rescale = Select(projectedLength2 > zero, Sqrt(oldLength2 / Max(projectedLength2, T(1e-300))), T(1.0));
+  V3<T> displacement = rescale * projected + dt * vt;
+
+  const T tangentialDamping = law.dampFactor * Sqrt(tangentialStiffness * mStar);
+  V3<T> tangential = tangentialStiffness * displacement + tangentialDamping * vt;
+
+  // Coulomb limit |F_t| <= mu_s |F_n + F_nd|: when exceeded the contact slides; keep the
+  // displacement that gives exactly the limiting force.
+  const T normalMagnitude = Max(normalAlongN, -normalAlongN);
+  const T limit = law.muS * normalMagnitude;
+  const T tangential2 = Dot(tangential, tangential);
+  const auto sliding = tangential2 > limit * limit;
+  const T slideScale = Select(sliding, limit / Sqrt(Max(tangential2, T(1e-300))), T(1.0));
+  tangential = slideScale * tangential;
+  const T invStiffness = T(1.0) / Max(tangentialStiffness, T(1e-300));
+  const V3<T> slidDisplacement = invStiffness * (tangential - tangentialDamping * vt);
+  displacement = Select(sliding, slidDisplacement, displacement);
+
+  const V3<T> zeroV{zero, zero, zero};
+  ContactForce<T> out;
+  out.tangential = Select(touching, tangential, zeroV);
+  out.force = Select(touching, normalAlongN * n + tangential, zeroV);
+  out.history = Select(touching, displacement, zeroV);
+  out.normalElastic = Select(touching, elastic, zero);
+  out.normalTotal = Select(touching, normalMagnitude, zero);
+  return out;
+}
+
+}  // namespace dem

@@ -1,0 +1,42 @@
+#pragma once
+/// The operations the contact law needs, for the plain scalar lane type. The wide types of the
+/// SIMD layer provide the same names (Sqrt, Select, Max, Min), so hertz_mindlin.h is written once
+/// and every backend evaluates the same expressions (only exact IEEE operations: + - * / sqrt).
+
+#include <cmath>
+
+namespace dem {
+
+inline double Sqrt(double x) { return std::sqrt(x); }
+inline double Max(double a, double b) { return a > b ? a : b; }
+inline double Min(double a, double b) { return a < b ? a : b; }
+inline double Select(bool mask, double ifTrue, double ifFalse) { return mask ? ifTrue : ifFalse; }
+inline float Sqrt(float x) { return std::sqrt(x); }
+inline float Max(float a, float b) { return a > b ? a : b; }
+inline float Min(float a, float b) { return a < b ? a : b; }
+inline float Select(bool mask, float ifTrue, float ifFalse) { return mask ? ifTrue : ifFalse; }
+
+/// A 3-vector of lanes.
+template <class T>
+struct V3 {
+  T x, y, z;
+};
+
+template <class T>
+inline V3<T> operator+(const V3<T>& a, const V3<T>& b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
+template <class T>
+inline V3<T> operator-(const V3<T>& a, const V3<T>& b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
+template <class T>
+inline V3<T> operator*(const T& s, const V3<T>& a) { return {s * a.x, s * a.y, s * a.z}; }
+template <class T>
+inline T Dot(const V3<T>& a, const V3<T>& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+template <class T>
+inline V3<T> Cross(const V3<T>& a, const V3<T>& b) {
+  return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
+}
+template <class T, class M>
+inline V3<T> Select(const M& mask, const V3<T>& a, const V3<T>& b) {
+  return {Select(mask, a.x, b.x), Select(mask, a.y, b.y), Select(mask, a.z, b.z)};
+}
+
+}  // namespace dem

@@ -1,0 +1,19 @@
+#pragma once
+/// Velocity Verlet (kick-drift-kick) for spheres, with the rolling-friction torque applied inside
+/// the kick so that it can never reverse a spin (design.md sections 1 and 2).
+
+#include "dem/vec3.h"
+#include "store/particle_store.h"
+
+namespace dem {
+
+/// Sets every force to m g and clears torques (and rollSum in rolling scenes).
+void ResetForces(ParticleStore& ioStore, const Vec3& gravity);
+
+/// v += h F/m; omega += h T/I, then rolling friction slows |omega| by h rollSum / I, stopping at 0.
+void Kick(ParticleStore& ioStore, double h);
+
+/// x += dt v; returns the largest squared distance of any sphere from its last-build position.
+double Drift(ParticleStore& ioStore, double dt);
+
+}  // namespace dem

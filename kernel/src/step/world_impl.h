@@ -1,0 +1,50 @@
+#pragma once
+/// The world's state: every store and list, carved from the one block in World::Create.
+
+#include <cstdint>
+
+#include "contact/contact_pass.h"
+#include "contact/material_table.h"
+#include "contact/pair_list.h"
+#include "dem/capacity.h"
+#include "dem/scene_desc.h"
+#include "dem/step_status.h"
+#include "grid/cell_list.h"
+#include "store/particle_store.h"
+#include "store/wall_store.h"
+
+namespace dem {
+
+class WorldImpl {
+ public:
+  ParticleStore store;
+  WallStore walls;
+  MaterialTable materials;
+  CellList cells;
+  PairList pairs;
+  void* permuteScratch = nullptr;
+
+  ContactFeatures features;
+  Vec3 gravity;
+  double dt = 0.0;
+  double skin = 0.0;
+  double time = 0.0;
+  std::int64_t steps = 0;
+  std::int64_t bodyCount = 0;
+  int resortEvery = 1;
+  std::int64_t rebuilds = 0;
+  std::size_t arenaBytes = 0;
+  PeakUsage peak;
+
+  /// Carves every array for this scene and capacity (a measuring arena only counts).
+  void Layout(Arena& arena, const SceneDesc& scene, const Capacity& cap);
+  /// Copies the bodies into the store and builds the first neighbour list and forces.
+  StepStatus Initialise(const SceneDesc& scene);
+  StepStatus StepOnce();
+
+ private:
+  StepStatus RebuildNeighbours();
+  void ComputeForces();
+};
+
+}  // namespace dem
