@@ -4,12 +4,35 @@ find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(Eigen3 REQUIRED NO_MODULE)
 
+# Embed the paper's scene in the program: scenes/paper_repose.toml stays the one source of truth,
+# and editing it re-runs this configure step.
+set(DEM_PAPER_SCENE ${CMAKE_CURRENT_SOURCE_DIR}/scenes/paper_repose.toml)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${DEM_PAPER_SCENE})
+file(READ ${DEM_PAPER_SCENE} EMBED_TEXT)
+if(EMBED_TEXT MATCHES "\\)repose_embedded\"")
+  message(FATAL_ERROR "${DEM_PAPER_SCENE} contains the raw-string delimiter )repose_embedded\"")
+endif()
+set(EMBED_SOURCE host/scenes/paper_repose.toml)
+set(EMBED_NAME cPaperReposeToml)
+configure_file(embedded_text.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/paper_repose_toml.h @ONLY)
+
 file(GLOB DEM_HOST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 list(REMOVE_ITEM DEM_HOST_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
 add_library(repose_host STATIC ${DEM_HOST_SOURCES})
-target_include_directories(repose_host PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(repose_host PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
+                                       PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+target_compile_definitions(repose_host PRIVATE REPOSE_VERSION="${PROJECT_VERSION}")
 target_link_libraries(repose_host PUBLIC dem_kernel tomlplusplus::tomlplusplus CLI11::CLI11
                                          nlohmann_json::nlohmann_json Eigen3::Eigen)
 
 add_executable(repose main.cpp)
 target_link_libraries(repose PRIVATE repose_host)
+
+# The unit tests run the repose binary (REPOSE_BINARY), so building them must build it too. The test
+# targets are made after this directory, hence the deferred call at the end of the top level.
+cmake_language(DEFER DIRECTORY ${PROJECT_SOURCE_DIR} CALL _repose_tests_need_binary)
+function(_repose_tests_need_binary)
+  if(TARGET dem_unit_tests)
+    add_dependencies(dem_unit_tests repose)
+  endif()
+endfunction()

@@ -1,0 +1,161 @@
+// The run loop. The world lives in one block from std::aligned_alloc, sized by the kernel for the
+// scene's capacity; nothing is allocated while stepping. Steps go in chunks sized to take about
+// cChunkSeconds of wall time, so that Ctrl-C and the progress line respond quickly without a call
+// per step, and chunks end exactly on trace times.
+
+#include "run_scene.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <memory>
+#include <optional>
+
+#include "dem/capacity.h"
+#include "dem/world.h"
+#include "input_error.h"
+#include "interrupt.h"
+#include "progress_line.h"
+#include "repose_protocol.h"
+#include "result_json.h"
+#include "trace_writer.h"
+
+namespace repose {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+/// Target wall time of one chunk of steps (unit: s).
+constexpr double cChunkSeconds = 0.05;
+
+double SecondsSince(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
+
+/// Owns the world and its block: destroys the world in place, then frees the block.
+struct WorldDeleter {
+  void* block = nullptr;
+  void operator()(dem::World* world) const {
+    world->~World();
+    std::free(block);
+  }
+};
+using WorldPtr = std::unique_ptr<dem::World, WorldDeleter>;
+
+WorldPtr CreateWorld(const dem::SceneDesc& scene, const dem::Capacity& capacity) {
+  const std::size_t bytes = dem::World::RequiredBytes(scene, capacity);
+  // aligned_alloc wants a size that is a multiple of the alignment.
+  const std::size_t rounded = (bytes + dem::World::cAlignment - 1) / dem::World::cAlignment * dem::World::cAlignment;
+  void* block = std::aligned_alloc(dem::World::cAlignment, rounded);
+  if (block == nullptr) throw std::bad_alloc();
+  try {
+    return WorldPtr(dem::World::Create(scene, capacity, block, rounded), WorldDeleter{block});
+  } catch (const dem::SceneError& error) {
+    std::free(block);
+    throw InputError(error.what());
+  } catch (...) {
+    std::free(block);
+    throw;
+  }
+}
+
+std::filesystem::path PrepareOutDir(const std::string& outDir) {
+  std::error_code error;
+  std::filesystem::create_directories(outDir, error);
+  if (error || !std::filesystem::is_directory(outDir)) {
+    throw InputError("--out " + outDir + ": cannot create the output directory (" +
+                     (error ? error.message() : std::string("not a directory")) + ")");
+  }
+  return outDir;
+}
+
+void FillEndState(const dem::World& world, RunReport& ioReport) {
+  ioReport.steps = world.StepCount();
+  ioReport.simulated = world.Time();
+  ioReport.peak = world.Peak();
+  ioReport.neighbourRebuilds = world.NeighbourRebuilds();
+  ioReport.kineticEnergy = world.KineticEnergy();
+}
+
+}  // namespace
+
+std::int64_t StepsForDuration(double duration, double dt) {
+  // A relative slack of 1e-9 absorbs the rounding of duration / dt without ever skipping a real step.
+  const double exact = duration / dt;
+  return std::max<std::int64_t>(1, static_cast<std::int64_t>(std::ceil(exact * (1.0 - 1.0e-9))));
+}
+
+RunReport RunScene(const SceneFile& file, const RunOptions& options) {
+  const dem::SceneDesc scene = file.repose ? BuildReposeScene(file) : file.scene;
+  const std::filesystem::path dir = PrepareOutDir(options.outDir);
+  WriteFileAtomically(dir / "scene.toml", file.effectiveToml);
+
+  RunReport report;
+  report.files.push_back("scene.toml");
+  report.threads = scene.threads;
+  const Clock::time_point setupStart = Clock::now();
+  report.capacity = dem::CapacityForScene(scene);
+  WorldPtr world = CreateWorld(scene, report.capacity);
+  report.setupSeconds = SecondsSince(setupStart);
+  report.grains = world->BodyCount();
+  report.spheres = world->SphereCount();
+  report.walls = static_cast<std::int64_t>(scene.walls.size());
+  report.arenaBytes = world->ArenaBytes();
+  report.dt = world->Dt();
+  report.plannedSteps = StepsForDuration(file.run.duration, report.dt);
+
+  std::optional<TraceWriter> trace;
+  std::int64_t traceEvery = 0;  // steps between trace rows; 0 = no trace
+  if (file.output.traceInterval) {
+    trace.emplace(dir / "trace.csv");
+    report.files.push_back("trace.csv");
+    traceEvery = std::max<std::int64_t>(1, std::llround(*file.output.traceInterval / report.dt));
+    trace->Write(*world);  // t = 0
+  }
+
+  InterruptGuard interrupt;
+  ProgressLine progress(options.progress);
+  const std::int64_t firstStep = world->StepCount();
+  std::int64_t chunk = 1;  // grows to about cChunkSeconds of work once the step rate is known
+  double stepSeconds = 0.0;
+  while (world->StepCount() - firstStep < report.plannedSteps) {
+    if (interrupt.Requested()) {
+      report.end = ERunEnd::Interrupted;
+      break;
+    }
+    const std::int64_t done = world->StepCount() - firstStep;
+    std::int64_t count = std::min(chunk, report.plannedSteps - done);
+    if (traceEvery > 0) count = std::min(count, traceEvery - done % traceEvery);
+
+    const Clock::time_point chunkStart = Clock::now();
+    const dem::StepStatus status = world->Step(count);
+    const double chunkSeconds = SecondsSince(chunkStart);
+    stepSeconds += chunkSeconds;
+
+    if (!status.Ok()) {
+      report.end = ERunEnd::Failed;
+      report.failure = dem::Describe(status);
+      if (trace) trace->Write(*world);  // the state at the failure, for the post-mortem
+      break;
+    }
+    if (traceEvery > 0 && (world->StepCount() - firstStep) % traceEvery == 0) trace->Write(*world);
+
+    // Next chunk: aim at cChunkSeconds, but at most double, so one slow chunk cannot start a runaway.
+    const double perStep = chunkSeconds / static_cast<double>(count);
+    const double wanted = perStep > 0.0 ? cChunkSeconds / perStep : static_cast<double>(2 * chunk);
+    chunk = std::clamp<std::int64_t>(static_cast<std::int64_t>(wanted), 1, 2 * std::max(chunk, count));
+    progress.Update(world->Time(), file.run.duration, world->StepCount() - firstStep, report.plannedSteps, stepSeconds);
+  }
+  progress.Finish();
+  trace.reset();  // closes and flushes trace.csv before result.json says the run is done
+
+  report.wallSeconds = stepSeconds;
+  FillEndState(*world, report);
+  if (file.repose && report.end == ERunEnd::Completed) report.pile = MeasurePile(*world, *file.repose);
+  report.files.push_back("result.json");
+  WriteFileAtomically(dir / "result.json", ResultJsonText(report, file));
+  return report;
+}
+
+}  // namespace repose
