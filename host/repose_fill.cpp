@@ -1,0 +1,158 @@
+#include "repose_fill.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <string>
+
+#include "input_error.h"
+#include "seeded_random.h"
+
+namespace repose {
+
+namespace {
+
+/// Tries per grain before the fill gives up: at the paper's 22% a try succeeds about two times
+/// in three, so reaching this many means the region is effectively full.
+constexpr int cTriesPerGrain = 2000;
+
+struct Placed {
+  double x, y, z, r;
+};
+
+/// Uniform random rotation (Shoemake 1992, "Uniform random rotations", Graphics Gems III).
+dem::Quat RandomOrientation(SeededRandom& random) {
+  const double u1 = random.Uniform(), u2 = random.Uniform(), u3 = random.Uniform();
+  const double a = std::sqrt(1.0 - u1), b = std::sqrt(u1);
+  const double t2 = 2.0 * std::numbers::pi * u2, t3 = 2.0 * std::numbers::pi * u3;
+  return {b * std::cos(t3), a * std::sin(t2), a * std::cos(t2), b * std::sin(t3)};
+}
+
+dem::Vec3 Rotate(const dem::Quat& q, const dem::Vec3& v) {
+  // v' = v + 2 w (u x v) + 2 u x (u x v), u = (x, y, z).
+  const double tx = 2.0 * (q.y * v.z - q.z * v.y);
+  const double ty = 2.0 * (q.z * v.x - q.x * v.z);
+  const double tz = 2.0 * (q.x * v.y - q.y * v.x);
+  return {v.x + q.w * tx + (q.y * tz - q.z * ty), v.y + q.w * ty + (q.z * tx - q.x * tz),
+          v.z + q.w * tz + (q.x * ty - q.y * tx)};
+}
+
+/// Spheres placed so far, bucketed in a uniform grid over the region's bounding box.
+class PlacementGrid {
+ public:
+  PlacementGrid(const FillRegion& region, double cell, std::int64_t capacity)
+      : mCell(cell), mMin(-region.radius) {
+    mNx = static_cast<std::int64_t>(std::ceil(2.0 * region.radius / cell)) + 1;
+    mNy = static_cast<std::int64_t>(std::ceil(region.height / cell)) + 1;
+    mHead.assign(static_cast<std::size_t>(mNx * mNy * mNx), -1);
+    mNext.reserve(static_cast<std::size_t>(capacity));
+    mSpheres.reserve(static_cast<std::size_t>(capacity));
+  }
+
+  bool Overlaps(const Placed& s, double clearance) const {
+    const std::int64_t cx = Index(s.x - mMin, mNx), cy = Index(s.y, mNy), cz = Index(s.z - mMin, mNx);
+    for (std::int64_t y = std::max<std::int64_t>(cy - 1, 0); y <= std::min(cy + 1, mNy - 1); ++y)
+      for (std::int64_t z = std::max<std::int64_t>(cz - 1, 0); z <= std::min(cz + 1, mNx - 1); ++z)
+        for (std::int64_t x = std::max<std::int64_t>(cx - 1, 0); x <= std::min(cx + 1, mNx - 1); ++x)
+          for (std::int32_t k = mHead[Cell(x, y, z)]; k >= 0; k = mNext[static_cast<std::size_t>(k)]) {
+            const Placed& o = mSpheres[static_cast<std::size_t>(k)];
+            const double dx = o.x - s.x, dy = o.y - s.y, dz = o.z - s.z, reach = o.r + s.r + clearance;
+            if (dx * dx + dy * dy + dz * dz < reach * reach) return true;
+          }
+    return false;
+  }
+
+  void Add(const Placed& s) {
+    const std::size_t cell = Cell(Index(s.x - mMin, mNx), Index(s.y, mNy), Index(s.z - mMin, mNx));
+    mNext.push_back(mHead[cell]);
+    mHead[cell] = static_cast<std::int32_t>(mSpheres.size());
+    mSpheres.push_back(s);
+  }
+
+ private:
+  std::int64_t Index(double offset, std::int64_t n) const {
+    const auto i = static_cast<std::int64_t>(std::floor(offset / mCell));
+    return std::min(std::max<std::int64_t>(i, 0), n - 1);
+  }
+  std::size_t Cell(std::int64_t x, std::int64_t y, std::int64_t z) const {
+    return static_cast<std::size_t>((y * mNx + z) * mNx + x);
+  }
+
+  double mCell, mMin;
+  std::int64_t mNx = 0, mNy = 0;
+  std::vector<std::int32_t> mHead, mNext;
+  std::vector<Placed> mSpheres;
+};
+
+}  // namespace
+
+GrainShape TwoSphereGrain(double radius, double d) {
+  GrainShape shape;
+  if (d == 0.0) {
+    shape.spheres.push_back({{0.0, 0.0, 0.0}, radius});
+  } else {
+    shape.spheres.push_back({{-0.5 * d, 0.0, 0.0}, radius});
+    shape.spheres.push_back({{0.5 * d, 0.0, 0.0}, radius});
+  }
+  return shape;
+}
+
+std::vector<dem::BodyDesc> FillCylinder(const GrainShape& shape, std::int64_t count, const FillRegion& region,
+                                        int material, std::uint64_t seed) {
+  double reach = 0.0, maxRadius = 0.0;  // bounding radius of the grain about its reference point
+  for (const dem::ClumpSphere& s : shape.spheres) {
+    reach = std::max(reach, std::hypot(s.offset.x, s.offset.y, s.offset.z) + s.radius);
+    maxRadius = std::max(maxRadius, s.radius);
+  }
+  const double margin = reach + region.clearance;
+  const double across = region.radius - margin;
+  const double top = region.height - margin;
+  if (across <= 0.0 || top <= margin)
+    throw InputError("repose.cylinder_diameter: the tube is too small for one grain");
+
+  SeededRandom random(seed);
+  PlacementGrid grid(region, 2.0 * maxRadius + region.clearance,
+                     count * static_cast<std::int64_t>(shape.spheres.size()));
+  std::vector<dem::BodyDesc> bodies;
+  bodies.reserve(static_cast<std::size_t>(count));
+  std::vector<Placed> candidate(shape.spheres.size());
+  for (std::int64_t placed = 0; placed < count; ++placed) {
+    bool done = false;
+    for (int attempt = 0; attempt < cTriesPerGrain && !done; ++attempt) {
+      // Uniform over the disc (sqrt of a uniform radius) and the height.
+      const double rho = across * std::sqrt(random.Uniform());
+      const double phi = 2.0 * std::numbers::pi * random.Uniform();
+      const dem::Vec3 centre{rho * std::cos(phi), random.Uniform(margin, top), rho * std::sin(phi)};
+      const dem::Quat q = shape.spheres.size() > 1 ? RandomOrientation(random) : dem::Quat{};
+      bool free = true;
+      for (std::size_t k = 0; k < shape.spheres.size() && free; ++k) {
+        const dem::Vec3 o = Rotate(q, shape.spheres[k].offset);
+        candidate[k] = {centre.x + o.x, centre.y + o.y, centre.z + o.z, shape.spheres[k].radius};
+        free = !grid.Overlaps(candidate[k], region.clearance);
+      }
+      if (!free) continue;
+      for (const Placed& s : candidate) grid.Add(s);
+      dem::BodyDesc body;
+      body.material = material;
+      if (shape.spheres.size() == 1 && shape.spheres[0].offset.x == 0.0 && shape.spheres[0].offset.y == 0.0 &&
+          shape.spheres[0].offset.z == 0.0) {
+        body.radius = shape.spheres[0].radius;
+      } else {
+        body.spheres = shape.spheres;
+      }
+      body.position = centre;
+      body.orientation = q;
+      bodies.push_back(body);
+      done = true;
+    }
+    if (!done) {
+      throw InputError("repose.total_mass: the tube holds only " + std::to_string(placed) + " of the " +
+                       std::to_string(count) + " grains asked for (random insertion stalled after " +
+                       std::to_string(cTriesPerGrain) + " tries); lower repose.total_mass or repose.count, "
+                       "or raise repose.cylinder_height");
+    }
+  }
+  return bodies;
+}
+
+}  // namespace repose
