@@ -20,7 +20,7 @@ namespace dem {
 namespace {
 
 inline ContactLaw<double> LawOf(const PairParams& p) {
-  return {p.eStar, p.gStar, p.dampFactor, p.muS};
+  return {p.eStar, p.gStar, p.dampFactor, p.shearRatio, p.muS};
 }
 
 /// Adds a contact's force on i and the torque of its tangential part about i's centre.
@@ -92,7 +92,11 @@ inline bool WallContact(const Wall& w, const V3<double>& x, double reach, V3<dou
   // inner or outer surface inside the tube's length and on a rim circle beyond it.
   const double along = Dot(rel, axis);
   const V3<double> radial = rel - along * axis;
-  const double r = std::sqrt(Dot(radial, radial));
+  const double r2 = Dot(radial, radial);
+  // Most spheres are well inside the tube: reject them before any square root.
+  const double inner = w.radius - reach;
+  if (along >= 0.0 && along <= w.height && inner > 0.0 && r2 < inner * inner) return false;
+  const double r = std::sqrt(r2);
   if (r < 1e-12 * (w.radius + reach)) return false;
   const double clamped = along < 0.0 ? 0.0 : (along > w.height ? w.height : along);
   const V3<double> toSurface = (w.radius / r) * radial + clamped * axis;

@@ -16,6 +16,7 @@ struct ContactLaw {
   T eStar;       ///< (unit: Pa)
   T gStar;       ///< (unit: Pa)
   T dampFactor;  ///< 2 sqrt(5/6) |beta| (unit: 1)
+  T shearRatio;  ///< sqrt(S_t / S_n) = sqrt(4 G* / E*), so one sqrt serves both dampers (unit: 1)
   T muS;         ///< (unit: 1)
 };
 
@@ -57,7 +58,8 @@ inline ContactForce<T> HertzMindlin(const V3<T>& n, const T& dn, const V3<T>& vR
   const T rescale = Select(projectedLength2 > zero, Sqrt(oldLength2 / Max(projectedLength2, T(1e-300))), T(1.0));
   V3<T> displacement = rescale * projected + dt * vt;
 
-  const T tangentialDamping = law.dampFactor * Sqrt(tangentialStiffness * mStar);
+  // 2 sqrt(5/6) |beta| sqrt(S_t m*), with sqrt(S_t m*) = sqrt(S_n m*) sqrt(4 G*/E*).
+  const T tangentialDamping = normalDamping * law.shearRatio;
   V3<T> tangential = tangentialStiffness * displacement + tangentialDamping * vt;
 
   // Coulomb limit |F_t| <= mu_s |F_n + F_nd|: when exceeded the contact slides; keep the

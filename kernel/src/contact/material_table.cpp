@@ -25,6 +25,7 @@ void LayoutMaterialTable(Arena& arena, const SceneDesc& scene, MaterialTable& ou
     p.eStar = 1.0 / ((1.0 - a.poisson * a.poisson) / youngA + (1.0 - b.poisson * b.poisson) / youngB);
     p.gStar = 1.0 / ((2.0 - a.poisson) / a.shearModulus + (2.0 - b.poisson) / b.shearModulus);
     p.dampFactor = 2.0 * std::sqrt(5.0 / 6.0) * std::fabs(DampingRatio(it.restitution));
+    p.shearRatio = std::sqrt(4.0 * p.gStar / p.eStar);
     p.muS = it.staticFriction;
     p.muR = it.rollingFriction;
     p.defined = true;

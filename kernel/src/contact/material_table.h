@@ -13,6 +13,7 @@ struct PairParams {
   double eStar = 0.0;      ///< equivalent Young's modulus (unit: Pa)
   double gStar = 0.0;      ///< equivalent shear modulus (unit: Pa)
   double dampFactor = 0.0; ///< 2 sqrt(5/6) |beta|, beta from restitution (unit: 1)
+  double shearRatio = 0.0; ///< sqrt(4 G* / E*) = sqrt(S_t / S_n) (unit: 1)
   double muS = 0.0;        ///< static friction (unit: 1)
   double muR = 0.0;        ///< rolling friction (unit: 1)
   bool defined = false;    ///< an [[interactions]] entry exists for this pair
