@@ -43,6 +43,26 @@ struct WorldDeleter {
 };
 using WorldPtr = std::unique_ptr<dem::World, WorldDeleter>;
 
+/// When trace rows are due: the first step at or after each multiple of the interval, so that their
+/// spacing averages to the interval even when dt does not divide it (and an interval below dt
+/// traces every step).
+class TraceSchedule {
+ public:
+  TraceSchedule(double interval, double dt) : mInterval(interval), mDt(dt) { Advance(0); }
+  /// Steps from the start of the run to the next row.
+  std::int64_t Next() const { return mNext; }
+  /// Moves the schedule past `done` steps.
+  void Advance(std::int64_t done) {
+    while (mNext <= done) mNext = StepsForDuration(static_cast<double>(++mIndex) * mInterval, mDt);
+  }
+
+ private:
+  double mInterval;
+  double mDt;
+  std::int64_t mIndex = 0;
+  std::int64_t mNext = 0;
+};
+
 WorldPtr CreateWorld(const dem::SceneDesc& scene, const dem::Capacity& capacity) {
   const std::size_t bytes = dem::World::RequiredBytes(scene, capacity);
   // aligned_alloc wants a size that is a multiple of the alignment.
@@ -89,6 +109,11 @@ std::int64_t StepsForDuration(double duration, double dt) {
 RunReport RunScene(const SceneFile& file, const RunOptions& options) {
   const dem::SceneDesc scene = file.repose ? BuildReposeScene(file) : file.scene;
   const std::filesystem::path dir = PrepareOutDir(options.outDir);
+  // Files of an earlier run in the same directory would pass for this run's if it dies before
+  // writing its own (or does not trace at all), so they go first.
+  std::error_code ignored;
+  std::filesystem::remove(dir / "result.json", ignored);
+  std::filesystem::remove(dir / "trace.csv", ignored);
   WriteFileAtomically(dir / "scene.toml", file.effectiveToml);
 
   RunReport report;
@@ -106,17 +131,22 @@ RunReport RunScene(const SceneFile& file, const RunOptions& options) {
   report.plannedSteps = StepsForDuration(file.run.duration, report.dt);
 
   std::optional<TraceWriter> trace;
-  std::int64_t traceEvery = 0;  // steps between trace rows; 0 = no trace
+  std::optional<TraceSchedule> schedule;
+  const std::int64_t firstStep = world->StepCount();
+  std::int64_t lastTraced = -1;  // step of the last trace rows
+  const auto writeTrace = [&] {
+    trace->Write(*world);
+    lastTraced = world->StepCount();
+  };
   if (file.output.traceInterval) {
     trace.emplace(dir / "trace.csv");
     report.files.push_back("trace.csv");
-    traceEvery = std::max<std::int64_t>(1, std::llround(*file.output.traceInterval / report.dt));
-    trace->Write(*world);  // t = 0
+    schedule.emplace(*file.output.traceInterval, report.dt);
+    writeTrace();  // t = 0
   }
 
   InterruptGuard interrupt;
   ProgressLine progress(options.progress);
-  const std::int64_t firstStep = world->StepCount();
   std::int64_t chunk = 1;  // grows to about cChunkSeconds of work once the step rate is known
   double stepSeconds = 0.0;
   while (world->StepCount() - firstStep < report.plannedSteps) {
@@ -126,20 +156,21 @@ RunReport RunScene(const SceneFile& file, const RunOptions& options) {
     }
     const std::int64_t done = world->StepCount() - firstStep;
     std::int64_t count = std::min(chunk, report.plannedSteps - done);
-    if (traceEvery > 0) count = std::min(count, traceEvery - done % traceEvery);
+    if (schedule) count = std::min(count, schedule->Next() - done);
 
     const Clock::time_point chunkStart = Clock::now();
     const dem::StepStatus status = world->Step(count);
     const double chunkSeconds = SecondsSince(chunkStart);
     stepSeconds += chunkSeconds;
-
     if (!status.Ok()) {
       report.end = ERunEnd::Failed;
       report.failure = dem::Describe(status);
-      if (trace) trace->Write(*world);  // the state at the failure, for the post-mortem
       break;
     }
-    if (traceEvery > 0 && (world->StepCount() - firstStep) % traceEvery == 0) trace->Write(*world);
+    if (schedule && world->StepCount() - firstStep == schedule->Next()) {
+      writeTrace();
+      schedule->Advance(schedule->Next());
+    }
 
     // Next chunk: aim at cChunkSeconds, but at most double, so one slow chunk cannot start a runaway.
     const double perStep = chunkSeconds / static_cast<double>(count);
@@ -148,6 +179,8 @@ RunReport RunScene(const SceneFile& file, const RunOptions& options) {
     progress.Update(world->Time(), file.run.duration, world->StepCount() - firstStep, report.plannedSteps, stepSeconds);
   }
   progress.Finish();
+  // The last state is always traced: the end of the run, the moment of a failure or of Ctrl-C.
+  if (trace && lastTraced != world->StepCount()) writeTrace();
   trace.reset();  // closes and flushes trace.csv before result.json says the run is done
 
   report.wallSeconds = stepSeconds;

@@ -2,7 +2,6 @@
 // interaction (the kernel would otherwise have no restitution or friction for the pair).
 
 #include <algorithm>
-#include <map>
 #include <optional>
 
 #include "scene_sections.h"
@@ -111,18 +110,18 @@ void ReadInteractions(const toml::array* interactions, dem::SceneDesc& outScene)
 
 void CheckInteractionCoverage(const SceneFile& file) {
   const dem::SceneDesc& scene = file.scene;
-  std::vector<Toucher> movers;  // things that move and touch everything: bodies and repose grains
+  // Bodies meet each other and every wall. A body material needs its pair with itself even with a
+  // single body of it (the kernel's rule too): adding a second body must not need a new entry.
+  std::vector<Toucher> movers;
   std::vector<Toucher> walls;
-  std::map<int, int> bodiesPerMaterial;
   for (std::size_t b = 0; b < scene.bodies.size(); ++b) {
     const int material = scene.bodies[b].material;
-    // One body per material is enough to name the pair; a second one makes the self pair needed.
-    if (++bodiesPerMaterial[material] <= 2) movers.push_back({material, IndexPath("bodies", b)});
+    const bool seen = std::any_of(movers.begin(), movers.end(), [&](const Toucher& t) { return t.material == material; });
+    if (!seen) movers.push_back({material, IndexPath("bodies", b)});
   }
   for (std::size_t w = 0; w < scene.walls.size(); ++w) walls.push_back({scene.walls[w].material, IndexPath("walls", w)});
   if (file.repose) {
-    // The protocol makes many grains, so the grain material meets itself, the floor and the tube.
-    movers.push_back({file.repose->grainMaterial, "repose.grain_material"});
+    // The protocol's grains meet each other, the floor and the tube.
     movers.push_back({file.repose->grainMaterial, "repose.grain_material"});
     walls.push_back({file.repose->floorMaterial, "repose.floor_material"});
     walls.push_back({file.repose->cylinderMaterial, "repose.cylinder_material"});
@@ -135,11 +134,11 @@ void CheckInteractionCoverage(const SceneFile& file) {
     pair += ", ";
     pair += Quoted(scene.materials[b.material].name);
     pair += ']';
-    const std::string who = a.what == b.what ? a.what + " with itself" : a.what + " and " + b.what;
+    const std::string who = &a == &b ? a.what + " with itself" : a.what + " and " + b.what;
     Fail("interactions", "no entry for materials " + pair + ", which can touch (" + who + ")");
   };
   for (std::size_t i = 0; i < movers.size(); ++i) {
-    for (std::size_t j = i + 1; j < movers.size(); ++j) require(movers[i], movers[j]);
+    for (std::size_t j = i; j < movers.size(); ++j) require(movers[i], movers[j]);
     for (const Toucher& wall : walls) require(movers[i], wall);
   }
 }

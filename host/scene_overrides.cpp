@@ -110,7 +110,7 @@ void ApplyOne(toml::table& root, const std::string& setting) {
       }
       node = table->get(step.key);
       if (node == nullptr) {
-        if (!step.index.empty()) Fail(path, "no such array in the scene");
+        if (!step.index.empty()) Fail(path, "is not in the scene, so it has no elements to set; set the whole value");
         node = table->insert_or_assign(step.key, toml::table{}).first->second.as_table();
       }
     } else {

@@ -1,0 +1,265 @@
+// The repose program from the outside: exit codes, stderr lines and the files it writes, run as a
+// separate process the way scripts use it (design.md section 6).
+
+#include <catch2/catch.hpp>
+
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "scene_file.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+/// One sphere dropped onto a plane, 0.01 s: about 500 steps.
+const char* const cDropScene = R"(
+[simulation]
+duration = 0.01
+threads = 1
+
+[materials.grain]
+shear_modulus = 3.0e7
+poisson = 0.31
+density = 1180.0
+
+[materials.concrete]
+shear_modulus = 1.0e6
+poisson = 0.2
+density = 2400.0
+
+[[interactions]]
+materials = ["grain", "grain"]
+restitution = 0.1
+static_friction = 0.2
+
+[[interactions]]
+materials = ["grain", "concrete"]
+restitution = 0.1
+static_friction = 0.53
+rolling_friction = 0.01
+
+[[bodies]]
+material = "grain"
+radius = 0.0038
+position = [0.0, 0.0045, 0.0]
+velocity = [0.0, -0.5, 0.0]
+
+[[walls]]
+type = "plane"
+material = "concrete"
+normal = [0.0, 1.0, 0.0]
+
+[output]
+trace_interval = 0.001
+)";
+
+/// A fresh directory for one test, removed when the test ends.
+struct TempDir {
+  fs::path path;
+  explicit TempDir(const std::string& name) {
+    path = fs::temp_directory_path() / ("repose_test_cli_" + std::to_string(getpid()) + "_" + name);
+    fs::remove_all(path);
+    fs::create_directories(path);
+  }
+  ~TempDir() {
+    std::error_code ignored;
+    fs::remove_all(path, ignored);
+  }
+};
+
+std::string ReadText(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+void WriteText(const fs::path& path, const std::string& text) { std::ofstream(path, std::ios::binary) << text; }
+
+struct Outcome {
+  int exitCode = -1;
+  std::string out;
+  std::string err;
+};
+
+/// Runs `repose <args>` through the shell with stdout and stderr captured in `dir`.
+Outcome RunRepose(const std::string& args, const fs::path& dir) {
+  const fs::path out = dir / "stdout.txt";
+  const fs::path err = dir / "stderr.txt";
+  const std::string command = std::string("'") + REPOSE_BINARY + "' " + args + " >'" + out.string() + "' 2>'" + err.string() + "'";
+  const int status = std::system(command.c_str());
+  Outcome outcome;
+  outcome.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  outcome.out = ReadText(out);
+  outcome.err = ReadText(err);
+  return outcome;
+}
+
+std::size_t LineCount(const std::string& text) {
+  std::size_t lines = 0;
+  for (const char c : text) lines += c == '\n' ? 1 : 0;
+  return lines;
+}
+
+}  // namespace
+
+TEST_CASE("repose run writes result.json with the stable keys", "[host]") {
+  TempDir dir("run");
+  WriteText(dir.path / "drop.toml", cDropScene);
+  const Outcome outcome = RunRepose("run '" + (dir.path / "drop.toml").string() + "' --out '" +
+                                        (dir.path / "out").string() + "'",
+                                    dir.path);
+  INFO("stderr: " << outcome.err);
+  REQUIRE(outcome.exitCode == 0);
+  CHECK(outcome.err.empty());  // no progress line: stderr is not a terminal
+  CHECK(outcome.out.find("completed") != std::string::npos);
+
+  const nlohmann::json result = nlohmann::json::parse(ReadText(dir.path / "out" / "result.json"));
+  for (const char* key : {"alpha_x_deg", "alpha_z_deg", "alpha_deg", "pile_height_m", "x_max_m", "z_max_m",
+                          "excluded_grains", "grains", "spheres", "steps", "dt_s", "simulated_s", "wall_s",
+                          "steps_per_s", "sphere_steps_per_s", "threads", "arena_bytes", "build", "seed", "scene"}) {
+    INFO("key " << key);
+    CHECK(result.contains(key));
+  }
+  // Not a repose scene: the pile keys are there, and null.
+  CHECK(result["alpha_deg"].is_null());
+  CHECK(result["excluded_grains"].is_null());
+  CHECK(result["grains"] == 1);
+  CHECK(result["spheres"] == 1);
+  CHECK(result["threads"] == 1);
+  CHECK(result["interrupted"] == false);
+  CHECK(result["steps"].get<long long>() > 0);
+  CHECK(result["simulated_s"].get<double>() >= 0.01);
+  CHECK(result["arena_bytes"].get<long long>() > 0);
+  CHECK(result["scene"]["bodies"][0]["radius"] == 0.0038);
+
+  // trace.csv: a header, then one row for the single body at t = 0 and every 1 ms.
+  const std::string trace = ReadText(dir.path / "out" / "trace.csv");
+  CHECK(trace.rfind("t,body,x,y,z,vx,vy,vz,wx,wy,wz,qw,qx,qy,qz\n0,0,0,0.0045,0,", 0) == 0);
+  CHECK(LineCount(trace) >= 11);
+  // No temporary files are left behind by the atomic write.
+  for (const auto& entry : fs::directory_iterator(dir.path / "out")) {
+    CHECK(entry.path().filename().string().find(".tmp") == std::string::npos);
+  }
+}
+
+TEST_CASE("repose run with a bad key exits 2 with one line naming it", "[host]") {
+  TempDir dir("badkey");
+  WriteText(dir.path / "drop.toml", cDropScene);
+  const std::string scene = "'" + (dir.path / "drop.toml").string() + "'";
+  const std::string out = " --out '" + (dir.path / "out").string() + "'";
+
+  const Outcome typo = RunRepose("run " + scene + out + " --set simulation.dtt=1e-6", dir.path);
+  CHECK(typo.exitCode == 2);
+  CHECK(LineCount(typo.err) == 1);
+  CHECK(typo.err.rfind("repose: error: simulation.dtt: unknown key", 0) == 0);
+
+  const Outcome range = RunRepose("run " + scene + out + " --set bodies[0].radius=-0.001", dir.path);
+  CHECK(range.exitCode == 2);
+  CHECK(LineCount(range.err) == 1);
+  CHECK(range.err.find("bodies[0].radius: must be > 0, got -0.001") != std::string::npos);
+
+  WriteText(dir.path / "typo.toml", std::string(cDropScene) + "\n[outptu]\n");
+  const Outcome section = RunRepose("run '" + (dir.path / "typo.toml").string() + "'" + out, dir.path);
+  CHECK(section.exitCode == 2);
+  CHECK(section.err.find("outptu: unknown key") != std::string::npos);
+
+  const Outcome missing = RunRepose("run '" + (dir.path / "nope.toml").string() + "'" + out, dir.path);
+  CHECK(missing.exitCode == 2);
+  CHECK(LineCount(missing.err) == 1);
+
+  const Outcome option = RunRepose("run --frobnicate", dir.path);
+  CHECK(option.exitCode == 2);
+  CHECK(LineCount(option.err) == 1);
+}
+
+TEST_CASE("repose run exits 3 when a step fails", "[host]") {
+  TempDir dir("failed");
+  // A second body shot away at 1e9 m/s leaves the indexable domain in the first step.
+  WriteText(dir.path / "drop.toml", std::string(cDropScene) + R"(
+[[bodies]]
+material = "grain"
+radius = 0.0038
+position = [0.1, 0.0045, 0.0]
+velocity = [1.0e9, 0.0, 0.0]
+)");
+  const Outcome outcome = RunRepose("run '" + (dir.path / "drop.toml").string() + "' --out '" +
+                                        (dir.path / "out").string() + "'",
+                                    dir.path);
+  CHECK(outcome.exitCode == 3);
+  CHECK(outcome.err.find("repose: run failed: ") == 0);
+  const nlohmann::json result = nlohmann::json::parse(ReadText(dir.path / "out" / "result.json"));
+  CHECK(result["failed"] == true);
+  CHECK(result["failure"].get<std::string>().find("body 1") != std::string::npos);
+}
+
+TEST_CASE("repose scene prints the embedded paper scene", "[host]") {
+  TempDir dir("scene");
+  const Outcome outcome = RunRepose("scene", dir.path);
+  CHECK(outcome.exitCode == 0);
+  CHECK(outcome.out == repose::DefaultSceneText());
+}
+
+TEST_CASE("repose --version and --help exit 0", "[host]") {
+  TempDir dir("version");
+  const Outcome version = RunRepose("--version", dir.path);
+  CHECK(version.exitCode == 0);
+  CHECK(version.out.rfind("repose ", 0) == 0);
+  const Outcome help = RunRepose("--help", dir.path);
+  CHECK(help.exitCode == 0);
+  CHECK(help.out.find("run") != std::string::npos);
+  const Outcome runHelp = RunRepose("run --help", dir.path);
+  CHECK(runHelp.exitCode == 0);
+  CHECK(runHelp.out.find("--set") != std::string::npos);
+}
+
+// Placeholder behaviour until the repose protocol lands: then this becomes a (short) protocol run.
+TEST_CASE("repose run of a repose scene says the protocol is not implemented yet", "[host]") {
+  TempDir dir("protocol");
+  const Outcome outcome = RunRepose("run --set repose.count=10 --out '" + (dir.path / "out").string() + "'", dir.path);
+  CHECK(outcome.exitCode == 2);
+  CHECK(outcome.err.find("repose protocol not implemented yet") != std::string::npos);
+}
+
+TEST_CASE("Ctrl-C stops a run, keeps what it had and exits 130", "[host]") {
+  TempDir dir("interrupt");
+  WriteText(dir.path / "drop.toml", cDropScene);
+  const std::string scene = (dir.path / "drop.toml").string();
+  const std::string out = (dir.path / "out").string();
+  const pid_t child = fork();
+  REQUIRE(child >= 0);
+  if (child == 0) {
+    // A run far too long to finish: 10^4 s of simulated time.
+    execl(REPOSE_BINARY, REPOSE_BINARY, "run", scene.c_str(), "--out", out.c_str(), "--set",
+          "simulation.duration=1e4", "--set", "output.trace_interval=1", static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  // Wait until the run is stepping (its trace exists), then interrupt it.
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+  while (!fs::exists(fs::path(out) / "trace.csv") && std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  kill(child, SIGINT);
+  int status = 0;
+  waitpid(child, &status, 0);
+  REQUIRE(WIFEXITED(status));
+  CHECK(WEXITSTATUS(status) == 130);
+  const nlohmann::json result = nlohmann::json::parse(ReadText(fs::path(out) / "result.json"));
+  CHECK(result["interrupted"] == true);
+  CHECK(result["simulated_s"].get<double>() < 1.0e4);
+  CHECK(LineCount(ReadText(fs::path(out) / "trace.csv")) >= 2);
+}
