@@ -62,8 +62,11 @@ inline ContactForce<T> HertzMindlin(const V3<T>& n, const T& dn, const V3<T>& vR
   const T tangentialDamping = normalDamping * law.shearRatio;
   V3<T> tangential = tangentialStiffness * displacement + tangentialDamping * vt;
 
-  // Coulomb limit |F_t| <= mu_s |F_n + F_nd|: when exceeded the contact slides; keep the
-  // displacement that gives exactly the limiting force.
+  // Coulomb limit |F_t| <= mu_s |F_n + F_nd|: when exceeded the contact slides and the spring
+  // is reset to the displacement whose spring force alone is the limiting force (as LIGGGHTS'
+  // tangential history does). Subtracting the damping part instead, (F_lim - c_t v_t) / S_t,
+  // leaves the spring pointing against the force whenever c_t |v_t| > F_lim, and as S_t grows
+  // with the overlap the friction then pushes the grain along its slip: it adds energy.
   const T normalMagnitude = Max(normalAlongN, -normalAlongN);
   const T limit = law.muS * normalMagnitude;
   const T tangential2 = Dot(tangential, tangential);
@@ -71,7 +74,7 @@ inline ContactForce<T> HertzMindlin(const V3<T>& n, const T& dn, const V3<T>& vR
   const T slideScale = Select(sliding, limit / Sqrt(Max(tangential2, T(1e-300))), T(1.0));
   tangential = slideScale * tangential;
   const T invStiffness = T(1.0) / Max(tangentialStiffness, T(1e-300));
-  const V3<T> slidDisplacement = invStiffness * (tangential - tangentialDamping * vt);
+  const V3<T> slidDisplacement = invStiffness * tangential;
   displacement = Select(sliding, slidDisplacement, displacement);
 
   const V3<T> zeroV{zero, zero, zero};
