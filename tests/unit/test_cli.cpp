@@ -89,6 +89,15 @@ std::string ReadText(const fs::path& path) {
 
 void WriteText(const fs::path& path, const std::string& text) { std::ofstream(path, std::ios::binary) << text; }
 
+/// The path in single quotes for the shell. Built by appending: GCC 12 warns falsely (-Wrestrict)
+/// about "literal" + std::string temporaries.
+std::string Quote(const fs::path& path) {
+  std::string quoted(1, '\'');
+  quoted += path.string();
+  quoted += '\'';
+  return quoted;
+}
+
 struct Outcome {
   int exitCode = -1;
   std::string out;
@@ -99,7 +108,7 @@ struct Outcome {
 Outcome RunRepose(const std::string& args, const fs::path& dir) {
   const fs::path out = dir / "stdout.txt";
   const fs::path err = dir / "stderr.txt";
-  const std::string command = std::string("'") + REPOSE_BINARY + "' " + args + " >'" + out.string() + "' 2>'" + err.string() + "'";
+  const std::string command = Quote(REPOSE_BINARY) + " " + args + " >" + Quote(out) + " 2>" + Quote(err);
   const int status = std::system(command.c_str());
   Outcome outcome;
   outcome.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
@@ -119,8 +128,7 @@ std::size_t LineCount(const std::string& text) {
 TEST_CASE("repose run writes result.json with the stable keys", "[host]") {
   TempDir dir("run");
   WriteText(dir.path / "drop.toml", cDropScene);
-  const Outcome outcome = RunRepose("run '" + (dir.path / "drop.toml").string() + "' --out '" +
-                                        (dir.path / "out").string() + "'",
+  const Outcome outcome = RunRepose("run " + Quote(dir.path / "drop.toml") + " --out " + Quote(dir.path / "out"),
                                     dir.path);
   INFO("stderr: " << outcome.err);
   REQUIRE(outcome.exitCode == 0);
@@ -159,8 +167,8 @@ TEST_CASE("repose run writes result.json with the stable keys", "[host]") {
 TEST_CASE("repose run with a bad key exits 2 with one line naming it", "[host]") {
   TempDir dir("badkey");
   WriteText(dir.path / "drop.toml", cDropScene);
-  const std::string scene = "'" + (dir.path / "drop.toml").string() + "'";
-  const std::string out = " --out '" + (dir.path / "out").string() + "'";
+  const std::string scene = Quote(dir.path / "drop.toml");
+  const std::string out = " --out " + Quote(dir.path / "out");
 
   const Outcome typo = RunRepose("run " + scene + out + " --set simulation.dtt=1e-6", dir.path);
   CHECK(typo.exitCode == 2);
@@ -173,11 +181,11 @@ TEST_CASE("repose run with a bad key exits 2 with one line naming it", "[host]")
   CHECK(range.err.find("bodies[0].radius: must be > 0, got -0.001") != std::string::npos);
 
   WriteText(dir.path / "typo.toml", std::string(cDropScene) + "\n[outptu]\n");
-  const Outcome section = RunRepose("run '" + (dir.path / "typo.toml").string() + "'" + out, dir.path);
+  const Outcome section = RunRepose("run " + Quote(dir.path / "typo.toml") + out, dir.path);
   CHECK(section.exitCode == 2);
   CHECK(section.err.find("outptu: unknown key") != std::string::npos);
 
-  const Outcome missing = RunRepose("run '" + (dir.path / "nope.toml").string() + "'" + out, dir.path);
+  const Outcome missing = RunRepose("run " + Quote(dir.path / "nope.toml") + out, dir.path);
   CHECK(missing.exitCode == 2);
   CHECK(LineCount(missing.err) == 1);
 
@@ -196,8 +204,7 @@ radius = 0.0038
 position = [0.1, 0.0045, 0.0]
 velocity = [1.0e9, 0.0, 0.0]
 )");
-  const Outcome outcome = RunRepose("run '" + (dir.path / "drop.toml").string() + "' --out '" +
-                                        (dir.path / "out").string() + "'",
+  const Outcome outcome = RunRepose("run " + Quote(dir.path / "drop.toml") + " --out " + Quote(dir.path / "out"),
                                     dir.path);
   CHECK(outcome.exitCode == 3);
   CHECK(outcome.err.find("repose: run failed: ") == 0);
@@ -229,7 +236,7 @@ TEST_CASE("repose --version and --help exit 0", "[host]") {
 // Placeholder behaviour until the repose protocol lands: then this becomes a (short) protocol run.
 TEST_CASE("repose run of a repose scene says the protocol is not implemented yet", "[host]") {
   TempDir dir("protocol");
-  const Outcome outcome = RunRepose("run --set repose.count=10 --out '" + (dir.path / "out").string() + "'", dir.path);
+  const Outcome outcome = RunRepose("run --set repose.count=10 --out " + Quote(dir.path / "out"), dir.path);
   CHECK(outcome.exitCode == 2);
   CHECK(outcome.err.find("repose protocol not implemented yet") != std::string::npos);
 }
