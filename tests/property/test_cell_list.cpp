@@ -32,7 +32,7 @@ PairSet BruteForce(const ParticleStore& s, double skin) {
 
 PairSet FromCellList(const ParticleStore& s, const CellList& list, double skin, std::vector<std::int32_t>& a,
                      std::vector<std::int32_t>& b) {
-  const std::int64_t n = FindPairs(list, s.posX, s.posY, s.posZ, s.radius, skin, a.data(), b.data(),
+  const std::int64_t n = FindPairs(list, s.posX, s.posY, s.posZ, s.radius, nullptr, skin, a.data(), b.data(),
                                    static_cast<std::int64_t>(a.size()));
   REQUIRE(n <= static_cast<std::int64_t>(a.size()));
   PairSet pairs;
@@ -60,7 +60,7 @@ TEST_CASE("cell list pairs equal brute-force pairs over many re-sorts", "[grid]"
   std::vector<std::byte> memory(1 << 22);
   Arena arena(memory.data() + (64 - reinterpret_cast<std::uintptr_t>(memory.data()) % 64) % 64, (1 << 22) - 64);
   ParticleStore store;
-  LayoutParticleStore(arena, n, 0, false, false, store);
+  LayoutParticleStore(arena, n, 0, false, false, false, store);
   CellList list;
   LayoutCellList(arena, n, n, list);
   auto* scratch = arena.Allocate<std::uint64_t>(store.capacity);

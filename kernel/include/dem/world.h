@@ -35,6 +35,13 @@ struct BodyState {
   double mass = 0.0;     ///< (unit: kg)
 };
 
+/// Position and size of one component sphere.
+struct SphereState {
+  Vec3 position;            ///< (unit: m)
+  double radius = 0.0;      ///< (unit: m)
+  std::int64_t body = -1;   ///< owning body's stable id
+};
+
 /// One active sphere-sphere or sphere-wall contact, as last computed (see SceneDesc notes).
 struct ContactRecord {
   std::int64_t bodyA = -1;     ///< stable body id
@@ -75,7 +82,12 @@ class World {
   double Dt() const;              ///< (unit: s)
   std::int64_t BodyCount() const;
   std::int64_t SphereCount() const;
-  BodyState Body(std::int64_t id) const;  ///< by stable id, 0 .. BodyCount()-1
+  /// By stable id, 0 .. BodyCount()-1. A clump reports its centre of mass and the orientation
+  /// of the frame its spheres were given in.
+  BodyState Body(std::int64_t id) const;
+  /// Component spheres by stable sphere id, 0 .. SphereCount()-1 (a body's spheres are consecutive).
+  SphereState Sphere(std::int64_t sphere) const;
+  std::int64_t SphereOwner(std::int64_t sphere) const;
   Vec3 WallOffset(int wall) const;  ///< displacement of a wall from its scene position (unit: m)
   double KineticEnergy() const;     ///< translational + rotational (unit: J)
 

@@ -14,6 +14,7 @@
 #include <cmath>
 
 #include "contact/hertz_mindlin.h"
+#include "contact/pair_pass_wide.h"
 
 namespace dem {
 
@@ -160,12 +161,24 @@ void DispatchRecord(bool record, ParticleStore& s, PairList* pairs, const WallSt
 
 }  // namespace
 
-void ComputePairForces(ParticleStore& ioStore, PairList& ioPairs, const MaterialTable& materials,
-                       double dt, ContactFeatures features) {
+void ComputePairForcesScalar(ParticleStore& ioStore, PairList& ioPairs, const MaterialTable& materials,
+                             double dt, ContactFeatures features) {
   if (features.rolling)
     DispatchRecord<true>(features.recordContacts, ioStore, &ioPairs, nullptr, materials, dt);
   else
     DispatchRecord<false>(features.recordContacts, ioStore, &ioPairs, nullptr, materials, dt);
+}
+
+// AVX2 and AVX-512 builds run the wide pass (bitwise equal to the scalar one, see
+// pair_pass_wide.cpp). The scalar build runs the plain scalar pass: its early `continue` on
+// pairs out of range beats the 8-lane struct, which computes every lane (same bits either way).
+void ComputePairForces(ParticleStore& ioStore, PairList& ioPairs, const MaterialTable& materials,
+                       double dt, ContactFeatures features) {
+#if defined(DEM_SIMD_AVX2) || defined(DEM_SIMD_AVX512)
+  ComputePairForcesWide(ioStore, ioPairs, materials, dt, features);
+#else
+  ComputePairForcesScalar(ioStore, ioPairs, materials, dt, features);
+#endif
 }
 
 void ComputeWallForces(ParticleStore& ioStore, const WallStore& walls, const MaterialTable& materials,

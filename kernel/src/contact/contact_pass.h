@@ -16,9 +16,15 @@ struct ContactFeatures {
   bool recordContacts = false;  ///< keep force magnitudes for World::Contacts
 };
 
-/// Sphere-sphere contact forces for every pair of the list, scattered in pair order.
+/// Sphere-sphere contact forces for every pair of the list, scattered in pair order: the wide
+/// pass in AVX2 / AVX-512 builds, the scalar reference otherwise (the bits are the same).
 void ComputePairForces(ParticleStore& ioStore, PairList& ioPairs, const MaterialTable& materials,
                        double dt, ContactFeatures features);
+
+/// The scalar reference pass (one pair at a time), whatever the build; tests and benchmarks
+/// compare the wide pass against it.
+void ComputePairForcesScalar(ParticleStore& ioStore, PairList& ioPairs, const MaterialTable& materials,
+                             double dt, ContactFeatures features);
 
 /// Sphere-wall contact forces for every sphere and wall, wall by wall, in slot order.
 void ComputeWallForces(ParticleStore& ioStore, const WallStore& walls, const MaterialTable& materials,

@@ -105,9 +105,12 @@ StepStatus BuildCellList(const double* posX, const double* posY, const double* p
   return {};
 }
 
-std::int64_t FindPairs(const CellList& list, const double* posX, const double* posY,
-                       const double* posZ, const double* radius, double skin,
-                       std::int32_t* outA, std::int32_t* outB, std::int64_t capacity) {
+namespace {
+
+template <bool kClumps>
+std::int64_t FindPairsOf(const CellList& list, const double* posX, const double* posY, const double* posZ,
+                         const double* radius, const std::int32_t* owner, double skin, std::int32_t* outA,
+                         std::int32_t* outB, std::int64_t capacity) {
   std::int64_t found = 0;
   const auto nx = static_cast<std::uint64_t>(list.nx);
   const auto nz = static_cast<std::uint64_t>(list.nz);
@@ -119,6 +122,9 @@ std::int64_t FindPairs(const CellList& list, const double* posX, const double* p
   auto testPair = [&](std::int32_t ka, std::int32_t kb) {
     const std::int32_t a = list.order[ka];
     const std::int32_t b = list.order[kb];
+    if constexpr (kClumps) {
+      if (owner[a] == owner[b]) return;  // spheres of one rigid body never touch
+    }
     const double dx = posX[b] - posX[a], dy = posY[b] - posY[a], dz = posZ[b] - posZ[a];
     const double reach = radius[a] + radius[b] + skin;
     if (dx * dx + dy * dy + dz * dz < reach * reach) {
@@ -159,6 +165,15 @@ std::int64_t FindPairs(const CellList& list, const double* posX, const double* p
     }
   }
   return found;
+}
+
+}  // namespace
+
+std::int64_t FindPairs(const CellList& list, const double* posX, const double* posY, const double* posZ,
+                       const double* radius, const std::int32_t* owner, double skin, std::int32_t* outA,
+                       std::int32_t* outB, std::int64_t capacity) {
+  return owner != nullptr ? FindPairsOf<true>(list, posX, posY, posZ, radius, owner, skin, outA, outB, capacity)
+                          : FindPairsOf<false>(list, posX, posY, posZ, radius, owner, skin, outA, outB, capacity);
 }
 
 }  // namespace dem

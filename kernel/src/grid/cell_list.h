@@ -37,9 +37,10 @@ StepStatus BuildCellList(const double* posX, const double* posY, const double* p
                          const std::int32_t* ids, std::int64_t count, CellList& ioList);
 
 /// Writes every pair (a, b) of store slots with |x_a - x_b| < r_a + r_b + skin into outA/outB
-/// (the first `capacity`), in a fixed order; returns how many there are in all.
+/// (the first `capacity`), in a fixed order; returns how many there are in all. With `owner`
+/// (clump scenes), spheres of the same body are never paired.
 std::int64_t FindPairs(const CellList& list, const double* posX, const double* posY,
-                       const double* posZ, const double* radius, double skin,
+                       const double* posZ, const double* radius, const std::int32_t* owner, double skin,
                        std::int32_t* outA, std::int32_t* outB, std::int64_t capacity);
 
 }  // namespace dem

@@ -36,8 +36,15 @@ void CheckScene(const SceneDesc& scene, const Capacity& cap) {
     const BodyDesc& b = scene.bodies[i];
     const std::string at = Indexed("bodies", i);
     if (b.material < 0 || b.material >= materials) Fail(at + ".material", "no such material");
-    if (!b.spheres.empty()) Fail(at + ".spheres", "clumps are not supported by this kernel yet");
-    if (!Positive(b.radius)) Fail(at + ".radius", "must be > 0");
+    if (b.spheres.empty() && !Positive(b.radius)) Fail(at + ".radius", "must be > 0");
+    for (std::size_t k = 0; k < b.spheres.size(); ++k) {
+      const ClumpSphere& s = b.spheres[k];
+      if (!Positive(s.radius)) Fail(at + ".spheres[" + std::to_string(k) + "]", "radius must be > 0");
+      if (!Finite(s.offset)) Fail(at + ".spheres[" + std::to_string(k) + "]", "offset must be finite");
+    }
+    const Quat& q = b.orientation;
+    const double qq = q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z;
+    if (!(qq > 0.0) || !std::isfinite(qq)) Fail(at + ".orientation", "must be a non-zero quaternion");
     if (!Finite(b.position)) Fail(at + ".position", "must be finite");
     if (!Finite(b.velocity)) Fail(at + ".velocity", "must be finite");
     if (!Finite(b.angularVelocity)) Fail(at + ".angular_velocity", "must be finite");
@@ -82,9 +89,11 @@ void CheckScene(const SceneDesc& scene, const Capacity& cap) {
   if (!(scene.skin >= 0.0)) Fail("simulation.skin", "must be >= 0");
   if (!Finite(scene.gravity)) Fail("simulation.gravity", "must be finite");
 
-  const auto spheres = static_cast<std::int64_t>(scene.bodies.size());
+  std::int64_t spheres = 0;
+  for (const BodyDesc& b : scene.bodies) spheres += b.spheres.empty() ? 1 : static_cast<std::int64_t>(b.spheres.size());
+  const auto bodies = static_cast<std::int64_t>(scene.bodies.size());
   if (cap.maxSpheres < spheres) Fail("capacity.maxSpheres", "is " + std::to_string(cap.maxSpheres) + ", need " + std::to_string(spheres));
-  if (cap.maxBodies < spheres) Fail("capacity.maxBodies", "is " + std::to_string(cap.maxBodies) + ", need " + std::to_string(spheres));
+  if (cap.maxBodies < bodies) Fail("capacity.maxBodies", "is " + std::to_string(cap.maxBodies) + ", need " + std::to_string(bodies));
   if (cap.maxWalls < static_cast<std::int64_t>(scene.walls.size()))
     Fail("capacity.maxWalls", "is " + std::to_string(cap.maxWalls) + ", need " + std::to_string(scene.walls.size()));
   if (spheres >= (std::int64_t{1} << 31)) Fail("bodies", "more than 2^31 spheres");

@@ -13,6 +13,8 @@
 #include <numbers>
 
 #include "step/scene_check.h"
+#include "clump/mass_properties.h"
+#include "step/clump_motion.h"
 #include "step/integrate.h"
 #include "step/world_impl.h"
 
@@ -23,8 +25,16 @@ void WorldImpl::Layout(Arena& arena, const SceneDesc& scene, const Capacity& cap
   for (const InteractionDesc& it : scene.interactions) features.rolling |= it.rollingFriction > 0.0;
   features.recordContacts = scene.recordContacts;
   const int wallCount = static_cast<int>(scene.walls.size());
-  LayoutParticleStore(arena, cap.maxSpheres, wallCount, features.rolling, features.recordContacts, store);
-  store.count = static_cast<std::int64_t>(scene.bodies.size());
+  hasClumps = false;
+  std::int64_t spheres = 0;
+  for (const BodyDesc& b : scene.bodies) {
+    hasClumps |= !b.spheres.empty();
+    spheres += b.spheres.empty() ? 1 : static_cast<std::int64_t>(b.spheres.size());
+  }
+  LayoutParticleStore(arena, cap.maxSpheres, wallCount, features.rolling, features.recordContacts, hasClumps, store);
+  store.count = spheres;
+  if (hasClumps) LayoutClumpStore(arena, cap.maxBodies, clumps);
+  clumps.count = hasClumps ? static_cast<std::int64_t>(scene.bodies.size()) : 0;
   LayoutWallStore(arena, scene, walls);
   LayoutMaterialTable(arena, scene, materials);
   LayoutCellList(arena, cap.maxSpheres, cap.maxCells, cells);
@@ -35,6 +45,24 @@ void WorldImpl::Layout(Arena& arena, const SceneDesc& scene, const Capacity& cap
 StepStatus WorldImpl::Initialise(const SceneDesc& scene) {
   bodyCount = static_cast<std::int64_t>(scene.bodies.size());
   double minRadius = INFINITY, maxRadius = 0.0;
+  if (hasClumps)
+    InitialiseClumps(scene, minRadius, maxRadius);
+  else
+    InitialiseSpheres(scene, minRadius, maxRadius);
+  gravity = scene.gravity;
+  dt = SceneTimeStep(scene);
+  skin = scene.skin > 0.0 ? scene.skin : (bodyCount > 0 ? 0.2 * minRadius : 0.0);
+  cells.cellSize = bodyCount > 0 ? 2.0 * maxRadius + skin : 1.0;
+  resortEvery = scene.resortEvery > 0 ? scene.resortEvery : 1;
+  time = 0.0;
+  steps = 0;
+  if (hasClumps) PlaceClumpSpheres(store, clumps);
+  StepStatus status = RebuildNeighbours();
+  if (status.Ok()) ComputeForces();
+  return status;
+}
+
+void WorldImpl::InitialiseSpheres(const SceneDesc& scene, double& minRadius, double& maxRadius) {
   for (std::int64_t i = 0; i < bodyCount; ++i) {
     const BodyDesc& b = scene.bodies[static_cast<std::size_t>(i)];
     const double density = scene.materials[static_cast<std::size_t>(b.material)].density;
@@ -53,16 +81,95 @@ StepStatus WorldImpl::Initialise(const SceneDesc& scene) {
     minRadius = std::fmin(minRadius, b.radius);
     maxRadius = std::fmax(maxRadius, b.radius);
   }
-  gravity = scene.gravity;
-  dt = SceneTimeStep(scene);
-  skin = scene.skin > 0.0 ? scene.skin : (bodyCount > 0 ? 0.2 * minRadius : 0.0);
-  cells.cellSize = bodyCount > 0 ? 2.0 * maxRadius + skin : 1.0;
-  resortEvery = scene.resortEvery > 0 ? scene.resortEvery : 1;
-  time = 0.0;
-  steps = 0;
-  StepStatus status = RebuildNeighbours();
-  if (status.Ok()) ComputeForces();
-  return status;
+}
+
+namespace {
+
+Quat Multiply(const Quat& a, const Quat& b) {
+  return {a.w * b.w - a.x * b.x - a.y * b.y - a.z * b.z, a.w * b.x + a.x * b.w + a.y * b.z - a.z * b.y,
+          a.w * b.y - a.x * b.z + a.y * b.w + a.z * b.x, a.w * b.z + a.x * b.y - a.y * b.x + a.z * b.w};
+}
+
+Vec3 Rotate(const Quat& q, const Vec3& v) {
+  const Quat r = Multiply(Multiply(q, {0.0, v.x, v.y, v.z}), {q.w, -q.x, -q.y, -q.z});
+  return {r.x, r.y, r.z};
+}
+
+Quat Normalised(const Quat& q) {
+  const double n = std::sqrt(q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z);
+  return {q.w / n, q.x / n, q.y / n, q.z / n};
+}
+
+}  // namespace
+
+void WorldImpl::InitialiseClumps(const SceneDesc& scene, double& minRadius, double& maxRadius) {
+  // Bodies of one shape share their mass properties: compute each distinct shape once (a fill
+  // of ten thousand identical grains costs one evaluation).
+  const std::vector<ClumpSphere>* lastShape = nullptr;
+  int lastMaterial = -1;
+  MassProperties props;
+  std::int32_t sphere = 0;
+  for (std::int64_t b = 0; b < bodyCount; ++b) {
+    const BodyDesc& desc = scene.bodies[static_cast<std::size_t>(b)];
+    const std::vector<ClumpSphere> single{{{0.0, 0.0, 0.0}, desc.radius}};
+    const std::vector<ClumpSphere>& shape = desc.spheres.empty() ? single : desc.spheres;
+    const bool same = lastShape != nullptr && lastMaterial == desc.material && lastShape->size() == shape.size() &&
+                      std::equal(shape.begin(), shape.end(), lastShape->begin(), [](const ClumpSphere& a, const ClumpSphere& c) {
+                        return a.radius == c.radius && a.offset.x == c.offset.x && a.offset.y == c.offset.y &&
+                               a.offset.z == c.offset.z;
+                      });
+    if (!same) {
+      props = UnionMassProperties(shape, scene.materials[static_cast<std::size_t>(desc.material)].density);
+      lastShape = desc.spheres.empty() ? nullptr : &desc.spheres;
+      lastMaterial = desc.material;
+    }
+    // Principal frame: world orientation q = q_scene * q_principal; centre of mass in the world.
+    const Quat sceneQ = Normalised(desc.orientation);
+    const Quat q = Normalised(Multiply(sceneQ, props.principalToInput));
+    const Vec3 com = Rotate(sceneQ, props.centre);
+    clumps.posX[b] = desc.position.x + com.x, clumps.posY[b] = desc.position.y + com.y;
+    clumps.posZ[b] = desc.position.z + com.z;
+    clumps.velX[b] = desc.velocity.x, clumps.velY[b] = desc.velocity.y, clumps.velZ[b] = desc.velocity.z;
+    clumps.qW[b] = q.w, clumps.qX[b] = q.x, clumps.qY[b] = q.y, clumps.qZ[b] = q.z;
+    clumps.frameW[b] = props.principalToInput.w, clumps.frameX[b] = props.principalToInput.x;
+    clumps.frameY[b] = props.principalToInput.y, clumps.frameZ[b] = props.principalToInput.z;
+    clumps.mass[b] = props.mass;
+    clumps.invMass[b] = 1.0 / props.mass;
+    clumps.invIx[b] = 1.0 / props.inertia[0];
+    clumps.invIy[b] = 1.0 / props.inertia[1];
+    clumps.invIz[b] = 1.0 / props.inertia[2];
+    // L_body = I (R^T omega_world).
+    const Quat inverse{q.w, -q.x, -q.y, -q.z};
+    const Vec3 wBody = Rotate(inverse, desc.angularVelocity);
+    clumps.momX[b] = props.inertia[0] * wBody.x, clumps.momY[b] = props.inertia[1] * wBody.y;
+    clumps.momZ[b] = props.inertia[2] * wBody.z;
+    clumps.angX[b] = desc.angularVelocity.x, clumps.angY[b] = desc.angularVelocity.y;
+    clumps.angZ[b] = desc.angularVelocity.z;
+    clumps.firstSphere[b] = sphere;
+    clumps.sphereCount[b] = static_cast<std::int32_t>(shape.size());
+    const Quat toPrincipal{props.principalToInput.w, -props.principalToInput.x, -props.principalToInput.y,
+                           -props.principalToInput.z};
+    double bound = 0.0;
+    for (const ClumpSphere& c : shape) {
+      const Vec3 off = Rotate(toPrincipal, {c.offset.x - props.centre.x, c.offset.y - props.centre.y,
+                                            c.offset.z - props.centre.z});
+      store.offX[sphere] = off.x, store.offY[sphere] = off.y, store.offZ[sphere] = off.z;
+      store.radius[sphere] = c.radius;
+      // Contacts see the body's mass (m* of design.md section 1); inertia lives on the body.
+      store.mass[sphere] = props.mass;
+      store.invMass[sphere] = 1.0 / props.mass;
+      store.invInertia[sphere] = 0.0;
+      store.material[sphere] = desc.material;
+      store.id[sphere] = sphere;
+      store.slotOf[sphere] = sphere;
+      store.owner[sphere] = static_cast<std::int32_t>(b);
+      bound = std::fmax(bound, std::sqrt(off.x * off.x + off.y * off.y + off.z * off.z) + c.radius);
+      minRadius = std::fmin(minRadius, c.radius);
+      maxRadius = std::fmax(maxRadius, c.radius);
+      ++sphere;
+    }
+    clumps.boundRadius[b] = bound;
+  }
 }
 
 StepStatus WorldImpl::RebuildNeighbours() {
@@ -75,8 +182,8 @@ StepStatus WorldImpl::RebuildNeighbours() {
     for (std::int64_t k = 0; k < store.count; ++k) cells.order[k] = static_cast<std::int32_t>(k);
   }
   ++rebuilds;
-  const std::int64_t found = FindPairs(cells, store.posX, store.posY, store.posZ, store.radius, skin,
-                                       pairs.a, pairs.b, pairs.capacity);
+  const std::int64_t found = FindPairs(cells, store.posX, store.posY, store.posZ, store.radius, store.owner,
+                                       skin, pairs.a, pairs.b, pairs.capacity);
   peak.pairs = std::max(peak.pairs, found);
   pairs.count = std::min(found, pairs.capacity);
   RestoreHistory(pairs, store.id);
@@ -90,12 +197,15 @@ StepStatus WorldImpl::RebuildNeighbours() {
 }
 
 void WorldImpl::ComputeForces() {
-  ResetForces(store, gravity);
+  // In a clump scene a sphere's mass is its body's, so gravity goes onto the bodies instead.
+  ResetForces(store, hasClumps ? Vec3{0.0, 0.0, 0.0} : gravity);
   ComputePairForces(store, pairs, materials, dt, features);
   if (walls.count > 0) ComputeWallForces(store, walls, materials, dt, features);
+  if (hasClumps) GatherClumpForces(clumps, store, gravity);
 }
 
 StepStatus WorldImpl::StepOnce() {
+  if (hasClumps) return StepOnceClumps();
   const double half = 0.5 * dt;
   Kick(store, half);
   const double moved2 = Drift(store, dt);
@@ -106,6 +216,21 @@ StepStatus WorldImpl::StepOnce() {
   if (!(moved2 <= 0.25 * skin * skin)) status = RebuildNeighbours();
   ComputeForces();
   Kick(store, half);
+  return status;
+}
+
+StepStatus WorldImpl::StepOnceClumps() {
+  const double half = 0.5 * dt;
+  KickClumps(clumps, half);
+  DriftClumps(clumps, dt);
+  const double moved2 = PlaceClumpSpheres(store, clumps);
+  ++steps;
+  time = static_cast<double>(steps) * dt;
+  if (walls.anyMoving) MoveWalls(walls, time);
+  StepStatus status;
+  if (!(moved2 <= 0.25 * skin * skin)) status = RebuildNeighbours();
+  ComputeForces();
+  KickClumps(clumps, half);
   return status;
 }
 
@@ -156,11 +281,34 @@ std::int64_t World::StepCount() const { return mImpl->steps; }
 double World::Dt() const { return mImpl->dt; }
 std::int64_t World::BodyCount() const { return mImpl->bodyCount; }
 std::int64_t World::SphereCount() const { return mImpl->store.count; }
+
+std::int64_t World::SphereOwner(std::int64_t sphere) const {
+  return mImpl->hasClumps ? mImpl->store.owner[mImpl->store.slotOf[sphere]] : sphere;
+}
+
+SphereState World::Sphere(std::int64_t sphere) const {
+  const ParticleStore& s = mImpl->store;
+  const std::int32_t i = s.slotOf[sphere];
+  return {{s.posX[i], s.posY[i], s.posZ[i]}, s.radius[i], SphereOwner(sphere)};
+}
 PeakUsage World::Peak() const { return mImpl->peak; }
 std::size_t World::ArenaBytes() const { return mImpl->arenaBytes; }
 std::int64_t World::NeighbourRebuilds() const { return mImpl->rebuilds; }
 
 BodyState World::Body(std::int64_t id) const {
+  if (mImpl->hasClumps) {
+    const ClumpStore& c = mImpl->clumps;
+    BodyState b;
+    b.position = {c.posX[id], c.posY[id], c.posZ[id]};
+    b.velocity = {c.velX[id], c.velY[id], c.velZ[id]};
+    b.angularVelocity = ClumpAngularVelocity(c, id);
+    // Report the scene's body frame: q_scene = q_principal_to_world * conj(q_principal_to_scene).
+    b.orientation = Normalised(Multiply({c.qW[id], c.qX[id], c.qY[id], c.qZ[id]},
+                                        {c.frameW[id], -c.frameX[id], -c.frameY[id], -c.frameZ[id]}));
+    b.radius = c.boundRadius[id];
+    b.mass = c.mass[id];
+    return b;
+  }
   const ParticleStore& s = mImpl->store;
   const std::int32_t i = s.slotOf[id];
   BodyState b;
@@ -178,6 +326,16 @@ Vec3 World::WallOffset(int wall) const {
 }
 
 double World::KineticEnergy() const {
+  if (mImpl->hasClumps) {
+    const ClumpStore& c = mImpl->clumps;
+    double energy = 0.0;
+    for (std::int64_t b = 0; b < c.count; ++b) {
+      const double v2 = c.velX[b] * c.velX[b] + c.velY[b] * c.velY[b] + c.velZ[b] * c.velZ[b];
+      energy += 0.5 * c.mass[b] * v2 + 0.5 * (c.momX[b] * c.momX[b] * c.invIx[b] + c.momY[b] * c.momY[b] * c.invIy[b] +
+                                              c.momZ[b] * c.momZ[b] * c.invIz[b]);
+    }
+    return energy;
+  }
   const ParticleStore& s = mImpl->store;
   double energy = 0.0;
   for (std::int64_t i = 0; i < s.count; ++i) {
@@ -200,13 +358,13 @@ std::int64_t World::Contacts(ContactRecord* out, std::int64_t max) const {
   for (std::int64_t p = 0; p < w.pairs.count; ++p) {
     if (!(w.pairs.overlap[p] > 0.0)) continue;
     const std::int32_t i = w.pairs.a[p], j = w.pairs.b[p];
-    emit(s.id[i], s.id[j], w.pairs.overlap[p], w.pairs.normalForce[p], w.pairs.tangentialForce[p],
+    emit(s.owner ? s.owner[i] : s.id[i], s.owner ? s.owner[j] : s.id[j], w.pairs.overlap[p], w.pairs.normalForce[p], w.pairs.tangentialForce[p],
          w.materials.Pair(s.material[i], s.material[j]).muS);
   }
   for (int k = 0; k < w.walls.count; ++k)
     for (std::int64_t i = 0; i < s.count; ++i) {
       if (!(s.wallOverlap[k][i] > 0.0)) continue;
-      emit(s.id[i], -1 - k, s.wallOverlap[k][i], s.wallNormalForce[k][i], s.wallTangentialForce[k][i],
+      emit(s.owner ? s.owner[i] : s.id[i], -1 - k, s.wallOverlap[k][i], s.wallNormalForce[k][i], s.wallTangentialForce[k][i],
            w.materials.Pair(s.material[i], w.walls.walls[k].material).muS);
     }
   return n;

@@ -10,6 +10,7 @@
 #include "dem/scene_desc.h"
 #include "dem/step_status.h"
 #include "grid/cell_list.h"
+#include "store/clump_store.h"
 #include "store/particle_store.h"
 #include "store/wall_store.h"
 
@@ -18,6 +19,8 @@ namespace dem {
 class WorldImpl {
  public:
   ParticleStore store;
+  ClumpStore clumps;       ///< empty unless the scene has clumps
+  bool hasClumps = false;
   WallStore walls;
   MaterialTable materials;
   CellList cells;
@@ -41,10 +44,13 @@ class WorldImpl {
   /// Copies the bodies into the store and builds the first neighbour list and forces.
   StepStatus Initialise(const SceneDesc& scene);
   StepStatus StepOnce();
+  StepStatus StepOnceClumps();
 
  private:
   StepStatus RebuildNeighbours();
   void ComputeForces();
+  void InitialiseSpheres(const SceneDesc& scene, double& outMinRadius, double& outMaxRadius);
+  void InitialiseClumps(const SceneDesc& scene, double& outMinRadius, double& outMaxRadius);
 };
 
 }  // namespace dem

@@ -23,13 +23,13 @@ T* PerSphere(Arena& arena, ParticleStore& store) {
 }  // namespace
 
 void LayoutParticleStore(Arena& arena, std::int64_t spheres, int walls, bool rolling,
-                         bool recordContacts, ParticleStore& outStore) {
+                         bool recordContacts, bool clumps, ParticleStore& outStore) {
   ParticleStore& s = outStore;
   s = ParticleStore{};
   s.capacity = PadToLanes(spheres);
   s.wallCount = walls;
   const int wallArrays = walls * (recordContacts ? 6 : 3);
-  const int maxPermuted = 25 + wallArrays;  // 22 + rollSum + material + id
+  const int maxPermuted = 29 + wallArrays;  // 22 + rollSum + material + id + owner + 3 offsets
   s.permuted = arena.Allocate<PermutedArray>(maxPermuted);
 
   for (double** field : {&s.posX, &s.posY, &s.posZ, &s.velX, &s.velY, &s.velZ, &s.angX, &s.angY,
@@ -42,6 +42,12 @@ void LayoutParticleStore(Arena& arena, std::int64_t spheres, int walls, bool rol
   s.material = PerSphere<std::int32_t>(arena, s);
   s.id = PerSphere<std::int32_t>(arena, s);
   s.slotOf = arena.Allocate<std::int32_t>(s.capacity);
+  if (clumps) {
+    s.owner = PerSphere<std::int32_t>(arena, s);
+    s.offX = PerSphere<double>(arena, s);
+    s.offY = PerSphere<double>(arena, s);
+    s.offZ = PerSphere<double>(arena, s);
+  }
 
   auto perWall = [&](double**& table) {
     table = arena.Allocate<double*>(walls);

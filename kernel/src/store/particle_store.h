@@ -50,6 +50,12 @@ struct ParticleStore {
   std::int32_t* id = nullptr;
   std::int32_t* slotOf = nullptr;  ///< by stable id: current slot (not permuted itself)
 
+  /// Clump scenes only: the owning body and the sphere's centre in the body's principal frame.
+  std::int32_t* owner = nullptr;
+  double* offX = nullptr;  ///< (unit: m)
+  double* offY = nullptr;
+  double* offZ = nullptr;
+
   /// Tangential history of each sphere's contact with each wall, [wall][sphere] (unit: m).
   int wallCount = 0;
   double** wallHistX = nullptr;
@@ -65,10 +71,11 @@ struct ParticleStore {
   int permutedCount = 0;
 };
 
-/// Carves the store for `spheres` spheres and `walls` walls; `rolling` adds rollSum and
-/// `recordContacts` the diagnostic arrays (absent features take no memory).
+/// Carves the store for `spheres` spheres and `walls` walls; `rolling` adds rollSum,
+/// `recordContacts` the diagnostic arrays and `clumps` the owner and offsets (absent features
+/// take no memory).
 void LayoutParticleStore(Arena& arena, std::int64_t spheres, int walls, bool rolling,
-                         bool recordContacts, ParticleStore& outStore);
+                         bool recordContacts, bool clumps, ParticleStore& outStore);
 
 /// Reorders every registered array so that new slot k holds old slot order[k]; scratch holds at
 /// least capacity * 8 bytes. Updates slotOf.

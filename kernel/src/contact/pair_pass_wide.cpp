@@ -1,0 +1,226 @@
+// The wide sphere-sphere pair pass.
+//
+// Data flow per batch of cLanes consecutive pairs: load the pair slots, gather both spheres'
+// kinematics and the material-pair constants, build the contact frame with the expressions of
+// the scalar PairPass in contact_pass.cpp (same operations, same order), call HertzMindlin for
+// DoubleW, store the new history of every lane, then add force, torque and rollSum onto the
+// spheres with a scalar loop over the lanes in pair order.
+//
+// Why the bits equal the scalar pass:
+// - every lane evaluates the scalar expressions with exact IEEE operations only (simd/*.h has
+//   no FMA, no estimates; -ffp-contract=off keeps the compiler from fusing);
+// - "in range" is the scalar test dist2 < sumR^2 itself, so exactly the pairs the scalar pass
+//   scatters (including the rounding case dn == 0, which scatters zeros) are scattered here;
+// - the scatter visits pairs in list order and adds the same per-pair values, so each sphere's
+//   sums are taken in the same order;
+// - lanes out of range keep finite garbage at most (their distance is replaced by 1 before the
+//   division) and everything they produce is dropped: history by Select, forces by the skip.
+// The tail batch is copied into padded local slots; padding lanes name slot 0 twice and are
+// masked off by TailMaskW. Coincident centres (dist = 0 while in range) give NaN in both passes;
+// only their NaN payloads may differ.
+#include "contact/pair_pass_wide.h"
+
+#include <cmath>
+#include <cstddef>
+
+#include "contact/hertz_mindlin.h"
+#include "simd/simd.h"
+
+namespace dem {
+
+namespace {
+
+using V3W = V3<DoubleW>;
+
+// PairParams is gathered as an array of doubles with this stride.
+static_assert(sizeof(PairParams) % sizeof(double) == 0, "PairParams must be a whole number of doubles");
+constexpr std::int32_t cParamStride = static_cast<std::int32_t>(sizeof(PairParams) / sizeof(double));
+
+/// Where one batch reads and writes its per-pair data: the pair list itself, or padded copies.
+struct BatchSlots {
+  const std::int32_t* a;
+  const std::int32_t* b;
+  double* histX;
+  double* histY;
+  double* histZ;
+  double* overlap;  ///< recordContacts only
+  double* normalForce;
+  double* tangentialForce;
+};
+
+inline V3W GatherV3W(const double* x, const double* y, const double* z, IntW index) {
+  return {GatherW(x, index), GatherW(y, index), GatherW(z, index)};
+}
+
+/// One PairParams field per lane; index is (material pair) x cParamStride.
+inline DoubleW GatherParamW(const MaterialTable& materials, std::size_t fieldOffset, IntW index) {
+  const auto* field = reinterpret_cast<const char*>(materials.pairs) + fieldOffset;
+  return GatherW(reinterpret_cast<const double*>(field), index);
+}
+
+/// The scalar pass's ApplyToSphere, same expressions: force on i (sign +1) or j (sign -1).
+inline void ApplyToSphere(ParticleStore& s, std::int32_t i, double sign, const V3<double>& force,
+                          const V3<double>& torque) {
+  s.forceX[i] += sign * force.x;
+  s.forceY[i] += sign * force.y;
+  s.forceZ[i] += sign * force.z;
+  s.torqueX[i] += torque.x;
+  s.torqueY[i] += torque.y;
+  s.torqueZ[i] += torque.z;
+}
+
+template <bool kRolling, bool kRecord>
+inline void Batch(ParticleStore& s, const MaterialTable& materials, DoubleW dt, const BatchSlots& slot,
+                  int lanes) {
+  const IntW ia = LoadIntW(slot.a), ib = LoadIntW(slot.b);
+  const V3W xi = GatherV3W(s.posX, s.posY, s.posZ, ia), xj = GatherV3W(s.posX, s.posY, s.posZ, ib);
+  const V3W d = xj - xi;
+  const DoubleW ri = GatherW(s.radius, ia), rj = GatherW(s.radius, ib);
+  const DoubleW sumR = ri + rj;
+  const DoubleW dist2 = Dot(d, d);
+  const MaskW inRange = (dist2 < sumR * sumR) & TailMaskW(lanes);
+  const DoubleW zero(0.0);
+  if (AllZeroW(inRange)) {
+    for (int k = 0; k < lanes; ++k) {
+      slot.histX[k] = slot.histY[k] = slot.histZ[k] = 0.0;
+      if constexpr (kRecord) slot.overlap[k] = 0.0;
+    }
+    return;
+  }
+
+  // Contact frame, as the scalar pass: n from i to j, overlap, lever arms R - dn/2.
+  const DoubleW one(1.0);
+  const DoubleW dist = Sqrt(Select(inRange, dist2, one));
+  const V3W n = (one / dist) * d;
+  const DoubleW dn = sumR - dist;
+  const DoubleW half(0.5);
+  const DoubleW armI = ri - half * dn, armJ = rj - half * dn;
+  const V3W vi = GatherV3W(s.velX, s.velY, s.velZ, ia), vj = GatherV3W(s.velX, s.velY, s.velZ, ib);
+  const V3W wi = GatherV3W(s.angX, s.angY, s.angZ, ia), wj = GatherV3W(s.angX, s.angY, s.angZ, ib);
+  // Contact-point velocities: r_i = armI n from i, r_j = -armJ n from j.
+  const V3W vRel = (vj - armJ * Cross(wj, n)) - (vi + armI * Cross(wi, n));
+  const DoubleW rStar = ri * rj / sumR;
+  const DoubleW mStar = one / (GatherW(s.invMass, ia) + GatherW(s.invMass, ib));
+
+  const IntW param = (GatherIntW(s.material, ia) * IntW(materials.count) + GatherIntW(s.material, ib)) *
+                     IntW(cParamStride);
+  const ContactLaw<DoubleW> law{GatherParamW(materials, offsetof(PairParams, eStar), param),
+                                GatherParamW(materials, offsetof(PairParams, gStar), param),
+                                GatherParamW(materials, offsetof(PairParams, dampFactor), param),
+                                GatherParamW(materials, offsetof(PairParams, shearRatio), param),
+                                GatherParamW(materials, offsetof(PairParams, muS), param)};
+  const V3W history{LoadW(slot.histX), LoadW(slot.histY), LoadW(slot.histZ)};
+  const ContactForce<DoubleW> c = HertzMindlin(n, dn, vRel, rStar, mStar, law, history, dt);
+  StoreW(slot.histX, Select(inRange, c.history.x, zero));
+  StoreW(slot.histY, Select(inRange, c.history.y, zero));
+  StoreW(slot.histZ, Select(inRange, c.history.z, zero));
+
+  // Per-lane results for the scatter.
+  alignas(64) double force[3][cLanes], torqueI[3][cLanes], torqueJ[3][cLanes];
+  const V3W nCrossFt = Cross(n, c.tangential);
+  const V3W tI = armI * nCrossFt, tJ = armJ * nCrossFt;
+  StoreW(force[0], c.force.x), StoreW(force[1], c.force.y), StoreW(force[2], c.force.z);
+  StoreW(torqueI[0], tI.x), StoreW(torqueI[1], tI.y), StoreW(torqueI[2], tI.z);
+  StoreW(torqueJ[0], tJ.x), StoreW(torqueJ[1], tJ.y), StoreW(torqueJ[2], tJ.z);
+  [[maybe_unused]] alignas(64) double rollI[cLanes], rollJ[cLanes];
+  if constexpr (kRolling) {
+    const DoubleW rolling = GatherParamW(materials, offsetof(PairParams, muR), param) * c.normalElastic;
+    StoreW(rollI, rolling * armI);
+    StoreW(rollJ, rolling * armJ);
+  }
+  [[maybe_unused]] alignas(64) double overlap[cLanes], normalTotal[cLanes], tangential[3][cLanes];
+  if constexpr (kRecord) {
+    StoreW(overlap, dn);
+    StoreW(normalTotal, c.normalTotal);
+    StoreW(tangential[0], c.tangential.x), StoreW(tangential[1], c.tangential.y);
+    StoreW(tangential[2], c.tangential.z);
+  }
+
+  // Scatter in pair order, skipping the lanes the scalar pass skips.
+  const unsigned touching = MaskBitsW(inRange);
+  for (int k = 0; k < lanes; ++k) {
+    if (!(touching >> k & 1u)) {
+      if constexpr (kRecord) slot.overlap[k] = 0.0;
+      continue;
+    }
+    const std::int32_t i = slot.a[k], j = slot.b[k];
+    const V3<double> f{force[0][k], force[1][k], force[2][k]};
+    ApplyToSphere(s, i, 1.0, f, V3<double>{torqueI[0][k], torqueI[1][k], torqueI[2][k]});
+    ApplyToSphere(s, j, -1.0, f, V3<double>{torqueJ[0][k], torqueJ[1][k], torqueJ[2][k]});
+    if constexpr (kRolling) {
+      s.rollSum[i] += rollI[k];
+      s.rollSum[j] += rollJ[k];
+    }
+    if constexpr (kRecord) {
+      const V3<double> ft{tangential[0][k], tangential[1][k], tangential[2][k]};
+      slot.overlap[k] = overlap[k];
+      slot.normalForce[k] = normalTotal[k];
+      slot.tangentialForce[k] = std::sqrt(Dot(ft, ft));
+    }
+  }
+}
+
+}  // namespace
+
+template <bool kRolling, bool kRecord>
+void PairPassWide(ParticleStore& ioStore, PairList& ioPairs, const MaterialTable& materials, double dt) {
+  ParticleStore& s = ioStore;
+  PairList& pairs = ioPairs;
+  const DoubleW dtW(dt);
+  const std::int64_t full = pairs.count / cLanes * cLanes;
+  for (std::int64_t p = 0; p < full; p += cLanes) {
+    BatchSlots slot{pairs.a + p, pairs.b + p, pairs.histX + p, pairs.histY + p, pairs.histZ + p,
+                    nullptr, nullptr, nullptr};
+    if constexpr (kRecord) {
+      slot.overlap = pairs.overlap + p;
+      slot.normalForce = pairs.normalForce + p;
+      slot.tangentialForce = pairs.tangentialForce + p;
+    }
+    Batch<kRolling, kRecord>(s, materials, dtW, slot, cLanes);
+  }
+
+  // Tail: the last count % cLanes pairs in padded local slots (the pair arrays are not padded).
+  const int tail = static_cast<int>(pairs.count - full);
+  if (tail == 0) return;
+  alignas(64) std::int32_t a[cLanes] = {}, b[cLanes] = {};
+  alignas(64) double hist[3][cLanes] = {}, record[3][cLanes] = {};
+  for (int k = 0; k < tail; ++k) {
+    const std::int64_t p = full + k;
+    a[k] = pairs.a[p], b[k] = pairs.b[p];
+    hist[0][k] = pairs.histX[p], hist[1][k] = pairs.histY[p], hist[2][k] = pairs.histZ[p];
+    if constexpr (kRecord) {
+      record[0][k] = pairs.overlap[p];
+      record[1][k] = pairs.normalForce[p];
+      record[2][k] = pairs.tangentialForce[p];
+    }
+  }
+  const BatchSlots slot{a, b, hist[0], hist[1], hist[2], record[0], record[1], record[2]};
+  Batch<kRolling, kRecord>(s, materials, dtW, slot, tail);
+  for (int k = 0; k < tail; ++k) {
+    const std::int64_t p = full + k;
+    pairs.histX[p] = hist[0][k], pairs.histY[p] = hist[1][k], pairs.histZ[p] = hist[2][k];
+    if constexpr (kRecord) {
+      pairs.overlap[p] = record[0][k];
+      pairs.normalForce[p] = record[1][k];
+      pairs.tangentialForce[p] = record[2][k];
+    }
+  }
+}
+
+template void PairPassWide<false, false>(ParticleStore&, PairList&, const MaterialTable&, double);
+template void PairPassWide<false, true>(ParticleStore&, PairList&, const MaterialTable&, double);
+template void PairPassWide<true, false>(ParticleStore&, PairList&, const MaterialTable&, double);
+template void PairPassWide<true, true>(ParticleStore&, PairList&, const MaterialTable&, double);
+
+void ComputePairForcesWide(ParticleStore& ioStore, PairList& ioPairs, const MaterialTable& materials,
+                           double dt, ContactFeatures features) {
+  if (features.rolling) {
+    if (features.recordContacts) PairPassWide<true, true>(ioStore, ioPairs, materials, dt);
+    else PairPassWide<true, false>(ioStore, ioPairs, materials, dt);
+  } else {
+    if (features.recordContacts) PairPassWide<false, true>(ioStore, ioPairs, materials, dt);
+    else PairPassWide<false, false>(ioStore, ioPairs, materials, dt);
+  }
+}
+
+}  // namespace dem

@@ -1,0 +1,55 @@
+#pragma once
+/// The one SIMD backend of this build, chosen at compile time by the DEM_SIMD cache variable
+/// (DEM_SIMD_AVX512, DEM_SIMD_AVX2 or DEM_SIMD_SCALAR), exported into namespace dem as DoubleW,
+/// MaskW and IntW with cLanes lanes. Each backend lives in its own namespace, so a test can also
+/// include another one (simd_scalar.h compiles everywhere) without clashing.
+///
+/// Every backend offers the names of lane_math.h (Sqrt, Max, Min, Select, the arithmetic and
+/// comparison operators) so hertz_mindlin.h instantiates for DoubleW unchanged, plus LoadW,
+/// StoreW, LoadIntW, GatherW, GatherIntW, TailMaskW, MaskBitsW, AnyW, AllZeroW and MulAddW.
+
+#include "core/base.h"
+
+#if defined(DEM_SIMD_AVX512)
+#include "simd/simd_avx512.h"
+namespace dem {
+namespace simd = simd_avx512;
+/// Name of the instruction set the kernel was built for.
+inline constexpr const char* cSimdName = "AVX512";
+}  // namespace dem
+#elif defined(DEM_SIMD_AVX2)
+#include "simd/simd_avx2.h"
+namespace dem {
+namespace simd = simd_avx2;
+inline constexpr const char* cSimdName = "AVX2";
+}  // namespace dem
+#elif defined(DEM_SIMD_SCALAR)
+#include "simd/simd_scalar.h"
+namespace dem {
+namespace simd = simd_scalar;
+inline constexpr const char* cSimdName = "SCALAR";
+}  // namespace dem
+#else
+#error "define one of DEM_SIMD_AVX512, DEM_SIMD_AVX2, DEM_SIMD_SCALAR (the DEM_SIMD cache variable)"
+#endif
+
+namespace dem {
+
+using DoubleW = simd::DoubleW;
+using MaskW = simd::MaskW;
+using IntW = simd::IntW;
+
+/// Lanes per wide register of this build (8, 4 or 8).
+inline constexpr int cLanes = simd::cWidth;
+static_assert(cLanes <= cLanePadding, "store arrays are padded to cLanePadding");
+
+// The operators and the functions taking a wide type are found by argument-dependent lookup;
+// these take only pointers or ints, so they are named here.
+using simd::GatherIntW;
+using simd::GatherW;
+using simd::LoadIntW;
+using simd::LoadW;
+using simd::StoreW;
+using simd::TailMaskW;
+
+}  // namespace dem

@@ -1,0 +1,105 @@
+#pragma once
+/// The AVX2 backend: 4 doubles per __m256d. Only exact IEEE operations (add, sub, mul, div, sqrt)
+/// and bit selections, so each lane gives the bits of the scalar code of lane_math.h. There is no
+/// FMA here: a * b + c is _mm256_mul_pd then _mm256_add_pd, and DEM_DETERMINISTIC builds add
+/// -ffp-contract=off so the compiler does not fuse them either.
+
+#include <immintrin.h>
+
+#include <cstdint>
+
+namespace dem::simd_avx2 {
+
+/// Lanes per register of this backend.
+inline constexpr int cWidth = 4;
+
+/// Per lane all-ones (true) or all-zero (false) bits, as the AVX compares return them.
+struct MaskW {
+  __m256d v;
+};
+
+/// 4 int32 lanes (store slots, material indices).
+struct IntW {
+  __m128i v;
+  IntW() = default;
+  explicit IntW(__m128i x) : v(x) {}
+  /// Broadcast.
+  explicit IntW(std::int32_t x) : v(_mm_set1_epi32(x)) {}
+};
+
+/// 4 double lanes.
+struct DoubleW {
+  __m256d v;
+  DoubleW() = default;
+  explicit DoubleW(__m256d x) : v(x) {}
+  /// Broadcast.
+  explicit DoubleW(double x) : v(_mm256_set1_pd(x)) {}
+};
+
+inline DoubleW operator+(DoubleW a, DoubleW b) { return DoubleW(_mm256_add_pd(a.v, b.v)); }
+inline DoubleW operator-(DoubleW a, DoubleW b) { return DoubleW(_mm256_sub_pd(a.v, b.v)); }
+inline DoubleW operator*(DoubleW a, DoubleW b) { return DoubleW(_mm256_mul_pd(a.v, b.v)); }
+inline DoubleW operator/(DoubleW a, DoubleW b) { return DoubleW(_mm256_div_pd(a.v, b.v)); }
+/// Flips the sign bit, as scalar -x does (0 - x would give +0, not -0, for x = +0).
+inline DoubleW operator-(DoubleW a) { return DoubleW(_mm256_xor_pd(a.v, _mm256_set1_pd(-0.0))); }
+
+// Ordered, quiet compares: false when either side is NaN, as the C++ operators (!= is unordered).
+inline MaskW operator<(DoubleW a, DoubleW b) { return {_mm256_cmp_pd(a.v, b.v, _CMP_LT_OQ)}; }
+inline MaskW operator<=(DoubleW a, DoubleW b) { return {_mm256_cmp_pd(a.v, b.v, _CMP_LE_OQ)}; }
+inline MaskW operator>(DoubleW a, DoubleW b) { return {_mm256_cmp_pd(a.v, b.v, _CMP_GT_OQ)}; }
+inline MaskW operator>=(DoubleW a, DoubleW b) { return {_mm256_cmp_pd(a.v, b.v, _CMP_GE_OQ)}; }
+inline MaskW operator==(DoubleW a, DoubleW b) { return {_mm256_cmp_pd(a.v, b.v, _CMP_EQ_OQ)}; }
+inline MaskW operator!=(DoubleW a, DoubleW b) { return {_mm256_cmp_pd(a.v, b.v, _CMP_NEQ_UQ)}; }
+
+inline MaskW operator&(MaskW a, MaskW b) { return {_mm256_and_pd(a.v, b.v)}; }
+inline MaskW operator|(MaskW a, MaskW b) { return {_mm256_or_pd(a.v, b.v)}; }
+
+/// The correctly rounded square root (vsqrtpd), never an rsqrt estimate.
+inline DoubleW Sqrt(DoubleW a) { return DoubleW(_mm256_sqrt_pd(a.v)); }
+/// Per lane `mask ? ifTrue : ifFalse` (blendv reads the sign bit of each mask lane).
+inline DoubleW Select(MaskW mask, DoubleW ifTrue, DoubleW ifFalse) {
+  return DoubleW(_mm256_blendv_pd(ifFalse.v, ifTrue.v, mask.v));
+}
+/// Per lane `a > b ? a : b`, exactly as lane_math.h (b when either is NaN, b for +0 vs -0).
+/// Written as compare and blend so it states the scalar rule itself rather than relying on
+/// vmaxpd's operand order surviving the compiler.
+inline DoubleW Max(DoubleW a, DoubleW b) { return Select(a > b, a, b); }
+/// Per lane `a < b ? a : b`, exactly as lane_math.h.
+inline DoubleW Min(DoubleW a, DoubleW b) { return Select(a < b, a, b); }
+
+/// a * b + c rounded twice (a multiply, then an add).
+inline DoubleW MulAddW(DoubleW a, DoubleW b, DoubleW c) { return a * b + c; }
+#if !defined(DEM_DETERMINISTIC)
+/// a * b + c rounded once; only in non-deterministic builds.
+inline DoubleW FusedMulAddW(DoubleW a, DoubleW b, DoubleW c) { return DoubleW(_mm256_fmadd_pd(a.v, b.v, c.v)); }
+#endif
+
+/// Lanes 0 .. lanes-1 set (0 <= lanes <= cWidth).
+inline MaskW TailMaskW(int lanes) {
+  return {_mm256_cmp_pd(_mm256_set_pd(3.0, 2.0, 1.0, 0.0), _mm256_set1_pd(static_cast<double>(lanes)), _CMP_LT_OQ)};
+}
+/// Bit k set when lane k is set.
+inline unsigned MaskBitsW(MaskW mask) { return static_cast<unsigned>(_mm256_movemask_pd(mask.v)); }
+inline bool AnyW(MaskW mask) { return MaskBitsW(mask) != 0; }
+inline bool AllZeroW(MaskW mask) { return MaskBitsW(mask) == 0; }
+/// Every lane equals zero (either sign).
+inline bool AllZeroW(DoubleW a) { return MaskBitsW(a == DoubleW(_mm256_setzero_pd())) == 0xFu; }
+
+/// cWidth consecutive doubles, no alignment needed.
+inline DoubleW LoadW(const double* p) { return DoubleW(_mm256_loadu_pd(p)); }
+inline void StoreW(double* p, DoubleW a) { _mm256_storeu_pd(p, a.v); }
+inline IntW LoadIntW(const std::int32_t* p) { return IntW(_mm_loadu_si128(reinterpret_cast<const __m128i*>(p))); }
+/// base[index[k]] per lane (vgatherdpd). The masked form with a zero source and a full mask is
+/// the same instruction; it avoids GCC 12's false -Wmaybe-uninitialized on the unmasked one.
+inline DoubleW GatherW(const double* base, IntW index) {
+  const __m256d all = _mm256_castsi256_pd(_mm256_set1_epi64x(-1));
+  return DoubleW(_mm256_mask_i32gather_pd(_mm256_setzero_pd(), base, index.v, all, 8));
+}
+inline IntW GatherIntW(const std::int32_t* base, IntW index) {
+  return IntW(_mm_mask_i32gather_epi32(_mm_setzero_si128(), reinterpret_cast<const int*>(base), index.v,
+                                       _mm_set1_epi32(-1), 4));
+}
+inline IntW operator+(IntW a, IntW b) { return IntW(_mm_add_epi32(a.v, b.v)); }
+inline IntW operator*(IntW a, IntW b) { return IntW(_mm_mullo_epi32(a.v, b.v)); }
+
+}  // namespace dem::simd_avx2

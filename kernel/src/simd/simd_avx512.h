@@ -1,0 +1,101 @@
+#pragma once
+/// The AVX-512 backend (F, DQ, VL): 8 doubles per __m512d, masks in __mmask8. Only exact IEEE
+/// operations (add, sub, mul, div, sqrt) and bit selections, so each lane gives the bits of the
+/// scalar code of lane_math.h. There is no FMA here: a * b + c is _mm512_mul_pd then
+/// _mm512_add_pd, and DEM_DETERMINISTIC builds add -ffp-contract=off so the compiler does not
+/// fuse them either. All operations use the default rounding mode (no embedded rounding).
+
+#include <immintrin.h>
+
+#include <cstdint>
+
+namespace dem::simd_avx512 {
+
+/// Lanes per register of this backend.
+inline constexpr int cWidth = 8;
+
+/// One bit per lane.
+struct MaskW {
+  __mmask8 m;
+};
+
+/// 8 int32 lanes (store slots, material indices).
+struct IntW {
+  __m256i v;
+  IntW() = default;
+  explicit IntW(__m256i x) : v(x) {}
+  /// Broadcast.
+  explicit IntW(std::int32_t x) : v(_mm256_set1_epi32(x)) {}
+};
+
+/// 8 double lanes.
+struct DoubleW {
+  __m512d v;
+  DoubleW() = default;
+  explicit DoubleW(__m512d x) : v(x) {}
+  /// Broadcast.
+  explicit DoubleW(double x) : v(_mm512_set1_pd(x)) {}
+};
+
+inline DoubleW operator+(DoubleW a, DoubleW b) { return DoubleW(_mm512_add_pd(a.v, b.v)); }
+inline DoubleW operator-(DoubleW a, DoubleW b) { return DoubleW(_mm512_sub_pd(a.v, b.v)); }
+inline DoubleW operator*(DoubleW a, DoubleW b) { return DoubleW(_mm512_mul_pd(a.v, b.v)); }
+inline DoubleW operator/(DoubleW a, DoubleW b) { return DoubleW(_mm512_div_pd(a.v, b.v)); }
+/// Flips the sign bit, as scalar -x does (0 - x would give +0, not -0, for x = +0).
+inline DoubleW operator-(DoubleW a) { return DoubleW(_mm512_xor_pd(a.v, _mm512_set1_pd(-0.0))); }
+
+// Ordered, quiet compares: false when either side is NaN, as the C++ operators (!= is unordered).
+inline MaskW operator<(DoubleW a, DoubleW b) { return {_mm512_cmp_pd_mask(a.v, b.v, _CMP_LT_OQ)}; }
+inline MaskW operator<=(DoubleW a, DoubleW b) { return {_mm512_cmp_pd_mask(a.v, b.v, _CMP_LE_OQ)}; }
+inline MaskW operator>(DoubleW a, DoubleW b) { return {_mm512_cmp_pd_mask(a.v, b.v, _CMP_GT_OQ)}; }
+inline MaskW operator>=(DoubleW a, DoubleW b) { return {_mm512_cmp_pd_mask(a.v, b.v, _CMP_GE_OQ)}; }
+inline MaskW operator==(DoubleW a, DoubleW b) { return {_mm512_cmp_pd_mask(a.v, b.v, _CMP_EQ_OQ)}; }
+inline MaskW operator!=(DoubleW a, DoubleW b) { return {_mm512_cmp_pd_mask(a.v, b.v, _CMP_NEQ_UQ)}; }
+
+inline MaskW operator&(MaskW a, MaskW b) { return {static_cast<__mmask8>(a.m & b.m)}; }
+inline MaskW operator|(MaskW a, MaskW b) { return {static_cast<__mmask8>(a.m | b.m)}; }
+
+/// The correctly rounded square root (vsqrtpd), never an rsqrt estimate.
+inline DoubleW Sqrt(DoubleW a) { return DoubleW(_mm512_sqrt_pd(a.v)); }
+/// Per lane `mask ? ifTrue : ifFalse` (blend takes its second source where the bit is set).
+inline DoubleW Select(MaskW mask, DoubleW ifTrue, DoubleW ifFalse) {
+  return DoubleW(_mm512_mask_blend_pd(mask.m, ifFalse.v, ifTrue.v));
+}
+/// Per lane `a > b ? a : b`, exactly as lane_math.h (b when either is NaN, b for +0 vs -0).
+/// Written as compare and blend so it states the scalar rule itself rather than relying on
+/// vmaxpd's operand order surviving the compiler.
+inline DoubleW Max(DoubleW a, DoubleW b) { return Select(a > b, a, b); }
+/// Per lane `a < b ? a : b`, exactly as lane_math.h.
+inline DoubleW Min(DoubleW a, DoubleW b) { return Select(a < b, a, b); }
+
+/// a * b + c rounded twice (a multiply, then an add).
+inline DoubleW MulAddW(DoubleW a, DoubleW b, DoubleW c) { return a * b + c; }
+#if !defined(DEM_DETERMINISTIC)
+/// a * b + c rounded once; only in non-deterministic builds.
+inline DoubleW FusedMulAddW(DoubleW a, DoubleW b, DoubleW c) { return DoubleW(_mm512_fmadd_pd(a.v, b.v, c.v)); }
+#endif
+
+/// Lanes 0 .. lanes-1 set (0 <= lanes <= cWidth).
+inline MaskW TailMaskW(int lanes) { return {static_cast<__mmask8>((1u << lanes) - 1u)}; }
+/// Bit k set when lane k is set.
+inline unsigned MaskBitsW(MaskW mask) { return mask.m; }
+inline bool AnyW(MaskW mask) { return mask.m != 0; }
+inline bool AllZeroW(MaskW mask) { return mask.m == 0; }
+/// Every lane equals zero (either sign).
+inline bool AllZeroW(DoubleW a) { return MaskBitsW(a == DoubleW(_mm512_setzero_pd())) == 0xFFu; }
+
+/// cWidth consecutive doubles, no alignment needed.
+inline DoubleW LoadW(const double* p) { return DoubleW(_mm512_loadu_pd(p)); }
+inline void StoreW(double* p, DoubleW a) { _mm512_storeu_pd(p, a.v); }
+inline IntW LoadIntW(const std::int32_t* p) {
+  return IntW(_mm256_loadu_si256(reinterpret_cast<const __m256i*>(p)));
+}
+/// base[index[k]] per lane (vgatherdpd).
+inline DoubleW GatherW(const double* base, IntW index) { return DoubleW(_mm512_i32gather_pd(index.v, base, 8)); }
+inline IntW GatherIntW(const std::int32_t* base, IntW index) {
+  return IntW(_mm256_i32gather_epi32(reinterpret_cast<const int*>(base), index.v, 4));
+}
+inline IntW operator+(IntW a, IntW b) { return IntW(_mm256_add_epi32(a.v, b.v)); }
+inline IntW operator*(IntW a, IntW b) { return IntW(_mm256_mullo_epi32(a.v, b.v)); }
+
+}  // namespace dem::simd_avx512

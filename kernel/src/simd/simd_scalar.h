@@ -1,0 +1,163 @@
+#pragma once
+/// The portable backend: a plain struct of 8 doubles with the interface of the AVX types, so a
+/// scalar build batches pairs 8 at a time, with the same padding and tail handling as AVX-512
+/// (Box2D's "width 4 anyway" lesson). Every operation is a loop over the lanes that applies the
+/// scalar expression of lane_math.h, so each lane gives the bits of the plain double code.
+
+#include <cmath>
+#include <cstdint>
+
+namespace dem::simd_scalar {
+
+/// Lanes per register of this backend.
+inline constexpr int cWidth = 8;
+
+/// One boolean per lane.
+struct MaskW {
+  bool m[cWidth];
+};
+
+/// 8 int32 lanes (store slots, material indices).
+struct IntW {
+  std::int32_t v[cWidth];
+  IntW() = default;
+  /// Broadcast.
+  explicit IntW(std::int32_t x) {
+    for (int k = 0; k < cWidth; ++k) v[k] = x;
+  }
+};
+
+/// 8 double lanes.
+struct DoubleW {
+  double v[cWidth];
+  DoubleW() = default;
+  /// Broadcast.
+  explicit DoubleW(double x) {
+    for (int k = 0; k < cWidth; ++k) v[k] = x;
+  }
+};
+
+#define DEM_SIMD_SCALAR_BINARY(op)                                    \
+  inline DoubleW operator op(const DoubleW& a, const DoubleW& b) {    \
+    DoubleW r;                                                        \
+    for (int k = 0; k < cWidth; ++k) r.v[k] = a.v[k] op b.v[k];       \
+    return r;                                                         \
+  }
+DEM_SIMD_SCALAR_BINARY(+)
+DEM_SIMD_SCALAR_BINARY(-)
+DEM_SIMD_SCALAR_BINARY(*)
+DEM_SIMD_SCALAR_BINARY(/)
+#undef DEM_SIMD_SCALAR_BINARY
+
+inline DoubleW operator-(const DoubleW& a) {
+  DoubleW r;
+  for (int k = 0; k < cWidth; ++k) r.v[k] = -a.v[k];
+  return r;
+}
+
+#define DEM_SIMD_SCALAR_COMPARE(op)                                   \
+  inline MaskW operator op(const DoubleW& a, const DoubleW& b) {      \
+    MaskW r;                                                          \
+    for (int k = 0; k < cWidth; ++k) r.m[k] = a.v[k] op b.v[k];       \
+    return r;                                                         \
+  }
+DEM_SIMD_SCALAR_COMPARE(<)
+DEM_SIMD_SCALAR_COMPARE(<=)
+DEM_SIMD_SCALAR_COMPARE(>)
+DEM_SIMD_SCALAR_COMPARE(>=)
+DEM_SIMD_SCALAR_COMPARE(==)
+DEM_SIMD_SCALAR_COMPARE(!=)
+#undef DEM_SIMD_SCALAR_COMPARE
+
+inline MaskW operator&(const MaskW& a, const MaskW& b) {
+  MaskW r;
+  for (int k = 0; k < cWidth; ++k) r.m[k] = a.m[k] && b.m[k];
+  return r;
+}
+inline MaskW operator|(const MaskW& a, const MaskW& b) {
+  MaskW r;
+  for (int k = 0; k < cWidth; ++k) r.m[k] = a.m[k] || b.m[k];
+  return r;
+}
+
+inline DoubleW Sqrt(const DoubleW& a) {
+  DoubleW r;
+  for (int k = 0; k < cWidth; ++k) r.v[k] = std::sqrt(a.v[k]);
+  return r;
+}
+/// Per lane `mask ? ifTrue : ifFalse`.
+inline DoubleW Select(const MaskW& mask, const DoubleW& ifTrue, const DoubleW& ifFalse) {
+  DoubleW r;
+  for (int k = 0; k < cWidth; ++k) r.v[k] = mask.m[k] ? ifTrue.v[k] : ifFalse.v[k];
+  return r;
+}
+/// Per lane `a > b ? a : b`, as lane_math.h.
+inline DoubleW Max(const DoubleW& a, const DoubleW& b) { return Select(a > b, a, b); }
+/// Per lane `a < b ? a : b`, as lane_math.h.
+inline DoubleW Min(const DoubleW& a, const DoubleW& b) { return Select(a < b, a, b); }
+
+/// a * b + c rounded twice (a multiply, then an add).
+inline DoubleW MulAddW(const DoubleW& a, const DoubleW& b, const DoubleW& c) { return a * b + c; }
+#if !defined(DEM_DETERMINISTIC)
+/// a * b + c rounded once; only in non-deterministic builds.
+inline DoubleW FusedMulAddW(const DoubleW& a, const DoubleW& b, const DoubleW& c) {
+  DoubleW r;
+  for (int k = 0; k < cWidth; ++k) r.v[k] = std::fma(a.v[k], b.v[k], c.v[k]);
+  return r;
+}
+#endif
+
+/// Lanes 0 .. lanes-1 set (0 <= lanes <= cWidth).
+inline MaskW TailMaskW(int lanes) {
+  MaskW r;
+  for (int k = 0; k < cWidth; ++k) r.m[k] = k < lanes;
+  return r;
+}
+/// Bit k set when lane k is set.
+inline unsigned MaskBitsW(const MaskW& mask) {
+  unsigned bits = 0;
+  for (int k = 0; k < cWidth; ++k) bits |= static_cast<unsigned>(mask.m[k]) << k;
+  return bits;
+}
+inline bool AnyW(const MaskW& mask) { return MaskBitsW(mask) != 0; }
+inline bool AllZeroW(const MaskW& mask) { return MaskBitsW(mask) == 0; }
+/// Every lane equals zero (either sign).
+inline bool AllZeroW(const DoubleW& a) { return MaskBitsW(a == DoubleW(0.0)) == (1u << cWidth) - 1; }
+
+/// cWidth consecutive doubles, no alignment needed.
+inline DoubleW LoadW(const double* p) {
+  DoubleW r;
+  for (int k = 0; k < cWidth; ++k) r.v[k] = p[k];
+  return r;
+}
+inline void StoreW(double* p, const DoubleW& a) {
+  for (int k = 0; k < cWidth; ++k) p[k] = a.v[k];
+}
+inline IntW LoadIntW(const std::int32_t* p) {
+  IntW r;
+  for (int k = 0; k < cWidth; ++k) r.v[k] = p[k];
+  return r;
+}
+/// base[index[k]] per lane.
+inline DoubleW GatherW(const double* base, const IntW& index) {
+  DoubleW r;
+  for (int k = 0; k < cWidth; ++k) r.v[k] = base[index.v[k]];
+  return r;
+}
+inline IntW GatherIntW(const std::int32_t* base, const IntW& index) {
+  IntW r;
+  for (int k = 0; k < cWidth; ++k) r.v[k] = base[index.v[k]];
+  return r;
+}
+inline IntW operator+(const IntW& a, const IntW& b) {
+  IntW r;
+  for (int k = 0; k < cWidth; ++k) r.v[k] = a.v[k] + b.v[k];
+  return r;
+}
+inline IntW operator*(const IntW& a, const IntW& b) {
+  IntW r;
+  for (int k = 0; k < cWidth; ++k) r.v[k] = a.v[k] * b.v[k];
+  return r;
+}
+
+}  // namespace dem::simd_scalar

@@ -1,0 +1,32 @@
+#pragma once
+/// Motion of rigid clumps: translation by velocity Verlet, rotation by the NO_SQUISH splitting
+/// (Miller, Eleftheriou, Pattnaik, Ndirango, Newns and Martyna, J. Chem. Phys. 116, 8649 (2002)):
+/// the torque kicks the body-frame angular momentum, and the free rotor is advanced by the exact
+/// rotations about the principal axes in the symmetric sequence z(h) y(h) x(dt) y(h) z(h), each of
+/// which keeps |L| and the quaternion's norm; the quaternion is renormalised after every step.
+
+#include "dem/vec3.h"
+#include "store/clump_store.h"
+#include "store/particle_store.h"
+
+namespace dem {
+
+/// v += h F/M; L += h R^T T; then rolling friction removes angular momentum along the spin
+/// without ever reversing the spin's component along itself (see clump_motion.cpp).
+void KickClumps(ClumpStore& ioBodies, double h);
+
+/// x += dt v; the NO_SQUISH free-rotor sequence over dt; refreshes the world angular velocity.
+void DriftClumps(ClumpStore& ioBodies, double dt);
+
+/// Places every component sphere from its body's pose and gives it the body's rigid velocity;
+/// returns the largest squared distance of a sphere from its last-build position.
+double PlaceClumpSpheres(ParticleStore& ioSpheres, const ClumpStore& bodies);
+
+/// Sums the spheres' contact forces, torques (about the centre of mass) and rolling sizes onto
+/// each body, component by component in id order, and adds M g.
+void GatherClumpForces(ClumpStore& ioBodies, const ParticleStore& spheres, const Vec3& gravity);
+
+/// World angular velocity of a body from its angular momentum. (unit: rad/s)
+Vec3 ClumpAngularVelocity(const ClumpStore& bodies, std::int64_t b);
+
+}  // namespace dem
