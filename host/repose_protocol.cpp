@@ -1,16 +1,96 @@
-// Placeholder for the repose protocol: the run loop and scene parsing are in place, the fill and the
-// angle are the next step. Replacing these two functions is all it takes.
+// The paper's repose test (design.md section 4): the scene it builds and the pile it measures.
+//
+// Scene: the file's materials and interactions, the floor y = 0, the open tube standing on it,
+// still until settle_time and then lifting at lift_speed, and the fill of grains inside it.
+// `scale` shrinks the tube and the fill together (mass x scale^3) for quick runs.
 
 #include "repose_protocol.h"
 
+#include <cmath>
+#include <numbers>
+#include <string>
+#include <vector>
+
 #include "input_error.h"
+#include "repose_angle.h"
+#include "repose_fill.h"
 
 namespace repose {
 
-dem::SceneDesc BuildReposeScene(const SceneFile& /*file*/) {
-  throw InputError("repose protocol not implemented yet (run a scene with [[bodies]] instead)");
+namespace {
+
+/// Kept free between inserted grains and from the tube, so that nothing starts in contact.
+constexpr double cFillClearance = 1.0e-5;
+
+/// Volume of the union of two spheres of radius r with centres d apart (design.md section 3).
+double GrainVolume(double r, double d) {
+  const double sphere = 4.0 / 3.0 * std::numbers::pi * r * r * r;
+  if (d == 0.0) return sphere;
+  return 2.0 * sphere - std::numbers::pi * (4.0 * r + d) * (2.0 * r - d) * (2.0 * r - d) / 12.0;
 }
 
-PileMeasure MeasurePile(const dem::World& /*world*/, const ReposeSettings& /*settings*/) { return {}; }
+}  // namespace
+
+std::int64_t ReposeGrainCount(const SceneFile& file) {
+  const ReposeSettings& s = *file.repose;
+  if (s.count > 0) return s.count;
+  const double density = file.scene.materials[static_cast<std::size_t>(s.grainMaterial)].density;
+  const double grainMass = density * GrainVolume(s.sphereRadius, s.d);
+  const double mass = s.totalMass * s.scale * s.scale * s.scale;
+  return std::max<std::int64_t>(1, std::llround(mass / grainMass));
+}
+
+dem::SceneDesc BuildReposeScene(const SceneFile& file) {
+  const ReposeSettings& s = *file.repose;
+  dem::SceneDesc scene = file.scene;
+  const double radius = 0.5 * s.cylinderDiameter * s.scale;
+  const double height = s.cylinderHeight * s.scale;
+
+  dem::WallDesc floor;
+  floor.type = dem::EWallType::Plane;
+  floor.material = s.floorMaterial;
+  floor.point = {0.0, 0.0, 0.0};
+  floor.normal = {0.0, 1.0, 0.0};
+  dem::WallDesc tube;
+  tube.type = dem::EWallType::Cylinder;
+  tube.material = s.cylinderMaterial;
+  tube.base = {0.0, 0.0, 0.0};
+  tube.axis = {0.0, 1.0, 0.0};
+  tube.radius = radius;
+  tube.height = height;
+  tube.moving = true;
+  tube.motion.start = s.settleTime;
+  tube.motion.velocity = {0.0, s.liftSpeed, 0.0};
+  scene.walls.insert(scene.walls.begin(), {floor, tube});
+
+  const std::int64_t count = ReposeGrainCount(file);
+  scene.bodies = FillCylinder(TwoSphereGrain(s.sphereRadius, s.d), count, FillRegion{radius, height, cFillClearance},
+                              s.grainMaterial, file.run.seed);
+  return scene;
+}
+
+PileMeasure MeasurePile(const dem::World& world, const ReposeSettings& settings) {
+  std::vector<PileSphere> spheres;
+  spheres.reserve(static_cast<std::size_t>(world.SphereCount()));
+  for (std::int64_t k = 0; k < world.SphereCount(); ++k) {
+    const dem::SphereState s = world.Sphere(k);
+    spheres.push_back({s.position.x, s.position.y, s.position.z, s.radius, s.body});
+  }
+  const PileAngles a = MeasurePileAngles(spheres, world.BodyCount(), settings.pileGapRatio);
+  PileMeasure out;
+  out.alphaXDeg = a.alphaXDeg;
+  out.alphaZDeg = a.alphaZDeg;
+  out.alphaDeg = a.alphaDeg;
+  out.pileHeight = a.yMax;
+  out.xMax = a.xMax;
+  out.zMax = a.zMax;
+  out.excludedGrains = a.excludedGrains;
+  out.pileGrains = a.pileGrains;
+  out.x0 = a.x0;
+  out.z0 = a.z0;
+  out.footprintRadius = a.footprintRadius;
+  if (a.fitRings >= 3) out.alphaFitDeg = a.alphaFitDeg;
+  return out;
+}
 
 }  // namespace repose

@@ -9,6 +9,9 @@
 
 namespace repose {
 
+/// Grains the fill makes: repose.count, or repose.total_mass (x scale^3) over one grain's mass.
+std::int64_t ReposeGrainCount(const SceneFile& file);
+
 /// The world of the test: the file's materials, interactions and extra walls, plus the seeded fill
 /// of grains, the floor and the tube lifting from settle_time. Throws InputError.
 dem::SceneDesc BuildReposeScene(const SceneFile& file);

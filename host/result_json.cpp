@@ -64,6 +64,11 @@ std::string ResultJsonText(const RunReport& report, const SceneFile& file) {
   result["x_max_m"] = OrNull(pile.xMax);
   result["z_max_m"] = OrNull(pile.zMax);
   result["excluded_grains"] = OrNull(pile.excludedGrains);
+  result["pile_grains"] = OrNull(pile.pileGrains);
+  result["pile_center_x_m"] = OrNull(pile.x0);
+  result["pile_center_z_m"] = OrNull(pile.z0);
+  result["pile_radius_m"] = OrNull(pile.footprintRadius);
+  result["alpha_fit_deg"] = OrNull(pile.alphaFitDeg);
   result["grains"] = report.grains;
   result["spheres"] = report.spheres;
   result["walls"] = report.walls;

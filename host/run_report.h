@@ -24,6 +24,11 @@ struct PileMeasure {
   std::optional<double> xMax;                   ///< largest |x - x0| over the pile (unit: m)
   std::optional<double> zMax;                   ///< largest |z - z0| over the pile (unit: m)
   std::optional<std::int64_t> excludedGrains;   ///< strays left out of the pile
+  std::optional<std::int64_t> pileGrains;       ///< grains in the pile
+  std::optional<double> x0;                     ///< centre of the pile's footprint (unit: m)
+  std::optional<double> z0;
+  std::optional<double> footprintRadius;        ///< radius of the circle around the footprint (unit: m)
+  std::optional<double> alphaFitDeg;            ///< robust angle: fitted surface line (unit: deg)
 };
 
 struct RunReport {

@@ -31,6 +31,9 @@ struct ReposeSettings {
   double settleTime = 0.6;         ///< the tube starts lifting at this time (unit: s)
   double liftSpeed = 0.11;         ///< (unit: m/s)
   double pileGapRatio = 0.1;       ///< surface gap that links grains into the pile, in sphere radii (unit: 1)
+  /// Scales the tube's diameter and height and the fill (mass x scale^3) together, keeping the grain:
+  /// the test is nearly invariant to rig size at fixed particle size, so small runs are quick checks.
+  double scale = 1.0;
   int grainMaterial = -1;          ///< index into SceneDesc::materials ("grain" by default)
   int cylinderMaterial = -1;       ///< index into SceneDesc::materials ("steel" by default)
   int floorMaterial = -1;          ///< index into SceneDesc::materials ("concrete" by default)

@@ -49,6 +49,11 @@ ReposeSettings ReadRepose(const toml::table& table, const dem::SceneDesc& scene)
   CheckPositive(reader.KeyPath("lift_speed"), settings.liftSpeed);
   number("pile_gap_ratio", settings.pileGapRatio);
   CheckNonNegative(reader.KeyPath("pile_gap_ratio"), settings.pileGapRatio);
+  number("scale", settings.scale);
+  CheckPositive(reader.KeyPath("scale"), settings.scale);
+  if (!(settings.cylinderDiameter * settings.scale > 2.0 * settings.sphereRadius + settings.d)) {
+    Fail(reader.KeyPath("scale"), "makes the tube narrower than one grain, got " + FormatNumber(settings.scale));
+  }
 
   const auto material = [&](std::string_view key, std::string_view fallback) {
     const std::string name = reader.String(key).value_or(std::string(fallback));

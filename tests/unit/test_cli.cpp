@@ -233,12 +233,30 @@ TEST_CASE("repose --version and --help exit 0", "[host]") {
   CHECK(runHelp.out.find("--set") != std::string::npos);
 }
 
-// Placeholder behaviour until the repose protocol lands: then this becomes a (short) protocol run.
-TEST_CASE("repose run of a repose scene says the protocol is not implemented yet", "[host]") {
+// A reduced repose run (tube scaled to 0.2: 164 grains, lift from 0.15 s, end at 0.4 s) completes,
+// reports a pile, and a second run gives the same physics fields bit for bit.
+TEST_CASE("a reduced repose run completes and repeats exactly", "[host][repose]") {
   TempDir dir("protocol");
-  const Outcome outcome = RunRepose("run --set repose.count=10 --out " + Quote(dir.path / "out"), dir.path);
-  CHECK(outcome.exitCode == 2);
-  CHECK(outcome.err.find("repose protocol not implemented yet") != std::string::npos);
+  const std::string settings =
+      "--set repose.scale=0.2 --set repose.settle_time=0.15 --set simulation.duration=0.4 --set simulation.threads=1";
+  const Outcome first = RunRepose("run " + settings + " --out " + Quote(dir.path / "a"), dir.path);
+  REQUIRE(first.exitCode == 0);
+  const Outcome second = RunRepose("run " + settings + " --out " + Quote(dir.path / "b"), dir.path);
+  REQUIRE(second.exitCode == 0);
+  nlohmann::json a, b;
+  std::ifstream(dir.path / "a" / "result.json") >> a;
+  std::ifstream(dir.path / "b" / "result.json") >> b;
+  CHECK(a["grains"] == 164);
+  CHECK(a["spheres"] == 164);
+  REQUIRE(a["alpha_deg"].is_number());
+  CHECK(a["alpha_deg"].get<double>() > 0.0);
+  CHECK(a["alpha_deg"].get<double>() < 45.0);
+  CHECK(a["excluded_grains"].get<long>() + a["pile_grains"].get<long>() == 164);
+  for (const char* key : {"alpha_x_deg", "alpha_z_deg", "alpha_deg", "alpha_fit_deg", "pile_height_m", "x_max_m",
+                          "z_max_m", "excluded_grains", "steps", "dt_s", "simulated_s"}) {
+    INFO(key);
+    CHECK(a[key] == b[key]);
+  }
 }
 
 TEST_CASE("Ctrl-C stops a run, keeps what it had and exits 130", "[host]") {

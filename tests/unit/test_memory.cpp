@@ -12,14 +12,30 @@ namespace {
 std::atomic<long> gAllocations{0};
 }
 
-// Counting global allocator for this test binary: forwards to malloc.
-void* operator new(std::size_t bytes) {
+// Counting global allocator for this test binary: every form forwards to malloc and free, so
+// that no pair of new and delete can mismatch (AddressSanitizer checks that).
+namespace {
+void* CountedAllocate(std::size_t bytes) {
   ++gAllocations;
-  if (void* p = std::malloc(bytes ? bytes : 1)) return p;
+  return std::malloc(bytes ? bytes : 1);
+}
+}  // namespace
+void* operator new(std::size_t bytes) {
+  if (void* p = CountedAllocate(bytes)) return p;
   throw std::bad_alloc();
 }
+void* operator new[](std::size_t bytes) {
+  if (void* p = CountedAllocate(bytes)) return p;
+  throw std::bad_alloc();
+}
+void* operator new(std::size_t bytes, const std::nothrow_t&) noexcept { return CountedAllocate(bytes); }
+void* operator new[](std::size_t bytes, const std::nothrow_t&) noexcept { return CountedAllocate(bytes); }
 void operator delete(void* p) noexcept { std::free(p); }
+void operator delete[](void* p) noexcept { std::free(p); }
 void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+void operator delete(void* p, const std::nothrow_t&) noexcept { std::free(p); }
+void operator delete[](void* p, const std::nothrow_t&) noexcept { std::free(p); }
 
 using namespace dem;
 
