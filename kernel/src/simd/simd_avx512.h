@@ -55,8 +55,9 @@ inline MaskW operator!=(DoubleW a, DoubleW b) { return {_mm512_cmp_pd_mask(a.v, 
 inline MaskW operator&(MaskW a, MaskW b) { return {static_cast<__mmask8>(a.m & b.m)}; }
 inline MaskW operator|(MaskW a, MaskW b) { return {static_cast<__mmask8>(a.m | b.m)}; }
 
-/// The correctly rounded square root (vsqrtpd), never an rsqrt estimate.
-inline DoubleW Sqrt(DoubleW a) { return DoubleW(_mm512_sqrt_pd(a.v)); }
+/// The correctly rounded square root (vsqrtpd), never an rsqrt estimate. (The zero-masked form
+/// with a full mask is the same instruction; it avoids GCC 12's false -Wmaybe-uninitialized.)
+inline DoubleW Sqrt(DoubleW a) { return DoubleW(_mm512_maskz_sqrt_pd(0xFF, a.v)); }
 /// Per lane `mask ? ifTrue : ifFalse` (blend takes its second source where the bit is set).
 inline DoubleW Select(MaskW mask, DoubleW ifTrue, DoubleW ifFalse) {
   return DoubleW(_mm512_mask_blend_pd(mask.m, ifFalse.v, ifTrue.v));
@@ -90,10 +91,14 @@ inline void StoreW(double* p, DoubleW a) { _mm512_storeu_pd(p, a.v); }
 inline IntW LoadIntW(const std::int32_t* p) {
   return IntW(_mm256_loadu_si256(reinterpret_cast<const __m256i*>(p)));
 }
-/// base[index[k]] per lane (vgatherdpd).
-inline DoubleW GatherW(const double* base, IntW index) { return DoubleW(_mm512_i32gather_pd(index.v, base, 8)); }
+/// base[index[k]] per lane (vgatherdpd; the masked form with a zero source and a full mask, as
+/// Sqrt, to keep GCC 12 quiet).
+inline DoubleW GatherW(const double* base, IntW index) {
+  return DoubleW(_mm512_mask_i32gather_pd(_mm512_setzero_pd(), 0xFF, index.v, base, 8));
+}
 inline IntW GatherIntW(const std::int32_t* base, IntW index) {
-  return IntW(_mm256_i32gather_epi32(reinterpret_cast<const int*>(base), index.v, 4));
+  return IntW(_mm256_mask_i32gather_epi32(_mm256_setzero_si256(), reinterpret_cast<const int*>(base), index.v,
+                                          _mm256_set1_epi32(-1), 4));
 }
 inline IntW operator+(IntW a, IntW b) { return IntW(_mm256_add_epi32(a.v, b.v)); }
 inline IntW operator*(IntW a, IntW b) { return IntW(_mm256_mullo_epi32(a.v, b.v)); }
