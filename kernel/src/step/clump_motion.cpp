@@ -41,7 +41,8 @@ void RotateAbout(int k, double t, double invI, double& w, double& x, double& y, 
   else pw = -z, px = y, py = -x, pz = w;
   w = c * w + s * pw, x = c * x + s * px, y = c * y + s * py, z = c * z + s * pz;
   const int a = (k + 1) % 3, b = (k + 2) % 3;
-  const double ct = std::cos(theta), st = std::sin(theta);
+  // The full angle from the half angle, so each sub-rotation costs one sine and one cosine.
+  const double ct = 1.0 - 2.0 * s * s, st = 2.0 * s * c;
   const double la = mom[a], lb = mom[b];
   mom[a] = ct * la + st * lb;
   mom[b] = -st * la + ct * lb;
