@@ -104,11 +104,17 @@ std::vector<dem::BodyDesc> FillCylinder(const GrainShape& shape, std::int64_t co
     reach = std::max(reach, std::hypot(s.offset.x, s.offset.y, s.offset.z) + s.radius);
     maxRadius = std::max(maxRadius, s.radius);
   }
-  const double margin = reach + region.clearance;
+  // Centres are drawn where a grain could fit in some orientation; each sphere is then checked
+  // against the tube itself, so a long grain may lie close along the wall.
+  const double margin = maxRadius + region.clearance;
   const double across = region.radius - margin;
   const double top = region.height - margin;
-  if (across <= 0.0 || top <= margin)
+  if (across <= 0.0 || top <= margin || 2.0 * reach > 2.0 * region.radius)
     throw InputError("repose.cylinder_diameter: the tube is too small for one grain");
+  auto inside = [&](const Placed& p) {
+    return std::hypot(p.x, p.z) + p.r <= region.radius - region.clearance && p.y - p.r >= region.clearance &&
+           p.y + p.r <= region.height - region.clearance;
+  };
 
   SeededRandom random(seed);
   PlacementGrid grid(region, 2.0 * maxRadius + region.clearance,
@@ -128,7 +134,7 @@ std::vector<dem::BodyDesc> FillCylinder(const GrainShape& shape, std::int64_t co
       for (std::size_t k = 0; k < shape.spheres.size() && free; ++k) {
         const dem::Vec3 o = Rotate(q, shape.spheres[k].offset);
         candidate[k] = {centre.x + o.x, centre.y + o.y, centre.z + o.z, shape.spheres[k].radius};
-        free = !grid.Overlaps(candidate[k], region.clearance);
+        free = inside(candidate[k]) && !grid.Overlaps(candidate[k], region.clearance);
       }
       if (!free) continue;
       for (const Placed& s : candidate) grid.Add(s);
