@@ -89,15 +89,19 @@ inline bool AllZeroW(DoubleW a) { return MaskBitsW(a == DoubleW(_mm256_setzero_p
 inline DoubleW LoadW(const double* p) { return DoubleW(_mm256_loadu_pd(p)); }
 inline void StoreW(double* p, DoubleW a) { _mm256_storeu_pd(p, a.v); }
 inline IntW LoadIntW(const std::int32_t* p) { return IntW(_mm_loadu_si128(reinterpret_cast<const __m128i*>(p))); }
-/// base[index[k]] per lane (vgatherdpd). The masked form with a zero source and a full mask is
-/// the same instruction; it avoids GCC 12's false -Wmaybe-uninitialized on the unmasked one.
+/// base[index[k]] per lane. Four scalar loads and inserts rather than vgatherdpd: the gather is
+/// microcoded on AMD Zen (and slowed by the GDS mitigation on recent Intel parts); on Zen 1 the
+/// whole pair pass ran about 7% faster this way. The compiler extracts each index once and
+/// shares it between the gathers of one index vector. The bits are the same either way.
 inline DoubleW GatherW(const double* base, IntW index) {
-  const __m256d all = _mm256_castsi256_pd(_mm256_set1_epi64x(-1));
-  return DoubleW(_mm256_mask_i32gather_pd(_mm256_setzero_pd(), base, index.v, all, 8));
+  const int i0 = _mm_cvtsi128_si32(index.v), i1 = _mm_extract_epi32(index.v, 1);
+  const int i2 = _mm_extract_epi32(index.v, 2), i3 = _mm_extract_epi32(index.v, 3);
+  return DoubleW(_mm256_set_pd(base[i3], base[i2], base[i1], base[i0]));
 }
 inline IntW GatherIntW(const std::int32_t* base, IntW index) {
-  return IntW(_mm_mask_i32gather_epi32(_mm_setzero_si128(), reinterpret_cast<const int*>(base), index.v,
-                                       _mm_set1_epi32(-1), 4));
+  const int i0 = _mm_cvtsi128_si32(index.v), i1 = _mm_extract_epi32(index.v, 1);
+  const int i2 = _mm_extract_epi32(index.v, 2), i3 = _mm_extract_epi32(index.v, 3);
+  return IntW(_mm_set_epi32(base[i3], base[i2], base[i1], base[i0]));
 }
 inline IntW operator+(IntW a, IntW b) { return IntW(_mm_add_epi32(a.v, b.v)); }
 inline IntW operator*(IntW a, IntW b) { return IntW(_mm_mullo_epi32(a.v, b.v)); }
