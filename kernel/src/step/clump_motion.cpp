@@ -6,27 +6,31 @@ namespace dem {
 
 namespace {
 
+/// The body's rotation matrix as stored in the ClumpStore.
 struct Rotation {
-  double m[3][3];
-  /// From a unit quaternion (w, x, y, z), body to world.
-  Rotation(double w, double x, double y, double z) {
-    m[0][0] = 1 - 2 * (y * y + z * z), m[0][1] = 2 * (x * y - w * z), m[0][2] = 2 * (x * z + w * y);
-    m[1][0] = 2 * (x * y + w * z), m[1][1] = 1 - 2 * (x * x + z * z), m[1][2] = 2 * (y * z - w * x);
-    m[2][0] = 2 * (x * z - w * y), m[2][1] = 2 * (y * z + w * x), m[2][2] = 1 - 2 * (x * x + y * y);
+  double m[9];
+  Rotation(const ClumpStore& c, std::int64_t b) {
+    for (int k = 0; k < 9; ++k) m[k] = c.rot[k][b];
   }
   void Apply(double x, double y, double z, double& ox, double& oy, double& oz) const {
-    ox = m[0][0] * x + m[0][1] * y + m[0][2] * z;
-    oy = m[1][0] * x + m[1][1] * y + m[1][2] * z;
-    oz = m[2][0] * x + m[2][1] * y + m[2][2] * z;
+    ox = m[0] * x + m[1] * y + m[2] * z;
+    oy = m[3] * x + m[4] * y + m[5] * z;
+    oz = m[6] * x + m[7] * y + m[8] * z;
   }
   void ApplyTransposed(double x, double y, double z, double& ox, double& oy, double& oz) const {
-    ox = m[0][0] * x + m[1][0] * y + m[2][0] * z;
-    oy = m[0][1] * x + m[1][1] * y + m[2][1] * z;
-    oz = m[0][2] * x + m[1][2] * y + m[2][2] * z;
+    ox = m[0] * x + m[3] * y + m[6] * z;
+    oy = m[1] * x + m[4] * y + m[7] * z;
+    oz = m[2] * x + m[5] * y + m[8] * z;
   }
 };
 
-Rotation RotationOf(const ClumpStore& c, std::int64_t b) { return Rotation(c.qW[b], c.qX[b], c.qY[b], c.qZ[b]); }
+/// Stores the rotation matrix of the unit quaternion (w, x, y, z), body to world.
+void StoreRotation(ClumpStore& c, std::int64_t b) {
+  const double w = c.qW[b], x = c.qX[b], y = c.qY[b], z = c.qZ[b];
+  c.rot[0][b] = 1 - 2 * (y * y + z * z), c.rot[1][b] = 2 * (x * y - w * z), c.rot[2][b] = 2 * (x * z + w * y);
+  c.rot[3][b] = 2 * (x * y + w * z), c.rot[4][b] = 1 - 2 * (x * x + z * z), c.rot[5][b] = 2 * (y * z - w * x);
+  c.rot[6][b] = 2 * (x * z - w * y), c.rot[7][b] = 2 * (y * z + w * x), c.rot[8][b] = 1 - 2 * (x * x + y * y);
+}
 
 /// Free rotation about principal axis k for time t: the body turns by theta = t omega_k about its
 /// own axis k (q <- q (cos theta/2, sin theta/2 e_k)), and the body-frame angular momentum, fixed
@@ -48,8 +52,7 @@ void RotateAbout(int k, double t, double invI, double& w, double& x, double& y, 
   mom[b] = -st * la + ct * lb;
 }
 
-void RefreshAngularVelocity(ClumpStore& c, std::int64_t b) {
-  const Rotation r = RotationOf(c, b);
+void RefreshAngularVelocity(ClumpStore& c, std::int64_t b, const Rotation& r) {
   r.Apply(c.momX[b] * c.invIx[b], c.momY[b] * c.invIy[b], c.momZ[b] * c.invIz[b], c.angX[b], c.angY[b], c.angZ[b]);
 }
 
@@ -62,8 +65,9 @@ void KickClumps(ClumpStore& ioBodies, double h) {
     c.velX[b] += hm * c.forceX[b];
     c.velY[b] += hm * c.forceY[b];
     c.velZ[b] += hm * c.forceZ[b];
+    const Rotation r(c, b);
     double tx, ty, tz;
-    RotationOf(c, b).ApplyTransposed(c.torqueX[b], c.torqueY[b], c.torqueZ[b], tx, ty, tz);
+    r.ApplyTransposed(c.torqueX[b], c.torqueY[b], c.torqueZ[b], tx, ty, tz);
     c.momX[b] += h * tx;
     c.momY[b] += h * ty;
     c.momZ[b] += h * tz;
@@ -83,7 +87,7 @@ void KickClumps(ClumpStore& ioBodies, double h) {
         c.momZ[b] -= drop * uz;
       }
     }
-    RefreshAngularVelocity(c, b);
+    RefreshAngularVelocity(c, b, r);
   }
 }
 
@@ -105,7 +109,8 @@ void DriftClumps(ClumpStore& ioBodies, double dt) {
     const double norm = 1.0 / std::sqrt(w * w + x * x + y * y + z * z);
     c.qW[b] = w * norm, c.qX[b] = x * norm, c.qY[b] = y * norm, c.qZ[b] = z * norm;
     c.momX[b] = mom[0], c.momY[b] = mom[1], c.momZ[b] = mom[2];
-    RefreshAngularVelocity(c, b);
+    StoreRotation(c, b);
+    RefreshAngularVelocity(c, b, Rotation(c, b));
   }
 }
 
@@ -115,7 +120,7 @@ double PlaceClumpSpheres(ParticleStore& ioSpheres, const ClumpStore& bodies) {
   for (std::int64_t i = 0; i < s.count; ++i) {
     const std::int32_t b = s.owner[i];
     double rx, ry, rz;
-    RotationOf(bodies, b).Apply(s.offX[i], s.offY[i], s.offZ[i], rx, ry, rz);
+    Rotation(bodies, b).Apply(s.offX[i], s.offY[i], s.offZ[i], rx, ry, rz);
     s.posX[i] = bodies.posX[b] + rx;
     s.posY[i] = bodies.posY[b] + ry;
     s.posZ[i] = bodies.posZ[b] + rz;
@@ -152,6 +157,10 @@ void GatherClumpForces(ClumpStore& ioBodies, const ParticleStore& spheres, const
     c.torqueX[b] = tx, c.torqueY[b] = ty, c.torqueZ[b] = tz;
     c.rollSum[b] = roll;
   }
+}
+
+void RefreshClumpFrames(ClumpStore& ioBodies) {
+  for (std::int64_t b = 0; b < ioBodies.count; ++b) StoreRotation(ioBodies, b);
 }
 
 Vec3 ClumpAngularVelocity(const ClumpStore& bodies, std::int64_t b) {

@@ -26,6 +26,9 @@ double PlaceClumpSpheres(ParticleStore& ioSpheres, const ClumpStore& bodies);
 /// each body, component by component in id order, and adds M g.
 void GatherClumpForces(ClumpStore& ioBodies, const ParticleStore& spheres, const Vec3& gravity);
 
+/// Stores every body's rotation matrix from its quaternion (after setting orientations directly).
+void RefreshClumpFrames(ClumpStore& ioBodies);
+
 /// World angular velocity of a body from its angular momentum. (unit: rad/s)
 Vec3 ClumpAngularVelocity(const ClumpStore& bodies, std::int64_t b);
 

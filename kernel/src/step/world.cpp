@@ -56,7 +56,10 @@ StepStatus WorldImpl::Initialise(const SceneDesc& scene) {
   resortEvery = scene.resortEvery > 0 ? scene.resortEvery : 1;
   time = 0.0;
   steps = 0;
-  if (hasClumps) PlaceClumpSpheres(store, clumps);
+  if (hasClumps) {
+    RefreshClumpFrames(clumps);
+    PlaceClumpSpheres(store, clumps);
+  }
   StepStatus status = RebuildNeighbours();
   if (status.Ok()) ComputeForces();
   return status;

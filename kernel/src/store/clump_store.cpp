@@ -15,6 +15,7 @@ void LayoutClumpStore(Arena& arena, std::int64_t bodies, ClumpStore& outStore) {
         &c.frameY, &c.frameZ, &c.boundRadius}) {
     *field = arena.Allocate<double>(PadToLanes(bodies));
   }
+  for (double*& entry : c.rot) entry = arena.Allocate<double>(PadToLanes(bodies));
   c.firstSphere = arena.Allocate<std::int32_t>(PadToLanes(bodies));
   c.sphereCount = arena.Allocate<std::int32_t>(PadToLanes(bodies));
 }

@@ -48,6 +48,9 @@ struct ClumpStore {
   double* frameY = nullptr;
   double* frameZ = nullptr;
   double* boundRadius = nullptr;  ///< largest distance from the centre of mass to a sphere surface (unit: m)
+  /// Rotation matrix of the orientation, row-major (rot[3 * row + col][body]), refreshed whenever
+  /// the orientation changes, so the kicks and the sphere placement never rebuild it.
+  double* rot[9] = {};
   std::int32_t* firstSphere = nullptr;
   std::int32_t* sphereCount = nullptr;
 };
