@@ -1,25 +1,29 @@
 // The wide sphere-sphere pair pass.
 //
-// Data flow per batch of cLanes consecutive pairs: load the pair slots, gather both spheres'
-// kinematics and the material-pair constants, build the contact frame with the expressions of
-// the scalar PairPass in contact_pass.cpp (same operations, same order), call HertzMindlin for
-// DoubleW, store the new history of every lane, then add force, torque and rollSum onto the
-// spheres with a scalar loop over the lanes in pair order.
+// Data flow, per chunk of 1024 consecutive pairs: a scalar range test (the scalar pass's own
+// test, dist2 < sumR^2) zeroes the history of the pairs out of range and lists the others in
+// order; those go through in batches of cLanes: gather both spheres' kinematics and the
+// material-pair constants, build the contact frame with the expressions of the scalar PairPass
+// in contact_pass.cpp (same operations, same order), call HertzMindlin for DoubleW, store the
+// new history, then add force, torque and rollSum onto the spheres with a scalar loop over the
+// lanes in order. Listing the in-range pairs first spares the wide law the lanes the scalar
+// pass skips (about 40% of a settled bed's pair list, which includes the skin).
 //
 // Why the bits equal the scalar pass:
 // - every lane evaluates the scalar expressions with exact IEEE operations only (simd/*.h has
 //   no FMA, no estimates; -ffp-contract=off keeps the compiler from fusing);
-// - "in range" is the scalar test dist2 < sumR^2 itself, so exactly the pairs the scalar pass
-//   scatters (including the rounding case dn == 0, which scatters zeros) are scattered here;
-// - the scatter visits pairs in list order and adds the same per-pair values, so each sphere's
-//   sums are taken in the same order;
-// - lanes out of range keep finite garbage at most (their distance is replaced by 1 before the
-//   division) and everything they produce is dropped: history by Select, forces by the skip.
-// The tail batch is copied into padded local slots; padding lanes name slot 0 twice and are
-// masked off by TailMaskW. Coincident centres (dist = 0 while in range) give NaN in both passes;
-// only their NaN payloads may differ.
+// - "in range" is the scalar test itself, so exactly the pairs the scalar pass scatters
+//   (including the rounding case dn == 0, which scatters zeros) are scattered here;
+// - the scatter visits the in-range pairs in list order and adds the same per-pair values, so
+//   each sphere's sums are taken in the same order as the scalar pass takes them;
+// - a lane that is not in range (Batch also works on lists that were not filtered) keeps
+//   finite garbage at most (its distance is replaced by 1 before the division) and everything it
+//   produces is dropped: history by Select, forces by the skip.
+// Coincident centres (dist = 0 while in range) give NaN in both passes; only their NaN payloads
+// may differ.
 #include "contact/pair_pass_wide.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 
@@ -36,7 +40,7 @@ using V3W = V3<DoubleW>;
 static_assert(sizeof(PairParams) % sizeof(double) == 0, "PairParams must be a whole number of doubles");
 constexpr std::int32_t cParamStride = static_cast<std::int32_t>(sizeof(PairParams) / sizeof(double));
 
-/// Where one batch reads and writes its per-pair data: the pair list itself, or padded copies.
+/// Where one batch reads and writes its per-pair data (cLanes entries each).
 struct BatchSlots {
   const std::int32_t* a;
   const std::int32_t* b;
@@ -167,42 +171,48 @@ void PairPassWide(ParticleStore& ioStore, PairList& ioPairs, const MaterialTable
   ParticleStore& s = ioStore;
   PairList& pairs = ioPairs;
   const DoubleW dtW(dt);
-  const std::int64_t full = pairs.count / cLanes * cLanes;
-  for (std::int64_t p = 0; p < full; p += cLanes) {
-    BatchSlots slot{pairs.a + p, pairs.b + p, pairs.histX + p, pairs.histY + p, pairs.histZ + p,
-                    nullptr, nullptr, nullptr};
-    if constexpr (kRecord) {
-      slot.overlap = pairs.overlap + p;
-      slot.normalForce = pairs.normalForce + p;
-      slot.tangentialForce = pairs.tangentialForce + p;
+  constexpr int cChunk = 1024;
+  alignas(64) std::int64_t live[cChunk];  // in-range pairs of the chunk, in list order
+  for (std::int64_t start = 0; start < pairs.count; start += cChunk) {
+    const std::int64_t end = std::min<std::int64_t>(pairs.count, start + cChunk);
+    // The scalar pass's range test, same expressions; a pair out of range gets zero history
+    // (and overlap) as there, one in range is appended to `live` (both branch-free).
+    int liveCount = 0;
+    for (std::int64_t p = start; p < end; ++p) {
+      const std::int32_t i = pairs.a[p], j = pairs.b[p];
+      const V3<double> d{s.posX[j] - s.posX[i], s.posY[j] - s.posY[i], s.posZ[j] - s.posZ[i]};
+      const double sumR = s.radius[i] + s.radius[j];
+      const bool inRange = Dot(d, d) < sumR * sumR;
+      live[liveCount] = p;
+      liveCount += inRange;
+      pairs.histX[p] = inRange ? pairs.histX[p] : 0.0;
+      pairs.histY[p] = inRange ? pairs.histY[p] : 0.0;
+      pairs.histZ[p] = inRange ? pairs.histZ[p] : 0.0;
+      if constexpr (kRecord) pairs.overlap[p] = inRange ? pairs.overlap[p] : 0.0;
     }
-    Batch<kRolling, kRecord>(s, materials, dtW, slot, cLanes);
-  }
-
-  // Tail: the last count % cLanes pairs in padded local slots (the pair arrays are not padded).
-  const int tail = static_cast<int>(pairs.count - full);
-  if (tail == 0) return;
-  alignas(64) std::int32_t a[cLanes] = {}, b[cLanes] = {};
-  alignas(64) double hist[3][cLanes] = {}, record[3][cLanes] = {};
-  for (int k = 0; k < tail; ++k) {
-    const std::int64_t p = full + k;
-    a[k] = pairs.a[p], b[k] = pairs.b[p];
-    hist[0][k] = pairs.histX[p], hist[1][k] = pairs.histY[p], hist[2][k] = pairs.histZ[p];
-    if constexpr (kRecord) {
-      record[0][k] = pairs.overlap[p];
-      record[1][k] = pairs.normalForce[p];
-      record[2][k] = pairs.tangentialForce[p];
-    }
-  }
-  const BatchSlots slot{a, b, hist[0], hist[1], hist[2], record[0], record[1], record[2]};
-  Batch<kRolling, kRecord>(s, materials, dtW, slot, tail);
-  for (int k = 0; k < tail; ++k) {
-    const std::int64_t p = full + k;
-    pairs.histX[p] = hist[0][k], pairs.histY[p] = hist[1][k], pairs.histZ[p] = hist[2][k];
-    if constexpr (kRecord) {
-      pairs.overlap[p] = record[0][k];
-      pairs.normalForce[p] = record[1][k];
-      pairs.tangentialForce[p] = record[2][k];
+    // The in-range pairs, cLanes at a time, through padded local slots; padding lanes name
+    // slot 0 twice and TailMaskW drops them.
+    for (int first = 0; first < liveCount; first += cLanes) {
+      const int lanes = std::min(cLanes, liveCount - first);
+      alignas(64) std::int32_t a[cLanes] = {}, b[cLanes] = {};
+      alignas(64) double hist[3][cLanes] = {}, record[3][cLanes] = {};
+      for (int k = 0; k < lanes; ++k) {
+        const std::int64_t p = live[first + k];
+        a[k] = pairs.a[p], b[k] = pairs.b[p];
+        hist[0][k] = pairs.histX[p], hist[1][k] = pairs.histY[p], hist[2][k] = pairs.histZ[p];
+      }
+      const BatchSlots slot{a, b, hist[0], hist[1], hist[2], record[0], record[1], record[2]};
+      Batch<kRolling, kRecord>(s, materials, dtW, slot, lanes);
+      for (int k = 0; k < lanes; ++k) {
+        const std::int64_t p = live[first + k];
+        pairs.histX[p] = hist[0][k], pairs.histY[p] = hist[1][k], pairs.histZ[p] = hist[2][k];
+        if constexpr (kRecord) {
+          // Every lane here is in range, so Batch wrote all three.
+          pairs.overlap[p] = record[0][k];
+          pairs.normalForce[p] = record[1][k];
+          pairs.tangentialForce[p] = record[2][k];
+        }
+      }
     }
   }
 }
