@@ -1,0 +1,128 @@
+#!/usr/bin/env bash
+# The repose scene run by repose and by LIGGGHTS 3.8, one after the other, one core each; prints
+# both wall times, both sphere-steps per second and their ratio, and saves the report to
+# bench/results/peer_liggghts.txt.
+#
+#   bench/peers/liggghts/run.sh                 # S = 0.4 (1312 spheres), the full 2.5 s
+#   S=0.3 DURATION=1.2 bench/peers/liggghts/run.sh
+#   REPOSE=build/bench/host/repose bench/peers/liggghts/run.sh   # use an existing repose build
+#
+# Settings (environment): S (repose.scale), DURATION (s, > 0.6), SEED (repose's fill seed),
+# LIGGGHTS_SEED (its insertion seed), WORK (scratch directory), OUT (the report file).
+set -euo pipefail
+
+here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
+root=$(cd "$here/../../.." && pwd)
+S=${S:-0.4}
+DURATION=${DURATION:-2.5}
+SEED=${SEED:-1}
+LIGGGHTS_SEED=${LIGGGHTS_SEED:-15485863}
+WORK=${WORK:-$root/build/peer_liggghts}
+OUT=${OUT:-$root/bench/results/peer_liggghts.txt}
+DT=2.0188e-5          # s: 0.25 x the grain's Rayleigh time step (design.md section 2)
+SETTLE=0.6            # s: the tube starts to lift
+RADIUS=0.0038         # m
+export OMP_NUM_THREADS=1
+
+fail() { echo "run.sh: $*" >&2; exit 1; }
+
+# --- LIGGGHTS -------------------------------------------------------------------------------
+find_liggghts() {
+  local name
+  for name in liggghts lmp_auto lmp_serial lmp_mpi; do
+    if command -v "$name" > /dev/null; then command -v "$name"; return 0; fi
+  done
+  return 1
+}
+if ! LIGGGHTS=$(find_liggghts); then
+  echo "run.sh: LIGGGHTS not found; installing the Debian package liggghts" >&2
+  if [ "$(id -u)" -eq 0 ]; then sudo=""; elif command -v sudo > /dev/null; then sudo="sudo"; else
+    fail "LIGGGHTS is not installed and installing it needs root (apt-get install liggghts)"
+  fi
+  $sudo apt-get update || fail "apt-get update failed; cannot install LIGGGHTS"
+  $sudo apt-get install -y liggghts || fail "apt-get install liggghts failed; no LIGGGHTS to compare with"
+  LIGGGHTS=$(find_liggghts) || fail "the liggghts package installed no liggghts or lmp_* binary"
+fi
+
+# --- repose ---------------------------------------------------------------------------------
+REPOSE=${REPOSE:-$root/build/release/host/repose}
+if [ ! -x "$REPOSE" ]; then
+  echo "run.sh: building repose (cmake --preset release)" >&2
+  (cd "$root" && cmake --preset release > /dev/null && cmake --build --preset release --target repose) \
+    || fail "building repose failed"
+  REPOSE=$root/build/release/host/repose
+fi
+
+# --- the scene ------------------------------------------------------------------------------
+# Same counts as repose: spheres round(5.56 S^3 / m_sphere); steps ceil(duration / dt) (with
+# repose's 1e-9 relative slack); the lift starts after ceil(0.6 / dt) steps.
+read -r N STEPS NSETTLE < <(awk -v S="$S" -v T="$DURATION" -v dt="$DT" -v t0="$SETTLE" -v r="$RADIUS" 'BEGIN {
+  pi = atan2(0, -1); m = 1180 * 4 / 3 * pi * r ^ 3
+  n = int(5.56 * S ^ 3 / m + 0.5); if (n < 1) n = 1
+  e = T / dt * (1 - 1e-9); steps = int(e); if (steps < e) steps++
+  e = t0 / dt * (1 - 1e-9); settle = int(e); if (settle < e) settle++
+  print n, steps, settle }')
+[ "$STEPS" -gt "$NSETTLE" ] || fail "DURATION ($DURATION s) must be longer than the settle time ($SETTLE s)"
+NLIFT=$((STEPS - NSETTLE))
+
+rm -rf "$WORK" && mkdir -p "$WORK/repose" "$WORK/liggghts"
+cpu=$(awk -F': ' '/^model name/ { print $2; exit }' /proc/cpuinfo)
+
+echo "run.sh: repose, S = $S, $N spheres, $STEPS steps of $DT s ($DURATION s), 1 thread" >&2
+t0=$(date +%s.%N)
+"$REPOSE" run --set repose.scale="$S" --set simulation.duration="$DURATION" --set simulation.dt="$DT" \
+  --set simulation.seed="$SEED" --set simulation.threads=1 --set output.trace_interval="$DURATION" \
+  --out "$WORK/repose" > "$WORK/repose/stdout.txt" 2>&1 || { cat "$WORK/repose/stdout.txt" >&2; fail "repose run failed"; }
+t1=$(date +%s.%N)
+json=$WORK/repose/result.json
+field() { jq -r ".$1" "$json"; }
+r_spheres=$(field spheres) r_steps=$(field steps) r_wall=$(field wall_s) r_rate=$(field sphere_steps_per_s)
+r_height=$(field pile_height_m) r_alpha=$(field alpha_deg) r_excluded=$(field excluded_grains)
+[ "$r_spheres" = "$N" ] || fail "repose made $r_spheres spheres, this script expected $N"
+[ "$r_steps" = "$STEPS" ] || fail "repose ran $r_steps steps, this script expected $STEPS"
+
+echo "run.sh: LIGGGHTS ($LIGGGHTS), the same scene, 1 MPI process" >&2
+"$here/make_tube_stl.sh" "$WORK/liggghts/tube.stl" 0.1 0.75 48 16
+cp "$here/in.repose" "$WORK/liggghts/"
+t2=$(date +%s.%N)
+(cd "$WORK/liggghts" && "$LIGGGHTS" -in in.repose -log log.liggghts -var S "$S" -var N "$N" -var dt "$DT" \
+  -var nsettle "$NSETTLE" -var nlift "$NLIFT" -var seed "$LIGGGHTS_SEED" -var mesh tube.stl > screen.txt 2>&1) \
+  || { tail -20 "$WORK/liggghts/screen.txt" >&2; fail "LIGGGHTS failed (see $WORK/liggghts/screen.txt)"; }
+t3=$(date +%s.%N)
+log=$WORK/liggghts/log.liggghts
+grep -q "^ERROR" "$log" && { grep "^ERROR" "$log" >&2; fail "LIGGGHTS reported an error"; }
+# "Loop time of T on 1 procs for K steps with N atoms": the stepping time of each run command.
+read -r l_loop l_steps l_atoms < <(awk '/^Loop time of/ { t += $4; k += $9; n = $12 } END { print t, k, n }' "$log")
+[ "$l_steps" = "$STEPS" ] || fail "LIGGGHTS ran $l_steps steps, expected $STEPS"
+[ "$l_atoms" = "$N" ] || fail "LIGGGHTS ended with $l_atoms spheres, expected $N (insertion fell short?)"
+
+# Crude pile statistics from the end positions, the same for both codes (no stray exclusion):
+# the highest centre and the 95th percentile of the distance from the tube axis.
+pile_stats() {  # reads "x y z" lines, prints "ymax r95"
+  awk '{ print sqrt($1 * $1 + $3 * $3), $2 }' | sort -g |
+    awk '{ r[NR] = $1; if (NR == 1 || $2 > ymax) ymax = $2 } END { printf "%.4f %.4f\n", ymax, r[int(0.95 * NR + 0.5)] }'
+}
+read -r r_ymax r_r95 < <(awk -F, 'NR > 1 && $1 > 0 { print $3, $4, $5 }' "$WORK/repose/trace.csv" | pile_stats)
+read -r l_ymax l_r95 < <(awk '/^ITEM: ATOMS/ { on = 1; next } on { print $2, $3, $4 }' "$WORK/liggghts/final.dump" | pile_stats)
+
+awk -v cpu="$cpu" -v S="$S" -v N="$N" -v steps="$STEPS" -v dt="$DT" -v T="$DURATION" \
+    -v rw="$r_wall" -v rr="$r_rate" -v rp="$(awk -v a="$t0" -v b="$t1" 'BEGIN { print b - a }')" -v ra="$r_alpha" -v rh="$r_height" -v rx="$r_excluded" \
+    -v lw="$l_loop" -v lp="$(awk -v a="$t2" -v b="$t3" 'BEGIN { print b - a }')" \
+    -v rym="$r_ymax" -v rr95="$r_r95" -v lym="$l_ymax" -v lr95="$l_r95" \
+    -v rbuild="$(field build)" -v lver="$(head -1 "$log")" 'BEGIN {
+  lr = N * steps / lw
+  printf "Peer run: repose vs LIGGGHTS, the repose scene at scale S = %s, %d spheres, %d steps of %s s (%s s)\n", S, N, steps, dt, T
+  printf "machine: %s, one core each, run one after the other (other jobs share the machine)\n", cpu
+  printf "repose:   %s; threads 1\n", rbuild
+  printf "LIGGGHTS: %s; 1 MPI process\n\n", lver
+  printf "%-10s %12s %14s %18s\n", "code", "wall_s", "process_s", "sphere-steps/s"
+  printf "%-10s %12.2f %14.2f %18.4g\n", "repose", rw, rp, rr
+  printf "%-10s %12.2f %14.2f %18.4g\n", "LIGGGHTS", lw, lp, lr
+  printf "\nratio repose / LIGGGHTS (sphere-steps/s): %.2f\n", rr / lr
+  printf "(wall_s: repose result.json wall_s, LIGGGHTS summed Loop time: stepping only, no setup;\n"
+  printf " process_s: the whole process, setup and output included)\n\n"
+  printf "end state (centres, no stray exclusion): highest centre, 95th-percentile distance from axis\n"
+  printf "%-10s ymax %.4f m  r95 %.4f m\n", "repose", rym, rr95
+  printf "%-10s ymax %.4f m  r95 %.4f m\n", "LIGGGHTS", lym, lr95
+  printf "repose pile measure (result.json): alpha %.2f deg, pile height %.4f m, %d grains excluded\n", ra, rh, rx
+}' | tee "$OUT"
