@@ -169,16 +169,14 @@ void ComputePairForcesScalar(ParticleStore& ioStore, PairList& ioPairs, const Ma
     DispatchRecord<false>(features.recordContacts, ioStore, &ioPairs, nullptr, materials, dt);
 }
 
-// AVX2 and AVX-512 builds run the wide pass (bitwise equal to the scalar one, see
-// pair_pass_wide.cpp). The scalar build runs the plain scalar pass: its early `continue` on
-// pairs out of range beats the 8-lane struct, which computes every lane (same bits either way).
+// Every build runs the wide pass over its DoubleW (simd/simd.h: AVX-512 8 lanes, AVX2 4, SCALAR
+// the 8-lane struct of simd_scalar.h), bitwise equal to the scalar reference above (see
+// pair_pass_wide.cpp). For SCALAR the reference would be as fast (measured: the wide pass lists
+// the in-range pairs first, so the struct computes no more lanes than the reference's early
+// `continue`); the struct is used so that every build runs the same code (style.md).
 void ComputePairForces(ParticleStore& ioStore, PairList& ioPairs, const MaterialTable& materials,
                        double dt, ContactFeatures features) {
-#if defined(DEM_SIMD_AVX2) || defined(DEM_SIMD_AVX512)
   ComputePairForcesWide(ioStore, ioPairs, materials, dt, features);
-#else
-  ComputePairForcesScalar(ioStore, ioPairs, materials, dt, features);
-#endif
 }
 
 void ComputeWallForces(ParticleStore& ioStore, const WallStore& walls, const MaterialTable& materials,

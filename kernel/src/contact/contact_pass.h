@@ -17,7 +17,7 @@ struct ContactFeatures {
 };
 
 /// Sphere-sphere contact forces for every pair of the list, scattered in pair order: the wide
-/// pass in AVX2 / AVX-512 builds, the scalar reference otherwise (the bits are the same).
+/// pass of this build's SIMD backend (pair_pass_wide.h), with the bits of the scalar reference.
 void ComputePairForces(ParticleStore& ioStore, PairList& ioPairs, const MaterialTable& materials,
                        double dt, ContactFeatures features);
 
