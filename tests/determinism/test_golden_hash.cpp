@@ -1,0 +1,46 @@
+// One hash of the state after a fixed run, the same constant for every build: scalar, AVX2 and
+// AVX-512 kernels, gcc and clang. A change of physics changes it on purpose (update the constant
+// and say why in the commit); a build that disagrees with the others is a bug.
+#include <cstdio>
+
+#include <catch2/catch.hpp>
+
+#include "support/scenes.h"
+
+using namespace dem;
+
+namespace {
+
+/// A mini repose scene: a column settles in a tube that starts lifting at once.
+SceneDesc MiniRepose(bool clumps) {
+  SceneDesc scene = test::ColumnInCylinder(300, 0.03, 9);
+  scene.walls[1].moving = true;
+  scene.walls[1].motion = {0.01, {0.0, 0.5, 0.0}};
+  if (clumps)
+    for (std::size_t k = 0; k < scene.bodies.size(); k += 3) {
+      BodyDesc& b = scene.bodies[k];
+      b.spheres = {{{-0.001, 0, 0}, 0.0038}, {{0.001, 0, 0}, 0.0038}};
+      b.position.y += 0.05;  // room for the longer grain above the lattice
+    }
+  return scene;
+}
+
+std::uint64_t HashAfter(const SceneDesc& scene, int steps) {
+  test::OwnedWorld world(scene);
+  REQUIRE(world->Step(steps).Ok());
+  return test::StateHash(*world);
+}
+
+}  // namespace
+
+TEST_CASE("golden state hash: spheres", "[determinism]") {
+  const std::uint64_t hash = HashAfter(MiniRepose(false), 4000);
+  std::printf("MEASURED: golden hash spheres %016llx (%s)\n", static_cast<unsigned long long>(hash), BuildConfigString());
+  CHECK(hash == 0x2ae48b981d56f863ull);
+}
+
+TEST_CASE("golden state hash: clumps", "[determinism]") {
+  const std::uint64_t hash = HashAfter(MiniRepose(true), 4000);
+  std::printf("MEASURED: golden hash clumps %016llx (%s)\n", static_cast<unsigned long long>(hash), BuildConfigString());
+  CHECK(hash == 0x5634248e191b4602ull);
+}
