@@ -4,17 +4,22 @@ find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(Eigen3 REQUIRED NO_MODULE)
 
-# Embed the paper's scene in the program: scenes/paper_repose.toml stays the one source of truth,
-# and editing it re-runs this configure step.
-set(DEM_PAPER_SCENE ${CMAKE_CURRENT_SOURCE_DIR}/scenes/paper_repose.toml)
-set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${DEM_PAPER_SCENE})
-file(READ ${DEM_PAPER_SCENE} EMBED_TEXT)
-if(EMBED_TEXT MATCHES "\\)repose_embedded\"")
-  message(FATAL_ERROR "${DEM_PAPER_SCENE} contains the raw-string delimiter )repose_embedded\"")
-endif()
-set(EMBED_SOURCE host/scenes/paper_repose.toml)
-set(EMBED_NAME cPaperReposeToml)
-configure_file(embedded_text.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/paper_repose_toml.h @ONLY)
+# Embed a text file in the program as `inline constexpr std::string_view NAME` in
+# generated/HEADER: the file in the repository stays the one source of truth, and editing it
+# re-runs this configure step.
+function(repose_embed_text source name header)
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/${source})
+  file(READ ${PROJECT_SOURCE_DIR}/${source} EMBED_TEXT)
+  if(EMBED_TEXT MATCHES "\\)repose_embedded\"")
+    message(FATAL_ERROR "${source} contains the raw-string delimiter )repose_embedded\"")
+  endif()
+  set(EMBED_SOURCE ${source})
+  set(EMBED_NAME ${name})
+  configure_file(embedded_text.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/${header} @ONLY)
+endfunction()
+# The paper's scene (repose scene, repose run) and its Table 3 (repose sweep compares against it).
+repose_embed_text(host/scenes/paper_repose.toml cPaperReposeToml paper_repose_toml.h)
+repose_embed_text(tests/data/paper_table3.csv cPaperTable3Csv paper_table3_csv.h)
 
 file(GLOB DEM_HOST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 list(REMOVE_ITEM DEM_HOST_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)

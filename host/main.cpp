@@ -1,9 +1,11 @@
 // The repose program: command line only. Everything it runs lives in repose_host (tests link it).
 // Exit codes: 0 success, 2 bad input (one line on stderr), 3 the run failed, 130 interrupted.
 
+#include <algorithm>
 #include <cstdio>
 #include <exception>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include <CLI/CLI.hpp>
@@ -14,6 +16,7 @@
 #include "run_scene.h"
 #include "scene_file.h"
 #include "summary.h"
+#include "sweep.h"
 #include "version.h"
 
 namespace {
@@ -68,7 +71,34 @@ int main(int argc, char** argv) {
   run->add_flag("--no-progress", noProgress, "Never show the progress line (it shows only on a terminal anyway)");
 
   CLI::App* scene = app.add_subcommand("scene", "Print the default (paper) scene as TOML");
-  CLI::App* sweep = app.add_subcommand("sweep", "Run the paper's Table 3 cases (not implemented yet)");
+  CLI::App* sweep = app.add_subcommand(
+      "sweep",
+      "Run the paper's Table 3 cases (d x seeds), each a `repose run` child process in DIR/cases/d<mm>_s<seed>, "
+      "and write DIR/table3.csv, fit.json, plot.svg and report.md. Resumable: rerun the same command after a "
+      "Ctrl-C or a failure and only the unfinished cases run");
+  std::string sweepScene;
+  std::string sweepD = "0,1,2,3,4,5,6,7,7.6";
+  std::string sweepSeeds = "1,2,3";
+  std::vector<std::string> sweepOverrides;
+  repose::SweepOptions sweepOptions;
+  sweepOptions.jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  sweep->add_option("scene", sweepScene, "Scene file (TOML) with a [repose] table; default: the paper's scene");
+  sweep->add_option("--d", sweepD,
+                    "Centre distances of the grain's two spheres IN MILLIMETRES, comma-separated (0 = one sphere); "
+                    "d/d_max = d / (2 x repose.sphere_radius), so 7.6 is the paper's touching spheres")
+      ->type_name("LIST")
+      ->capture_default_str();
+  sweep->add_option("--seeds", sweepSeeds, "Fill seeds, comma-separated: the repetitions of each d")
+      ->type_name("LIST")
+      ->capture_default_str();
+  sweep->add_option("--jobs", sweepOptions.jobs, "Cases run at once (each with simulation.threads=1)")
+      ->capture_default_str();
+  sweep->add_option("--set", sweepOverrides,
+                    "Override a scene key for every case (as for run, in SI units: repose.scale=0.2); "
+                    "repose.d and simulation.seed are the sweep's (use --d, --seeds); repeatable")
+      ->type_name("KEY=VALUE")
+      ->allow_extra_args(false);
+  sweep->add_option("--out", sweepOptions.outDir, "Output directory")->capture_default_str();
 
   try {
     app.parse(argc, argv);
@@ -84,7 +114,13 @@ int main(int argc, char** argv) {
       std::fwrite(text.data(), 1, text.size(), stdout);
       return cExitOk;
     }
-    if (sweep->parsed()) return Error("sweep not implemented yet", cExitBadInput);
+    if (sweep->parsed()) {
+      sweepOptions.scenePath = sweepScene;
+      sweepOptions.overrides = sweepOverrides;
+      sweepOptions.dMm = repose::ParseDListMm(sweepD, "--d");
+      sweepOptions.seeds = repose::ParseSeedList(sweepSeeds, "--seeds");
+      return repose::RunSweep(sweepOptions);
+    }
     options.progress = !noProgress;
     return Run(scenePath, overrides, options);
   } catch (const repose::InputError& error) {

@@ -1,0 +1,45 @@
+#pragma once
+/// `repose sweep`: the paper's Table 3 cases (design.md section 4), each a `repose run` child
+/// process in DIR/cases/d<mm>_s<seed>, at most `jobs` at once. Each case is deterministic, so the
+/// table does not depend on how the cases were spread over processes. Resumable: a case whose
+/// result.json says "completed" (for the same scene) is not run again.
+
+#include <cstdint>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+namespace repose {
+
+struct SweepOptions {
+  std::string scenePath;                ///< scene file; empty: the paper's scene
+  std::vector<std::string> overrides;   ///< --set KEY=VALUE for every case
+  std::vector<double> dMm;              ///< centre distances (unit: mm); the paper's nine by default
+  std::vector<std::uint64_t> seeds;     ///< fill seeds (the repetitions); 1, 2, 3 by default
+  int jobs = 1;                         ///< cases at once
+  std::string outDir = "sweep";
+  std::string program = "/proc/self/exe";  ///< the repose binary the cases run
+  std::FILE* progress = stdout;         ///< gets a line per finished case and the summary
+};
+
+/// The paper's d values: 0, 1, ..., 7 mm and 7.6 mm (unit: mm).
+std::vector<double> PaperDValuesMm();
+
+/// Parses "0,1,7.6" (unit: mm): comma-separated, each >= 0; sorted, duplicates dropped.
+/// `option` names the option in errors. Throws InputError.
+std::vector<double> ParseDListMm(const std::string& text, const std::string& option);
+
+/// Parses "1,2,3": comma-separated non-negative integers; sorted, duplicates dropped. Throws InputError.
+std::vector<std::uint64_t> ParseSeedList(const std::string& text, const std::string& option);
+
+/// "d0_s1", "d7.6_s2": a case's directory under DIR/cases.
+std::string CaseDirName(double dMm, std::uint64_t seed);
+
+/// Exit code of a sweep: 0 every case completed, 3 some failed, 128 + signal when stopped.
+constexpr int cSweepExitFailed = 3;
+
+/// Runs the sweep and writes its files; prints a line per case to options.progress. Throws InputError for
+/// bad input (found before any case starts). Returns the exit code.
+int RunSweep(const SweepOptions& options);
+
+}  // namespace repose

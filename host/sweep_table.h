@@ -1,0 +1,41 @@
+#pragma once
+/// The rows of the paper's Table 3 and of our sweep, and table3.csv, their file form:
+///   d_mm,d_over_dmax,alpha_x_deg,alpha_z_deg,alpha_mean_deg,repetition[,alpha_fit_deg,excluded_grains,wall_s]
+/// The paper's table has the first six columns; the sweep writes all nine.
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace repose {
+
+/// One run: one d and one repetition (the sweep's repetition is the fill seed).
+struct Table3Row {
+  double dMm = 0.0;                           ///< centre distance of the grain's spheres (unit: mm)
+  double dOverDmax = 0.0;                     ///< d / (2 x sphere radius) (unit: 1)
+  double alphaXDeg = 0.0;                     ///< paper eq. 4 (unit: deg)
+  double alphaZDeg = 0.0;                     ///< paper eq. 5 (unit: deg)
+  double alphaMeanDeg = 0.0;                  ///< their mean (unit: deg)
+  std::int64_t repetition = 0;                ///< the seed, for our runs
+  std::optional<double> alphaFitDeg;          ///< fitted surface line (unit: deg); ours only
+  std::optional<std::int64_t> excludedGrains; ///< strays left out of the pile; ours only
+  std::optional<double> wallSeconds;          ///< stepping time of the run (unit: s); ours only
+};
+
+/// The nine columns of the sweep's table3.csv.
+inline constexpr std::string_view cTable3Header =
+    "d_mm,d_over_dmax,alpha_x_deg,alpha_z_deg,alpha_mean_deg,repetition,alpha_fit_deg,excluded_grains,wall_s";
+
+/// table3.csv text of `rows` in their order, with the header line; empty optionals are empty fields.
+std::string Table3CsvText(const std::vector<Table3Row>& rows);
+
+/// Parses a Table 3 CSV with at least the first six columns, named as in the header above (in that
+/// order; the optional three may follow). `sourceName` prefixes errors. Throws InputError.
+std::vector<Table3Row> ParseTable3Csv(std::string_view text, std::string_view sourceName);
+
+/// Sorts by d, then repetition: the order of the paper's table.
+void SortTable3Rows(std::vector<Table3Row>& rows);
+
+}  // namespace repose
