@@ -176,7 +176,7 @@ TEST_CASE("a malformed table is an error naming the line", "[host][sweep]") {
                     Catch::Contains("t.csv:2: expected 6 fields, got 3"));
 }
 
-TEST_CASE("--d and --seeds lists: sorted, deduplicated, strict", "[host][sweep]") {
+TEST_CASE("the d and seed lists of the command line: sorted, deduplicated, strict", "[host][sweep]") {
   CHECK(ParseDListMm("7.6, 0,1,0", "--d") == std::vector<double>{0.0, 1.0, 7.6});
   CHECK(ParseDListMm("0,1,2,3,4,5,6,7,7.6", "--d") == PaperDValuesMm());
   CHECK(ParseSeedList("3,1,2,1", "--seeds") == std::vector<std::uint64_t>{1, 2, 3});
