@@ -180,8 +180,10 @@ std::string PlotSvgText(const PlotInput& input) {
          "\" fill=\"white\" fill-opacity=\"0.9\" stroke=\"#999\"/>\n";
   svg += Circle(lx + 12, ly + 6, cOurColour);
   svg += Text(lx + 30, ly + 10.5, "this sweep: mean angle of each run (" + std::to_string(input.ours.size()) + ")", "start");
-  svg += "<line x1=\"" + Px(lx) + "\" y1=\"" + Px(ly + rowHeight + 6) + "\" x2=\"" + Px(lx + 24) + "\" y2=\"" +
-         Px(ly + rowHeight + 6) + "\" stroke=\"" + cOurColour + "\" stroke-width=\"2\"/>\n";
+  if (input.ourFit.HasCurve()) {  // no sample of a line that is not drawn
+    svg += "<line x1=\"" + Px(lx) + "\" y1=\"" + Px(ly + rowHeight + 6) + "\" x2=\"" + Px(lx + 24) + "\" y2=\"" +
+           Px(ly + rowHeight + 6) + "\" stroke=\"" + cOurColour + "\" stroke-width=\"2\"/>\n";
+  }
   svg += Text(lx + 30, ly + rowHeight + 10.5,
               input.ourFit.HasCurve() ? "our fit: " + Equation(input.ourFit) : "our fit: none (" + input.ourFit.reason + ")",
               "start");

@@ -12,6 +12,7 @@
 #include <optional>
 
 #include "sweep_paper.h"
+#include "sweep_text.h"
 
 namespace repose {
 
@@ -46,19 +47,6 @@ Stats MeanAndSpread(const std::vector<double>& values) {
   const auto [lo, hi] = std::minmax_element(values.begin(), values.end());
   stats.spread = *hi - *lo;
   return stats;
-}
-
-std::string Duration(double seconds) {
-  const auto total = static_cast<long long>(std::llround(seconds));
-  char text[64];
-  if (total >= 3600) {
-    std::snprintf(text, sizeof text, "%lld h %02lld min", total / 3600, total / 60 % 60);
-  } else if (total >= 60) {
-    std::snprintf(text, sizeof text, "%lld min %02lld s", total / 60, total % 60);
-  } else {
-    std::snprintf(text, sizeof text, "%.1f s", seconds);
-  }
-  return text;
 }
 
 void PointByPoint(std::string& md, const ReportInput& input) {
@@ -147,8 +135,8 @@ std::string ReportMarkdownText(const ReportInput& input) {
   md += "- Settings: " + input.settings + "\n";
   md += "- Machine: " + input.machine + "\n";
   md += "- Build: " + input.build + "\n";
-  md += "- Wall time: " + Duration(caseSeconds) + " of stepping summed over the finished runs; " +
-        Duration(input.sweepSeconds) + " elapsed in this invocation of the sweep\n";
+  md += "- Wall time: " + FormatDuration(caseSeconds) + " of stepping summed over the finished runs; " +
+        FormatDuration(input.sweepSeconds) + " elapsed in this invocation of the sweep\n";
   md += "- Angle: alpha = mean of alpha_x and alpha_z (paper eqs. 4 and 5) over the pile; x = d/d_max with "
         "d_max = 2 x sphere radius\n\n";
   if (!input.unfinished.empty()) {
