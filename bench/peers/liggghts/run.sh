@@ -65,7 +65,7 @@ read -r N STEPS NSETTLE < <(awk -v S="$S" -v T="$DURATION" -v dt="$DT" -v t0="$S
 [ "$STEPS" -gt "$NSETTLE" ] || fail "DURATION ($DURATION s) must be longer than the settle time ($SETTLE s)"
 NLIFT=$((STEPS - NSETTLE))
 
-rm -rf "$WORK" && mkdir -p "$WORK/repose" "$WORK/liggghts"
+rm -rf "$WORK" && mkdir -p "$WORK/repose" "$WORK/liggghts" "$(dirname "$OUT")"
 cpu=$(awk -F': ' '/^model name/ { print $2; exit }' /proc/cpuinfo)
 
 echo "run.sh: repose, S = $S, $N spheres, $STEPS steps of $DT s ($DURATION s), 1 thread" >&2
