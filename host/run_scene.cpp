@@ -118,11 +118,11 @@ RunReport RunScene(const SceneFile& file, const RunOptions& options) {
 
   RunReport report;
   report.files.push_back("scene.toml");
-  report.threads = scene.threads;
   const Clock::time_point setupStart = Clock::now();
   report.capacity = dem::CapacityForScene(scene);
   WorldPtr world = CreateWorld(scene, report.capacity);
   report.setupSeconds = SecondsSince(setupStart);
+  report.threads = world->Threads();
   report.grains = world->BodyCount();
   report.spheres = world->SphereCount();
   report.walls = static_cast<std::int64_t>(scene.walls.size());

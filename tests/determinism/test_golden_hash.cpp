@@ -25,8 +25,10 @@ SceneDesc MiniRepose(bool clumps) {
   return scene;
 }
 
-std::uint64_t HashAfter(const SceneDesc& scene, int steps) {
+std::uint64_t HashAfter(SceneDesc scene, int steps, int threads = 1) {
+  scene.threads = threads;
   test::OwnedWorld world(scene);
+  REQUIRE(world->Threads() == threads);
   REQUIRE(world->Step(steps).Ok());
   return test::StateHash(*world);
 }
@@ -36,11 +38,28 @@ std::uint64_t HashAfter(const SceneDesc& scene, int steps) {
 TEST_CASE("golden state hash: spheres", "[determinism]") {
   const std::uint64_t hash = HashAfter(MiniRepose(false), 4000);
   std::printf("MEASURED: golden hash spheres %016llx (%s)\n", static_cast<unsigned long long>(hash), BuildConfigString());
-  CHECK(hash == 0x2ae48b981d56f863ull);
+  CHECK(hash == 0xcdf082ffe1a3bb2aull);
 }
 
 TEST_CASE("golden state hash: clumps", "[determinism]") {
   const std::uint64_t hash = HashAfter(MiniRepose(true), 4000);
   std::printf("MEASURED: golden hash clumps %016llx (%s)\n", static_cast<unsigned long long>(hash), BuildConfigString());
-  CHECK(hash == 0x5634248e191b4602ull);
+  CHECK(hash == 0x4cff5e9926ec9d46ull);
+}
+
+TEST_CASE("one thread and two threads give the same bits", "[determinism]") {
+  for (bool clumps : {false, true}) {
+    INFO("clumps " << clumps);
+    SceneDesc one = MiniRepose(clumps), two = MiniRepose(clumps);
+    one.threads = 1;
+    two.threads = 2;
+    test::OwnedWorld a(one), b(two);
+    REQUIRE(b->Threads() == 2);
+    for (int k = 0; k < 40; ++k) {
+      REQUIRE(a->Step(100).Ok());
+      REQUIRE(b->Step(100).Ok());
+      REQUIRE(test::StateHash(*a) == test::StateHash(*b));
+    }
+  }
+  CHECK(HashAfter(MiniRepose(false), 4000, 2) == 0xcdf082ffe1a3bb2aull);
 }

@@ -98,6 +98,7 @@ class World {
   PeakUsage Peak() const;
   std::size_t ArenaBytes() const;   ///< bytes of the block in use
   std::int64_t NeighbourRebuilds() const;
+  int Threads() const;  ///< threads the step runs on (SceneDesc::threads, at most the work blocks)
 
  private:
   explicit World(WorldImpl* impl) : mImpl(impl) {}

@@ -110,14 +110,15 @@ inline bool WallContact(const Wall& w, const V3<double>& x, double reach, V3<dou
 }
 
 template <bool kRolling, bool kRecord>
-void WallPass(ParticleStore& s, const WallStore& walls, const MaterialTable& materials, double dt) {
+void WallPass(ParticleStore& s, const WallStore& walls, const MaterialTable& materials, double dt,
+              std::int64_t begin, std::int64_t end) {
   for (int w = 0; w < walls.count; ++w) {
     const Wall& wall = walls.walls[w];
     double* hx = s.wallHistX[w];
     double* hy = s.wallHistY[w];
     double* hz = s.wallHistZ[w];
     const V3<double> wallVel{wall.vx, wall.vy, wall.vz};
-    for (std::int64_t i = 0; i < s.count; ++i) {
+    for (std::int64_t i = begin; i < end; ++i) {
       const double radius = s.radius[i];
       V3<double> n;
       double dist = 0.0;
@@ -148,15 +149,11 @@ void WallPass(ParticleStore& s, const WallStore& walls, const MaterialTable& mat
 }
 
 template <bool kRolling>
-void DispatchRecord(bool record, ParticleStore& s, PairList* pairs, const WallStore* walls,
-                    const MaterialTable& materials, double dt) {
-  if (record) {
-    if (pairs) PairPass<kRolling, true>(s, *pairs, materials, dt);
-    if (walls) WallPass<kRolling, true>(s, *walls, materials, dt);
-  } else {
-    if (pairs) PairPass<kRolling, false>(s, *pairs, materials, dt);
-    if (walls) WallPass<kRolling, false>(s, *walls, materials, dt);
-  }
+void DispatchRecord(bool record, ParticleStore& s, PairList& pairs, const MaterialTable& materials, double dt) {
+  if (record)
+    PairPass<kRolling, true>(s, pairs, materials, dt);
+  else
+    PairPass<kRolling, false>(s, pairs, materials, dt);
 }
 
 }  // namespace
@@ -164,9 +161,9 @@ void DispatchRecord(bool record, ParticleStore& s, PairList* pairs, const WallSt
 void ComputePairForcesScalar(ParticleStore& ioStore, PairList& ioPairs, const MaterialTable& materials,
                              double dt, ContactFeatures features) {
   if (features.rolling)
-    DispatchRecord<true>(features.recordContacts, ioStore, &ioPairs, nullptr, materials, dt);
+    DispatchRecord<true>(features.recordContacts, ioStore, ioPairs, materials, dt);
   else
-    DispatchRecord<false>(features.recordContacts, ioStore, &ioPairs, nullptr, materials, dt);
+    DispatchRecord<false>(features.recordContacts, ioStore, ioPairs, materials, dt);
 }
 
 // Every build runs the wide pass over its DoubleW (simd/simd.h: AVX-512 8 lanes, AVX2 4, SCALAR
@@ -180,11 +177,14 @@ void ComputePairForces(ParticleStore& ioStore, PairList& ioPairs, const Material
 }
 
 void ComputeWallForces(ParticleStore& ioStore, const WallStore& walls, const MaterialTable& materials,
-                       double dt, ContactFeatures features) {
-  if (features.rolling)
-    DispatchRecord<true>(features.recordContacts, ioStore, nullptr, &walls, materials, dt);
-  else
-    DispatchRecord<false>(features.recordContacts, ioStore, nullptr, &walls, materials, dt);
+                       double dt, ContactFeatures features, std::int64_t begin, std::int64_t end) {
+  if (features.rolling) {
+    if (features.recordContacts) WallPass<true, true>(ioStore, walls, materials, dt, begin, end);
+    else WallPass<true, false>(ioStore, walls, materials, dt, begin, end);
+  } else {
+    if (features.recordContacts) WallPass<false, true>(ioStore, walls, materials, dt, begin, end);
+    else WallPass<false, false>(ioStore, walls, materials, dt, begin, end);
+  }
 }
 
 }  // namespace dem

@@ -26,8 +26,8 @@ void ComputePairForces(ParticleStore& ioStore, PairList& ioPairs, const Material
 void ComputePairForcesScalar(ParticleStore& ioStore, PairList& ioPairs, const MaterialTable& materials,
                              double dt, ContactFeatures features);
 
-/// Sphere-wall contact forces for every sphere and wall, wall by wall, in slot order.
+/// Sphere-wall contact forces of sphere slots [begin, end) with every wall, wall by wall, in slot order.
 void ComputeWallForces(ParticleStore& ioStore, const WallStore& walls, const MaterialTable& materials,
-                       double dt, ContactFeatures features);
+                       double dt, ContactFeatures features, std::int64_t begin, std::int64_t end);
 
 }  // namespace dem

@@ -2,6 +2,8 @@
 
 #include <cstring>
 
+#include "core/base.h"
+
 namespace dem {
 
 namespace {
@@ -35,6 +37,8 @@ void LayoutPairList(Arena& arena, std::int64_t pairs, bool recordContacts, PairL
     outList.normalForce = arena.Allocate<double>(pairs);
     outList.tangentialForce = arena.Allocate<double>(pairs);
   }
+  outList.scratchA = arena.Allocate<std::int32_t>(pairs);
+  outList.scratchB = arena.Allocate<std::int32_t>(pairs);
   std::int64_t table = 16;
   while (table < 2 * pairs) table *= 2;
   outList.tableCapacity = table;
@@ -85,6 +89,53 @@ void RestoreHistory(PairList& ioList, const std::int32_t* ids) {
       break;
     }
   }
+}
+
+void PartitionPairs(PairList& ioList, const std::int64_t* blockBegin, int blocks, std::int64_t* outSegmentEnd) {
+  PairList& l = ioList;
+  auto blockOf = [&](std::int32_t slot) {
+    int k = 0;
+    while (k + 1 < blocks && slot >= blockBegin[k + 1]) ++k;
+    return k;
+  };
+  auto segmentOf = [&](std::int64_t p) {
+    const int ka = blockOf(l.a[p]), kb = blockOf(l.b[p]);
+    return ka == kb ? ka : blocks;
+  };
+  std::int64_t fill[16 + 1] = {};
+  DEM_ASSERT(blocks <= 16);
+  for (std::int64_t p = 0; p < l.count; ++p) ++fill[segmentOf(p)];
+  std::int64_t at = 0;
+  for (int k = 0; k <= blocks; ++k) {
+    const std::int64_t size = fill[k];
+    fill[k] = at;
+    at += size;
+    outSegmentEnd[k] = at;
+  }
+  for (std::int64_t p = 0; p < l.count; ++p) {
+    const std::int64_t to = fill[segmentOf(p)]++;
+    l.scratchA[to] = l.a[p];
+    l.scratchB[to] = l.b[p];
+  }
+  std::memcpy(l.a, l.scratchA, static_cast<std::size_t>(l.count) * sizeof(std::int32_t));
+  std::memcpy(l.b, l.scratchB, static_cast<std::size_t>(l.count) * sizeof(std::int32_t));
+}
+
+PairList PairSegment(const PairList& list, std::int64_t begin, std::int64_t end) {
+  PairList view = list;
+  view.count = end - begin;
+  view.capacity = end - begin;
+  view.a = list.a + begin;
+  view.b = list.b + begin;
+  view.histX = list.histX + begin;
+  view.histY = list.histY + begin;
+  view.histZ = list.histZ + begin;
+  if (list.overlap != nullptr) {
+    view.overlap = list.overlap + begin;
+    view.normalForce = list.normalForce + begin;
+    view.tangentialForce = list.tangentialForce + begin;
+  }
+  return view;
 }
 
 }  // namespace dem

@@ -26,6 +26,10 @@ struct PairList {
   double* normalForce = nullptr;
   double* tangentialForce = nullptr;
 
+  /// Scratch for reordering the pair list (PartitionPairs).
+  std::int32_t* scratchA = nullptr;
+  std::int32_t* scratchB = nullptr;
+
   /// Open-addressing table for carrying history over a rebuild (power-of-two capacity).
   std::int64_t tableCapacity = 0;
   std::int64_t tableSize = 0;  ///< slots in use by the current carry
@@ -39,6 +43,15 @@ void LayoutPairList(Arena& arena, std::int64_t pairs, bool recordContacts, PairL
 
 /// Saves the non-zero history of the current pairs under their id keys (call before re-sorting).
 void SaveHistory(PairList& ioList, const std::int32_t* ids);
+
+/// Reorders the pairs, keeping their relative order, into `blocks` segments of pairs whose two
+/// slots lie in the same block [blockBegin[k], blockBegin[k + 1]), followed by the pairs across
+/// blocks; outSegmentEnd[k] is the end of segment k, outSegmentEnd[blocks] = count. Pairs of
+/// different blocks touch different spheres, so their segments can run at the same time.
+void PartitionPairs(PairList& ioList, const std::int64_t* blockBegin, int blocks, std::int64_t* outSegmentEnd);
+
+/// The pairs [begin, end) as a list of their own (same arrays, offset pointers).
+PairList PairSegment(const PairList& list, std::int64_t begin, std::int64_t end);
 
 /// Gives every current pair the history saved for its ids, or zero (call after FindPairs).
 void RestoreHistory(PairList& ioList, const std::int32_t* ids);

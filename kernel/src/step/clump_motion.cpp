@@ -58,9 +58,9 @@ void RefreshAngularVelocity(ClumpStore& c, std::int64_t b, const Rotation& r) {
 
 }  // namespace
 
-void KickClumps(ClumpStore& ioBodies, double h) {
+void KickClumps(ClumpStore& ioBodies, double h, std::int64_t begin, std::int64_t end) {
   ClumpStore& c = ioBodies;
-  for (std::int64_t b = 0; b < c.count; ++b) {
+  for (std::int64_t b = begin; b < end; ++b) {
     const double hm = h * c.invMass[b];
     c.velX[b] += hm * c.forceX[b];
     c.velY[b] += hm * c.forceY[b];
@@ -91,10 +91,10 @@ void KickClumps(ClumpStore& ioBodies, double h) {
   }
 }
 
-void DriftClumps(ClumpStore& ioBodies, double dt) {
+void DriftClumps(ClumpStore& ioBodies, double dt, std::int64_t begin, std::int64_t end) {
   ClumpStore& c = ioBodies;
   const double h = 0.5 * dt;
-  for (std::int64_t b = 0; b < c.count; ++b) {
+  for (std::int64_t b = begin; b < end; ++b) {
     c.posX[b] += dt * c.velX[b];
     c.posY[b] += dt * c.velY[b];
     c.posZ[b] += dt * c.velZ[b];
@@ -114,10 +114,10 @@ void DriftClumps(ClumpStore& ioBodies, double dt) {
   }
 }
 
-double PlaceClumpSpheres(ParticleStore& ioSpheres, const ClumpStore& bodies) {
+double PlaceClumpSpheres(ParticleStore& ioSpheres, const ClumpStore& bodies, std::int64_t begin, std::int64_t end) {
   ParticleStore& s = ioSpheres;
   double maxMove2 = 0.0;
-  for (std::int64_t i = 0; i < s.count; ++i) {
+  for (std::int64_t i = begin; i < end; ++i) {
     const std::int32_t b = s.owner[i];
     double rx, ry, rz;
     Rotation(bodies, b).Apply(s.offX[i], s.offY[i], s.offZ[i], rx, ry, rz);
@@ -136,10 +136,11 @@ double PlaceClumpSpheres(ParticleStore& ioSpheres, const ClumpStore& bodies) {
   return maxMove2;
 }
 
-void GatherClumpForces(ClumpStore& ioBodies, const ParticleStore& spheres, const Vec3& gravity) {
+void GatherClumpForces(ClumpStore& ioBodies, const ParticleStore& spheres, const Vec3& gravity, std::int64_t begin,
+                       std::int64_t end) {
   ClumpStore& c = ioBodies;
   const ParticleStore& s = spheres;
-  for (std::int64_t b = 0; b < c.count; ++b) {
+  for (std::int64_t b = begin; b < end; ++b) {
     double fx = c.mass[b] * gravity.x, fy = c.mass[b] * gravity.y, fz = c.mass[b] * gravity.z;
     double tx = 0.0, ty = 0.0, tz = 0.0, roll = 0.0;
     const std::int32_t first = c.firstSphere[b];

@@ -11,20 +11,21 @@
 
 namespace dem {
 
-/// v += h F/M; L += h R^T T; then rolling friction removes angular momentum along the spin
+/// Bodies (or, for the sphere placement, sphere slots) [begin, end) only. v += h F/M; L += h R^T T; then rolling friction removes angular momentum along the spin
 /// without ever reversing the spin's component along itself (see clump_motion.cpp).
-void KickClumps(ClumpStore& ioBodies, double h);
+void KickClumps(ClumpStore& ioBodies, double h, std::int64_t begin, std::int64_t end);
 
 /// x += dt v; the NO_SQUISH free-rotor sequence over dt; refreshes the world angular velocity.
-void DriftClumps(ClumpStore& ioBodies, double dt);
+void DriftClumps(ClumpStore& ioBodies, double dt, std::int64_t begin, std::int64_t end);
 
 /// Places every component sphere from its body's pose and gives it the body's rigid velocity;
 /// returns the largest squared distance of a sphere from its last-build position.
-double PlaceClumpSpheres(ParticleStore& ioSpheres, const ClumpStore& bodies);
+double PlaceClumpSpheres(ParticleStore& ioSpheres, const ClumpStore& bodies, std::int64_t begin, std::int64_t end);
 
 /// Sums the spheres' contact forces, torques (about the centre of mass) and rolling sizes onto
 /// each body, component by component in id order, and adds M g.
-void GatherClumpForces(ClumpStore& ioBodies, const ParticleStore& spheres, const Vec3& gravity);
+void GatherClumpForces(ClumpStore& ioBodies, const ParticleStore& spheres, const Vec3& gravity, std::int64_t begin,
+                       std::int64_t end);
 
 /// Stores every body's rotation matrix from its quaternion (after setting orientations directly).
 void RefreshClumpFrames(ClumpStore& ioBodies);

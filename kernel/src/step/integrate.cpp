@@ -4,21 +4,21 @@
 
 namespace dem {
 
-void ResetForces(ParticleStore& ioStore, const Vec3& gravity) {
+void ResetForces(ParticleStore& ioStore, const Vec3& gravity, std::int64_t begin, std::int64_t end) {
   ParticleStore& s = ioStore;
-  for (std::int64_t i = 0; i < s.count; ++i) {
+  for (std::int64_t i = begin; i < end; ++i) {
     s.forceX[i] = s.mass[i] * gravity.x;
     s.forceY[i] = s.mass[i] * gravity.y;
     s.forceZ[i] = s.mass[i] * gravity.z;
     s.torqueX[i] = s.torqueY[i] = s.torqueZ[i] = 0.0;
   }
   if (s.rollSum != nullptr)
-    for (std::int64_t i = 0; i < s.count; ++i) s.rollSum[i] = 0.0;
+    for (std::int64_t i = begin; i < end; ++i) s.rollSum[i] = 0.0;
 }
 
-void Kick(ParticleStore& ioStore, double h) {
+void Kick(ParticleStore& ioStore, double h, std::int64_t begin, std::int64_t end) {
   ParticleStore& s = ioStore;
-  for (std::int64_t i = 0; i < s.count; ++i) {
+  for (std::int64_t i = begin; i < end; ++i) {
     const double hm = h * s.invMass[i];
     s.velX[i] += hm * s.forceX[i];
     s.velY[i] += hm * s.forceY[i];
@@ -33,7 +33,7 @@ void Kick(ParticleStore& ioStore, double h) {
   // No-reversal rule: over a half step the torque removes at most the spin the body has, so
   // omega shrinks along its own direction and stops at exactly zero instead of flipping sign
   // every step (the chatter of the naive form). omega_hat is taken after the contact torques.
-  for (std::int64_t i = 0; i < s.count; ++i) {
+  for (std::int64_t i = begin; i < end; ++i) {
     const double drop = h * s.invInertia[i] * s.rollSum[i];
     if (drop == 0.0) continue;
     const double spin2 = s.angX[i] * s.angX[i] + s.angY[i] * s.angY[i] + s.angZ[i] * s.angZ[i];
@@ -46,10 +46,10 @@ void Kick(ParticleStore& ioStore, double h) {
   }
 }
 
-double Drift(ParticleStore& ioStore, double dt) {
+double Drift(ParticleStore& ioStore, double dt, std::int64_t begin, std::int64_t end) {
   ParticleStore& s = ioStore;
   double maxMove2 = 0.0;
-  for (std::int64_t i = 0; i < s.count; ++i) {
+  for (std::int64_t i = begin; i < end; ++i) {
     s.posX[i] += dt * s.velX[i];
     s.posY[i] += dt * s.velY[i];
     s.posZ[i] += dt * s.velZ[i];

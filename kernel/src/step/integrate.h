@@ -7,13 +7,15 @@
 
 namespace dem {
 
-/// Sets every force to m g and clears torques (and rollSum in rolling scenes).
-void ResetForces(ParticleStore& ioStore, const Vec3& gravity);
+/// Sets the forces of slots [begin, end) to m g and clears torques (and rollSum in rolling scenes).
+void ResetForces(ParticleStore& ioStore, const Vec3& gravity, std::int64_t begin, std::int64_t end);
 
-/// v += h F/m; omega += h T/I, then rolling friction slows |omega| by h rollSum / I, stopping at 0.
-void Kick(ParticleStore& ioStore, double h);
+/// For slots [begin, end): v += h F/m; omega += h T/I, then rolling friction slows |omega| by
+/// h rollSum / I, stopping at 0.
+void Kick(ParticleStore& ioStore, double h, std::int64_t begin, std::int64_t end);
 
-/// x += dt v; returns the largest squared distance of any sphere from its last-build position.
-double Drift(ParticleStore& ioStore, double dt);
+/// For slots [begin, end): x += dt v; returns the largest squared distance of one of them from
+/// its last-build position.
+double Drift(ParticleStore& ioStore, double dt, std::int64_t begin, std::int64_t end);
 
 }  // namespace dem

@@ -4,6 +4,12 @@
 //   kick h = dt/2  ->  drift dt  ->  move walls to t + dt  ->  rebuild neighbours if any sphere
 //   moved more than skin/2 since the last build  ->  forces  ->  kick h = dt/2.
 // Nothing here allocates: every array was carved in Create from the caller's block.
+//
+// Threads: every phase runs over cWorkBlocks fixed blocks (sphere slots, bodies, pair segments),
+// whatever the thread count. Pairs inside one block touch only that block's spheres, so blocks run
+// at the same time; the pairs across blocks then run on one thread, in list order. Each sphere's
+// sums are therefore taken in one fixed order (its block's pairs, the crossing pairs, the walls),
+// and one thread gives the same bits as two.
 #include "dem/world.h"
 
 #include <algorithm>
@@ -56,9 +62,14 @@ StepStatus WorldImpl::Initialise(const SceneDesc& scene) {
   resortEvery = scene.resortEvery > 0 ? scene.resortEvery : 1;
   time = 0.0;
   steps = 0;
+  for (int k = 0; k <= cWorkBlocks; ++k) {
+    sphereBlock[k] = store.count * k / cWorkBlocks;
+    bodyBlock[k] = clumps.count * k / cWorkBlocks;
+  }
+  pool.Start(scene.threads);
   if (hasClumps) {
     RefreshClumpFrames(clumps);
-    PlaceClumpSpheres(store, clumps);
+    PlaceClumpSpheres(store, clumps, 0, store.count);
   }
   StepStatus status = RebuildNeighbours();
   if (status.Ok()) ComputeForces();
@@ -189,6 +200,7 @@ StepStatus WorldImpl::RebuildNeighbours() {
                                        skin, pairs.a, pairs.b, pairs.capacity);
   peak.pairs = std::max(peak.pairs, found);
   pairs.count = std::min(found, pairs.capacity);
+  PartitionPairs(pairs, sphereBlock, cWorkBlocks, pairSegmentEnd);
   RestoreHistory(pairs, store.id);
   for (std::int64_t i = 0; i < store.count; ++i)
     store.refX[i] = store.posX[i], store.refY[i] = store.posY[i], store.refZ[i] = store.posZ[i];
@@ -199,41 +211,87 @@ StepStatus WorldImpl::RebuildNeighbours() {
   return status;
 }
 
-void WorldImpl::ComputeForces() {
+PairList WorldImpl::PairSegmentOf(int segment) const {
+  return PairSegment(pairs, segment == 0 ? 0 : pairSegmentEnd[segment - 1], pairSegmentEnd[segment]);
+}
+
+double WorldImpl::LargestMove2() const {
+  double moved2 = 0.0;
+  for (double m : blockMoved2) moved2 = (m > moved2 || m != m) ? m : moved2;  // a NaN sticks
+  return moved2;
+}
+
+namespace {
+
+// The parallel phases of a step, one block each (see the note at the top).
+
+void ResetAndPairBlock(void* context, int block) {
+  WorldImpl& w = *static_cast<WorldImpl*>(context);
   // In a clump scene a sphere's mass is its body's, so gravity goes onto the bodies instead.
-  ResetForces(store, hasClumps ? Vec3{0.0, 0.0, 0.0} : gravity);
-  ComputePairForces(store, pairs, materials, dt, features);
-  if (walls.count > 0) ComputeWallForces(store, walls, materials, dt, features);
-  if (hasClumps) GatherClumpForces(clumps, store, gravity);
+  ResetForces(w.store, w.hasClumps ? Vec3{0.0, 0.0, 0.0} : w.gravity, w.sphereBlock[block], w.sphereBlock[block + 1]);
+  PairList segment = w.PairSegmentOf(block);
+  ComputePairForces(w.store, segment, w.materials, w.dt, w.features);
+}
+
+void WallBlock(void* context, int block) {
+  WorldImpl& w = *static_cast<WorldImpl*>(context);
+  if (w.walls.count > 0)
+    ComputeWallForces(w.store, w.walls, w.materials, w.dt, w.features, w.sphereBlock[block], w.sphereBlock[block + 1]);
+}
+
+void KickBlock(void* context, int block) {
+  WorldImpl& w = *static_cast<WorldImpl*>(context);
+  Kick(w.store, 0.5 * w.dt, w.sphereBlock[block], w.sphereBlock[block + 1]);
+}
+
+void KickDriftBlock(void* context, int block) {
+  WorldImpl& w = *static_cast<WorldImpl*>(context);
+  Kick(w.store, 0.5 * w.dt, w.sphereBlock[block], w.sphereBlock[block + 1]);
+  w.blockMoved2[block] = Drift(w.store, w.dt, w.sphereBlock[block], w.sphereBlock[block + 1]);
+}
+
+void ClumpGatherBlock(void* context, int block) {
+  WorldImpl& w = *static_cast<WorldImpl*>(context);
+  GatherClumpForces(w.clumps, w.store, w.gravity, w.bodyBlock[block], w.bodyBlock[block + 1]);
+}
+
+void ClumpKickBlock(void* context, int block) {
+  WorldImpl& w = *static_cast<WorldImpl*>(context);
+  KickClumps(w.clumps, 0.5 * w.dt, w.bodyBlock[block], w.bodyBlock[block + 1]);
+}
+
+void ClumpKickDriftBlock(void* context, int block) {
+  WorldImpl& w = *static_cast<WorldImpl*>(context);
+  KickClumps(w.clumps, 0.5 * w.dt, w.bodyBlock[block], w.bodyBlock[block + 1]);
+  DriftClumps(w.clumps, w.dt, w.bodyBlock[block], w.bodyBlock[block + 1]);
+}
+
+void ClumpPlaceBlock(void* context, int block) {
+  WorldImpl& w = *static_cast<WorldImpl*>(context);
+  w.blockMoved2[block] = PlaceClumpSpheres(w.store, w.clumps, w.sphereBlock[block], w.sphereBlock[block + 1]);
+}
+
+}  // namespace
+
+void WorldImpl::ComputeForces() {
+  pool.Run(ResetAndPairBlock, this);
+  PairList crossing = PairSegmentOf(cWorkBlocks);
+  ComputePairForces(store, crossing, materials, dt, features);
+  pool.Run(WallBlock, this);
+  if (hasClumps) pool.Run(ClumpGatherBlock, this);
 }
 
 StepStatus WorldImpl::StepOnce() {
-  if (hasClumps) return StepOnceClumps();
-  const double half = 0.5 * dt;
-  Kick(store, half);
-  const double moved2 = Drift(store, dt);
+  pool.Run(hasClumps ? ClumpKickDriftBlock : KickDriftBlock, this);
+  if (hasClumps) pool.Run(ClumpPlaceBlock, this);
+  const double moved2 = LargestMove2();
   ++steps;
   time = static_cast<double>(steps) * dt;
   if (walls.anyMoving) MoveWalls(walls, time);
   StepStatus status;
   if (!(moved2 <= 0.25 * skin * skin)) status = RebuildNeighbours();
   ComputeForces();
-  Kick(store, half);
-  return status;
-}
-
-StepStatus WorldImpl::StepOnceClumps() {
-  const double half = 0.5 * dt;
-  KickClumps(clumps, half);
-  DriftClumps(clumps, dt);
-  const double moved2 = PlaceClumpSpheres(store, clumps);
-  ++steps;
-  time = static_cast<double>(steps) * dt;
-  if (walls.anyMoving) MoveWalls(walls, time);
-  StepStatus status;
-  if (!(moved2 <= 0.25 * skin * skin)) status = RebuildNeighbours();
-  ComputeForces();
-  KickClumps(clumps, half);
+  pool.Run(hasClumps ? ClumpKickBlock : KickBlock, this);
   return status;
 }
 
@@ -297,6 +355,7 @@ SphereState World::Sphere(std::int64_t sphere) const {
 PeakUsage World::Peak() const { return mImpl->peak; }
 std::size_t World::ArenaBytes() const { return mImpl->arenaBytes; }
 std::int64_t World::NeighbourRebuilds() const { return mImpl->rebuilds; }
+int World::Threads() const { return mImpl->pool.Threads(); }
 
 BodyState World::Body(std::int64_t id) const {
   if (mImpl->hasClumps) {

@@ -13,6 +13,7 @@
 #include "store/clump_store.h"
 #include "store/particle_store.h"
 #include "store/wall_store.h"
+#include "step/worker_pool.h"
 
 namespace dem {
 
@@ -26,6 +27,14 @@ class WorldImpl {
   CellList cells;
   PairList pairs;
   void* permuteScratch = nullptr;
+
+  /// Threads and the fixed partition of the work (see worker_pool.h): slots and bodies in
+  /// cWorkBlocks contiguous blocks, the pair list in one segment per block plus the pairs across.
+  WorkerPool pool;
+  std::int64_t sphereBlock[cWorkBlocks + 1] = {};
+  std::int64_t bodyBlock[cWorkBlocks + 1] = {};
+  std::int64_t pairSegmentEnd[cWorkBlocks + 1] = {};
+  double blockMoved2[cWorkBlocks] = {};
 
   ContactFeatures features;
   Vec3 gravity;
@@ -44,11 +53,13 @@ class WorldImpl {
   /// Copies the bodies into the store and builds the first neighbour list and forces.
   StepStatus Initialise(const SceneDesc& scene);
   StepStatus StepOnce();
-  StepStatus StepOnceClumps();
+  /// Pair segment k < cWorkBlocks (pairs inside block k) or cWorkBlocks (pairs across blocks).
+  PairList PairSegmentOf(int segment) const;
 
  private:
   StepStatus RebuildNeighbours();
   void ComputeForces();
+  double LargestMove2() const;
   void InitialiseSpheres(const SceneDesc& scene, double& outMinRadius, double& outMaxRadius);
   void InitialiseClumps(const SceneDesc& scene, double& outMinRadius, double& outMaxRadius);
 };

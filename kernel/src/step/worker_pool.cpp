@@ -1,0 +1,58 @@
+#include "step/worker_pool.h"
+
+namespace dem {
+
+namespace {
+
+/// Blocks of `threads` threads: thread t runs blocks t, t + threads, ...
+inline bool Owns(int thread, int threads, int block) { return block % threads == thread; }
+
+}  // namespace
+
+void WorkerPool::Start(int threads) {
+  mThreads = threads < 1 ? 1 : (threads > cWorkBlocks ? cWorkBlocks : threads);
+  for (int w = 0; w + 1 < mThreads; ++w) mWorkers[w] = std::thread([this, w] { WorkerLoop(w + 1); });
+}
+
+WorkerPool::~WorkerPool() {
+  mStop.store(true);
+  mGeneration.fetch_add(1);
+  mGeneration.notify_all();
+  for (int w = 0; w + 1 < mThreads; ++w)
+    if (mWorkers[w].joinable()) mWorkers[w].join();
+}
+
+void WorkerPool::Run(Task task, void* context) {
+  if (mThreads == 1) {
+    for (int block = 0; block < cWorkBlocks; ++block) task(context, block);
+    return;
+  }
+  mTask = task;
+  mContext = context;
+  mPending.store(mThreads - 1);
+  mGeneration.fetch_add(1, std::memory_order_release);
+  mGeneration.notify_all();
+  for (int block = 0; block < cWorkBlocks; ++block)
+    if (Owns(0, mThreads, block)) task(context, block);
+  // Workers finish within microseconds of the caller on balanced blocks: spin before sleeping.
+  for (int spin = 0; spin < 4096 && mPending.load(std::memory_order_acquire) != 0; ++spin) {
+  }
+  for (int left = mPending.load(std::memory_order_acquire); left != 0; left = mPending.load(std::memory_order_acquire))
+    mPending.wait(left);
+}
+
+void WorkerPool::WorkerLoop(int worker) {
+  std::uint64_t seen = 0;
+  for (;;) {
+    for (int spin = 0; spin < 4096 && mGeneration.load(std::memory_order_acquire) == seen; ++spin) {
+    }
+    mGeneration.wait(seen, std::memory_order_acquire);
+    seen = mGeneration.load(std::memory_order_acquire);
+    if (mStop.load()) return;
+    for (int block = 0; block < cWorkBlocks; ++block)
+      if (Owns(worker, mThreads, block)) mTask(mContext, block);
+    if (mPending.fetch_sub(1, std::memory_order_acq_rel) == 1) mPending.notify_one();
+  }
+}
+
+}  // namespace dem

@@ -1,0 +1,45 @@
+#pragma once
+/// A fixed set of worker threads, started once when a world is created, that run one task over
+/// a fixed number of work blocks and wait for all of them. The blocks, not the threads, define
+/// the partition of the work: with one thread the caller runs every block itself, in order, so
+/// a world gives the same bits on any thread count. Run() never allocates.
+
+#include <atomic>
+#include <cstdint>
+#include <thread>
+
+namespace dem {
+
+/// Work blocks of every parallel phase (the sphere store and the pair list are split in this many
+/// parts); more threads than blocks would idle.
+inline constexpr int cWorkBlocks = 2;
+
+class WorkerPool {
+ public:
+  using Task = void (*)(void* context, int block);
+
+  WorkerPool() = default;
+  WorkerPool(const WorkerPool&) = delete;
+  WorkerPool& operator=(const WorkerPool&) = delete;
+  ~WorkerPool();
+
+  /// Starts threads - 1 workers (threads is clamped to [1, cWorkBlocks]).
+  void Start(int threads);
+  int Threads() const { return mThreads; }
+
+  /// Runs task(context, block) for every block and returns when all are done.
+  void Run(Task task, void* context);
+
+ private:
+  void WorkerLoop(int worker);
+
+  int mThreads = 1;
+  std::thread mWorkers[cWorkBlocks - 1];
+  Task mTask = nullptr;
+  void* mContext = nullptr;
+  std::atomic<std::uint64_t> mGeneration{0};
+  std::atomic<int> mPending{0};
+  std::atomic<bool> mStop{false};
+};
+
+}  // namespace dem
