@@ -14,6 +14,7 @@
 #include <cmath>
 
 #include "contact/hertz_mindlin.h"
+#include "contact/sphere_scatter.h"
 #include "contact/pair_pass_wide.h"
 
 namespace dem {
@@ -22,17 +23,6 @@ namespace {
 
 inline ContactLaw<double> LawOf(const PairParams& p) {
   return {p.eStar, p.gStar, p.dampFactor, p.shearRatio, p.muS};
-}
-
-/// Adds a contact's force on i and the torque of its tangential part about i's centre.
-inline void ApplyToSphere(ParticleStore& s, std::int32_t i, double sign, const V3<double>& force,
-                          const V3<double>& torque) {
-  s.forceX[i] += sign * force.x;
-  s.forceY[i] += sign * force.y;
-  s.forceZ[i] += sign * force.z;
-  s.torqueX[i] += torque.x;
-  s.torqueY[i] += torque.y;
-  s.torqueZ[i] += torque.z;
 }
 
 template <bool kRolling, bool kRecord>

@@ -28,6 +28,7 @@
 #include <cstddef>
 
 #include "contact/hertz_mindlin.h"
+#include "contact/sphere_scatter.h"
 #include "simd/simd.h"
 
 namespace dem {
@@ -60,17 +61,6 @@ inline V3W GatherV3W(const double* x, const double* y, const double* z, IntW ind
 inline DoubleW GatherParamW(const MaterialTable& materials, std::size_t fieldOffset, IntW index) {
   const auto* field = reinterpret_cast<const char*>(materials.pairs) + fieldOffset;
   return GatherW(reinterpret_cast<const double*>(field), index);
-}
-
-/// The scalar pass's ApplyToSphere, same expressions: force on i (sign +1) or j (sign -1).
-inline void ApplyToSphere(ParticleStore& s, std::int32_t i, double sign, const V3<double>& force,
-                          const V3<double>& torque) {
-  s.forceX[i] += sign * force.x;
-  s.forceY[i] += sign * force.y;
-  s.forceZ[i] += sign * force.z;
-  s.torqueX[i] += torque.x;
-  s.torqueY[i] += torque.y;
-  s.torqueZ[i] += torque.z;
 }
 
 template <bool kRolling, bool kRecord>
