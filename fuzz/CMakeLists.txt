@@ -26,6 +26,9 @@ function(dem_add_fuzzer name max_len)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(${name} PRIVATE ${ARGN})
   target_link_options(${name} PRIVATE -fsanitize=fuzzer)
+  # Coverage of the harness itself only slows the search (harness_coverage.ignorelist).
+  target_compile_options(${name} PRIVATE
+                         -fsanitize-coverage-ignorelist=${CMAKE_CURRENT_SOURCE_DIR}/harness_coverage.ignorelist)
   set(dict ${CMAKE_CURRENT_SOURCE_DIR}/${name}.dict)
   set(extra -max_len=${max_len})
   if(EXISTS ${dict})

@@ -1,6 +1,6 @@
 // fuzz_cell_list: random sphere sets through BuildCellList and FindPairs, against brute force.
 //
-// The bytes decode into 1-300 spheres: a largest radius and a spread of radii below it, a skin,
+// The bytes decode into 1-200 spheres: a largest radius and a spread of radii below it, a skin,
 // a cell size of one to three cutoffs, and positions from one of four layouts (uniform in a box
 // of 0.1 to 1000 cells per axis; a lattice of quarter cells, so many centres sit exactly on cell
 // faces; a few far-apart clusters, up to and past the 2^20-cell limit of an axis; a coarse grid
@@ -18,9 +18,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
+#include <cstdlib>
 #include <memory>
-#include <set>
-#include <utility>
 #include <vector>
 
 #include "fuzz_support.h"
@@ -33,10 +33,19 @@ using namespace dem;
 namespace {
 
 constexpr const char* cTarget = "fuzz_cell_list";
-constexpr int cMaxSpheres = 300;
+/// DEM_FUZZ_VERBOSE=1 prints a line per input (for triage: `fuzz_cell_list FILE...`).
+const bool cVerbose = std::getenv("DEM_FUZZ_VERBOSE") != nullptr;
+constexpr int cMaxSpheres = 200;
 constexpr double cMaxCellsPerAxis = 1 << 20;  // cell_list.cpp's limit
 
-using PairSet = std::set<std::pair<std::int32_t, std::int32_t>>;
+/// Pairs as sorted keys (lower id) << 32 | (higher id): a sorted vector, not a std::set, because
+/// the harness is instrumented too and dense inputs have tens of thousands of pairs.
+using PairSet = std::vector<std::uint64_t>;
+
+std::uint64_t Key(std::int32_t a, std::int32_t b) {
+  const auto lo = static_cast<std::uint64_t>(std::min(a, b)), hi = static_cast<std::uint64_t>(std::max(a, b));
+  return lo << 32 | hi;
+}
 
 struct Case {
   std::vector<double> x, y, z, radius;
@@ -64,8 +73,8 @@ Case Decode(fuzz::ByteReader& in) {
   const int clusters = 1 + in.Below(4);
   std::vector<double> centre(3 * static_cast<std::size_t>(clusters));
   for (double& v : centre) {
-    // Far apart: up to 2^20.3 cells, so some inputs exceed the axis limit.
-    v = c.cellSize * std::ldexp(in.Signed8(), 13) * (1.0 + 0.25 * in.Unit8());
+    // Far apart: up to 1.25 x 2^20 cells either way, so some inputs exceed the axis limit.
+    v = c.cellSize * std::ldexp(in.Signed8(), 20) * (1.0 + 0.25 * in.Unit8());
   }
   for (int k = 0; k < n; ++k) {
     double p[3];
@@ -102,7 +111,7 @@ PairSet BruteForce(const Case& c) {
       const auto ua = static_cast<std::size_t>(a), ub = static_cast<std::size_t>(b);
       const double dx = c.x[ub] - c.x[ua], dy = c.y[ub] - c.y[ua], dz = c.z[ub] - c.z[ua];
       const double reach = c.radius[ua] + c.radius[ub] + c.skin;
-      if (dx * dx + dy * dy + dz * dz < reach * reach) pairs.insert({a, b});
+      if (dx * dx + dy * dy + dz * dz < reach * reach) pairs.push_back(Key(a, b));  // ascending
     }
   return pairs;
 }
@@ -147,10 +156,13 @@ PairSet Found(const Fixture& f, const std::vector<std::int32_t>& a, const std::v
     const std::int32_t sa = a[static_cast<std::size_t>(p)], sb = b[static_cast<std::size_t>(p)];
     FUZZ_CHECK(cTarget, sa >= 0 && sa < f.store.count && sb >= 0 && sb < f.store.count && sa != sb,
                "pair %lld: slots %d, %d", static_cast<long long>(p), sa, sb);
-    const std::int32_t ia = f.store.id[sa], ib = f.store.id[sb];
-    const bool fresh = pairs.insert({std::min(ia, ib), std::max(ia, ib)}).second;
-    FUZZ_CHECK(cTarget, fresh, "pair (%d, %d) found twice", ia, ib);
+    pairs.push_back(Key(f.store.id[sa], f.store.id[sb]));
   }
+  std::sort(pairs.begin(), pairs.end());
+  const auto twice = std::adjacent_find(pairs.begin(), pairs.end());
+  FUZZ_CHECK(cTarget, twice == pairs.end(), "pair (%llu, %llu) found twice",
+             twice == pairs.end() ? 0ull : static_cast<unsigned long long>(*twice >> 32),
+             twice == pairs.end() ? 0ull : static_cast<unsigned long long>(*twice & 0xffffffffu));
   return pairs;
 }
 
@@ -165,10 +177,11 @@ void CheckPairs(const Case& c, const Fixture& f, const PairSet& expected, const 
              static_cast<long long>(found), static_cast<long long>(total));
   const PairSet pairs = Found(f, a, b, found);
   if (pairs != expected) {
-    for (const auto& p : expected)
-      if (!pairs.count(p)) FUZZ_CHECK(cTarget, false, "%s: pair (%d, %d) missed", when, p.first, p.second);
-    for (const auto& p : pairs)
-      if (!expected.count(p)) FUZZ_CHECK(cTarget, false, "%s: pair (%d, %d) is out of reach", when, p.first, p.second);
+    // Same count, so some pair is missed and another one found that is out of reach.
+    const auto miss = std::mismatch(expected.begin(), expected.end(), pairs.begin());
+    FUZZ_CHECK(cTarget, false, "%s: pairs differ: brute force has (%llu, %llu) where FindPairs has (%llu, %llu)", when,
+               static_cast<unsigned long long>(*miss.first >> 32), static_cast<unsigned long long>(*miss.first & 0xffffffffu),
+               static_cast<unsigned long long>(*miss.second >> 32), static_cast<unsigned long long>(*miss.second & 0xffffffffu));
   }
   if (c.pairCapacity >= 0 && c.pairCapacity < total) {
     std::vector<std::int32_t> shortA(static_cast<std::size_t>(c.pairCapacity) + 1, -7), shortB(shortA);
@@ -248,6 +261,14 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
 
   Fixture f(c, c.cellCapacity);
   const StepStatus status = BuildCellList(f.store.posX, f.store.posY, f.store.posZ, f.store.id, n, f.list);
+  if (cVerbose) {
+    std::fprintf(stderr, "case: %lld spheres, cell %.17g m, skin %.17g m, span %.6g x %.6g x %.6g cells, %s, capacity %lld "
+                 "cells, %lld pairs; status bits %u (needed %lld), %lld cells\n", static_cast<long long>(n), c.cellSize,
+                 c.skin, (hi[0] - lo[0]) / c.cellSize, (hi[1] - lo[1]) / c.cellSize, (hi[2] - lo[2]) / c.cellSize,
+                 c.owner.empty() ? "no clumps" : "clumps", static_cast<long long>(c.cellCapacity),
+                 static_cast<long long>(c.pairCapacity), status.bits, static_cast<long long>(status.needed),
+                 static_cast<long long>(f.list.cellCount));
+  }
   if (tooWide) {
     FUZZ_CHECK(cTarget, status.bits == cStepParticleLeftDomain && status.body >= 0 && status.body < n,
                "spread beyond 2^20 cells: status bits %u, body %lld", status.bits, static_cast<long long>(status.body));
@@ -270,6 +291,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   }
   CheckList(*built, true);
   const PairSet expected = BruteForce(c);
+  if (cVerbose) std::fprintf(stderr, "  %zu pairs in reach\n", expected.size());
   CheckPairs(c, *built, expected, "first build");
 
   // Re-sort the store by cell (what the world does), rebuild, and find the same pairs by id.

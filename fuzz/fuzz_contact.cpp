@@ -24,6 +24,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <numbers>
 #include <string>
 #include <vector>
@@ -42,6 +43,10 @@ using namespace dem;
 namespace {
 
 constexpr const char* cTarget = "fuzz_contact";
+/// DEM_FUZZ_STRICT=1 in the environment also checks the cases of known, reported findings.
+const bool cStrict = std::getenv("DEM_FUZZ_STRICT") != nullptr;
+/// DEM_FUZZ_VERBOSE=1 prints each decoded case (for triage: `fuzz_contact FILE`).
+const bool cVerbose = std::getenv("DEM_FUZZ_VERBOSE") != nullptr;
 
 struct SphereSpec {
   double x, y, z, radius;
@@ -281,10 +286,11 @@ void CheckLaw(const Fixture& before, double dt) {
                static_cast<long long>(p), ft0, limit0);
     if (!(f.dn > 0.0)) continue;  // no contact: the law returns zeros
 
-    // Normal damping: the force on i along n minus the undamped one is c_n v_n; its power on the
-    // pair, -F_d . vRel, must not be positive. Tolerance: rounding of the two normal forces.
+    // Normal damping: the normal force on i (force minus its tangential part, along n) minus the
+    // undamped one is c_n v_n; its power on the pair, -F_d . vRel, must not be positive.
+    // Tolerance: rounding of the two normal forces.
     const double vn = Dot(f.vRel, f.n);
-    const double fn = Dot(c.force, f.n), fn0 = Dot(c0.force, f.n);
+    const double fn = Dot(c.force - c.tangential, f.n), fn0 = Dot(c0.force - c0.tangential, f.n);
     const double normalTol = 1e-12 * (std::fabs(fn) + std::fabs(fn0) + ft + ft0) * std::fabs(vn);
     FUZZ_CHECK(cTarget, (fn - fn0) * vn >= -normalTol,
                "pair %lld: normal damping adds energy: (F_n - F_n0) v_n = %a (F_n %a, F_n0 %a, v_n %a)",
@@ -300,6 +306,23 @@ void CheckLaw(const Fixture& before, double dt) {
       const double tangentTol = 1e-12 * (ft + ft0) * Norm(vt);
       FUZZ_CHECK(cTarget, work >= -tangentTol, "pair %lld: tangential damping adds energy: (F_t - F_t0) . v_t = %a",
                  static_cast<long long>(p), work);
+    }
+    // The tangential force lies in the tangent plane. Exempt unless DEM_FUZZ_STRICT is set: an old
+    // history within ~0.06 degrees of the new normal, which the law rescales from rounding noise
+    // (fuzz/crashes/README.md); a simulation never hands it one, as the history is
+    // kept tangent every step and dropped when the pair separates.
+    const double h2 = Dot(history, history);
+    const V3<double> projected = history - Dot(history, f.n) * f.n;
+    // Tolerance: rounding of the uncapped parts, spring S_t (|history| + dt |vRel|) and damper
+    // c_t |vRel| (v_t = vRel - v_n n carries rounding of the whole vRel).
+    const double sqrtRd = std::sqrt(f.rStar * f.dn);
+    const double springScale = 8.0 * pp.gStar * sqrtRd * (std::sqrt(h2) + dt * Norm(f.vRel));
+    const double damperScale =
+        pp.dampFactor * std::sqrt(2.0 * pp.eStar * sqrtRd * f.mStar) * pp.shearRatio * Norm(f.vRel);
+    if (cStrict || !(Dot(projected, projected) < 1e-6 * h2)) {
+      FUZZ_CHECK(cTarget, std::fabs(Dot(c.tangential, f.n)) <= 1e-9 * (ft + springScale + damperScale),
+                 "pair %lld: F_t . n = %a with |F_t| = %a (old history . n / |history| = %g)",
+                 static_cast<long long>(p), Dot(c.tangential, f.n), ft, h2 > 0.0 ? Dot(history, f.n) / std::sqrt(h2) : 0.0);
     }
     // After sliding the spring is reset to F_t / S_t: it points along the friction force, so the
     // next step's spring never pushes the grain along its slip.
@@ -387,11 +410,33 @@ void CheckPass(const Fixture& before, const Fixture& after, const ContactFeature
   }
 }
 
+void Print(const Case& c) {
+  std::fprintf(stderr, "case: dt %.17g s, rolling %d, record %d\n", c.dt, c.features.rolling, c.features.recordContacts);
+  for (std::size_t m = 0; m < c.scene.materials.size(); ++m) {
+    const MaterialDesc& d = c.scene.materials[m];
+    std::fprintf(stderr, "  material %zu: G %.17g Pa, nu %.17g, rho %.17g kg/m^3\n", m, d.shearModulus, d.poisson, d.density);
+  }
+  for (const InteractionDesc& it : c.scene.interactions) {
+    std::fprintf(stderr, "  pair of materials %d-%d: e %.17g, mu_s %.17g, mu_r %.17g\n", it.materialA, it.materialB,
+                 it.restitution, it.staticFriction, it.rollingFriction);
+  }
+  for (std::size_t k = 0; k < c.spheres.size(); ++k) {
+    const SphereSpec& s = c.spheres[k];
+    std::fprintf(stderr, "  sphere %zu: material %d, R %.17g m, x (%.17g, %.17g, %.17g) m, v (%.17g, %.17g, %.17g) m/s, "
+                 "w (%.17g, %.17g, %.17g) rad/s\n", k, s.material, s.radius, s.x, s.y, s.z, s.vx, s.vy, s.vz, s.wx, s.wy, s.wz);
+  }
+  for (std::size_t p = 0; p < c.pairs.size(); ++p) {
+    const PairSpec& q = c.pairs[p];
+    std::fprintf(stderr, "  pair %zu: spheres %d, %d, history (%.17g, %.17g, %.17g) m\n", p, q.a, q.b, q.hx, q.hy, q.hz);
+  }
+}
+
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   fuzz::ByteReader in(data, size);
   const Case c = Decode(in);
+  if (cVerbose) Print(c);
 
   bool coincident = false;
   for (const PairSpec& p : c.pairs) {

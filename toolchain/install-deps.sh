@@ -4,7 +4,7 @@
 set -euo pipefail
 
 packages=(
-  build-essential cmake ninja-build g++ clang
+  build-essential cmake ninja-build g++ clang libclang-rt-14-dev
   libeigen3-dev catch2 libbenchmark-dev libcli11-dev libtomlplusplus-dev nlohmann-json3-dev
   libfmt-dev
 )

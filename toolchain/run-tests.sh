@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # The test command: installs dependencies, then configures, builds and tests the `asan` preset
-# (AddressSanitizer + UndefinedBehaviorSanitizer) and the `release` preset, release last so that
-# the final ctest summary is the release one. Exits non-zero if any step fails; a failure in the
-# asan stage is reported but the release stage still runs.
+# (AddressSanitizer + UndefinedBehaviorSanitizer), the `fuzz` preset (each libFuzzer target for
+# 20 s from its seed corpus, fuzz/README.md) and the `release` preset, release last so that the
+# final ctest summary is the release one. Exits non-zero if any step fails; a failure in an
+# earlier stage is reported but the later stages still run.
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 
@@ -32,6 +33,7 @@ run_preset() {
 }
 
 run_preset asan
+run_preset fuzz
 run_preset release
 
 if [ "${#failed[@]}" -ne 0 ]; then
