@@ -237,15 +237,15 @@ TEST_CASE("Ctrl-C stops a sweep: the cases are told, the files written, exit 130
     const int log = open((dir.path / "sweep.txt").c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     if (log >= 0) dup2(log, 1);
     execl(REPOSE_BINARY, REPOSE_BINARY, "sweep", "--d", "0", "--seeds", "1", "--jobs", "1", "--set",
-          "repose.scale=0.15", "--set", "repose.settle_time=0.1", "--set", "simulation.duration=100", "--out",
-          out.c_str(), static_cast<char*>(nullptr));
+          "repose.scale=0.15", "--set", "repose.settle_time=0.1", "--set", "simulation.duration=100", "--set",
+          "output.trace_interval=10", "--out", out.c_str(), static_cast<char*>(nullptr));
     _exit(127);
   }
-  // The case is running once its scene.toml is written; the SIGINT goes to the sweep alone (the
-  // case runs in its own process group), so the case hears of it only if the sweep forwards it.
+  // The case is stepping once its trace has the t = 0 rows. The SIGINT goes to the sweep alone
+  // (the case runs in its own process group), so the case hears of it only if the sweep forwards it.
   const fs::path caseDir = out / "cases" / "d0_s1";
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
-  while (!fs::exists(caseDir / "scene.toml") && std::chrono::steady_clock::now() < deadline) {
+  while (!fs::exists(caseDir / "trace.csv") && std::chrono::steady_clock::now() < deadline) {
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
   std::this_thread::sleep_for(std::chrono::milliseconds(300));
