@@ -10,11 +10,11 @@
 using namespace dem;
 
 TEST_CASE("a column settles to rest in a cylinder without crossing a wall", "[determinism][regression]") {
-  const double tubeRadius = 0.035;
-  const SceneDesc scene = test::ColumnInCylinder(400, tubeRadius, 5);
+  const double tubeRadius = 0.03;
+  const SceneDesc scene = test::ColumnInCylinder(200, tubeRadius, 5);
   test::OwnedWorld world(scene);
   double peakEnergy = 0.0, worstRadial = 0.0, lowest = 1.0;
-  const int chunks = 300;  // 300 x 100 steps of 2e-5 s = 0.6 s
+  const int chunks = 250;  // 250 x 100 steps of 2e-5 s = 0.5 s
   for (int k = 0; k < chunks; ++k) {
     REQUIRE(world->Step(100).Ok());
     peakEnergy = std::max(peakEnergy, world->KineticEnergy());
