@@ -1,5 +1,5 @@
 #pragma once
-/// Small scenes for the physics regression tests, an owner for a World's memory block, and the
+/// Small scenes for the physics regression tests and the
 /// step-by-step impact measurement the impact tests share. Only the public kernel API is used.
 
 #include <cmath>
@@ -12,6 +12,7 @@
 
 #include "dem/world.h"
 #include "support/hertz_theory.h"
+#include "support/scenes.h"  // OwnedWorld
 
 namespace dem::test {
 
@@ -21,45 +22,6 @@ namespace dem::test {
 inline Vec3 Sub(const Vec3& a, const Vec3& b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
 inline double Dot(const Vec3& a, const Vec3& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
 inline double Length(const Vec3& a) { return std::sqrt(Dot(a, a)); }
-
-// ---------------------------------------------------------------------------------------------
-// A World in a block from std::aligned_alloc, destroyed and freed with the owner.
-
-class OwnedWorld {
- public:
-  explicit OwnedWorld(const SceneDesc& scene) : OwnedWorld(scene, CapacityForScene(scene)) {}
-
-  OwnedWorld(const SceneDesc& scene, const Capacity& cap) {
-    const std::size_t required = World::RequiredBytes(scene, cap);
-    // aligned_alloc wants a size that is a multiple of the alignment.
-    const std::size_t bytes =
-        (required + World::cAlignment - 1) / World::cAlignment * World::cAlignment;
-    mBlock = std::aligned_alloc(World::cAlignment, bytes);
-    if (mBlock == nullptr) throw std::bad_alloc();
-    try {
-      mWorld = World::Create(scene, cap, mBlock, bytes);
-    } catch (...) {
-      std::free(mBlock);
-      throw;
-    }
-  }
-
-  ~OwnedWorld() {
-    mWorld->~World();
-    std::free(mBlock);
-  }
-
-  OwnedWorld(const OwnedWorld&) = delete;
-  OwnedWorld& operator=(const OwnedWorld&) = delete;
-
-  World& operator*() { return *mWorld; }
-  World* operator->() { return mWorld; }
-  const World& Get() const { return *mWorld; }
-
- private:
-  void* mBlock = nullptr;
-  World* mWorld = nullptr;
-};
 
 // ---------------------------------------------------------------------------------------------
 // Materials and contact laws.

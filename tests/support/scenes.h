@@ -18,7 +18,12 @@ class OwnedWorld {
   OwnedWorld(const SceneDesc& scene, const Capacity& cap) {
     const std::size_t bytes = World::RequiredBytes(scene, cap);
     mBlock = std::aligned_alloc(World::cAlignment, (bytes + World::cAlignment - 1) / World::cAlignment * World::cAlignment);
-    mWorld = World::Create(scene, cap, mBlock, bytes);
+    try {
+      mWorld = World::Create(scene, cap, mBlock, bytes);
+    } catch (...) {
+      std::free(mBlock);  // a constructor that throws runs no destructor
+      throw;
+    }
   }
   explicit OwnedWorld(const SceneDesc& scene) : OwnedWorld(scene, CapacityForScene(scene)) {}
   ~OwnedWorld() {
@@ -29,6 +34,7 @@ class OwnedWorld {
   OwnedWorld& operator=(const OwnedWorld&) = delete;
   World* operator->() const { return mWorld; }
   World& operator*() const { return *mWorld; }
+  const World& Get() const { return *mWorld; }
 
  private:
   void* mBlock = nullptr;
