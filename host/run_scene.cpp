@@ -21,6 +21,7 @@
 #include "repose_protocol.h"
 #include "result_json.h"
 #include "trace_writer.h"
+#include "vtk_snapshot.h"
 
 namespace repose {
 
@@ -145,6 +146,16 @@ RunReport RunScene(const SceneFile& file, const RunOptions& options) {
     writeTrace();  // t = 0
   }
 
+  // VTK snapshots at the first step at or after each requested time.
+  std::vector<std::int64_t> vtkSteps;
+  for (const double t : file.output.vtkTimes) vtkSteps.push_back(t == 0.0 ? 0 : StepsForDuration(t, report.dt));
+  std::size_t vtkNext = 0;
+  const auto writeDueSnapshots = [&] {
+    for (; vtkNext < vtkSteps.size() && world->StepCount() - firstStep >= vtkSteps[vtkNext]; ++vtkNext)
+      report.files.push_back(WriteVtkSnapshot(dir, static_cast<int>(vtkNext), *world));
+  };
+  writeDueSnapshots();
+
   InterruptGuard interrupt;
   ProgressLine progress(options.progress);
   std::int64_t chunk = 1;  // grows to about cChunkSeconds of work once the step rate is known
@@ -157,6 +168,7 @@ RunReport RunScene(const SceneFile& file, const RunOptions& options) {
     const std::int64_t done = world->StepCount() - firstStep;
     std::int64_t count = std::min(chunk, report.plannedSteps - done);
     if (schedule) count = std::min(count, schedule->Next() - done);
+    if (vtkNext < vtkSteps.size()) count = std::max<std::int64_t>(1, std::min(count, vtkSteps[vtkNext] - done));
 
     const Clock::time_point chunkStart = Clock::now();
     const dem::StepStatus status = world->Step(count);
@@ -167,6 +179,7 @@ RunReport RunScene(const SceneFile& file, const RunOptions& options) {
       report.failure = dem::Describe(status);
       break;
     }
+    writeDueSnapshots();
     if (schedule && world->StepCount() - firstStep == schedule->Next()) {
       writeTrace();
       schedule->Advance(schedule->Next());

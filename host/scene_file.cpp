@@ -74,6 +74,17 @@ void ReadOutput(const toml::table& table, OutputSettings& outOutput) {
   TableReader reader(table, "output");
   outOutput.traceInterval = reader.Number("trace_interval");
   if (outOutput.traceInterval) CheckPositive(reader.KeyPath("trace_interval"), *outOutput.traceInterval);
+  if (const toml::node* times = reader.Node("vtk_times")) {
+    const toml::array* array = times->as_array();
+    const std::string path = reader.KeyPath("vtk_times");
+    if (array == nullptr) Fail(path, "must be an array of times in s, e.g. [0.6, 2.5]");
+    outOutput.vtkTimes = detail::NumberArray(*times, path, array->size());
+    for (std::size_t k = 0; k < outOutput.vtkTimes.size(); ++k) {
+      const double t = outOutput.vtkTimes[k];
+      if (t < 0.0 || (k > 0 && t <= outOutput.vtkTimes[k - 1]))
+        Fail(path, "must be ascending times >= 0, got " + FormatNumber(t) + " at [" + std::to_string(k) + "]");
+    }
+  }
   reader.RejectUnknown();
 }
 

@@ -288,3 +288,20 @@ TEST_CASE("Ctrl-C stops a run, keeps what it had and exits 130", "[host]") {
   CHECK(result["simulated_s"].get<double>() < 1.0e4);
   CHECK(LineCount(ReadText(fs::path(out) / "trace.csv")) >= 2);
 }
+
+TEST_CASE("VTK snapshots are written at the times asked for", "[host]") {
+  TempDir dir("vtk");
+  WriteText(dir.path / "drop.toml", cDropScene);
+  const Outcome outcome = RunRepose("run " + Quote(dir.path / "drop.toml") + " --set \"output.vtk_times=[0.0, 0.005]\" --out " +
+                                        Quote(dir.path / "out"),
+                                    dir.path);
+  REQUIRE(outcome.exitCode == 0);
+  for (const char* name : {"particles_0000.vtk", "particles_0001.vtk"}) {
+    std::ifstream in(dir.path / "out" / name);
+    REQUIRE(in.good());
+    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    CHECK(text.rfind("# vtk DataFile Version 3.0\n", 0) == 0);
+    CHECK(text.find("POINTS 1 double") != std::string::npos);
+    CHECK(text.find("SCALARS radius double 1") != std::string::npos);
+  }
+}
