@@ -6,6 +6,7 @@
 // unit normals, axes and orientations. A returned scene's effectiveToml must parse again to the
 // same scene (it is written to DIR/scene.toml to reproduce the run). Any other exception, an
 // abort, or a sanitizer report is a bug.
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -32,29 +33,34 @@ const bool cVerbose = std::getenv("DEM_FUZZ_VERBOSE") != nullptr;
 /// that the default run lets pass so that CI stays meaningful until they are fixed.
 const bool cStrict = std::getenv("DEM_FUZZ_STRICT") != nullptr;
 
-bool HasLineBreak(std::string_view text) { return text.find_first_of("\n\r") != std::string_view::npos; }
+/// NUL, line breaks and the other C0 controls.
+bool HasControl(std::string_view text) {
+  return std::any_of(text.begin(), text.end(), [](char c) { return static_cast<unsigned char>(c) < 0x20; });
+}
 
-/// Whether some key or string of the TOML document holds a line break.
-bool HasLineBreak(const toml::node& node) {
+/// Whether some key or string of the TOML document holds a control character.
+bool HasControl(const toml::node& node) {
   if (const toml::table* table = node.as_table()) {
     for (const auto& [key, value] : *table) {
-      if (HasLineBreak(key.str()) || HasLineBreak(value)) return true;
+      if (HasControl(key.str()) || HasControl(value)) return true;
     }
   } else if (const toml::array* array = node.as_array()) {
     for (const toml::node& element : *array) {
-      if (HasLineBreak(element)) return true;
+      if (HasControl(element)) return true;
     }
   } else if (const auto* string = node.as_string()) {
-    return HasLineBreak(string->get());
+    return HasControl(string->get());
   }
   return false;
 }
 
-/// Known finding 1: names and strings from the file are quoted raw in messages, so a key or
-/// string with a line break in it breaks the message across lines.
-bool KnownMultiLineMessage(std::string_view text) {
+/// Known finding 1: names and strings from the file are copied raw into messages, so a key or
+/// string with a line break breaks the message across lines, and one with a NUL cuts what() short
+/// (to nothing, for a top-level key).
+bool KnownRawControlInMessage(std::string_view text) {
+  if (cStrict) return false;
   try {
-    return HasLineBreak(toml::parse(text, std::string_view("fuzz.toml")));
+    return HasControl(toml::parse(text, std::string_view("fuzz.toml")));
   } catch (const toml::parse_error&) {
     return false;
   }
@@ -68,10 +74,11 @@ bool KnownZeroedDirection(const dem::Quat& q) {
 }
 
 void CheckMessage(const char* kind, const char* message, std::string_view text) {
-  const std::size_t length = std::strlen(message);
-  FUZZ_CHECK(cTarget, length > 0, "%s with an empty message", kind);
-  if (std::strpbrk(message, "\n\r") == nullptr || (!cStrict && KnownMultiLineMessage(text))) return;
-  FUZZ_CHECK(cTarget, false, "%s message is not one line: \"%s\"", kind, message);
+  const bool empty = std::strlen(message) == 0;
+  const bool oneLine = std::strpbrk(message, "\n\r") == nullptr;
+  if ((!empty && oneLine) || KnownRawControlInMessage(text)) return;
+  FUZZ_CHECK(cTarget, !empty, "%s with an empty message", kind);
+  FUZZ_CHECK(cTarget, oneLine, "%s message is not one line: \"%s\"", kind, message);
 }
 
 bool Finite(const dem::Vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
