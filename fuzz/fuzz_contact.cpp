@@ -307,19 +307,16 @@ void CheckLaw(const Fixture& before, double dt) {
       FUZZ_CHECK(cTarget, work >= -tangentTol, "pair %lld: tangential damping adds energy: (F_t - F_t0) . v_t = %a",
                  static_cast<long long>(p), work);
     }
-    // The tangential force lies in the tangent plane. Exempt unless DEM_FUZZ_STRICT is set: an old
-    // history within ~0.06 degrees of the new normal, which the law rescales from rounding noise
-    // (fuzz/crashes/README.md); a simulation never hands it one, as the history is
-    // kept tangent every step and dropped when the pair separates.
+    // The tangential force lies in the tangent plane (the law drops a history that has turned onto
+    // the normal instead of rescaling its rounding noise: fuzz/crashes/README.md, now fixed).
     const double h2 = Dot(history, history);
-    const V3<double> projected = history - Dot(history, f.n) * f.n;
     // Tolerance: rounding of the uncapped parts, spring S_t (|history| + dt |vRel|) and damper
     // c_t |vRel| (v_t = vRel - v_n n carries rounding of the whole vRel).
     const double sqrtRd = std::sqrt(f.rStar * f.dn);
     const double springScale = 8.0 * pp.gStar * sqrtRd * (std::sqrt(h2) + dt * Norm(f.vRel));
     const double damperScale =
         pp.dampFactor * std::sqrt(2.0 * pp.eStar * sqrtRd * f.mStar) * pp.shearRatio * Norm(f.vRel);
-    if (cStrict || !(Dot(projected, projected) < 1e-6 * h2)) {
+    {
       FUZZ_CHECK(cTarget, std::fabs(Dot(c.tangential, f.n)) <= 1e-9 * (ft + springScale + damperScale),
                  "pair %lld: F_t . n = %a with |F_t| = %a (old history . n / |history| = %g)",
                  static_cast<long long>(p), Dot(c.tangential, f.n), ft, h2 > 0.0 ? Dot(history, f.n) / std::sqrt(h2) : 0.0);

@@ -90,6 +90,11 @@ PileMeasure MeasurePile(const dem::World& world, const ReposeSettings& settings)
   out.z0 = a.z0;
   out.footprintRadius = a.footprintRadius;
   if (a.fitRings >= 3) out.alphaFitDeg = a.alphaFitDeg;
+  // A gap of 1e9 radii links every grain: no exclusion at all.
+  for (const double gap : {0.02, 0.05, 0.2, 0.5, 1.0e9}) {
+    const PileAngles v = MeasurePileAngles(spheres, world.BodyCount(), gap);
+    out.byGap.push_back({gap, v.alphaDeg, v.excludedGrains});
+  }
   return out;
 }
 

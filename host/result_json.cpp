@@ -69,6 +69,10 @@ std::string ResultJsonText(const RunReport& report, const SceneFile& file) {
   result["pile_center_z_m"] = OrNull(pile.z0);
   result["pile_radius_m"] = OrNull(pile.footprintRadius);
   result["alpha_fit_deg"] = OrNull(pile.alphaFitDeg);
+  json byGap = json::array();
+  for (const PileMeasure::GapVariant& v : pile.byGap)
+    byGap.push_back({{"pile_gap_ratio", v.gapRatio}, {"alpha_deg", v.alphaDeg}, {"excluded_grains", v.excludedGrains}});
+  result["alpha_by_gap"] = pile.byGap.empty() ? json(nullptr) : byGap;
   result["grains"] = report.grains;
   result["spheres"] = report.spheres;
   result["walls"] = report.walls;

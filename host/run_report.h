@@ -29,6 +29,14 @@ struct PileMeasure {
   std::optional<double> z0;
   std::optional<double> footprintRadius;        ///< radius of the circle around the footprint (unit: m)
   std::optional<double> alphaFitDeg;            ///< robust angle: fitted surface line (unit: deg)
+  /// The same angle under other stray rules: (pile_gap_ratio, alpha_deg, excluded grains), the
+  /// last with no exclusion at all; shows how much the rule decides (docs/repose-test.md).
+  struct GapVariant {
+    double gapRatio;
+    double alphaDeg;
+    std::int64_t excludedGrains;
+  };
+  std::vector<GapVariant> byGap;
 };
 
 struct RunReport {

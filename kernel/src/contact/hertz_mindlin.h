@@ -55,7 +55,10 @@ inline ContactForce<T> HertzMindlin(const V3<T>& n, const T& dn, const V3<T>& vR
   const T oldLength2 = Dot(history, history);
   const V3<T> projected = history - Dot(history, n) * n;
   const T projectedLength2 = Dot(projected, projected);
-  const T rescale = Select(projectedLength2 > zero, Sqrt(oldLength2 / Max(projectedLength2, T(1e-300))), T(1.0));
+  // A history that has turned (nearly) onto the normal leaves only rounding noise in the plane;
+  // scaled back up that noise would be a large spring pointing anywhere, so it is dropped.
+  const T rescale = Select(projectedLength2 > T(1e-12) * oldLength2,
+                           Sqrt(oldLength2 / Max(projectedLength2, T(1e-300))), T(0.0));
   V3<T> displacement = rescale * projected + dt * vt;
 
   // 2 sqrt(5/6) |beta| sqrt(S_t m*), with sqrt(S_t m*) = sqrt(S_n m*) sqrt(4 G*/E*).
