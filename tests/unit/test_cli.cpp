@@ -18,11 +18,14 @@
 
 #include <nlohmann/json.hpp>
 
+#include "support/run_repose.h"
+
 #include "scene_file.h"
 
 namespace {
 
 namespace fs = std::filesystem;
+using namespace repose::test;
 
 /// One sphere dropped onto a plane, 0.01 s: about 500 steps.
 const char* const cDropScene = R"(
@@ -65,63 +68,6 @@ normal = [0.0, 1.0, 0.0]
 [output]
 trace_interval = 0.001
 )";
-
-/// A fresh directory for one test, removed when the test ends.
-struct TempDir {
-  fs::path path;
-  explicit TempDir(const std::string& name) {
-    path = fs::temp_directory_path() / ("repose_test_cli_" + std::to_string(getpid()) + "_" + name);
-    fs::remove_all(path);
-    fs::create_directories(path);
-  }
-  ~TempDir() {
-    std::error_code ignored;
-    fs::remove_all(path, ignored);
-  }
-};
-
-std::string ReadText(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
-void WriteText(const fs::path& path, const std::string& text) { std::ofstream(path, std::ios::binary) << text; }
-
-/// The path in single quotes for the shell. Built by appending: GCC 12 warns falsely (-Wrestrict)
-/// about "literal" + std::string temporaries.
-std::string Quote(const fs::path& path) {
-  std::string quoted(1, '\'');
-  quoted += path.string();
-  quoted += '\'';
-  return quoted;
-}
-
-struct Outcome {
-  int exitCode = -1;
-  std::string out;
-  std::string err;
-};
-
-/// Runs `repose <args>` through the shell with stdout and stderr captured in `dir`.
-Outcome RunRepose(const std::string& args, const fs::path& dir) {
-  const fs::path out = dir / "stdout.txt";
-  const fs::path err = dir / "stderr.txt";
-  const std::string command = Quote(REPOSE_BINARY) + " " + args + " >" + Quote(out) + " 2>" + Quote(err);
-  const int status = std::system(command.c_str());
-  Outcome outcome;
-  outcome.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  outcome.out = ReadText(out);
-  outcome.err = ReadText(err);
-  return outcome;
-}
-
-std::size_t LineCount(const std::string& text) {
-  std::size_t lines = 0;
-  for (const char c : text) lines += c == '\n' ? 1 : 0;
-  return lines;
-}
 
 }  // namespace
 

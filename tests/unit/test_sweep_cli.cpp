@@ -21,6 +21,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "support/run_repose.h"
+
 #include "input_error.h"
 #include "sweep.h"
 #include "sweep_table.h"
@@ -28,59 +30,7 @@
 namespace {
 
 namespace fs = std::filesystem;
-
-/// A fresh directory for one test, removed when the test ends.
-struct TempDir {
-  fs::path path;
-  explicit TempDir(const std::string& name) {
-    path = fs::temp_directory_path() / ("repose_test_sweep_" + std::to_string(getpid()) + "_" + name);
-    fs::remove_all(path);
-    fs::create_directories(path);
-  }
-  ~TempDir() {
-    std::error_code ignored;
-    fs::remove_all(path, ignored);
-  }
-};
-
-std::string ReadText(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
-/// The path in single quotes for the shell, built by appending (GCC 12's false -Wrestrict).
-std::string Quote(const fs::path& path) {
-  std::string quoted(1, '\'');
-  quoted += path.string();
-  quoted += '\'';
-  return quoted;
-}
-
-struct Outcome {
-  int exitCode = -1;
-  std::string out;
-  std::string err;
-};
-
-Outcome RunRepose(const std::string& args, const fs::path& dir) {
-  const fs::path out = dir / "stdout.txt";
-  const fs::path err = dir / "stderr.txt";
-  const std::string command = Quote(REPOSE_BINARY) + " " + args + " >" + Quote(out) + " 2>" + Quote(err);
-  const int status = std::system(command.c_str());
-  Outcome outcome;
-  outcome.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  outcome.out = ReadText(out);
-  outcome.err = ReadText(err);
-  return outcome;
-}
-
-std::size_t LineCount(const std::string& text) {
-  std::size_t lines = 0;
-  for (const char c : text) lines += c == '\n' ? 1 : 0;
-  return lines;
-}
+using namespace repose::test;
 
 /// The reduced case settings. At scale 0.15 the 0.75 m tube is too short for the random fill of
 /// 7.6 mm grains (it stalls a grain or two short), so the tube is made taller; the mass stays.
