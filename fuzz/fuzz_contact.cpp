@@ -43,8 +43,6 @@ using namespace dem;
 namespace {
 
 constexpr const char* cTarget = "fuzz_contact";
-/// DEM_FUZZ_STRICT=1 in the environment also checks the cases of known, reported findings.
-const bool cStrict = std::getenv("DEM_FUZZ_STRICT") != nullptr;
 /// DEM_FUZZ_VERBOSE=1 prints each decoded case (for triage: `fuzz_contact FILE`).
 const bool cVerbose = std::getenv("DEM_FUZZ_VERBOSE") != nullptr;
 

@@ -29,54 +29,12 @@ namespace {
 constexpr const char* cTarget = "fuzz_scene";
 /// DEM_FUZZ_VERBOSE=1 prints each input's outcome (for triage: `fuzz_scene FILE...`).
 const bool cVerbose = std::getenv("DEM_FUZZ_VERBOSE") != nullptr;
-/// DEM_FUZZ_STRICT=1 also fails on the known, reported findings (fuzz/crashes/README.md)
-/// that the default run lets pass so that CI stays meaningful until they are fixed.
-const bool cStrict = std::getenv("DEM_FUZZ_STRICT") != nullptr;
 
-/// NUL, line breaks and the other C0 controls.
-bool HasControl(std::string_view text) {
-  return std::any_of(text.begin(), text.end(), [](char c) { return static_cast<unsigned char>(c) < 0x20; });
-}
-
-/// Whether some key or string of the TOML document holds a control character.
-bool HasControl(const toml::node& node) {
-  if (const toml::table* table = node.as_table()) {
-    for (const auto& [key, value] : *table) {
-      if (HasControl(key.str()) || HasControl(value)) return true;
-    }
-  } else if (const toml::array* array = node.as_array()) {
-    for (const toml::node& element : *array) {
-      if (HasControl(element)) return true;
-    }
-  } else if (const auto* string = node.as_string()) {
-    return HasControl(string->get());
-  }
-  return false;
-}
-
-/// Known finding 1: names and strings from the file are copied raw into messages, so a key or
-/// string with a line break breaks the message across lines, and one with a NUL cuts what() short
-/// (to nothing, for a top-level key).
-bool KnownRawControlInMessage(std::string_view text) {
-  if (cStrict) return false;
-  try {
-    return HasControl(toml::parse(text, std::string_view("fuzz.toml")));
-  } catch (const toml::parse_error&) {
-    return false;
-  }
-}
-
-/// Known finding 2: a direction or quaternion with huge components overflows its length to
-/// infinity and is accepted normalised to exactly zero (World::Create then rejects it).
-bool KnownZeroedDirection(const dem::Vec3& v) { return !cStrict && v.x == 0.0 && v.y == 0.0 && v.z == 0.0; }
-bool KnownZeroedDirection(const dem::Quat& q) {
-  return !cStrict && q.w == 0.0 && q.x == 0.0 && q.y == 0.0 && q.z == 0.0;
-}
-
-void CheckMessage(const char* kind, const char* message, std::string_view text) {
+/// A message must be one non-empty line (file text in it is escaped: fuzz/crashes/README.md).
+void CheckMessage(const char* kind, const char* message) {
   const bool empty = std::strlen(message) == 0;
   const bool oneLine = std::strpbrk(message, "\n\r") == nullptr;
-  if ((!empty && oneLine) || KnownRawControlInMessage(text)) return;
+  if ((!empty && oneLine)) return;
   FUZZ_CHECK(cTarget, !empty, "%s with an empty message", kind);
   FUZZ_CHECK(cTarget, oneLine, "%s message is not one line: \"%s\"", kind, message);
 }
@@ -120,7 +78,7 @@ void CheckSane(const repose::SceneFile& file) {
     }
     FUZZ_CHECK(cTarget, Finite(body.position) && Finite(body.velocity) && Finite(body.angularVelocity),
                "bodies[%zu]: state not finite", b);
-    FUZZ_CHECK(cTarget, Unit(body.orientation) || KnownZeroedDirection(body.orientation), "bodies[%zu]: orientation [%g, %g, %g, %g] is not a unit quaternion", b,
+    FUZZ_CHECK(cTarget, Unit(body.orientation), "bodies[%zu]: orientation [%g, %g, %g, %g] is not a unit quaternion", b,
                body.orientation.w, body.orientation.x, body.orientation.y, body.orientation.z);
   }
   for (std::size_t w = 0; w < s.walls.size(); ++w) {
@@ -130,10 +88,10 @@ void CheckSane(const repose::SceneFile& file) {
                             NonNegative(wall.motion.start),
                "walls[%zu]: point, base or motion not finite", w);
     if (wall.type == dem::EWallType::Plane) {
-      FUZZ_CHECK(cTarget, Unit(wall.normal) || KnownZeroedDirection(wall.normal), "walls[%zu]: plane normal [%g, %g, %g] is not a unit vector", w,
+      FUZZ_CHECK(cTarget, Unit(wall.normal), "walls[%zu]: plane normal [%g, %g, %g] is not a unit vector", w,
                  wall.normal.x, wall.normal.y, wall.normal.z);
     } else {
-      FUZZ_CHECK(cTarget, (Unit(wall.axis) || KnownZeroedDirection(wall.axis)) && Positive(wall.radius) && Positive(wall.height),
+      FUZZ_CHECK(cTarget, Unit(wall.axis) && Positive(wall.radius) && Positive(wall.height),
                  "walls[%zu]: cylinder axis [%g, %g, %g], radius %g, height %g", w, wall.axis.x, wall.axis.y,
                  wall.axis.z, wall.radius, wall.height);
     }
@@ -242,11 +200,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     file = repose::ParseSceneText(text, "fuzz.toml", {});
   } catch (const repose::InputError& error) {
     if (cVerbose) std::fprintf(stderr, "fuzz_scene: InputError: %s\n", error.what());
-    CheckMessage("InputError", error.what(), text);
+    CheckMessage("InputError", error.what());
     return 0;
   } catch (const dem::SceneError& error) {
     if (cVerbose) std::fprintf(stderr, "fuzz_scene: SceneError: %s\n", error.what());
-    CheckMessage("SceneError", error.what(), text);
+    CheckMessage("SceneError", error.what());
     return 0;
   } catch (const std::exception& error) {
     std::fprintf(stderr, "fuzz_scene: unexpected exception %s: %s\n", typeid(error).name(), error.what());

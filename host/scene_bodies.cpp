@@ -14,8 +14,10 @@ namespace {
 constexpr double cMinDirectionLength = 1.0e-12;
 
 dem::Vec3 UnitVector(TableReader& reader, std::string_view key, dem::Vec3 v) {
-  const double length = std::sqrt(v.x * v.x + v.y * v.y + v.z * v.z);
-  if (!(length > cMinDirectionLength)) Fail(reader.KeyPath(key), "must be non-zero, got " + DescribeValue(*reader.Node(key)));
+  const double components[3] = {v.x, v.y, v.z};
+  const double length = SafeLength(components, 3);
+  if (!(length > cMinDirectionLength))
+    Fail(reader.KeyPath(key), "must be non-zero (length > 1e-12), got " + DescribeValue(*reader.Node(key)));
   return {v.x / length, v.y / length, v.z / length};
 }
 
@@ -57,9 +59,10 @@ dem::BodyDesc ReadBody(const toml::table& table, const std::string& path, const 
   body.velocity = reader.Vector("velocity").value_or(dem::Vec3{});
   body.angularVelocity = reader.Vector("angular_velocity").value_or(dem::Vec3{});
   if (const std::optional<dem::Quat> q = reader.Quaternion("orientation")) {
-    const double length = std::sqrt(q->w * q->w + q->x * q->x + q->y * q->y + q->z * q->z);
+    const double components[4] = {q->w, q->x, q->y, q->z};
+    const double length = SafeLength(components, 4);
     if (!(length > cMinDirectionLength)) {
-      Fail(reader.KeyPath("orientation"), "must be a non-zero quaternion [w, x, y, z], got " +
+      Fail(reader.KeyPath("orientation"), "must be a non-zero quaternion [w, x, y, z] (length > 1e-12), got " +
                                               DescribeValue(*reader.Node("orientation")));
     }
     body.orientation = {q->w / length, q->x / length, q->y / length, q->z / length};

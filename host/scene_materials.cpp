@@ -14,7 +14,7 @@ namespace {
 // Built by appending: GCC 12 warns falsely (-Wrestrict) about "literal" + std::string temporaries.
 std::string Quoted(std::string_view name) {
   std::string quoted(1, '"');
-  quoted += name;
+  quoted += EscapeControl(name);
   quoted += '"';
   return quoted;
 }

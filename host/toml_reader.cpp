@@ -35,11 +35,7 @@ std::string QuoteString(std::string_view text) {
   std::string quoted = "\"";
   for (const char c : text) {
     if (c == '"' || c == '\\') quoted += '\\';
-    if (c == '\n') {
-      quoted += "\\n";
-      continue;
-    }
-    quoted += c;
+    quoted += EscapeControl(std::string_view(&c, 1));
   }
   return quoted + "\"";
 }
@@ -76,11 +72,40 @@ std::string DescribeValue(const toml::node& node) {
   return other.str();
 }
 
+std::string EscapeControl(std::string_view text) {
+  std::string out;
+  for (const char c : text) {
+    const auto byte = static_cast<unsigned char>(c);
+    if (c == '\n') out += "\\n";
+    else if (c == '\r') out += "\\r";
+    else if (c == '\t') out += "\\t";
+    else if (byte < 0x20 || byte == 0x7f) {
+      const char* hex = "0123456789abcdef";
+      out += "\\x";
+      out += hex[byte >> 4];
+      out += hex[byte & 0xf];
+    } else {
+      out += c;
+    }
+  }
+  return out;
+}
+
+double SafeLength(const double* components, int count) {
+  double largest = 0.0;
+  for (int k = 0; k < count; ++k) largest = std::max(largest, std::fabs(components[k]));
+  if (largest == 0.0) return 0.0;
+  double sum = 0.0;
+  for (int k = 0; k < count; ++k) sum += (components[k] / largest) * (components[k] / largest);
+  return largest * std::sqrt(sum);
+}
+
 std::string JoinPath(std::string_view base, std::string_view key) {
-  if (base.empty()) return std::string(key);
+  const std::string safeKey = EscapeControl(key);
+  if (base.empty()) return safeKey;
   std::string path(base);
   path += '.';
-  path += key;
+  path += safeKey;
   return path;
 }
 

@@ -26,6 +26,14 @@ std::string DescribeValue(const toml::node& node);
 /// "<base>.<key>", or just "<key>" at the top level.
 std::string JoinPath(std::string_view base, std::string_view key);
 
+/// Text from the file made safe for a one-line message: control characters (and NUL) as \n, \r,
+/// \t or \xNN, so a key or name can neither split nor cut the line.
+std::string EscapeControl(std::string_view text);
+
+/// Length of a vector of `count` finite components without overflow or underflow (the largest
+/// component is factored out first).
+double SafeLength(const double* components, int count);
+
 /// "<base>[index]".
 std::string IndexPath(std::string_view base, std::size_t index);
 
