@@ -1,5 +1,7 @@
 #include "summary.h"
 
+#include <string>
+
 #include "dem/world.h"
 #include "version.h"
 
@@ -36,9 +38,10 @@ void PrintSummary(std::FILE* out, const RunReport& report, const SceneFile& file
                  *report.pile.alphaDeg, report.pile.alphaXDeg.value_or(0.0), report.pile.alphaZDeg.value_or(0.0),
                  report.pile.pileHeight.value_or(0.0), static_cast<long long>(report.pile.excludedGrains.value_or(0)),
                  Plural(report.pile.excludedGrains.value_or(0)));
-    std::fprintf(out, "        fitted surface line %.3f deg; footprint radius %.4g m about (%.4g, %.4g)\n",
-                 report.pile.alphaFitDeg.value_or(0.0), report.pile.footprintRadius.value_or(0.0),
-                 report.pile.x0.value_or(0.0), report.pile.z0.value_or(0.0));
+    char fit[64] = "n/a (pile too small for a profile)";
+    if (report.pile.alphaFitDeg) std::snprintf(fit, sizeof fit, "%.3f deg", *report.pile.alphaFitDeg);
+    std::fprintf(out, "        fitted surface line %s; footprint radius %.4g m about (%.4g, %.4g)\n", fit,
+                 report.pile.footprintRadius.value_or(0.0), report.pile.x0.value_or(0.0), report.pile.z0.value_or(0.0));
   }
   std::string files;
   for (const std::string& name : report.files) files += (files.empty() ? "" : ", ") + outDir + "/" + name;
