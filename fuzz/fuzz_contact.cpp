@@ -11,7 +11,8 @@
 //  - ComputePairForcesWide (or, for a float case, ComputePairForcesFloatWide), ComputePairForces
 //    (the dispatching entry) and the scalar reference ComputePairForcesScalar give the same bits
 //    (DEM_DETERMINISTIC builds), over two passes, with either rolling lever (feature bit 8: the
-//    body lever, over offsets from a centre of mass that the sphere's index picks);
+//    body lever, over offsets from a centre of mass that the sphere's index picks) and with the
+//    alike-sphere passes (feature bit 16: every sphere given sphere 0's radius and material);
 //  - every output is finite;
 //  - the store's forces sum to zero (Newton's third law) and so does the angular momentum balance
 //    sum of x_i x F_i + tau_i (each pair's force acts at one contact point);
@@ -146,6 +147,10 @@ Case Decode(fuzz::ByteReader& in) {
   c.features.floatPairs = (features & 4u) != 0;
   // The body lever exists for double rolling scenes only (the scene check refuses the rest).
   c.features.bodyLever = (features & 8u) != 0 && c.features.rolling && !c.features.floatPairs;
+  // Alike spheres: sphere 0's radius and material for all (their overlaps change with it).
+  c.features.alikeSpheres = (features & 16u) != 0;
+  if (c.features.alikeSpheres)
+    for (SphereSpec& s : c.spheres) s.radius = c.spheres[0].radius, s.material = c.spheres[0].material;
   return c;
 }
 
@@ -434,8 +439,9 @@ void CheckPass(const Fixture& before, const Fixture& after, const ContactFeature
 }
 
 void Print(const Case& c) {
-  std::fprintf(stderr, "case: dt %.17g s, rolling %d, record %d, float %d, body lever %d\n", c.dt,
-               c.features.rolling, c.features.recordContacts, c.features.floatPairs, c.features.bodyLever);
+  std::fprintf(stderr, "case: dt %.17g s, rolling %d, record %d, float %d, body lever %d, alike %d\n", c.dt,
+               c.features.rolling, c.features.recordContacts, c.features.floatPairs, c.features.bodyLever,
+               c.features.alikeSpheres);
   for (std::size_t m = 0; m < c.scene.materials.size(); ++m) {
     const MaterialDesc& d = c.scene.materials[m];
     std::fprintf(stderr, "  material %zu: G %.17g Pa, nu %.17g, rho %.17g kg/m^3\n", m, d.shearModulus, d.poisson, d.density);

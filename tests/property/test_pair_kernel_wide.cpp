@@ -1,6 +1,6 @@
 // The wide pair pass (PairPassWide over this build's DoubleW) gives the scalar reference pass's
 // bits: forces, torques, rollSum, history and the recorded contact diagnostics, over 10^5
-// random pairs near contact, for every feature set (both rolling levers), over two passes (the second one starts from
+// random pairs near contact, for every feature set (both rolling levers, alike spheres or not), over two passes (the second one starts from
 // the history the first one wrote), and for every tail length. The lane operations themselves
 // are checked against lane_math.h on special values (signed zeros, NaN, infinities, denormals).
 //
@@ -55,8 +55,9 @@ struct PairSpec {
 /// Builds a reproducible scene: a jittered lattice of `lattice`^3 spheres with all 26-neighbour
 /// pairs (spheres shared by many pairs, overlaps from deep to none), plus `isolated` pairs of
 /// their own with controlled overlaps around zero (small, tiny, exactly zero, negative, deep).
-/// Pairs are shuffled and randomly oriented; every pair gets random history.
-void Build(std::uint64_t seed, int lattice, std::int64_t isolated, Fixture& f) {
+/// Pairs are shuffled and randomly oriented; every pair gets random history. `alike` gives every
+/// sphere one radius and material (SpheresAlike), the scenes the alike-sphere passes serve.
+void Build(std::uint64_t seed, int lattice, std::int64_t isolated, bool alike, Fixture& f) {
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> unit(-1.0, 1.0), u01(0.0, 1.0);
   const SceneDesc scene = ThreeMaterials();
@@ -92,7 +93,13 @@ void Build(std::uint64_t seed, int lattice, std::int64_t isolated, Fixture& f) {
   layout(arena);
 
   ParticleStore& s = f.store;
-  auto radius = [&] { return 1.0e-3 + 4.0e-3 * u01(rng); };
+  // One whose sum has a double just below its square with the sum as its square root, so the
+  // rounding case below exists (3 mm has none).
+  const double alikeRadius = 2.7e-3;
+  auto radius = [&] {
+    const double r = 1.0e-3 + 4.0e-3 * u01(rng);
+    return alike ? alikeRadius : r;
+  };
   // Velocities and spins; some exactly zero, some negative zero.
   auto speed = [&](double scale) {
     const double r = u01(rng);
@@ -104,6 +111,7 @@ void Build(std::uint64_t seed, int lattice, std::int64_t isolated, Fixture& f) {
     s.posX[i] = x, s.posY[i] = y, s.posZ[i] = z;
     s.radius[i] = r;
     s.material[i] = std::uniform_int_distribution<std::int32_t>(0, 2)(rng);
+    if (alike) s.material[i] = 1;
     const double density = scene.materials[static_cast<std::size_t>(s.material[i])].density;
     s.mass[i] = density * 4.0 / 3.0 * 3.14159265358979 * r * r * r;
     s.invMass[i] = 1.0 / s.mass[i];
@@ -138,8 +146,9 @@ void Build(std::uint64_t seed, int lattice, std::int64_t isolated, Fixture& f) {
       // Axis-aligned on a dyadic grid, so the arithmetic is exact: overlap exactly zero (out of
       // range: dist2 == sumR^2), or one grid unit either side.
       const double unitLength = std::ldexp(1.0, -20);
-      const double ri = unitLength * std::uniform_int_distribution<int>(1049, 5243)(rng);
-      const double rj = unitLength * std::uniform_int_distribution<int>(1049, 5243)(rng);
+      double ri = unitLength * std::uniform_int_distribution<int>(1049, 5243)(rng);
+      double rj = unitLength * std::uniform_int_distribution<int>(1049, 5243)(rng);
+      if (alike) ri = rj = alikeRadius;
       const double x0 = unitLength * std::uniform_int_distribution<int>(0, 1 << 20)(rng);
       const int offset = std::uniform_int_distribution<int>(-1, 1)(rng);
       setSphere(i, x0, 0.5, -0.25, ri);
@@ -183,6 +192,7 @@ void Build(std::uint64_t seed, int lattice, std::int64_t isolated, Fixture& f) {
               specs[static_cast<std::size_t>(std::uniform_int_distribution<std::int64_t>(0, p)(rng))]);
   PairList& l = f.pairs;
   l.count = pairCount;
+  s.count = spheres;
   for (std::int64_t p = 0; p < pairCount; ++p) {
     PairSpec spec = specs[static_cast<std::size_t>(p)];
     if (u01(rng) < 0.5) std::swap(spec.a, spec.b);
@@ -260,16 +270,18 @@ TEST_CASE("wide pair pass equals the scalar pass bitwise on 1e5 random pairs", "
   const bool rolling = GENERATE(false, true);
   const bool record = GENERATE(false, true);
   const bool bodyLever = GENERATE(false, true);
+  const bool alike = GENERATE(false, true);
   const std::uint64_t seed = GENERATE(20240611u, 7u);
-  CAPTURE(cSimdName, cLanes, floatPairs, rolling, record, bodyLever, seed);
+  CAPTURE(cSimdName, cLanes, floatPairs, rolling, record, bodyLever, alike, seed);
   if (bodyLever && (floatPairs || !rolling)) return;  // a double rolling-scene variant only
   // 14^3 lattice spheres give 30628 pairs; 69375 isolated pairs make 100003 (not a multiple of
   // the lane count, so there is a tail batch).
   Fixture ref, wide;
-  Build(seed, 14, 69375, ref);
-  Build(seed, 14, 69375, wide);
+  Build(seed, 14, 69375, alike, ref);
+  Build(seed, 14, 69375, alike, wide);
   REQUIRE(ref.pairs.count == 100003);
-  const ContactFeatures features{rolling, record, floatPairs, bodyLever};
+  REQUIRE(SpheresAlike(ref.store) == alike);
+  const ContactFeatures features{rolling, record, floatPairs, bodyLever, alike};
 
   // The scene covers what it should: both sides of the range test, and the rounding case where
   // a pair is in range (dist2 < sumR^2) with dn == 0, which the scalar pass still scatters.
@@ -319,16 +331,17 @@ TEST_CASE("wide pair pass equals the scalar pass bitwise for every tail length",
   const bool rolling = GENERATE(false, true);
   const bool record = GENERATE(false, true);
   const bool bodyLever = GENERATE(false, true);
-  CAPTURE(cSimdName, cLanes, floatPairs, rolling, record, bodyLever);
+  const bool alike = GENERATE(false, true);
+  CAPTURE(cSimdName, cLanes, floatPairs, rolling, record, bodyLever, alike);
   if (bodyLever && (floatPairs || !rolling)) return;  // a double rolling-scene variant only
   // 27 lattice spheres (158 pairs) and 40 isolated pairs.
   for (std::int64_t count = 0; count <= 3 * simd::cFloatWidth + 1; ++count) {
     CAPTURE(count);
     Fixture ref, wide;
-    Build(99u + static_cast<std::uint64_t>(count), 3, 40, ref);
-    Build(99u + static_cast<std::uint64_t>(count), 3, 40, wide);
+    Build(99u + static_cast<std::uint64_t>(count), 3, 40, alike, ref);
+    Build(99u + static_cast<std::uint64_t>(count), 3, 40, alike, wide);
     ref.pairs.count = wide.pairs.count = count;
-    const ContactFeatures features{rolling, record, floatPairs, bodyLever};
+    const ContactFeatures features{rolling, record, floatPairs, bodyLever, alike};
     ComputePairForcesScalar(ref.store, ref.pairs, ref.materials, cDt, features);
     ComputeWide(wide, features);
     RequireSameResults(ref, wide, record);

@@ -80,7 +80,7 @@ void PairPass(ParticleStore& s, PairList& pairs, const MaterialTable& materials,
 void ComputePairForcesScalar(ParticleStore& ioStore, PairList& ioPairs, const MaterialTable& materials,
                              double dt, ContactFeatures features) {
   if (features.floatPairs) return ComputePairForcesFloatScalar(ioStore, ioPairs, materials, dt, features);
-  WithFeatures(features, [&](auto lever, auto record) {
+  WithFeatures(features, [&](auto lever, auto record, auto /*alike: the reference reads each contact's own values*/) {
     PairPass<decltype(lever)::value, decltype(record)::value>(ioStore, ioPairs, materials, dt);
   });
 }

@@ -26,19 +26,27 @@ struct ContactFeatures {
   bool recordContacts = false;  ///< keep force magnitudes for World::Contacts
   bool floatPairs = false;      ///< sphere-sphere law in float (pair_pass_float.h)
   bool bodyLever = false;       ///< rolling lever from the body's centre of mass (clump scenes, double)
+  /// Every sphere has the same radius, mass and material (SpheresAlike), so the double passes
+  /// take R*, m* and the material-pair constants once per pass instead of per contact.
+  bool alikeSpheres = false;
 
   RollingLever Lever() const {
     return !rolling ? RollingLever::kNone : bodyLever ? RollingLever::kBody : RollingLever::kSphere;
   }
 };
 
-/// Calls run(lever, record) with the features' rolling lever and recordContacts as
-/// std::integral_constant arguments, so each pass picks its compiled variant in one place.
+/// Calls run(lever, record, alike) with the features' rolling lever, recordContacts and
+/// alikeSpheres as std::integral_constant arguments, so each pass picks its compiled variant in
+/// one place (a pass that has no use for one of them ignores it and compiles one variant less).
 template <class Run>
 void WithFeatures(ContactFeatures features, Run&& run) {
+  const auto withAlike = [&](auto lever, auto record) {
+    if (features.alikeSpheres) run(lever, record, std::true_type{});
+    else run(lever, record, std::false_type{});
+  };
   const auto withRecord = [&](auto lever) {
-    if (features.recordContacts) run(lever, std::true_type{});
-    else run(lever, std::false_type{});
+    if (features.recordContacts) withAlike(lever, std::true_type{});
+    else withAlike(lever, std::false_type{});
   };
   using L = RollingLever;
   switch (features.Lever()) {

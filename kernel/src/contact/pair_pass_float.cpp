@@ -224,7 +224,7 @@ void PairPassFloatWide(ParticleStore& s, PairList& pairs, const MaterialTable& m
 /// check refuses it), so any rolling lever compiles the sphere's.
 template <bool kWide>
 void Dispatch(ParticleStore& s, PairList& pairs, const MaterialTable& materials, double dt, ContactFeatures f) {
-  WithFeatures(f, [&](auto lever, auto record) {
+  WithFeatures(f, [&](auto lever, auto record, auto /*alike: the float law gathers per contact*/) {
     constexpr bool kRolling = decltype(lever)::value != RollingLever::kNone;
     if constexpr (kWide) PairPassFloatWide<kRolling, decltype(record)::value>(s, pairs, materials, dt);
     else PairPassFloatScalar<kRolling, decltype(record)::value>(s, pairs, materials, dt);

@@ -55,15 +55,33 @@ inline V3W GatherV3W(const double* x, const double* y, const double* z, IntW ind
   return {GatherW(x, index), GatherW(y, index), GatherW(z, index)};
 }
 
-template <RollingLever kLever, bool kRecord>
-inline void Batch(ParticleStore& s, const MaterialTable& materials, DoubleW dt, const BatchSlots& slot,
-                  int lanes, RunScatter<kLever != RollingLever::kNone>& scatter) {
+/// What an alike-sphere scene (SpheresAlike) shares across its contacts: R_i, R_i + R_j, R*,
+/// m*, the law and mu_r, from sphere 0 with the per-contact expressions (the same bits as the
+/// gathered lanes). Unused otherwise.
+struct AlikePair {
+  DoubleW radius, sumR, rStar, mStar, muR;
+  ContactLaw<DoubleW> law;
+
+  AlikePair() = default;
+  AlikePair(const ParticleStore& s, const MaterialTable& materials) {
+    const double r = s.radius[0], sum = r + r;
+    const PairParams& p = materials.Pair(s.material[0], s.material[0]);
+    radius = DoubleW(r), sumR = DoubleW(sum), rStar = DoubleW(r * r / sum);
+    mStar = DoubleW(1.0 / (s.invMass[0] + s.invMass[0])), muR = DoubleW(p.muR);
+    law = {DoubleW(p.eStar), DoubleW(p.gStar), DoubleW(p.dampFactor), DoubleW(p.shearRatio), DoubleW(p.muS)};
+  }
+};
+
+template <RollingLever kLever, bool kRecord, bool kAlike>
+inline void Batch(ParticleStore& s, const MaterialTable& materials, const AlikePair& alike, DoubleW dt,
+                  const BatchSlots& slot, int lanes, RunScatter<kLever != RollingLever::kNone>& scatter) {
   constexpr bool kRolling = kLever != RollingLever::kNone;
   const IntW ia = LoadIntW(slot.a), ib = LoadIntW(slot.b);
   const V3W xi = GatherV3W(s.posX, s.posY, s.posZ, ia), xj = GatherV3W(s.posX, s.posY, s.posZ, ib);
   const V3W d = xj - xi;
-  const DoubleW ri = GatherW(s.radius, ia), rj = GatherW(s.radius, ib);
-  const DoubleW sumR = ri + rj;
+  const DoubleW ri = kAlike ? alike.radius : GatherW(s.radius, ia);
+  const DoubleW rj = kAlike ? alike.radius : GatherW(s.radius, ib);
+  const DoubleW sumR = kAlike ? alike.sumR : ri + rj;
   const DoubleW dist2 = Dot(d, d);
   const MaskW inRange = (dist2 < sumR * sumR) & TailMaskW(lanes);
   const DoubleW zero(0.0);
@@ -86,11 +104,15 @@ inline void Batch(ParticleStore& s, const MaterialTable& materials, DoubleW dt, 
   const V3W wi = GatherV3W(s.angX, s.angY, s.angZ, ia), wj = GatherV3W(s.angX, s.angY, s.angZ, ib);
   // Contact-point velocities: r_i = armI n from i, r_j = -armJ n from j.
   const V3W vRel = (vj - armJ * Cross(wj, n)) - (vi + armI * Cross(wi, n));
-  const DoubleW rStar = ri * rj / sumR;
-  const DoubleW mStar = one / (GatherW(s.invMass, ia) + GatherW(s.invMass, ib));
-
-  const IntW param = ParamRowW(materials, GatherIntW(s.material, ia), GatherIntW(s.material, ib));
-  const ContactLaw<DoubleW> law = GatherLawW(materials, param);
+  DoubleW rStar = alike.rStar, mStar = alike.mStar, muR = alike.muR;
+  ContactLaw<DoubleW> law = alike.law;
+  if constexpr (!kAlike) {
+    rStar = ri * rj / sumR;
+    mStar = one / (GatherW(s.invMass, ia) + GatherW(s.invMass, ib));
+    const IntW param = ParamRowW(materials, GatherIntW(s.material, ia), GatherIntW(s.material, ib));
+    law = GatherLawW(materials, param);
+    if constexpr (kRolling) muR = GatherParamW(materials, offsetof(PairParams, muR), param);
+  }
   const V3W history{LoadW(slot.histX), LoadW(slot.histY), LoadW(slot.histZ)};
   const ContactForce<DoubleW> c = HertzMindlin(n, dn, vRel, rStar, mStar, law, history, dt);
   StoreW(slot.histX, Select(inRange, c.history.x, zero));
@@ -106,7 +128,7 @@ inline void Batch(ParticleStore& s, const MaterialTable& materials, DoubleW dt, 
   StoreW(torqueJ[0], tJ.x), StoreW(torqueJ[1], tJ.y), StoreW(torqueJ[2], tJ.z);
   [[maybe_unused]] alignas(64) double rollI[cLanes], rollJ[cLanes];
   if constexpr (kRolling) {
-    const DoubleW rolling = GatherParamW(materials, offsetof(PairParams, muR), param) * c.normalElastic;
+    const DoubleW rolling = muR * c.normalElastic;
     DoubleW leverI = armI, leverJ = armJ;
     if constexpr (kLever == RollingLever::kBody) {
       const V3W zero3{zero, zero, zero};
@@ -146,24 +168,27 @@ inline void Batch(ParticleStore& s, const MaterialTable& materials, DoubleW dt, 
   }
 }
 
-template <RollingLever kLever, bool kRecord>
+template <RollingLever kLever, bool kRecord, bool kAlike>
 void PairPassWide(ParticleStore& ioStore, PairList& ioPairs, const MaterialTable& materials, double dt) {
   ParticleStore& s = ioStore;
   PairList& pairs = ioPairs;
   const DoubleW dtW(dt);
+  AlikePair alike;
+  if constexpr (kAlike) alike = AlikePair(s, materials);
   RunScatter<kLever != RollingLever::kNone> scatter(s);
   // The in-range pairs, cLanes at a time, through padded local slots; padding lanes name
-  // slot 0 twice and TailMaskW drops them.
-  ForEachLiveBatch<cLanes, kRecord>(s, pairs, [&](const std::int64_t* live, int lanes) {
-    alignas(64) std::int32_t a[cLanes] = {}, b[cLanes] = {};
-    alignas(64) double hist[3][cLanes] = {}, record[3][cLanes] = {};
+  // slot 0 twice with zero history and TailMaskW drops them.
+  ForEachLiveBatch<cLanes, kRecord, kAlike>(s, pairs, [&](const std::int64_t* live, int lanes) {
+    alignas(64) std::int32_t a[cLanes], b[cLanes];
+    alignas(64) double hist[3][cLanes], record[3][cLanes];
     for (int k = 0; k < lanes; ++k) {
       const std::int64_t p = live[k];
       a[k] = pairs.a[p], b[k] = pairs.b[p];
       hist[0][k] = pairs.histX[p], hist[1][k] = pairs.histY[p], hist[2][k] = pairs.histZ[p];
     }
+    for (int k = lanes; k < cLanes; ++k) a[k] = b[k] = 0, hist[0][k] = hist[1][k] = hist[2][k] = 0.0;
     const BatchSlots slot{a, b, hist[0], hist[1], hist[2], record[0], record[1], record[2]};
-    Batch<kLever, kRecord>(s, materials, dtW, slot, lanes, scatter);
+    Batch<kLever, kRecord, kAlike>(s, materials, alike, dtW, slot, lanes, scatter);
     for (int k = 0; k < lanes; ++k) {
       const std::int64_t p = live[k];
       pairs.histX[p] = hist[0][k], pairs.histY[p] = hist[1][k], pairs.histZ[p] = hist[2][k];
@@ -181,8 +206,9 @@ void PairPassWide(ParticleStore& ioStore, PairList& ioPairs, const MaterialTable
 
 void ComputePairForcesWide(ParticleStore& ioStore, PairList& ioPairs, const MaterialTable& materials,
                            double dt, ContactFeatures features) {
-  WithFeatures(features, [&](auto lever, auto record) {
-    PairPassWide<decltype(lever)::value, decltype(record)::value>(ioStore, ioPairs, materials, dt);
+  WithFeatures(features, [&](auto lever, auto record, auto alike) {
+    PairPassWide<decltype(lever)::value, decltype(record)::value, decltype(alike)::value>(ioStore, ioPairs,
+                                                                                          materials, dt);
   });
 }
 

@@ -22,9 +22,23 @@ namespace {
 
 using V3W = V3<DoubleW>;
 
-template <RollingLever kLever, bool kRecord>
-void WallBatch(ParticleStore& s, const Wall& wall, int w, const MaterialTable& materials, DoubleW dt,
-               const std::int32_t* listed, int lanes) {
+/// One wall's contacts in an alike-sphere scene (SpheresAlike): every sphere's radius, mass,
+/// law and mu_r against this wall, from sphere 0 (the same bits as the gathered lanes).
+struct AlikeWall {
+  DoubleW radius, mass, muR;
+  ContactLaw<DoubleW> law;
+
+  AlikeWall() = default;
+  AlikeWall(const ParticleStore& s, const MaterialTable& materials, const Wall& wall) {
+    const PairParams& p = materials.Pair(s.material[0], wall.material);
+    radius = DoubleW(s.radius[0]), mass = DoubleW(s.mass[0]), muR = DoubleW(p.muR);
+    law = {DoubleW(p.eStar), DoubleW(p.gStar), DoubleW(p.dampFactor), DoubleW(p.shearRatio), DoubleW(p.muS)};
+  }
+};
+
+template <RollingLever kLever, bool kRecord, bool kAlike>
+void WallBatch(ParticleStore& s, const Wall& wall, int w, const MaterialTable& materials, const AlikeWall& alike,
+               DoubleW dt, const std::int32_t* listed, int lanes) {
   alignas(64) std::int32_t slot[cLanes];
   for (int k = 0; k < cLanes; ++k) slot[k] = listed[k < lanes ? k : 0];
   const IntW index = LoadIntW(slot);
@@ -34,7 +48,7 @@ void WallBatch(ParticleStore& s, const Wall& wall, int w, const MaterialTable& m
   double* hx = s.wallHistX[w];
   double* hy = s.wallHistY[w];
   double* hz = s.wallHistZ[w];
-  const DoubleW radius = GatherW(s.radius, index);
+  const DoubleW radius = kAlike ? alike.radius : GatherW(s.radius, index);
   const WallTouch<DoubleW> touch = WallContact(wall, gather3(s.posX, s.posY, s.posZ), radius);
   const unsigned touching = MaskBitsW(touch.touching & TailMaskW(lanes));
   if (touching == 0) {
@@ -49,20 +63,24 @@ void WallBatch(ParticleStore& s, const Wall& wall, int w, const MaterialTable& m
   const DoubleW arm = radius - DoubleW(0.5) * dn;
   const V3W wallVel{DoubleW(wall.vx), DoubleW(wall.vy), DoubleW(wall.vz)};
   const V3W vRel = wallVel - (gather3(s.velX, s.velY, s.velZ) + arm * Cross(gather3(s.angX, s.angY, s.angZ), n));
-  const IntW param = ParamRowW(materials, GatherIntW(s.material, index), IntW(wall.material));
-  const ContactLaw<DoubleW> law = GatherLawW(materials, param);
+  constexpr bool kRolling = kLever != RollingLever::kNone;
+  DoubleW mass = alike.mass, muR = alike.muR;
+  ContactLaw<DoubleW> law = alike.law;
+  if constexpr (!kAlike) {
+    mass = GatherW(s.mass, index);
+    const IntW param = ParamRowW(materials, GatherIntW(s.material, index), IntW(wall.material));
+    law = GatherLawW(materials, param);
+    if constexpr (kRolling) muR = GatherParamW(materials, offsetof(PairParams, muR), param);
+  }
   // A wall has infinite radius and mass: R* = R_i, m* = m_i.
-  const ContactForce<DoubleW> c =
-      HertzMindlin(n, dn, vRel, radius, GatherW(s.mass, index), law, gather3(hx, hy, hz), dt);
+  const ContactForce<DoubleW> c = HertzMindlin(n, dn, vRel, radius, mass, law, gather3(hx, hy, hz), dt);
   const V3W torque = arm * Cross(n, c.tangential);
 
-  constexpr bool kRolling = kLever != RollingLever::kNone;
   alignas(64) double out[12][cLanes];
   DoubleW lever = arm;
   if constexpr (kLever == RollingLever::kBody)
     lever = LeverFromCentreOfMass(gather3(s.comOffX, s.comOffY, s.comOffZ), arm * n);
-  const DoubleW rolling = kRolling ? GatherParamW(materials, offsetof(PairParams, muR), param) * c.normalElastic * lever
-                                   : DoubleW(0.0);
+  const DoubleW rolling = kRolling ? muR * c.normalElastic * lever : DoubleW(0.0);
   // Per-lane results for the scatter: history, force, torque, rolling size, overlap, |F_n + F_nd|.
   const DoubleW rows[12] = {c.history.x, c.history.y, c.history.z, c.force.x, c.force.y, c.force.z,
                             torque.x,    torque.y,    torque.z,    rolling,   dn,        c.normalTotal};
@@ -88,7 +106,7 @@ void WallBatch(ParticleStore& s, const Wall& wall, int w, const MaterialTable& m
   }
 }
 
-template <RollingLever kLever, bool kRecord>
+template <RollingLever kLever, bool kRecord, bool kAlike>
 void WallPass(ParticleStore& s, const WallStore& walls, const WallCandidates& candidates,
               const MaterialTable& materials, double dt, std::int64_t begin, std::int64_t end) {
   const DoubleW dtW(dt);
@@ -96,9 +114,11 @@ void WallPass(ParticleStore& s, const WallStore& walls, const WallCandidates& ca
     const std::int32_t* listed = candidates.slots + static_cast<std::int64_t>(w) * candidates.stride;
     std::int64_t first = 0, last = 0;
     CandidateRange(candidates, w, begin, end, first, last);
+    AlikeWall alike;
+    if constexpr (kAlike) alike = AlikeWall(s, materials, walls.walls[w]);
     for (std::int64_t k = first; k < last; k += cLanes) {
       const int lanes = static_cast<int>(last - k < cLanes ? last - k : cLanes);
-      WallBatch<kLever, kRecord>(s, walls.walls[w], w, materials, dtW, listed + k, lanes);
+      WallBatch<kLever, kRecord, kAlike>(s, walls.walls[w], w, materials, alike, dtW, listed + k, lanes);
     }
   }
 }
@@ -108,8 +128,9 @@ void WallPass(ParticleStore& s, const WallStore& walls, const WallCandidates& ca
 void ComputeWallForces(ParticleStore& ioStore, const WallStore& walls, const WallCandidates& candidates,
                        const MaterialTable& materials, double dt, ContactFeatures features, std::int64_t begin,
                        std::int64_t end) {
-  WithFeatures(features, [&](auto lever, auto record) {
-    WallPass<decltype(lever)::value, decltype(record)::value>(ioStore, walls, candidates, materials, dt, begin, end);
+  WithFeatures(features, [&](auto lever, auto record, auto alike) {
+    WallPass<decltype(lever)::value, decltype(record)::value, decltype(alike)::value>(ioStore, walls, candidates,
+                                                                                      materials, dt, begin, end);
   });
 }
 

@@ -60,6 +60,7 @@ StepStatus WorldImpl::Initialise(const SceneDesc& scene) {
     InitialiseClumps(scene, minRadius, maxRadius);
   else
     InitialiseSpheres(scene, minRadius, maxRadius);
+  features.alikeSpheres = SpheresAlike(store);
   gravity = scene.gravity;
   dt = SceneTimeStep(scene);
   skin = scene.skin > 0.0 ? scene.skin : (bodyCount > 0 ? 0.2 * minRadius : 0.0);

@@ -74,6 +74,15 @@ void LayoutParticleStore(Arena& arena, std::int64_t spheres, int walls, bool rol
   s.count = spheres;
 }
 
+bool SpheresAlike(const ParticleStore& store) {
+  const ParticleStore& s = store;
+  for (std::int64_t i = 1; i < s.count; ++i)
+    if (s.radius[i] != s.radius[0] || s.mass[i] != s.mass[0] || s.invMass[i] != s.invMass[0] ||
+        s.material[i] != s.material[0])
+      return false;
+  return s.count > 0;
+}
+
 void PermuteParticleStore(ParticleStore& ioStore, const std::int32_t* order, void* scratch) {
   const std::int64_t n = ioStore.count;
   for (int a = 0; a < ioStore.permutedCount; ++a) {

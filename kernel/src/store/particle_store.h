@@ -82,6 +82,10 @@ struct ParticleStore {
 void LayoutParticleStore(Arena& arena, std::int64_t spheres, int walls, bool rolling,
                          bool recordContacts, bool clumps, ParticleStore& outStore, bool bodyLevers = false);
 
+/// Whether the live spheres share one radius, mass, inverse mass and material (a scene of one
+/// kind of grain): then every contact's R*, m* and material pair are those of sphere 0.
+bool SpheresAlike(const ParticleStore& store);
+
 /// Reorders every registered array so that new slot k holds old slot order[k]; scratch holds at
 /// least capacity * 8 bytes. Updates slotOf.
 void PermuteParticleStore(ParticleStore& ioStore, const std::int32_t* order, void* scratch);
