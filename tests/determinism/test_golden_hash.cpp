@@ -51,9 +51,16 @@ TEST_CASE("golden state hash: clumps", "[determinism]") {
 }
 
 TEST_CASE("one thread and two threads give the same bits", "[determinism]") {
-  for (bool clumps : {false, true}) {
-    INFO("clumps " << clumps);
-    SceneDesc one = MiniRepose(clumps), two = MiniRepose(clumps);
+  // Alike spheres; clumps (not alike); clumps with the body lever and recorded contacts; the
+  // float law (whose crossing pairs stay on one thread).
+  enum Variant { kSpheres, kClumps, kBodyLeverRecorded, kFloat };
+  for (Variant variant : {kSpheres, kClumps, kBodyLeverRecorded, kFloat}) {
+    INFO("variant " << variant);
+    const bool clumps = variant == kClumps || variant == kBodyLeverRecorded;
+    SceneDesc one = MiniRepose(clumps);
+    if (variant == kBodyLeverRecorded) one.rollingLever = ERollingLever::Body, one.recordContacts = true;
+    if (variant == kFloat) one.precision = EPrecision::Float;
+    SceneDesc two = one;
     one.threads = 1;
     two.threads = 2;
     test::OwnedWorld a(one), b(two);

@@ -29,6 +29,7 @@
 #include "contact/hertz_mindlin.h"
 #include "contact/live_pairs.h"
 #include "contact/pair_params_gather.h"
+#include "contact/pair_results.h"
 #include "contact/rolling_lever.h"
 #include "contact/sphere_scatter.h"
 #include "simd/simd.h"
@@ -41,6 +42,7 @@ using V3W = V3<DoubleW>;
 
 /// Where one batch reads and writes its per-pair data (cLanes entries each).
 struct BatchSlots {
+  const std::int64_t* pair;  ///< the lanes' positions in the pair list
   const std::int32_t* a;
   const std::int32_t* b;
   double* histX;
@@ -72,9 +74,28 @@ struct AlikePair {
   }
 };
 
-template <RollingLever kLever, bool kRecord, bool kAlike>
+/// Where a batch's touching lanes go: added onto the spheres in pair order (the pass), or kept
+/// per pair in rows (ComputePairResultsWide; see pair_results.h).
+template <bool kRolling>
+struct OntoSpheres {
+  explicit OntoSpheres(ParticleStore& ioStore) : scatter(ioStore) {}
+  RunScatter<kRolling> scatter;
+  void Add(std::int64_t, std::int32_t i, std::int32_t j, const V3<double>& f, const V3<double>& tI,
+           const V3<double>& tJ, double rI, double rJ) {
+    scatter.Add(i, j, f, tI, tJ, rI, rJ);
+  }
+};
+struct IntoRows {
+  PairRows& rows;
+  void Add(std::int64_t p, std::int32_t, std::int32_t, const V3<double>& f, const V3<double>& tI,
+           const V3<double>& tJ, double rI, double rJ) {
+    rows.Write(p, f, tI, tJ, rI, rJ);
+  }
+};
+
+template <RollingLever kLever, bool kRecord, bool kAlike, class Sink>
 inline void Batch(ParticleStore& s, const MaterialTable& materials, const AlikePair& alike, DoubleW dt,
-                  const BatchSlots& slot, int lanes, RunScatter<kLever != RollingLever::kNone>& scatter) {
+                  const BatchSlots& slot, int lanes, Sink& sink) {
   constexpr bool kRolling = kLever != RollingLever::kNone;
   const IntW ia = LoadIntW(slot.a), ib = LoadIntW(slot.b);
   const V3W xi = GatherV3W(s.posX, s.posY, s.posZ, ia), xj = GatherV3W(s.posX, s.posY, s.posZ, ib);
@@ -157,8 +178,8 @@ inline void Batch(ParticleStore& s, const MaterialTable& materials, const AlikeP
     const V3<double> f{force[0][k], force[1][k], force[2][k]};
     double ri = 0.0, rj = 0.0;
     if constexpr (kRolling) ri = rollI[k], rj = rollJ[k];
-    scatter.Add(i, j, f, V3<double>{torqueI[0][k], torqueI[1][k], torqueI[2][k]},
-                V3<double>{torqueJ[0][k], torqueJ[1][k], torqueJ[2][k]}, ri, rj);
+    sink.Add(slot.pair[k], i, j, f, V3<double>{torqueI[0][k], torqueI[1][k], torqueI[2][k]},
+             V3<double>{torqueJ[0][k], torqueJ[1][k], torqueJ[2][k]}, ri, rj);
     if constexpr (kRecord) {
       const V3<double> ft{tangential[0][k], tangential[1][k], tangential[2][k]};
       slot.overlap[k] = overlap[k];
@@ -168,14 +189,13 @@ inline void Batch(ParticleStore& s, const MaterialTable& materials, const AlikeP
   }
 }
 
-template <RollingLever kLever, bool kRecord, bool kAlike>
-void PairPassWide(ParticleStore& ioStore, PairList& ioPairs, const MaterialTable& materials, double dt) {
+template <RollingLever kLever, bool kRecord, bool kAlike, class Sink>
+void PairPassWide(ParticleStore& ioStore, PairList& ioPairs, const MaterialTable& materials, double dt, Sink& sink) {
   ParticleStore& s = ioStore;
   PairList& pairs = ioPairs;
   const DoubleW dtW(dt);
   AlikePair alike;
   if constexpr (kAlike) alike = AlikePair(s, materials);
-  RunScatter<kLever != RollingLever::kNone> scatter(s);
   // The in-range pairs, cLanes at a time, through padded local slots; padding lanes name
   // slot 0 twice with zero history and TailMaskW drops them.
   ForEachLiveBatch<cLanes, kRecord, kAlike>(s, pairs, [&](const std::int64_t* live, int lanes) {
@@ -187,8 +207,8 @@ void PairPassWide(ParticleStore& ioStore, PairList& ioPairs, const MaterialTable
       hist[0][k] = pairs.histX[p], hist[1][k] = pairs.histY[p], hist[2][k] = pairs.histZ[p];
     }
     for (int k = lanes; k < cLanes; ++k) a[k] = b[k] = 0, hist[0][k] = hist[1][k] = hist[2][k] = 0.0;
-    const BatchSlots slot{a, b, hist[0], hist[1], hist[2], record[0], record[1], record[2]};
-    Batch<kLever, kRecord, kAlike>(s, materials, alike, dtW, slot, lanes, scatter);
+    const BatchSlots slot{live, a, b, hist[0], hist[1], hist[2], record[0], record[1], record[2]};
+    Batch<kLever, kRecord, kAlike>(s, materials, alike, dtW, slot, lanes, sink);
     for (int k = 0; k < lanes; ++k) {
       const std::int64_t p = live[k];
       pairs.histX[p] = hist[0][k], pairs.histY[p] = hist[1][k], pairs.histZ[p] = hist[2][k];
@@ -207,8 +227,20 @@ void PairPassWide(ParticleStore& ioStore, PairList& ioPairs, const MaterialTable
 void ComputePairForcesWide(ParticleStore& ioStore, PairList& ioPairs, const MaterialTable& materials,
                            double dt, ContactFeatures features) {
   WithFeatures(features, [&](auto lever, auto record, auto alike) {
+    OntoSpheres<decltype(lever)::value != RollingLever::kNone> sink(ioStore);  // flushes when it goes
     PairPassWide<decltype(lever)::value, decltype(record)::value, decltype(alike)::value>(ioStore, ioPairs,
-                                                                                          materials, dt);
+                                                                                          materials, dt, sink);
+  });
+}
+
+void ComputePairResultsWide(ParticleStore& ioStore, PairList& ioPairs, const MaterialTable& materials, double dt,
+                            ContactFeatures features, PairRows& outRows) {
+  DEM_ASSERT(!features.floatPairs && outRows.capacity >= ioPairs.count);
+  for (std::int64_t p = 0; p < ioPairs.count; ++p) outRows.touching[p] = 0;
+  IntoRows sink{outRows};
+  WithFeatures(features, [&](auto lever, auto record, auto alike) {
+    PairPassWide<decltype(lever)::value, decltype(record)::value, decltype(alike)::value>(ioStore, ioPairs,
+                                                                                          materials, dt, sink);
   });
 }
 

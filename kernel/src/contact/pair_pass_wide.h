@@ -4,6 +4,7 @@
 /// ComputePairForcesScalar in DEM_DETERMINISTIC builds, whatever the backend.
 
 #include "contact/contact_pass.h"
+#include "contact/pair_results.h"
 
 namespace dem {
 
@@ -12,5 +13,11 @@ namespace dem {
 /// counterpart of ComputePairForcesScalar). dt (unit: s).
 void ComputePairForcesWide(ParticleStore& ioStore, PairList& ioPairs, const MaterialTable& materials,
                            double dt, ContactFeatures features);
+
+/// The same pass with each in-range pair's results written into row p of outRows instead of
+/// added onto its spheres (rows of pairs out of range get touching = 0); histories and recorded
+/// diagnostics are written as by ComputePairForcesWide. Double only. See pair_results.h.
+void ComputePairResultsWide(ParticleStore& ioStore, PairList& ioPairs, const MaterialTable& materials, double dt,
+                            ContactFeatures features, PairRows& outRows);
 
 }  // namespace dem

@@ -8,9 +8,11 @@
 //
 // Threads: every phase runs over cWorkBlocks fixed blocks (sphere slots, bodies, pair segments),
 // whatever the thread count. Pairs inside one block touch only that block's spheres, so blocks run
-// at the same time; the pairs across blocks then run on one thread, in list order. Each sphere's
-// sums are therefore taken in one fixed order (its block's pairs, the crossing pairs, the walls),
-// and one thread gives the same bits as two.
+// at the same time; the pairs across blocks then run on one thread, in list order, or (more than
+// one thread, double law) in parts on every thread into per-pair rows that each block adds onto
+// its own spheres in list order (pair_results.h). Each sphere's sums are therefore taken in one
+// fixed order (its block's pairs, the crossing pairs, the walls), and one thread gives the same
+// bits as two.
 #include "dem/world.h"
 
 #include <algorithm>
@@ -19,6 +21,7 @@
 #include <new>
 #include <numbers>
 
+#include "contact/pair_pass_wide.h"
 #include "step/scene_check.h"
 #include "clump/mass_properties.h"
 #include "step/clump_motion.h"
@@ -50,6 +53,7 @@ void WorldImpl::Layout(Arena& arena, const SceneDesc& scene, const Capacity& cap
   LayoutMaterialTable(arena, scene, materials);
   LayoutCellList(arena, cap.maxSpheres, cap.maxCells, cells);
   LayoutPairList(arena, cap.maxPairs, features.recordContacts, pairs);
+  if (scene.threads > 1 && !features.floatPairs) LayoutPairRows(arena, cap.maxPairs, features.rolling, crossingRows);
   permuteScratch = arena.Allocate<std::uint64_t>(store.capacity);
 }
 
@@ -240,6 +244,22 @@ void ResetAndPairBlock(void* context, int block) {
   ComputePairForces(w.store, segment, w.materials, w.dt, w.features);
 }
 
+void CrossingLawBlock(void* context, int block) {
+  WorldImpl& w = *static_cast<WorldImpl*>(context);
+  const std::int64_t first = w.pairSegmentEnd[cWorkBlocks - 1], count = w.pairSegmentEnd[cWorkBlocks] - first;
+  const std::int64_t begin = count * block / cWorkBlocks, end = count * (block + 1) / cWorkBlocks;
+  PairList part = PairSegment(w.pairs, first + begin, first + end);
+  PairRows rows = PairRowsSegment(w.crossingRows, begin);
+  ComputePairResultsWide(w.store, part, w.materials, w.dt, w.features, rows);
+}
+
+void CrossingScatterBlock(void* context, int block) {
+  WorldImpl& w = *static_cast<WorldImpl*>(context);
+  const PairList crossing = w.PairSegmentOf(cWorkBlocks);
+  ScatterPairRows(w.store, crossing.a, crossing.b, crossing.count, w.crossingRows, w.sphereBlock[block],
+                  w.sphereBlock[block + 1]);
+}
+
 void WallBlock(void* context, int block) {
   WorldImpl& w = *static_cast<WorldImpl*>(context);
   if (w.walls.count > 0)
@@ -283,8 +303,13 @@ void ClumpPlaceBlock(void* context, int block) {
 
 void WorldImpl::ComputeForces() {
   pool.Run(ResetAndPairBlock, this);
-  PairList crossing = PairSegmentOf(cWorkBlocks);
-  ComputePairForces(store, crossing, materials, dt, features);
+  if (CrossingInParallel()) {
+    pool.Run(CrossingLawBlock, this);
+    pool.Run(CrossingScatterBlock, this);
+  } else {
+    PairList crossing = PairSegmentOf(cWorkBlocks);
+    ComputePairForces(store, crossing, materials, dt, features);
+  }
   pool.Run(WallBlock, this);
   if (hasClumps) pool.Run(ClumpGatherBlock, this);
 }

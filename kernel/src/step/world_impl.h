@@ -6,6 +6,7 @@
 #include "contact/contact_pass.h"
 #include "contact/material_table.h"
 #include "contact/pair_list.h"
+#include "contact/pair_results.h"
 #include "dem/capacity.h"
 #include "dem/scene_desc.h"
 #include "dem/step_status.h"
@@ -35,6 +36,9 @@ class WorldImpl {
   std::int64_t sphereBlock[cWorkBlocks + 1] = {};
   std::int64_t bodyBlock[cWorkBlocks + 1] = {};
   std::int64_t pairSegmentEnd[cWorkBlocks + 1] = {};
+  /// Scenes of more than one thread with the double law: the results of the pairs across blocks,
+  /// which every thread then computes a part of (pair_results.h); empty otherwise.
+  PairRows crossingRows;
   double blockMoved2[cWorkBlocks] = {};
 
   ContactFeatures features;
@@ -56,6 +60,8 @@ class WorldImpl {
   StepStatus StepOnce();
   /// Pair segment k < cWorkBlocks (pairs inside block k) or cWorkBlocks (pairs across blocks).
   PairList PairSegmentOf(int segment) const;
+  /// Whether the pairs across blocks run on every thread (through crossingRows).
+  bool CrossingInParallel() const { return crossingRows.capacity > 0 && pool.Threads() > 1; }
 
  private:
   StepStatus RebuildNeighbours();
