@@ -36,19 +36,27 @@ struct AlikeWall {
   }
 };
 
-template <RollingLever kLever, bool kRecord, bool kAlike>
+/// kDense: the batch's cLanes slots are consecutive (a bed's floor layer, which the cell order
+/// stores first), so every per-sphere value is one plain load and the results go back with
+/// plain loads and stores, lane by lane the same additions as the one-lane loop.
+template <RollingLever kLever, bool kRecord, bool kAlike, bool kDense>
 void WallBatch(ParticleStore& s, const Wall& wall, int w, const MaterialTable& materials, const AlikeWall& alike,
                DoubleW dt, const std::int32_t* listed, int lanes) {
+  static_assert(!(kDense && kRecord), "recording scenes take the lane loop");
   alignas(64) std::int32_t slot[cLanes];
   for (int k = 0; k < cLanes; ++k) slot[k] = listed[k < lanes ? k : 0];
   const IntW index = LoadIntW(slot);
+  const auto gather = [&](const double* p) {
+    if constexpr (kDense) return LoadW(p + slot[0]);
+    else return GatherW(p, index);
+  };
   const auto gather3 = [&](const double* x, const double* y, const double* z) {
-    return V3W{GatherW(x, index), GatherW(y, index), GatherW(z, index)};
+    return V3W{gather(x), gather(y), gather(z)};
   };
   double* hx = s.wallHistX[w];
   double* hy = s.wallHistY[w];
   double* hz = s.wallHistZ[w];
-  const DoubleW radius = kAlike ? alike.radius : GatherW(s.radius, index);
+  const DoubleW radius = kAlike ? alike.radius : gather(s.radius);
   const WallTouch<DoubleW> touch = WallContact(wall, gather3(s.posX, s.posY, s.posZ), radius);
   const unsigned touching = MaskBitsW(touch.touching & TailMaskW(lanes));
   if (touching == 0) {
@@ -67,7 +75,7 @@ void WallBatch(ParticleStore& s, const Wall& wall, int w, const MaterialTable& m
   DoubleW mass = alike.mass, muR = alike.muR;
   ContactLaw<DoubleW> law = alike.law;
   if constexpr (!kAlike) {
-    mass = GatherW(s.mass, index);
+    mass = gather(s.mass);
     const IntW param = ParamRowW(materials, GatherIntW(s.material, index), IntW(wall.material));
     law = GatherLawW(materials, param);
     if constexpr (kRolling) muR = GatherParamW(materials, offsetof(PairParams, muR), param);
@@ -81,6 +89,22 @@ void WallBatch(ParticleStore& s, const Wall& wall, int w, const MaterialTable& m
   if constexpr (kLever == RollingLever::kBody)
     lever = LeverFromCentreOfMass(gather3(s.comOffX, s.comOffY, s.comOffZ), arm * n);
   const DoubleW rolling = kRolling ? muR * c.normalElastic * lever : DoubleW(0.0);
+  if constexpr (kDense) {
+    // Lane k is slot[0] + k: a lane that does not touch keeps its sums and gets zero history.
+    const MaskW m = touch.touching;
+    const DoubleW zero(0.0);
+    double* const at[3] = {hx + slot[0], hy + slot[0], hz + slot[0]};
+    StoreW(at[0], Select(m, c.history.x, zero)), StoreW(at[1], Select(m, c.history.y, zero));
+    StoreW(at[2], Select(m, c.history.z, zero));
+    const auto add = [&](double* sum, const DoubleW& v) {
+      const DoubleW old = LoadW(sum + slot[0]);
+      StoreW(sum + slot[0], Select(m, old + v, old));
+    };
+    add(s.forceX, c.force.x), add(s.forceY, c.force.y), add(s.forceZ, c.force.z);
+    add(s.torqueX, torque.x), add(s.torqueY, torque.y), add(s.torqueZ, torque.z);
+    if constexpr (kRolling) add(s.rollSum, rolling);
+    return;
+  }
   // Per-lane results for the scatter: history, force, torque, rolling size, overlap, |F_n + F_nd|.
   const DoubleW rows[12] = {c.history.x, c.history.y, c.history.z, c.force.x, c.force.y, c.force.z,
                             torque.x,    torque.y,    torque.z,    rolling,   dn,        c.normalTotal};
@@ -118,7 +142,10 @@ void WallPass(ParticleStore& s, const WallStore& walls, const WallCandidates& ca
     if constexpr (kAlike) alike = AlikeWall(s, materials, walls.walls[w]);
     for (std::int64_t k = first; k < last; k += cLanes) {
       const int lanes = static_cast<int>(last - k < cLanes ? last - k : cLanes);
-      WallBatch<kLever, kRecord, kAlike>(s, walls.walls[w], w, materials, alike, dtW, listed + k, lanes);
+      // Ascending distinct slots: cLanes of them span cLanes - 1 only when consecutive.
+      const bool dense = !kRecord && lanes == cLanes && listed[k + cLanes - 1] - listed[k] == cLanes - 1;
+      if (dense) WallBatch<kLever, false, kAlike, true>(s, walls.walls[w], w, materials, alike, dtW, listed + k, lanes);
+      else WallBatch<kLever, kRecord, kAlike, false>(s, walls.walls[w], w, materials, alike, dtW, listed + k, lanes);
     }
   }
 }

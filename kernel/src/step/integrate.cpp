@@ -1,6 +1,7 @@
 #include "step/integrate.h"
 
 #include <cmath>
+#include <type_traits>
 
 #include "simd/lane_math.h"
 #include "simd/simd.h"
@@ -52,34 +53,49 @@ inline void KickAt(ParticleStore& s, std::int64_t i, const T& h) {
   store(s.angZ, wz);
 }
 
-template <bool kRolling>
-void KickRange(ParticleStore& s, double h, std::int64_t begin, std::int64_t end) {
+/// x += dt v for the spheres at i, and the largest squared move from the last-build position so
+/// far, lane by lane; a NaN sticks, so the caller's rebuild runs and reports the grain that blew up.
+template <class T>
+inline void DriftAt(ParticleStore& s, std::int64_t i, const T& dt, T& ioMaxMove2) {
+  const auto load = [&](const double* p) { return LoadLanes<T>(p + i); };
+  const T x = load(s.posX) + dt * load(s.velX);
+  const T y = load(s.posY) + dt * load(s.velY);
+  const T z = load(s.posZ) + dt * load(s.velZ);
+  StoreLanes<T>(s.posX + i, x), StoreLanes<T>(s.posY + i, y), StoreLanes<T>(s.posZ + i, z);
+  const T dx = x - load(s.refX), dy = y - load(s.refY), dz = z - load(s.refZ);
+  const T move2 = dx * dx + dy * dy + dz * dz;
+  ioMaxMove2 = Select((move2 > ioMaxMove2) | (move2 != move2), move2, ioMaxMove2);
+}
+
+/// The first half kick and the drift in one sweep (kDrift), or the second half kick alone.
+template <bool kRolling, bool kDrift>
+double KickRange(ParticleStore& s, double h, double dt, std::int64_t begin, std::int64_t end) {
+  DoubleW maxWide(0.0);
+  double maxMove2 = 0.0;
   ForLaneGroups(begin, end, [&](std::int64_t i, auto lane) {
     using T = decltype(lane);
     KickAt<T, kRolling>(s, i, T(h));
+    if constexpr (kDrift) {
+      if constexpr (std::is_same_v<T, double>) DriftAt<double>(s, i, dt, maxMove2);
+      else DriftAt<DoubleW>(s, i, DoubleW(dt), maxWide);
+    }
   });
+  alignas(64) double lanes[cLanes];
+  StoreW(lanes, maxWide);
+  for (double m : lanes) maxMove2 = (m > maxMove2 || m != m) ? m : maxMove2;
+  return maxMove2;
 }
 
 }  // namespace
 
 void Kick(ParticleStore& ioStore, double h, std::int64_t begin, std::int64_t end) {
-  if (ioStore.rollSum != nullptr) KickRange<true>(ioStore, h, begin, end);
-  else KickRange<false>(ioStore, h, begin, end);
+  if (ioStore.rollSum != nullptr) KickRange<true, false>(ioStore, h, 0.0, begin, end);
+  else KickRange<false, false>(ioStore, h, 0.0, begin, end);
 }
 
-double Drift(ParticleStore& ioStore, double dt, std::int64_t begin, std::int64_t end) {
-  ParticleStore& s = ioStore;
-  double maxMove2 = 0.0;
-  for (std::int64_t i = begin; i < end; ++i) {
-    s.posX[i] += dt * s.velX[i];
-    s.posY[i] += dt * s.velY[i];
-    s.posZ[i] += dt * s.velZ[i];
-    const double dx = s.posX[i] - s.refX[i], dy = s.posY[i] - s.refY[i], dz = s.posZ[i] - s.refZ[i];
-    const double move2 = dx * dx + dy * dy + dz * dz;
-    // A NaN sticks, so the caller's rebuild runs and reports the grain that blew up.
-    maxMove2 = (move2 > maxMove2 || move2 != move2) ? move2 : maxMove2;
-  }
-  return maxMove2;
+double KickDrift(ParticleStore& ioStore, double h, double dt, std::int64_t begin, std::int64_t end) {
+  if (ioStore.rollSum != nullptr) return KickRange<true, true>(ioStore, h, dt, begin, end);
+  return KickRange<false, true>(ioStore, h, dt, begin, end);
 }
 
 }  // namespace dem

@@ -274,8 +274,7 @@ void KickBlock(void* context, int block) {
 
 void KickDriftBlock(void* context, int block) {
   WorldImpl& w = *static_cast<WorldImpl*>(context);
-  Kick(w.store, 0.5 * w.dt, w.sphereBlock[block], w.sphereBlock[block + 1]);
-  w.blockMoved2[block] = Drift(w.store, w.dt, w.sphereBlock[block], w.sphereBlock[block + 1]);
+  w.blockMoved2[block] = KickDrift(w.store, 0.5 * w.dt, w.dt, w.sphereBlock[block], w.sphereBlock[block + 1]);
 }
 
 void ClumpGatherBlock(void* context, int block) {
