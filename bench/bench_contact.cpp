@@ -3,7 +3,9 @@
 // settled-bed-like pair list: a jittered cubic packing of 3.8 mm grains in cell order, each
 // sphere paired with its +x, +y, +z neighbours, the spacing tuned so 60% of the pairs touch
 // (the rest are within the neighbour-list skin). Rolling friction on, no contact recording, as
-// in the paper's scene. Double and float (simulation.precision = "float") contact laws. Reports pairs/s and time/pair (ns); `touching` is the touching fraction.
+// in the paper's scene. Double and float (simulation.precision = "float") contact laws; and
+// BM_PairKernelWideAlike, the wide double pass on the same bed with one radius for all
+// (the paper's scene is such: the pass then takes R*, m* and the law once). Reports pairs/s and time/pair (ns); `touching` is the touching fraction.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -36,7 +38,9 @@ struct Bed {
   double touching = 0.0;  ///< fraction of pairs in contact
 };
 
-void BuildBed(std::int64_t pairCount, Bed& bed) {
+/// alike: every grain the same radius (no 2% spread), so the alike-sphere pass runs
+/// (ContactFeatures::alikeSpheres: R*, m* and the law once per pass).
+void BuildBed(std::int64_t pairCount, bool alike, Bed& bed) {
   SceneDesc scene;
   scene.materials = {{"grain", 3.0e7, 0.31, 1180.0}};
   scene.interactions = {{0, 0, 0.1, 0.5, 0.01}};
@@ -62,7 +66,8 @@ void BuildBed(std::int64_t pairCount, Bed& bed) {
   std::vector<double> jitter(static_cast<std::size_t>(3 * spheres));
   for (double& j : jitter) j = 0.05e-3 * unit(rng);
   for (std::int64_t i = 0; i < spheres; ++i) {
-    s.radius[i] = cRadius * (1.0 + 0.02 * unit(rng));
+    const double spread = 0.02 * unit(rng);
+    s.radius[i] = alike ? cRadius : cRadius * (1.0 + spread);
     s.mass[i] = 1180.0 * 4.0 / 3.0 * 3.14159265358979 * s.radius[i] * s.radius[i] * s.radius[i];
     s.invMass[i] = 1.0 / s.mass[i];
     s.velX[i] = 0.01 * unit(rng), s.velY[i] = 0.01 * unit(rng), s.velZ[i] = 0.01 * unit(rng);
@@ -108,11 +113,11 @@ void BuildBed(std::int64_t pairCount, Bed& bed) {
   bed.touching = place(0.5 * (lo + hi));
 }
 
-template <bool kWide, bool kFloat>
+template <bool kWide, bool kFloat, bool kAlike = false>
 void PairKernel(benchmark::State& state) {
   Bed bed;
-  BuildBed(state.range(0), bed);
-  const ContactFeatures features{true, false, kFloat};
+  BuildBed(state.range(0), kAlike, bed);
+  const ContactFeatures features{true, false, kFloat, false, kAlike};
   for (auto _ : state) {
     if constexpr (kWide && kFloat) ComputePairForcesFloatWide(bed.store, bed.pairs, bed.materials, cDt, features);
     else if constexpr (kWide) ComputePairForcesWide(bed.store, bed.pairs, bed.materials, cDt, features);
@@ -126,18 +131,21 @@ void PairKernel(benchmark::State& state) {
       benchmark::Counter(pairs, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
   state.counters["touching"] = bed.touching;
   state.counters["lanes"] = !kWide ? 1 : kFloat ? simd::cFloatWidth : cLanes;
-  state.SetLabel(std::string(kWide ? cSimdName : "scalar reference") + (kFloat ? " float" : " double"));
+  state.SetLabel(std::string(kWide ? cSimdName : "scalar reference") + (kFloat ? " float" : " double") +
+                 (kAlike ? ", alike spheres" : ""));
 }
 
 void BM_PairKernelScalar(benchmark::State& state) { PairKernel<false, false>(state); }
 void BM_PairKernelWide(benchmark::State& state) { PairKernel<true, false>(state); }
 void BM_PairKernelFloatScalar(benchmark::State& state) { PairKernel<false, true>(state); }
 void BM_PairKernelFloatWide(benchmark::State& state) { PairKernel<true, true>(state); }
+void BM_PairKernelWideAlike(benchmark::State& state) { PairKernel<true, false, true>(state); }
 
 BENCHMARK(BM_PairKernelScalar)->Arg(1 << 10)->Arg(1 << 14)->Arg(1 << 18);
 BENCHMARK(BM_PairKernelWide)->Arg(1 << 10)->Arg(1 << 14)->Arg(1 << 18);
 BENCHMARK(BM_PairKernelFloatScalar)->Arg(1 << 10)->Arg(1 << 14)->Arg(1 << 18);
 BENCHMARK(BM_PairKernelFloatWide)->Arg(1 << 10)->Arg(1 << 14)->Arg(1 << 18);
+BENCHMARK(BM_PairKernelWideAlike)->Arg(1 << 10)->Arg(1 << 14)->Arg(1 << 18);
 
 }  // namespace
 
