@@ -67,10 +67,14 @@ void ComputePairForces(ParticleStore& ioStore, PairList& ioPairs, const Material
 void ComputePairForcesScalar(ParticleStore& ioStore, PairList& ioPairs, const MaterialTable& materials,
                              double dt, ContactFeatures features);
 
-/// Sphere-wall contact forces of the listed sphere slots in [begin, end) with every wall, wall
-/// by wall, in slot order (the others cannot touch; see wall_candidates.h).
+/// Sphere-wall contact forces of wall `wall` with part `part` of `parts` equal parts of its
+/// candidate spheres, in slot order (the others cannot touch; see wall_candidates.h). A sphere is
+/// listed once per wall, so the parts of one wall touch different spheres and can run at the same
+/// time; the walls go one after the other, in scene order, so that every sphere takes its wall
+/// contacts in that order. (Parts by candidate count, not by sphere block: a bed's floor
+/// contacts all lie in its lowest slots.)
 void ComputeWallForces(ParticleStore& ioStore, const WallStore& walls, const WallCandidates& candidates,
-                       const MaterialTable& materials, double dt, ContactFeatures features, std::int64_t begin,
-                       std::int64_t end);
+                       const MaterialTable& materials, double dt, ContactFeatures features, int wall, int part,
+                       int parts);
 
 }  // namespace dem

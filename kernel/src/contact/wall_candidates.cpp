@@ -1,6 +1,5 @@
 #include "contact/wall_candidates.h"
 
-#include <algorithm>
 
 #include "contact/wall_geometry.h"
 
@@ -44,14 +43,6 @@ bool WallsShiftedPastHalfSkin(const WallStore& walls, const WallCandidates& list
     if (!(dx * dx + dy * dy + dz * dz <= 0.25 * skin * skin)) return true;
   }
   return false;
-}
-
-void CandidateRange(const WallCandidates& list, int w, std::int64_t begin, std::int64_t end, std::int64_t& outFirst,
-                    std::int64_t& outLast) {
-  const std::int32_t* row = list.slots + static_cast<std::int64_t>(w) * list.stride;
-  const std::int32_t* rowEnd = row + list.count[w];
-  outFirst = std::lower_bound(row, rowEnd, begin) - row;
-  outLast = std::lower_bound(row + outFirst, rowEnd, end) - row;
 }
 
 }  // namespace dem

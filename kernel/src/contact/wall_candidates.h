@@ -40,8 +40,4 @@ void RefreshWallCandidates(const WallStore& walls, double skin, bool recordConta
 /// Whether some wall has shifted by more than skin/2 since the last refresh.
 bool WallsShiftedPastHalfSkin(const WallStore& walls, const WallCandidates& list, double skin);
 
-/// The listed slots of wall w within [begin, end), as [outFirst, outLast) indices into its row.
-void CandidateRange(const WallCandidates& list, int w, std::int64_t begin, std::int64_t end, std::int64_t& outFirst,
-                    std::int64_t& outLast);
-
 }  // namespace dem

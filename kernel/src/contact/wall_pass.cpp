@@ -1,4 +1,4 @@
-// The sphere-wall pass: per wall, its candidate spheres (wall_candidates.h) cLanes at a time
+// The sphere-wall pass: one wall's candidate spheres (wall_candidates.h, or a part of them) cLanes at a time
 // through the contact query of wall_geometry.h and HertzMindlin for DoubleW, then each touching
 // lane's force, torque and rolling size onto its sphere. A sphere appears once per wall, walls
 // go in scene order and candidates in slot order, so each sphere's sums are taken in the order
@@ -132,32 +132,30 @@ void WallBatch(ParticleStore& s, const Wall& wall, int w, const MaterialTable& m
 
 template <RollingLever kLever, bool kRecord, bool kAlike>
 void WallPass(ParticleStore& s, const WallStore& walls, const WallCandidates& candidates,
-              const MaterialTable& materials, double dt, std::int64_t begin, std::int64_t end) {
+              const MaterialTable& materials, double dt, int w, int part, int parts) {
   const DoubleW dtW(dt);
-  for (int w = 0; w < walls.count; ++w) {
-    const std::int32_t* listed = candidates.slots + static_cast<std::int64_t>(w) * candidates.stride;
-    std::int64_t first = 0, last = 0;
-    CandidateRange(candidates, w, begin, end, first, last);
-    AlikeWall alike;
-    if constexpr (kAlike) alike = AlikeWall(s, materials, walls.walls[w]);
-    for (std::int64_t k = first; k < last; k += cLanes) {
-      const int lanes = static_cast<int>(last - k < cLanes ? last - k : cLanes);
-      // Ascending distinct slots: cLanes of them span cLanes - 1 only when consecutive.
-      const bool dense = !kRecord && lanes == cLanes && listed[k + cLanes - 1] - listed[k] == cLanes - 1;
-      if (dense) WallBatch<kLever, false, kAlike, true>(s, walls.walls[w], w, materials, alike, dtW, listed + k, lanes);
-      else WallBatch<kLever, kRecord, kAlike, false>(s, walls.walls[w], w, materials, alike, dtW, listed + k, lanes);
-    }
+  const std::int32_t* listed = candidates.slots + static_cast<std::int64_t>(w) * candidates.stride;
+  const std::int64_t count = candidates.count[w];
+  const std::int64_t first = count * part / parts, last = count * (part + 1) / parts;
+  AlikeWall alike;
+  if constexpr (kAlike) alike = AlikeWall(s, materials, walls.walls[w]);
+  for (std::int64_t k = first; k < last; k += cLanes) {
+    const int lanes = static_cast<int>(last - k < cLanes ? last - k : cLanes);
+    // Ascending distinct slots: cLanes of them span cLanes - 1 only when consecutive.
+    const bool dense = !kRecord && lanes == cLanes && listed[k + cLanes - 1] - listed[k] == cLanes - 1;
+    if (dense) WallBatch<kLever, false, kAlike, true>(s, walls.walls[w], w, materials, alike, dtW, listed + k, lanes);
+    else WallBatch<kLever, kRecord, kAlike, false>(s, walls.walls[w], w, materials, alike, dtW, listed + k, lanes);
   }
 }
 
 }  // namespace
 
 void ComputeWallForces(ParticleStore& ioStore, const WallStore& walls, const WallCandidates& candidates,
-                       const MaterialTable& materials, double dt, ContactFeatures features, std::int64_t begin,
-                       std::int64_t end) {
+                       const MaterialTable& materials, double dt, ContactFeatures features, int wall, int part,
+                       int parts) {
   WithFeatures(features, [&](auto lever, auto record, auto alike) {
     WallPass<decltype(lever)::value, decltype(record)::value, decltype(alike)::value>(ioStore, walls, candidates,
-                                                                                      materials, dt, begin, end);
+                                                                                      materials, dt, wall, part, parts);
   });
 }
 

@@ -12,7 +12,8 @@
 // one thread, double law) in parts on every thread into per-pair rows that each block adds onto
 // its own spheres in list order (pair_results.h). Each sphere's sums are therefore taken in one
 // fixed order (its block's pairs, the crossing pairs, the walls), and one thread gives the same
-// bits as two.
+// bits as two. The walls go one at a time, each wall's candidate spheres split in equal parts
+// (a sphere is listed once per wall, so the parts touch different spheres).
 #include "dem/world.h"
 
 #include <algorithm>
@@ -262,9 +263,8 @@ void CrossingScatterBlock(void* context, int block) {
 
 void WallBlock(void* context, int block) {
   WorldImpl& w = *static_cast<WorldImpl*>(context);
-  if (w.walls.count > 0)
-    ComputeWallForces(w.store, w.walls, w.wallCandidates, w.materials, w.dt, w.features, w.sphereBlock[block],
-                      w.sphereBlock[block + 1]);
+  ComputeWallForces(w.store, w.walls, w.wallCandidates, w.materials, w.dt, w.features, w.wallInPass, block,
+                    cWorkBlocks);
 }
 
 void KickBlock(void* context, int block) {
@@ -309,7 +309,7 @@ void WorldImpl::ComputeForces() {
     PairList crossing = PairSegmentOf(cWorkBlocks);
     ComputePairForces(store, crossing, materials, dt, features);
   }
-  pool.Run(WallBlock, this);
+  for (wallInPass = 0; wallInPass < walls.count; ++wallInPass) pool.Run(WallBlock, this);
   if (hasClumps) pool.Run(ClumpGatherBlock, this);
 }
 

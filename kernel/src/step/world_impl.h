@@ -39,6 +39,7 @@ class WorldImpl {
   /// Scenes of more than one thread with the double law: the results of the pairs across blocks,
   /// which every thread then computes a part of (pair_results.h); empty otherwise.
   PairRows crossingRows;
+  int wallInPass = 0;  ///< the wall whose contacts the running parallel phase computes
   double blockMoved2[cWorkBlocks] = {};
 
   ContactFeatures features;
