@@ -75,11 +75,15 @@ inline ContactForce<T> HertzMindlin(const V3<T>& n, const T& dn, const V3<T>& vR
   const T limit = law.muS * normalMagnitude;
   const T tangential2 = Dot(tangential, tangential);
   const auto sliding = tangential2 > limit * limit;
-  const T slideScale = Select(sliding, limit / Sqrt(Max(tangential2, tiny)), T(1.0));
-  tangential = slideScale * tangential;
-  const T invStiffness = T(1.0) / Max(tangentialStiffness, tiny);
-  const V3<T> slidDisplacement = invStiffness * tangential;
-  displacement = Select(sliding, slidDisplacement, displacement);
+  // Where no lane slides the scale is 1 and the spring stays: the same bits without the square
+  // root and the two divisions, which are a third of the law's time on Zen 1.
+  if (!AllZeroW(sliding)) {
+    const T slideScale = Select(sliding, limit / Sqrt(Max(tangential2, tiny)), T(1.0));
+    tangential = slideScale * tangential;
+    const T invStiffness = T(1.0) / Max(tangentialStiffness, tiny);
+    const V3<T> slidDisplacement = invStiffness * tangential;
+    displacement = Select(sliding, slidDisplacement, displacement);
+  }
 
   const V3<T> zeroV{zero, zero, zero};
   ContactForce<T> out;

@@ -16,6 +16,8 @@ inline float Sqrt(float x) { return std::sqrt(x); }
 inline float Max(float a, float b) { return a > b ? a : b; }
 inline float Min(float a, float b) { return a < b ? a : b; }
 inline float Select(bool mask, float ifTrue, float ifFalse) { return mask ? ifTrue : ifFalse; }
+/// No lane of the mask is set (a wide mask's AllZeroW, for the one lane of a bool).
+inline bool AllZeroW(bool mask) { return !mask; }
 
 /// The element type of a lane type: double and float themselves, `Scalar` of the wide types.
 template <class T>
