@@ -1,6 +1,8 @@
 #include "step/clump_motion.h"
 
 #include <cmath>
+#include <cstdint>
+#include <type_traits>
 
 #include "simd/lane_math.h"
 #include "simd/simd.h"
@@ -10,19 +12,6 @@
 namespace dem {
 
 namespace {
-
-/// The body's rotation matrix as stored in the ClumpStore.
-struct Rotation {
-  double m[9];
-  Rotation(const ClumpStore& c, std::int64_t b) {
-    for (int k = 0; k < 9; ++k) m[k] = c.rot[k][b];
-  }
-  void Apply(double x, double y, double z, double& ox, double& oy, double& oz) const {
-    ox = m[0] * x + m[1] * y + m[2] * z;
-    oy = m[3] * x + m[4] * y + m[5] * z;
-    oz = m[6] * x + m[7] * y + m[8] * z;
-  }
-};
 
 /// Stores the rotation matrix of the unit quaternion (w, x, y, z), body to world.
 template <class T>
@@ -148,27 +137,66 @@ void DriftClumps(ClumpStore& ioBodies, double dt, std::int64_t begin, std::int64
   });
 }
 
-double PlaceClumpSpheres(ParticleStore& ioSpheres, const ClumpStore& bodies, std::int64_t begin, std::int64_t end) {
-  ParticleStore& s = ioSpheres;
+namespace {
+
+/// base[index] per lane: GatherW for DoubleW, the plain load for double.
+template <class T, class Index>
+inline T GatherLanes(const double* base, const Index& index) {
+  if constexpr (std::is_same_v<T, double>) return base[index];
+  else return GatherW(base, index);
+}
+
+/// The spheres at i (cLanes of them for DoubleW, one for double) from their bodies' poses, with
+/// the scalar expressions in every lane; kComOffsets also keeps each one's offset from the centre
+/// of mass. ioMaxMove2: the largest squared move from the last-build position so far, lane by
+/// lane (a NaN sticks).
+template <class T, bool kComOffsets>
+inline void PlaceSpheresAt(ParticleStore& s, const ClumpStore& c, std::int64_t i, T& ioMaxMove2) {
+  const auto load = [&](const double* p) { return LoadLanes<T>(p + i); };
+  const auto store = [&](double* p, const T& v) { StoreLanes<T>(p + i, v); };
+  using Index = std::conditional_t<std::is_same_v<T, double>, std::int32_t, IntW>;
+  Index b;
+  if constexpr (std::is_same_v<T, double>) b = s.owner[i];
+  else b = LoadIntW(s.owner + i);
+  const auto body = [&](const double* p) { return GatherLanes<T>(p, b); };
+  T m[9];
+  for (int k = 0; k < 9; ++k) m[k] = body(c.rot[k]);
+  const T x = load(s.offX), y = load(s.offY), z = load(s.offZ);
+  const T rx = m[0] * x + m[1] * y + m[2] * z;
+  const T ry = m[3] * x + m[4] * y + m[5] * z;
+  const T rz = m[6] * x + m[7] * y + m[8] * z;
+  const T px = body(c.posX) + rx, py = body(c.posY) + ry, pz = body(c.posZ) + rz;
+  store(s.posX, px), store(s.posY, py), store(s.posZ, pz);
+  if constexpr (kComOffsets) store(s.comOffX, rx), store(s.comOffY, ry), store(s.comOffZ, rz);
+  const T wx = body(c.angX), wy = body(c.angY), wz = body(c.angZ);
+  store(s.velX, body(c.velX) + (wy * rz - wz * ry));
+  store(s.velY, body(c.velY) + (wz * rx - wx * rz));
+  store(s.velZ, body(c.velZ) + (wx * ry - wy * rx));
+  store(s.angX, wx), store(s.angY, wy), store(s.angZ, wz);
+  const T dx = px - load(s.refX), dy = py - load(s.refY), dz = pz - load(s.refZ);
+  const T move2 = dx * dx + dy * dy + dz * dz;
+  ioMaxMove2 = Select((move2 > ioMaxMove2) | (move2 != move2), move2, ioMaxMove2);
+}
+
+template <bool kComOffsets>
+double PlaceSpheres(ParticleStore& s, const ClumpStore& bodies, std::int64_t begin, std::int64_t end) {
+  DoubleW maxWide(0.0);
   double maxMove2 = 0.0;
-  for (std::int64_t i = begin; i < end; ++i) {
-    const std::int32_t b = s.owner[i];
-    double rx, ry, rz;
-    Rotation(bodies, b).Apply(s.offX[i], s.offY[i], s.offZ[i], rx, ry, rz);
-    s.posX[i] = bodies.posX[b] + rx;
-    s.posY[i] = bodies.posY[b] + ry;
-    s.posZ[i] = bodies.posZ[b] + rz;
-    if (s.comOffX != nullptr) s.comOffX[i] = rx, s.comOffY[i] = ry, s.comOffZ[i] = rz;
-    const double wx = bodies.angX[b], wy = bodies.angY[b], wz = bodies.angZ[b];
-    s.velX[i] = bodies.velX[b] + (wy * rz - wz * ry);
-    s.velY[i] = bodies.velY[b] + (wz * rx - wx * rz);
-    s.velZ[i] = bodies.velZ[b] + (wx * ry - wy * rx);
-    s.angX[i] = wx, s.angY[i] = wy, s.angZ[i] = wz;
-    const double dx = s.posX[i] - s.refX[i], dy = s.posY[i] - s.refY[i], dz = s.posZ[i] - s.refZ[i];
-    const double move2 = dx * dx + dy * dy + dz * dz;
-    maxMove2 = (move2 > maxMove2 || move2 != move2) ? move2 : maxMove2;
-  }
+  ForLaneGroups(begin, end, [&](std::int64_t i, auto lane) {
+    if constexpr (std::is_same_v<decltype(lane), double>) PlaceSpheresAt<double, kComOffsets>(s, bodies, i, maxMove2);
+    else PlaceSpheresAt<DoubleW, kComOffsets>(s, bodies, i, maxWide);
+  });
+  alignas(64) double lanes[cLanes];
+  StoreW(lanes, maxWide);
+  for (double m : lanes) maxMove2 = (m > maxMove2 || m != m) ? m : maxMove2;
   return maxMove2;
+}
+
+}  // namespace
+
+double PlaceClumpSpheres(ParticleStore& ioSpheres, const ClumpStore& bodies, std::int64_t begin, std::int64_t end) {
+  if (ioSpheres.comOffX != nullptr) return PlaceSpheres<true>(ioSpheres, bodies, begin, end);
+  return PlaceSpheres<false>(ioSpheres, bodies, begin, end);
 }
 
 void GatherClumpForces(ClumpStore& ioBodies, const ParticleStore& spheres, const Vec3& gravity, std::int64_t begin,
