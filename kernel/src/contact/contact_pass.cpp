@@ -14,6 +14,7 @@
 #include <cmath>
 
 #include "contact/hertz_mindlin.h"
+#include "contact/pair_params_gather.h"
 #include "contact/sphere_scatter.h"
 #include "contact/pair_pass_float.h"
 #include "contact/pair_pass_wide.h"
@@ -22,10 +23,6 @@
 namespace dem {
 
 namespace {
-
-inline ContactLaw<double> LawOf(const PairParams& p) {
-  return {p.eStar, p.gStar, p.dampFactor, p.shearRatio, p.muS};
-}
 
 template <RollingLever kLever, bool kRecord>
 void PairPass(ParticleStore& s, PairList& pairs, const MaterialTable& materials, double dt) {
@@ -50,7 +47,7 @@ void PairPass(ParticleStore& s, PairList& pairs, const MaterialTable& materials,
     const double rStar = s.radius[i] * s.radius[j] / sumR;
     const double mStar = 1.0 / (s.invMass[i] + s.invMass[j]);
     const PairParams& law = materials.Pair(s.material[i], s.material[j]);
-    const ContactForce<double> c = HertzMindlin(n, dn, vRel, rStar, mStar, LawOf(law),
+    const ContactForce<double> c = HertzMindlin(n, dn, vRel, rStar, mStar, LawOf<double>(law),
                                                 V3<double>{pairs.histX[p], pairs.histY[p], pairs.histZ[p]}, dt);
     pairs.histX[p] = c.history.x, pairs.histY[p] = c.history.y, pairs.histZ[p] = c.history.z;
     const V3<double> nCrossFt = Cross(n, c.tangential);

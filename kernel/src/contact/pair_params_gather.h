@@ -28,6 +28,13 @@ inline DoubleW GatherParamW(const MaterialTable& materials, std::size_t fieldOff
   return GatherW(ParamField(materials, fieldOffset), row);
 }
 
+/// A material pair's contact-law constants in lane type T: double or float for one contact,
+/// DoubleW broadcast for a batch whose contacts share the pair.
+template <class T>
+inline ContactLaw<T> LawOf(const PairParams& p) {
+  return {T(p.eStar), T(p.gStar), T(p.dampFactor), T(p.shearRatio), T(p.muS)};
+}
+
 /// The contact law's constants per lane.
 inline ContactLaw<DoubleW> GatherLawW(const MaterialTable& materials, IntW row) {
   return {GatherParamW(materials, offsetof(PairParams, eStar), row),

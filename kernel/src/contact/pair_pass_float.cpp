@@ -118,7 +118,7 @@ void PairPassFloatScalar(ParticleStore& s, PairList& pairs, const MaterialTable&
                                f3(s.velX[i], s.velY[i], s.velZ[i]), f3(s.velX[j], s.velY[j], s.velZ[j]),
                                f3(s.angX[i], s.angY[i], s.angZ[i]), f3(s.angX[j], s.angY[j], s.angZ[j]),
                                f(s.invMass[i]), f(s.invMass[j]),
-                               {f(law.eStar), f(law.gStar), f(law.dampFactor), f(law.shearRatio), f(law.muS)},
+                               LawOf<float>(law),
                                f(law.muR), f3(pairs.histX[p], pairs.histY[p], pairs.histZ[p])};
     const PairResults<float> r = SpherePairContact<float, kRolling>(in, dtF);
     const PairResults<double> wide{Widen(r.force),      Widen(r.torqueI), Widen(r.torqueJ),

@@ -70,7 +70,7 @@ struct AlikePair {
     const PairParams& p = materials.Pair(s.material[0], s.material[0]);
     radius = DoubleW(r), sumR = DoubleW(sum), rStar = DoubleW(r * r / sum);
     mStar = DoubleW(1.0 / (s.invMass[0] + s.invMass[0])), muR = DoubleW(p.muR);
-    law = {DoubleW(p.eStar), DoubleW(p.gStar), DoubleW(p.dampFactor), DoubleW(p.shearRatio), DoubleW(p.muS)};
+    law = LawOf<DoubleW>(p);
   }
 };
 
@@ -125,9 +125,11 @@ inline void Batch(ParticleStore& s, const MaterialTable& materials, const AlikeP
   const V3W wi = GatherV3W(s.angX, s.angY, s.angZ, ia), wj = GatherV3W(s.angX, s.angY, s.angZ, ib);
   // Contact-point velocities: r_i = armI n from i, r_j = -armJ n from j.
   const V3W vRel = (vj - armJ * Cross(wj, n)) - (vi + armI * Cross(wi, n));
-  DoubleW rStar = alike.rStar, mStar = alike.mStar, muR = alike.muR;
-  ContactLaw<DoubleW> law = alike.law;
-  if constexpr (!kAlike) {
+  DoubleW rStar, mStar, muR;
+  ContactLaw<DoubleW> law;
+  if constexpr (kAlike) {
+    rStar = alike.rStar, mStar = alike.mStar, muR = alike.muR, law = alike.law;
+  } else {
     rStar = ri * rj / sumR;
     mStar = one / (GatherW(s.invMass, ia) + GatherW(s.invMass, ib));
     const IntW param = ParamRowW(materials, GatherIntW(s.material, ia), GatherIntW(s.material, ib));
@@ -227,7 +229,8 @@ void PairPassWide(ParticleStore& ioStore, PairList& ioPairs, const MaterialTable
 void ComputePairForcesWide(ParticleStore& ioStore, PairList& ioPairs, const MaterialTable& materials,
                            double dt, ContactFeatures features) {
   WithFeatures(features, [&](auto lever, auto record, auto alike) {
-    OntoSpheres<decltype(lever)::value != RollingLever::kNone> sink(ioStore);  // flushes when it goes
+    // Its RunScatter writes the last run's sums when the sink goes out of scope.
+    OntoSpheres<decltype(lever)::value != RollingLever::kNone> sink(ioStore);
     PairPassWide<decltype(lever)::value, decltype(record)::value, decltype(alike)::value>(ioStore, ioPairs,
                                                                                           materials, dt, sink);
   });

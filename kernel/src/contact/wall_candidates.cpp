@@ -1,6 +1,5 @@
 #include "contact/wall_candidates.h"
 
-
 #include "contact/wall_geometry.h"
 
 namespace dem {

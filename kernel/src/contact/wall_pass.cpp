@@ -32,7 +32,7 @@ struct AlikeWall {
   AlikeWall(const ParticleStore& s, const MaterialTable& materials, const Wall& wall) {
     const PairParams& p = materials.Pair(s.material[0], wall.material);
     radius = DoubleW(s.radius[0]), mass = DoubleW(s.mass[0]), muR = DoubleW(p.muR);
-    law = {DoubleW(p.eStar), DoubleW(p.gStar), DoubleW(p.dampFactor), DoubleW(p.shearRatio), DoubleW(p.muS)};
+    law = LawOf<DoubleW>(p);
   }
 };
 
@@ -72,9 +72,11 @@ void WallBatch(ParticleStore& s, const Wall& wall, int w, const MaterialTable& m
   const V3W wallVel{DoubleW(wall.vx), DoubleW(wall.vy), DoubleW(wall.vz)};
   const V3W vRel = wallVel - (gather3(s.velX, s.velY, s.velZ) + arm * Cross(gather3(s.angX, s.angY, s.angZ), n));
   constexpr bool kRolling = kLever != RollingLever::kNone;
-  DoubleW mass = alike.mass, muR = alike.muR;
-  ContactLaw<DoubleW> law = alike.law;
-  if constexpr (!kAlike) {
+  DoubleW mass, muR;
+  ContactLaw<DoubleW> law;
+  if constexpr (kAlike) {
+    mass = alike.mass, muR = alike.muR, law = alike.law;
+  } else {
     mass = gather(s.mass);
     const IntW param = ParamRowW(materials, GatherIntW(s.material, index), IntW(wall.material));
     law = GatherLawW(materials, param);

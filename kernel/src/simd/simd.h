@@ -8,6 +8,7 @@
 /// comparison operators) so hertz_mindlin.h instantiates for DoubleW unchanged, plus LoadW,
 /// StoreW, LoadIntW, GatherW, GatherIntW, TailMaskW, MaskBitsW, AnyW, AllZeroW and MulAddW.
 
+#include <cstdint>
 #include <type_traits>
 
 #include "core/base.h"
@@ -65,6 +66,21 @@ template <class T>
 inline void StoreLanes(double* p, const T& v) {
   if constexpr (std::is_same_v<T, double>) *p = v;
   else StoreW(p, v);
+}
+/// The index type of T's lanes: IntW for DoubleW, one int32 for double.
+template <class T>
+using IndexLanes = std::conditional_t<std::is_same_v<T, double>, std::int32_t, IntW>;
+/// cLanes consecutive int32 indices for DoubleW, one for double.
+template <class T>
+inline IndexLanes<T> LoadIndexLanes(const std::int32_t* p) {
+  if constexpr (std::is_same_v<T, double>) return *p;
+  else return LoadIntW(p);
+}
+/// base[index] per lane: GatherW for DoubleW, one load for double.
+template <class T>
+inline T GatherLanes(const double* base, const IndexLanes<T>& index) {
+  if constexpr (std::is_same_v<T, double>) return base[index];
+  else return GatherW(base, index);
 }
 
 }  // namespace dem

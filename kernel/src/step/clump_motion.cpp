@@ -1,8 +1,6 @@
 #include "step/clump_motion.h"
 
 #include <cmath>
-#include <cstdint>
-#include <type_traits>
 
 #include "simd/lane_math.h"
 #include "simd/simd.h"
@@ -139,25 +137,14 @@ void DriftClumps(ClumpStore& ioBodies, double dt, std::int64_t begin, std::int64
 
 namespace {
 
-/// base[index] per lane: GatherW for DoubleW, the plain load for double.
-template <class T, class Index>
-inline T GatherLanes(const double* base, const Index& index) {
-  if constexpr (std::is_same_v<T, double>) return base[index];
-  else return GatherW(base, index);
-}
-
 /// The spheres at i (cLanes of them for DoubleW, one for double) from their bodies' poses, with
-/// the scalar expressions in every lane; kComOffsets also keeps each one's offset from the centre
-/// of mass. ioMaxMove2: the largest squared move from the last-build position so far, lane by
-/// lane (a NaN sticks).
+/// the scalar expressions in every lane, their moves folded into ioLargest; kComOffsets also
+/// keeps each one's offset from the centre of mass.
 template <class T, bool kComOffsets>
-inline void PlaceSpheresAt(ParticleStore& s, const ClumpStore& c, std::int64_t i, T& ioMaxMove2) {
+inline void PlaceSpheresAt(ParticleStore& s, const ClumpStore& c, std::int64_t i, LargestMove2& ioLargest) {
   const auto load = [&](const double* p) { return LoadLanes<T>(p + i); };
   const auto store = [&](double* p, const T& v) { StoreLanes<T>(p + i, v); };
-  using Index = std::conditional_t<std::is_same_v<T, double>, std::int32_t, IntW>;
-  Index b;
-  if constexpr (std::is_same_v<T, double>) b = s.owner[i];
-  else b = LoadIntW(s.owner + i);
+  const IndexLanes<T> b = LoadIndexLanes<T>(s.owner + i);
   const auto body = [&](const double* p) { return GatherLanes<T>(p, b); };
   T m[9];
   for (int k = 0; k < 9; ++k) m[k] = body(c.rot[k]);
@@ -173,23 +160,16 @@ inline void PlaceSpheresAt(ParticleStore& s, const ClumpStore& c, std::int64_t i
   store(s.velY, body(c.velY) + (wz * rx - wx * rz));
   store(s.velZ, body(c.velZ) + (wx * ry - wy * rx));
   store(s.angX, wx), store(s.angY, wy), store(s.angZ, wz);
-  const T dx = px - load(s.refX), dy = py - load(s.refY), dz = pz - load(s.refZ);
-  const T move2 = dx * dx + dy * dy + dz * dz;
-  ioMaxMove2 = Select((move2 > ioMaxMove2) | (move2 != move2), move2, ioMaxMove2);
+  ioLargest.Fold(s, i, px, py, pz);
 }
 
 template <bool kComOffsets>
 double PlaceSpheres(ParticleStore& s, const ClumpStore& bodies, std::int64_t begin, std::int64_t end) {
-  DoubleW maxWide(0.0);
-  double maxMove2 = 0.0;
+  LargestMove2 largest;
   ForLaneGroups(begin, end, [&](std::int64_t i, auto lane) {
-    if constexpr (std::is_same_v<decltype(lane), double>) PlaceSpheresAt<double, kComOffsets>(s, bodies, i, maxMove2);
-    else PlaceSpheresAt<DoubleW, kComOffsets>(s, bodies, i, maxWide);
+    PlaceSpheresAt<decltype(lane), kComOffsets>(s, bodies, i, largest);
   });
-  alignas(64) double lanes[cLanes];
-  StoreW(lanes, maxWide);
-  for (double m : lanes) maxMove2 = (m > maxMove2 || m != m) ? m : maxMove2;
-  return maxMove2;
+  return largest.Value();
 }
 
 }  // namespace

@@ -1,7 +1,6 @@
 #include "step/integrate.h"
 
 #include <cmath>
-#include <type_traits>
 
 #include "simd/lane_math.h"
 #include "simd/simd.h"
@@ -53,37 +52,27 @@ inline void KickAt(ParticleStore& s, std::int64_t i, const T& h) {
   store(s.angZ, wz);
 }
 
-/// x += dt v for the spheres at i, and the largest squared move from the last-build position so
-/// far, lane by lane; a NaN sticks, so the caller's rebuild runs and reports the grain that blew up.
+/// x += dt v for the spheres at i, their moves folded into ioLargest.
 template <class T>
-inline void DriftAt(ParticleStore& s, std::int64_t i, const T& dt, T& ioMaxMove2) {
+inline void DriftAt(ParticleStore& s, std::int64_t i, const T& dt, LargestMove2& ioLargest) {
   const auto load = [&](const double* p) { return LoadLanes<T>(p + i); };
   const T x = load(s.posX) + dt * load(s.velX);
   const T y = load(s.posY) + dt * load(s.velY);
   const T z = load(s.posZ) + dt * load(s.velZ);
   StoreLanes<T>(s.posX + i, x), StoreLanes<T>(s.posY + i, y), StoreLanes<T>(s.posZ + i, z);
-  const T dx = x - load(s.refX), dy = y - load(s.refY), dz = z - load(s.refZ);
-  const T move2 = dx * dx + dy * dy + dz * dz;
-  ioMaxMove2 = Select((move2 > ioMaxMove2) | (move2 != move2), move2, ioMaxMove2);
+  ioLargest.Fold(s, i, x, y, z);
 }
 
 /// The first half kick and the drift in one sweep (kDrift), or the second half kick alone.
 template <bool kRolling, bool kDrift>
 double KickRange(ParticleStore& s, double h, double dt, std::int64_t begin, std::int64_t end) {
-  DoubleW maxWide(0.0);
-  double maxMove2 = 0.0;
+  LargestMove2 largest;
   ForLaneGroups(begin, end, [&](std::int64_t i, auto lane) {
     using T = decltype(lane);
     KickAt<T, kRolling>(s, i, T(h));
-    if constexpr (kDrift) {
-      if constexpr (std::is_same_v<T, double>) DriftAt<double>(s, i, dt, maxMove2);
-      else DriftAt<DoubleW>(s, i, DoubleW(dt), maxWide);
-    }
+    if constexpr (kDrift) DriftAt<T>(s, i, T(dt), largest);
   });
-  alignas(64) double lanes[cLanes];
-  StoreW(lanes, maxWide);
-  for (double m : lanes) maxMove2 = (m > maxMove2 || m != m) ? m : maxMove2;
-  return maxMove2;
+  return largest.Value();
 }
 
 }  // namespace

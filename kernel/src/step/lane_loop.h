@@ -3,6 +3,7 @@
 /// through DoubleW and the remainder through double, with the same expressions in every lane.
 
 #include <cstdint>
+#include <type_traits>
 
 #include "simd/simd.h"
 
@@ -25,5 +26,34 @@ inline void KickTranslation(Store& s, std::int64_t i, const T& h) {
   StoreLanes<T>(s.velY + i, LoadLanes<T>(s.velY + i) + hm * LoadLanes<T>(s.forceY + i));
   StoreLanes<T>(s.velZ + i, LoadLanes<T>(s.velZ + i) + hm * LoadLanes<T>(s.forceZ + i));
 }
+
+/// The largest squared move of a store's spheres from their last-build positions (refX/Y/Z),
+/// folded in lane group by lane group, with the one rule of every drift: a NaN sticks, so the
+/// caller's rebuild runs and reports the grain that blew up.
+class LargestMove2 {
+ public:
+  /// Folds in the spheres at i (cLanes of them for DoubleW, one for double), now at x, y, z.
+  template <class T, class Store>
+  void Fold(const Store& s, std::int64_t i, const T& x, const T& y, const T& z) {
+    const T dx = x - LoadLanes<T>(s.refX + i), dy = y - LoadLanes<T>(s.refY + i), dz = z - LoadLanes<T>(s.refZ + i);
+    const T move2 = dx * dx + dy * dy + dz * dz;
+    if constexpr (std::is_same_v<T, double>) mOne = Larger(mOne, move2);
+    else mWide = Select((move2 > mWide) | (move2 != move2), move2, mWide);
+  }
+
+  double Value() const {
+    alignas(64) double lanes[cLanes];
+    StoreW(lanes, mWide);
+    double largest = mOne;
+    for (double m : lanes) largest = Larger(largest, m);
+    return largest;
+  }
+
+ private:
+  static double Larger(double largest, double m) { return (m > largest || m != m) ? m : largest; }
+
+  DoubleW mWide = DoubleW(0.0);
+  double mOne = 0.0;
+};
 
 }  // namespace dem
