@@ -141,7 +141,7 @@ namespace {
 /// the scalar expressions in every lane, their moves folded into ioLargest; kComOffsets also
 /// keeps each one's offset from the centre of mass.
 template <class T, bool kComOffsets>
-inline void PlaceSpheresAt(ParticleStore& s, const ClumpStore& c, std::int64_t i, LargestMove2& ioLargest) {
+inline void PlaceSpheresAt(ParticleStore& s, const ClumpStore& c, std::int64_t i, MoveSinceBuild& ioLargest) {
   const auto load = [&](const double* p) { return LoadLanes<T>(p + i); };
   const auto store = [&](double* p, const T& v) { StoreLanes<T>(p + i, v); };
   const IndexLanes<T> b = LoadIndexLanes<T>(s.owner + i);
@@ -165,7 +165,7 @@ inline void PlaceSpheresAt(ParticleStore& s, const ClumpStore& c, std::int64_t i
 
 template <bool kComOffsets>
 double PlaceSpheres(ParticleStore& s, const ClumpStore& bodies, std::int64_t begin, std::int64_t end) {
-  LargestMove2 largest;
+  MoveSinceBuild largest;
   ForLaneGroups(begin, end, [&](std::int64_t i, auto lane) {
     PlaceSpheresAt<decltype(lane), kComOffsets>(s, bodies, i, largest);
   });

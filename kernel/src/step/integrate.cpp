@@ -54,7 +54,7 @@ inline void KickAt(ParticleStore& s, std::int64_t i, const T& h) {
 
 /// x += dt v for the spheres at i, their moves folded into ioLargest.
 template <class T>
-inline void DriftAt(ParticleStore& s, std::int64_t i, const T& dt, LargestMove2& ioLargest) {
+inline void DriftAt(ParticleStore& s, std::int64_t i, const T& dt, MoveSinceBuild& ioLargest) {
   const auto load = [&](const double* p) { return LoadLanes<T>(p + i); };
   const T x = load(s.posX) + dt * load(s.velX);
   const T y = load(s.posY) + dt * load(s.velY);
@@ -66,7 +66,7 @@ inline void DriftAt(ParticleStore& s, std::int64_t i, const T& dt, LargestMove2&
 /// The first half kick and the drift in one sweep (kDrift), or the second half kick alone.
 template <bool kRolling, bool kDrift>
 double KickRange(ParticleStore& s, double h, double dt, std::int64_t begin, std::int64_t end) {
-  LargestMove2 largest;
+  MoveSinceBuild largest;
   ForLaneGroups(begin, end, [&](std::int64_t i, auto lane) {
     using T = decltype(lane);
     KickAt<T, kRolling>(s, i, T(h));

@@ -27,10 +27,10 @@ inline void KickTranslation(Store& s, std::int64_t i, const T& h) {
   StoreLanes<T>(s.velZ + i, LoadLanes<T>(s.velZ + i) + hm * LoadLanes<T>(s.forceZ + i));
 }
 
-/// The largest squared move of a store's spheres from their last-build positions (refX/Y/Z),
+/// The largest squared move of a store's spheres since the last neighbour build (from refX/Y/Z),
 /// folded in lane group by lane group, with the one rule of every drift: a NaN sticks, so the
 /// caller's rebuild runs and reports the grain that blew up.
-class LargestMove2 {
+class MoveSinceBuild {
  public:
   /// Folds in the spheres at i (cLanes of them for DoubleW, one for double), now at x, y, z.
   template <class T, class Store>
