@@ -5,10 +5,10 @@
 
 #include <algorithm>
 #include <cstdint>
-#include <cstring>
 
 #include "contact/pair_list.h"
 #include "simd/lane_math.h"
+#include "simd/simd.h"
 #include "store/particle_store.h"
 
 namespace dem {
@@ -19,36 +19,49 @@ namespace dem {
 /// would skip (about 40% of a settled bed's list, which includes the skin). kAlike (SpheresAlike)
 /// takes R_i + R_j once, with the same expression.
 ///
-/// The listing is branch-free; the one branch is on a pair out of range whose history is not all
-/// +0 bits, which happens once per broken contact, so it is predicted and the other pairs out of
-/// range (the skin's, never touching) cost no stores.
+/// The test runs cLanes pairs at a time in DoubleW (the same expressions in every lane, so the
+/// same set as the scalar test of the remainder) and the listing is branch-free; the one branch
+/// is on a pair out of range whose history is not all +0 bits, which happens once per broken
+/// contact, so it is predicted and the other pairs out of range (the skin's, never touching)
+/// cost no stores.
 template <int kLanes, bool kRecord, bool kAlike = false, class Batch>
 inline void ForEachLiveBatch(const ParticleStore& s, PairList& pairs, Batch&& batch) {
   constexpr int cChunk = 1024;
-  static_assert(cChunk % kLanes == 0, "a chunk holds whole batches");
+  static_assert(cChunk % kLanes == 0 && cChunk % cLanes == 0, "a chunk holds whole batches");
   alignas(64) std::int64_t live[cChunk];
-  const auto bits = [](double x) {
-    std::uint64_t b;
-    std::memcpy(&b, &x, sizeof b);
-    return b;
-  };
   const double alikeSumR = kAlike ? s.radius[0] + s.radius[0] : 0.0;
+  const auto drop = [&](std::int64_t p) {
+    pairs.histX[p] = pairs.histY[p] = pairs.histZ[p] = 0.0;
+    if constexpr (kRecord) pairs.overlap[p] = 0.0;
+  };
   for (std::int64_t start = 0; start < pairs.count; start += cChunk) {
     const std::int64_t end = std::min<std::int64_t>(pairs.count, start + cChunk);
     int liveCount = 0;
-    for (std::int64_t p = start; p < end; ++p) {
+    std::int64_t p = start;
+    for (; p + cLanes <= end; p += cLanes) {
+      const IntW ia = LoadIntW(pairs.a + p), ib = LoadIntW(pairs.b + p);
+      const V3<DoubleW> d{GatherW(s.posX, ib) - GatherW(s.posX, ia), GatherW(s.posY, ib) - GatherW(s.posY, ia),
+                          GatherW(s.posZ, ib) - GatherW(s.posZ, ia)};
+      const DoubleW sumR = kAlike ? DoubleW(alikeSumR) : GatherW(s.radius, ia) + GatherW(s.radius, ib);
+      const unsigned inRange = MaskBitsW(Dot(d, d) < sumR * sumR);
+      for (int k = 0; k < cLanes; ++k) {
+        live[liveCount] = p + k;
+        liveCount += static_cast<int>(inRange >> k & 1u);
+      }
+      DoubleW held = BitOrW(BitOrW(LoadW(pairs.histX + p), LoadW(pairs.histY + p)), LoadW(pairs.histZ + p));
+      if constexpr (kRecord) held = BitOrW(held, LoadW(pairs.overlap + p));
+      if (const unsigned stale = NonZeroBitsW(held) & ~inRange; stale != 0)
+        for (int k = 0; k < cLanes; ++k)
+          if (stale >> k & 1u) drop(p + k);
+    }
+    for (; p < end; ++p) {
       const std::int32_t i = pairs.a[p], j = pairs.b[p];
       const V3<double> d{s.posX[j] - s.posX[i], s.posY[j] - s.posY[i], s.posZ[j] - s.posZ[i]};
       const double sumR = kAlike ? alikeSumR : s.radius[i] + s.radius[j];
       const bool inRange = Dot(d, d) < sumR * sumR;
       live[liveCount] = p;
       liveCount += inRange;
-      std::uint64_t held = bits(pairs.histX[p]) | bits(pairs.histY[p]) | bits(pairs.histZ[p]);
-      if constexpr (kRecord) held |= bits(pairs.overlap[p]);
-      if ((held != 0) & !inRange) {
-        pairs.histX[p] = pairs.histY[p] = pairs.histZ[p] = 0.0;
-        if constexpr (kRecord) pairs.overlap[p] = 0.0;
-      }
+      if (!inRange) drop(p);  // at most cLanes - 1 pairs a chunk: no test for held history
     }
     for (int first = 0; first < liveCount; first += kLanes)
       batch(live + first, std::min(kLanes, liveCount - first));

@@ -4,6 +4,7 @@
 
 #include <cstdint>
 
+#include "core/base.h"
 #include "simd/lane_math.h"
 #include "store/particle_store.h"
 
@@ -49,7 +50,8 @@ class RunScatter {
     }
   }
 
-  void Flush() {
+  // Inlined: a sparse bed's runs are about one pair long, and GCC made this a call per pair.
+  DEM_ALWAYS_INLINE void Flush() {
     if (mRun < 0) return;
     ParticleStore& s = mStore;
     s.forceX[mRun] = mForce.x, s.forceY[mRun] = mForce.y, s.forceZ[mRun] = mForce.z;

@@ -1,5 +1,5 @@
 #pragma once
-/// Kernel-wide basics: assertions that stay on in RelWithDebInfo, restrict, alignment.
+/// Kernel-wide basics: assertions that stay on in RelWithDebInfo, restrict, inlining, alignment.
 
 #include <cstddef>
 #include <cstdint>
@@ -10,10 +10,12 @@
 #define DEM_RESTRICT __restrict__
 #define DEM_LIKELY(x) __builtin_expect(!!(x), 1)
 #define DEM_UNLIKELY(x) __builtin_expect(!!(x), 0)
+#define DEM_ALWAYS_INLINE inline __attribute__((always_inline))
 #else
 #define DEM_RESTRICT
 #define DEM_LIKELY(x) (x)
 #define DEM_UNLIKELY(x) (x)
+#define DEM_ALWAYS_INLINE inline
 #endif
 
 /// A broken kernel invariant: print where and abort (never used for bad input, which throws).

@@ -86,6 +86,14 @@ inline bool AllZeroW(MaskW mask) { return MaskBitsW(mask) == 0; }
 /// Every lane equals zero (either sign).
 inline bool AllZeroW(DoubleW a) { return MaskBitsW(a == DoubleW(_mm256_setzero_pd())) == 0xFu; }
 
+/// Per lane the bitwise or of the two bit patterns (for testing bits, not arithmetic).
+inline DoubleW BitOrW(DoubleW a, DoubleW b) { return DoubleW(_mm256_or_pd(a.v, b.v)); }
+/// Bit k set when lane k has any bit set: only +0.0 is clear (-0.0 and NaN are not).
+inline unsigned NonZeroBitsW(DoubleW a) {
+  const __m256i zero = _mm256_cmpeq_epi64(_mm256_castpd_si256(a.v), _mm256_setzero_si256());
+  return ~static_cast<unsigned>(_mm256_movemask_pd(_mm256_castsi256_pd(zero))) & 0xFu;
+}
+
 /// cWidth consecutive doubles, no alignment needed.
 inline DoubleW LoadW(const double* p) { return DoubleW(_mm256_loadu_pd(p)); }
 inline void StoreW(double* p, DoubleW a) { _mm256_storeu_pd(p, a.v); }

@@ -86,6 +86,16 @@ inline bool AllZeroW(MaskW mask) { return mask.m == 0; }
 /// Every lane equals zero (either sign).
 inline bool AllZeroW(DoubleW a) { return MaskBitsW(a == DoubleW(_mm512_setzero_pd())) == 0xFFu; }
 
+/// Per lane the bitwise or of the two bit patterns (for testing bits, not arithmetic).
+inline DoubleW BitOrW(DoubleW a, DoubleW b) {
+  return DoubleW(_mm512_castsi512_pd(_mm512_or_si512(_mm512_castpd_si512(a.v), _mm512_castpd_si512(b.v))));
+}
+/// Bit k set when lane k has any bit set: only +0.0 is clear (-0.0 and NaN are not).
+inline unsigned NonZeroBitsW(DoubleW a) {
+  const __m512i bits = _mm512_castpd_si512(a.v);
+  return _mm512_test_epi64_mask(bits, bits);
+}
+
 /// cWidth consecutive doubles, no alignment needed.
 inline DoubleW LoadW(const double* p) { return DoubleW(_mm512_loadu_pd(p)); }
 inline void StoreW(double* p, DoubleW a) { _mm512_storeu_pd(p, a.v); }

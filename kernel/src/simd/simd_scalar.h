@@ -4,6 +4,7 @@
 /// (Box2D's "width 4 anyway" lesson). Every operation is a loop over the lanes that applies the
 /// scalar expression of lane_math.h, so each lane gives the bits of the plain double code.
 
+#include <bit>
 #include <cmath>
 #include <cstdint>
 
@@ -124,6 +125,20 @@ inline bool AnyW(const MaskW& mask) { return MaskBitsW(mask) != 0; }
 inline bool AllZeroW(const MaskW& mask) { return MaskBitsW(mask) == 0; }
 /// Every lane equals zero (either sign).
 inline bool AllZeroW(const DoubleW& a) { return MaskBitsW(a == DoubleW(0.0)) == (1u << cWidth) - 1; }
+
+/// Per lane the bitwise or of the two bit patterns (for testing bits, not arithmetic).
+inline DoubleW BitOrW(const DoubleW& a, const DoubleW& b) {
+  DoubleW r;
+  for (int k = 0; k < cWidth; ++k)
+    r.v[k] = std::bit_cast<double>(std::bit_cast<std::uint64_t>(a.v[k]) | std::bit_cast<std::uint64_t>(b.v[k]));
+  return r;
+}
+/// Bit k set when lane k has any bit set: only +0.0 is clear (-0.0 and NaN are not).
+inline unsigned NonZeroBitsW(const DoubleW& a) {
+  unsigned bits = 0;
+  for (int k = 0; k < cWidth; ++k) bits |= static_cast<unsigned>(std::bit_cast<std::uint64_t>(a.v[k]) != 0) << k;
+  return bits;
+}
 
 /// cWidth consecutive doubles, no alignment needed.
 inline DoubleW LoadW(const double* p) {
