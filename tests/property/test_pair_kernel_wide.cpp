@@ -186,7 +186,8 @@ void Build(std::uint64_t seed, int lattice, std::int64_t isolated, bool alike, F
   }
 
   // Shuffle, orient at random, and give every pair a history: mostly a random vector of random
-  // length (so it is rescaled into the tangent plane), some zero, some along the line of centres.
+  // length (so it is rescaled into the tangent plane), some zero (of either sign), some along the
+  // line of centres.
   for (std::int64_t p = pairCount - 1; p > 0; --p)
     std::swap(specs[static_cast<std::size_t>(p)],
               specs[static_cast<std::size_t>(std::uniform_int_distribution<std::int64_t>(0, p)(rng))]);
@@ -198,8 +199,11 @@ void Build(std::uint64_t seed, int lattice, std::int64_t isolated, bool alike, F
     if (u01(rng) < 0.5) std::swap(spec.a, spec.b);
     l.a[p] = spec.a, l.b[p] = spec.b;
     const double kind = u01(rng);
-    if (kind < 0.05) {
+    if (kind < 0.04) {
       l.histX[p] = l.histY[p] = l.histZ[p] = 0.0;
+    } else if (kind < 0.05) {
+      // Zeros of either sign: an out-of-range pass writes +0 over the negative ones.
+      l.histX[p] = -0.0, l.histY[p] = u01(rng) < 0.5 ? -0.0 : 0.0, l.histZ[p] = 0.0;
     } else if (kind < 0.08) {
       const double scale = 1e-3 * u01(rng);
       l.histX[p] = scale * (s.posX[spec.b] - s.posX[spec.a]);
@@ -420,6 +424,12 @@ TEST_CASE("wide lane operations equal lane_math.h bitwise on special values", "[
   CHECK(AllZeroW(DoubleW(1.0) < DoubleW(0.0)));
   CHECK(AnyW(TailMaskW(1)));
   CHECK(!AnyW(TailMaskW(0)));
+  // Bit patterns: only +0.0 has none set.
+  CHECK(NonZeroBitsW(DoubleW(0.0)) == 0u);
+  CHECK(NonZeroBitsW(DoubleW(-0.0)) == (1u << cLanes) - 1u);
+  CHECK(NonZeroBitsW(DoubleW(std::numeric_limits<double>::quiet_NaN())) == (1u << cLanes) - 1u);
+  CHECK(NonZeroBitsW(BitOrW(DoubleW(0.0), DoubleW(1e-320))) == (1u << cLanes) - 1u);
+  CHECK(NonZeroBitsW(BitOrW(DoubleW(0.0), DoubleW(0.0))) == 0u);
 }
 
 TEST_CASE("wide float lane operations equal plain float bitwise on special values", "[simd]") {
