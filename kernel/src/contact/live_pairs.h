@@ -14,8 +14,9 @@
 namespace dem {
 
 /// Walks the pair list in chunks: a pair out of range gets zero history (and overlap, when
-/// kRecord), the pairs in range go to `batch(const std::int64_t* pairIndex, int lanes)` in list
-/// order, at most kLanes at a time. Listing them first spares a wide law the lanes a scalar pass
+/// kRecord), the pairs in range go to `batch(const std::int32_t* pairIndex, int lanes)` in list
+/// order, at most kLanes at a time; kLanes entries are always readable, the ones past `lanes`
+/// repeating a pair of the batch (padding for a gather, never to be written). Listing them first spares a wide law the lanes a scalar pass
 /// would skip (about 40% of a settled bed's list, which includes the skin). kAlike (SpheresAlike)
 /// takes R_i + R_j once, with the same expression.
 ///
@@ -28,7 +29,7 @@ template <int kLanes, bool kRecord, bool kAlike = false, class Batch>
 inline void ForEachLiveBatch(const ParticleStore& s, PairList& pairs, Batch&& batch) {
   constexpr int cChunk = 1024;
   static_assert(cChunk % kLanes == 0 && cChunk % cLanes == 0, "a chunk holds whole batches");
-  alignas(64) std::int64_t live[cChunk];
+  alignas(64) std::int32_t live[cChunk + kLanes];
   const double alikeSumR = kAlike ? s.radius[0] + s.radius[0] : 0.0;
   const auto drop = [&](std::int64_t p) {
     pairs.histX[p] = pairs.histY[p] = pairs.histZ[p] = 0.0;
@@ -45,7 +46,7 @@ inline void ForEachLiveBatch(const ParticleStore& s, PairList& pairs, Batch&& ba
       const DoubleW sumR = kAlike ? DoubleW(alikeSumR) : GatherW(s.radius, ia) + GatherW(s.radius, ib);
       const unsigned inRange = MaskBitsW(Dot(d, d) < sumR * sumR);
       for (int k = 0; k < cLanes; ++k) {
-        live[liveCount] = p + k;
+        live[liveCount] = static_cast<std::int32_t>(p + k);
         liveCount += static_cast<int>(inRange >> k & 1u);
       }
       DoubleW held = BitOrW(BitOrW(LoadW(pairs.histX + p), LoadW(pairs.histY + p)), LoadW(pairs.histZ + p));
@@ -59,10 +60,11 @@ inline void ForEachLiveBatch(const ParticleStore& s, PairList& pairs, Batch&& ba
       const V3<double> d{s.posX[j] - s.posX[i], s.posY[j] - s.posY[i], s.posZ[j] - s.posZ[i]};
       const double sumR = kAlike ? alikeSumR : s.radius[i] + s.radius[j];
       const bool inRange = Dot(d, d) < sumR * sumR;
-      live[liveCount] = p;
+      live[liveCount] = static_cast<std::int32_t>(p);
       liveCount += inRange;
       if (!inRange) drop(p);  // at most cLanes - 1 pairs a chunk: no test for held history
     }
+    for (int k = 0; k < kLanes; ++k) live[liveCount + k] = live[0];
     for (int first = 0; first < liveCount; first += kLanes)
       batch(live + first, std::min(kLanes, liveCount - first));
   }

@@ -108,7 +108,7 @@ void PairPassFloatScalar(ParticleStore& s, PairList& pairs, const MaterialTable&
   const float dtF = static_cast<float>(dt);
   const auto f = [](double x) { return static_cast<float>(x); };
   const auto f3 = [&](double x, double y, double z) { return V3<float>{f(x), f(y), f(z)}; };
-  ForEachLiveBatch<1, kRecord>(s, pairs, [&](const std::int64_t* live, int) {
+  ForEachLiveBatch<1, kRecord>(s, pairs, [&](const std::int32_t* live, int) {
     const std::int64_t p = live[0];
     const std::int32_t i = pairs.a[p], j = pairs.b[p];
     const V3<double> d{s.posX[j] - s.posX[i], s.posY[j] - s.posY[i], s.posZ[j] - s.posZ[i]};
@@ -161,7 +161,7 @@ template <bool kRolling, bool kRecord>
 void PairPassFloatWide(ParticleStore& s, PairList& pairs, const MaterialTable& materials, double dt) {
   const FloatW dtF(static_cast<float>(dt));
   RunScatter<kRolling> scatter(s);
-  ForEachLiveBatch<cFloatLanes, kRecord>(s, pairs, [&](const std::int64_t* live, int lanes) {
+  ForEachLiveBatch<cFloatLanes, kRecord>(s, pairs, [&](const std::int32_t* live, int lanes) {
     // Padding lanes repeat the batch's first pair, so they compute finite values nobody reads.
     alignas(64) std::int32_t a[cFloatLanes], b[cFloatLanes];
     alignas(64) double hist[3][cFloatLanes];

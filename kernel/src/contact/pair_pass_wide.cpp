@@ -17,7 +17,7 @@
 //   each sphere's sums are taken in the same order as the scalar pass takes them;
 // - a lane that is not in range (Batch also works on lists that were not filtered) keeps
 //   finite garbage at most (its distance is replaced by 1 before the division) and everything it
-//   produces is dropped: history by Select, forces by the skip.
+//   produces is dropped: its history is zeroed, its forces skipped.
 // Coincident centres (dist = 0 while in range) give NaN in both passes; only their NaN payloads
 // may differ.
 #include "contact/pair_pass_wide.h"
@@ -39,19 +39,6 @@ namespace dem {
 namespace {
 
 using V3W = V3<DoubleW>;
-
-/// Where one batch reads and writes its per-pair data (cLanes entries each).
-struct BatchSlots {
-  const std::int64_t* pair;  ///< the lanes' positions in the pair list
-  const std::int32_t* a;
-  const std::int32_t* b;
-  double* histX;
-  double* histY;
-  double* histZ;
-  double* overlap;  ///< recordContacts only
-  double* normalForce;
-  double* tangentialForce;
-};
 
 inline V3W GatherV3W(const double* x, const double* y, const double* z, IntW index) {
   return {GatherW(x, index), GatherW(y, index), GatherW(z, index)};
@@ -93,11 +80,15 @@ struct IntoRows {
   }
 };
 
+/// The pairs live[0 .. lanes) (cLanes entries readable; the padding lanes repeat real pairs and
+/// TailMaskW drops them). Every per-pair value is gathered by pair index rather than copied
+/// through local slots, whose scalar stores a vector load cannot take forwarded.
 template <RollingLever kLever, bool kRecord, bool kAlike, class Sink>
-inline void Batch(ParticleStore& s, const MaterialTable& materials, const AlikePair& alike, DoubleW dt,
-                  const BatchSlots& slot, int lanes, Sink& sink) {
+inline void Batch(ParticleStore& s, PairList& pairs, const MaterialTable& materials, const AlikePair& alike,
+                  DoubleW dt, const std::int32_t* live, int lanes, Sink& sink) {
   constexpr bool kRolling = kLever != RollingLever::kNone;
-  const IntW ia = LoadIntW(slot.a), ib = LoadIntW(slot.b);
+  const IntW pair = LoadIntW(live);
+  const IntW ia = GatherIntW(pairs.a, pair), ib = GatherIntW(pairs.b, pair);
   const V3W xi = GatherV3W(s.posX, s.posY, s.posZ, ia), xj = GatherV3W(s.posX, s.posY, s.posZ, ib);
   const V3W d = xj - xi;
   const DoubleW ri = kAlike ? alike.radius : GatherW(s.radius, ia);
@@ -106,11 +97,12 @@ inline void Batch(ParticleStore& s, const MaterialTable& materials, const AlikeP
   const DoubleW dist2 = Dot(d, d);
   const MaskW inRange = (dist2 < sumR * sumR) & TailMaskW(lanes);
   const DoubleW zero(0.0);
+  const auto drop = [&](std::int32_t p) {
+    pairs.histX[p] = pairs.histY[p] = pairs.histZ[p] = 0.0;
+    if constexpr (kRecord) pairs.overlap[p] = 0.0;
+  };
   if (AllZeroW(inRange)) {
-    for (int k = 0; k < lanes; ++k) {
-      slot.histX[k] = slot.histY[k] = slot.histZ[k] = 0.0;
-      if constexpr (kRecord) slot.overlap[k] = 0.0;
-    }
+    for (int k = 0; k < lanes; ++k) drop(live[k]);
     return;
   }
 
@@ -136,14 +128,12 @@ inline void Batch(ParticleStore& s, const MaterialTable& materials, const AlikeP
     law = GatherLawW(materials, param);
     if constexpr (kRolling) muR = GatherParamW(materials, offsetof(PairParams, muR), param);
   }
-  const V3W history{LoadW(slot.histX), LoadW(slot.histY), LoadW(slot.histZ)};
+  const V3W history = GatherV3W(pairs.histX, pairs.histY, pairs.histZ, pair);
   const ContactForce<DoubleW> c = HertzMindlin(n, dn, vRel, rStar, mStar, law, history, dt);
-  StoreW(slot.histX, Select(inRange, c.history.x, zero));
-  StoreW(slot.histY, Select(inRange, c.history.y, zero));
-  StoreW(slot.histZ, Select(inRange, c.history.z, zero));
 
   // Per-lane results for the scatter.
-  alignas(64) double force[3][cLanes], torqueI[3][cLanes], torqueJ[3][cLanes];
+  alignas(64) double force[3][cLanes], torqueI[3][cLanes], torqueJ[3][cLanes], newHistory[3][cLanes];
+  StoreW(newHistory[0], c.history.x), StoreW(newHistory[1], c.history.y), StoreW(newHistory[2], c.history.z);
   const V3W nCrossFt = Cross(n, c.tangential);
   const V3W tI = armI * nCrossFt, tJ = armJ * nCrossFt;
   StoreW(force[0], c.force.x), StoreW(force[1], c.force.y), StoreW(force[2], c.force.z);
@@ -172,21 +162,22 @@ inline void Batch(ParticleStore& s, const MaterialTable& materials, const AlikeP
   // Scatter in pair order, skipping the lanes the scalar pass skips.
   const unsigned touching = MaskBitsW(inRange);
   for (int k = 0; k < lanes; ++k) {
+    const std::int32_t p = live[k];
     if (!(touching >> k & 1u)) {
-      if constexpr (kRecord) slot.overlap[k] = 0.0;
+      drop(p);
       continue;
     }
-    const std::int32_t i = slot.a[k], j = slot.b[k];
+    pairs.histX[p] = newHistory[0][k], pairs.histY[p] = newHistory[1][k], pairs.histZ[p] = newHistory[2][k];
     const V3<double> f{force[0][k], force[1][k], force[2][k]};
     double ri = 0.0, rj = 0.0;
     if constexpr (kRolling) ri = rollI[k], rj = rollJ[k];
-    sink.Add(slot.pair[k], i, j, f, V3<double>{torqueI[0][k], torqueI[1][k], torqueI[2][k]},
+    sink.Add(p, pairs.a[p], pairs.b[p], f, V3<double>{torqueI[0][k], torqueI[1][k], torqueI[2][k]},
              V3<double>{torqueJ[0][k], torqueJ[1][k], torqueJ[2][k]}, ri, rj);
     if constexpr (kRecord) {
       const V3<double> ft{tangential[0][k], tangential[1][k], tangential[2][k]};
-      slot.overlap[k] = overlap[k];
-      slot.normalForce[k] = normalTotal[k];
-      slot.tangentialForce[k] = std::sqrt(Dot(ft, ft));
+      pairs.overlap[p] = overlap[k];
+      pairs.normalForce[p] = normalTotal[k];
+      pairs.tangentialForce[p] = std::sqrt(Dot(ft, ft));
     }
   }
 }
@@ -198,29 +189,8 @@ void PairPassWide(ParticleStore& ioStore, PairList& ioPairs, const MaterialTable
   const DoubleW dtW(dt);
   AlikePair alike;
   if constexpr (kAlike) alike = AlikePair(s, materials);
-  // The in-range pairs, cLanes at a time, through padded local slots; padding lanes name
-  // slot 0 twice with zero history and TailMaskW drops them.
-  ForEachLiveBatch<cLanes, kRecord, kAlike>(s, pairs, [&](const std::int64_t* live, int lanes) {
-    alignas(64) std::int32_t a[cLanes], b[cLanes];
-    alignas(64) double hist[3][cLanes], record[3][cLanes];
-    for (int k = 0; k < lanes; ++k) {
-      const std::int64_t p = live[k];
-      a[k] = pairs.a[p], b[k] = pairs.b[p];
-      hist[0][k] = pairs.histX[p], hist[1][k] = pairs.histY[p], hist[2][k] = pairs.histZ[p];
-    }
-    for (int k = lanes; k < cLanes; ++k) a[k] = b[k] = 0, hist[0][k] = hist[1][k] = hist[2][k] = 0.0;
-    const BatchSlots slot{live, a, b, hist[0], hist[1], hist[2], record[0], record[1], record[2]};
-    Batch<kLever, kRecord, kAlike>(s, materials, alike, dtW, slot, lanes, sink);
-    for (int k = 0; k < lanes; ++k) {
-      const std::int64_t p = live[k];
-      pairs.histX[p] = hist[0][k], pairs.histY[p] = hist[1][k], pairs.histZ[p] = hist[2][k];
-      if constexpr (kRecord) {
-        // Every lane here is in range, so Batch wrote all three.
-        pairs.overlap[p] = record[0][k];
-        pairs.normalForce[p] = record[1][k];
-        pairs.tangentialForce[p] = record[2][k];
-      }
-    }
+  ForEachLiveBatch<cLanes, kRecord, kAlike>(s, pairs, [&](const std::int32_t* live, int lanes) {
+    Batch<kLever, kRecord, kAlike>(s, pairs, materials, alike, dtW, live, lanes, sink);
   });
 }
 

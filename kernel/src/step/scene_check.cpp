@@ -100,6 +100,8 @@ void CheckScene(const SceneDesc& scene, const Capacity& cap) {
     Fail("capacity.maxWalls", "is " + std::to_string(cap.maxWalls) + ", need " + std::to_string(scene.walls.size()));
   if (spheres >= (std::int64_t{1} << 31)) Fail("bodies", "more than 2^31 spheres");
   if (cap.maxPairs < 0 || cap.maxCells < 0) Fail("capacity", "counts must be >= 0");
+  if (cap.maxPairs >= (std::int64_t{1} << 31))
+    Fail("capacity.maxPairs", "is " + std::to_string(cap.maxPairs) + ", must be below 2^31 (32-bit pair indices)");
 }
 
 }  // namespace dem
