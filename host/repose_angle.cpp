@@ -35,8 +35,20 @@ struct DisjointSets {
 std::vector<std::int64_t> ClusterGrains(const std::vector<PileSphere>& spheres, std::int64_t grains,
                                         double gapRatio) {
   DisjointSets sets(grains);
-  double maxRadius = 0.0;
-  for (const PileSphere& s : spheres) maxRadius = std::max(maxRadius, s.radius);
+  double maxRadius = 0.0, minRadius = INFINITY;
+  double lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
+  for (const PileSphere& s : spheres) {
+    maxRadius = std::max(maxRadius, s.radius), minRadius = std::min(minRadius, s.radius);
+    const double at[3] = {s.x, s.y, s.z};
+    for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], at[k]), hi[k] = std::max(hi[k], at[k]);
+  }
+  // When every two centres are within the smallest reach (a gap wider than the spread, as the
+  // "no exclusion" reading), all grains are one cluster, labelled 0 as the unions would leave
+  // them; the buckets below would hold every sphere in one cell and test all N^2 pairs.
+  const double span2 = (hi[0] - lo[0]) * (hi[0] - lo[0]) + (hi[1] - lo[1]) * (hi[1] - lo[1]) +
+                       (hi[2] - lo[2]) * (hi[2] - lo[2]);
+  const double leastReach = 2.0 * minRadius * (1.0 + 0.5 * gapRatio);
+  if (span2 < leastReach * leastReach) return std::vector<std::int64_t>(static_cast<std::size_t>(grains), 0);
   const double cell = 2.0 * maxRadius * (1.0 + 0.5 * gapRatio);
   auto key = [&](std::int64_t x, std::int64_t y, std::int64_t z) {
     return (static_cast<std::uint64_t>(x + (1 << 20)) << 42) ^ (static_cast<std::uint64_t>(y + (1 << 20)) << 21) ^

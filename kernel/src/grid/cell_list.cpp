@@ -118,6 +118,7 @@ std::int64_t FindPairsOf(const CellList& list, const double* posX, const double*
   constexpr int cRowDy[cRows] = {0, 1, 1, 1};
   constexpr int cRowDz[cRows] = {1, -1, 0, 1};
   std::int64_t cursor[cRows] = {0, 0, 0, 0};
+  std::int32_t overflowA = 0, overflowB = 0;
 
   auto testPair = [&](std::int32_t ka, std::int32_t kb) {
     const std::int32_t a = list.order[ka];
@@ -127,10 +128,13 @@ std::int64_t FindPairsOf(const CellList& list, const double* posX, const double*
     }
     const double dx = posX[b] - posX[a], dy = posY[b] - posY[a], dz = posZ[b] - posZ[a];
     const double reach = radius[a] + radius[b] + skin;
-    if (dx * dx + dy * dy + dz * dz < reach * reach) {
-      if (found < capacity) outA[found] = a, outB[found] = b;
-      ++found;
-    }
+    // Branch-free: about one tested pair in six is kept, which a branch mispredicts. Past the
+    // capacity the writes go to a dummy slot and only the count goes on.
+    const bool keep = dx * dx + dy * dy + dz * dz < reach * reach;
+    const bool room = found < capacity;
+    *(room ? outA + found : &overflowA) = a;
+    *(room ? outB + found : &overflowB) = b;
+    found += keep;
   };
   auto pairWithRun = [&](std::int32_t begin, std::int32_t end, std::int32_t otherBegin,
                          std::int32_t otherEnd) {
