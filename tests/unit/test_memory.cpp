@@ -80,16 +80,24 @@ TEST_CASE("running out of pairs stops the step and names maxPairs with the value
   for (auto& b : packed.bodies) b.position = {0.92 * b.position.x, 0.92 * b.position.y, 0.92 * b.position.z};
   CHECK_THROWS_WITH(test::OwnedWorld(packed, cap), Catch::Contains("maxPairs") && Catch::Contains("needed"));
 
-  // A loose start that fits, then packs denser as it settles, runs out during a step.
+  // A loose start that fits, then packs denser as it settles, runs out during a step: on one
+  // thread and on two (whose pair search runs in parts), at the same step, needing as many.
   for (auto& b : scene.bodies) b.position.y *= 3.0;
   cap = CapacityForScene(scene);
   cap.maxPairs = 200;
-  test::OwnedWorld world(scene, cap);
-  StepStatus status;
-  for (int k = 0; k < 200 && status.Ok(); ++k) status = world->Step(100);
-  REQUIRE(status.bits == cStepPairsFull);
-  CHECK(status.needed > 200);
-  CHECK_THAT(Describe(status), Catch::Contains("maxPairs") && Catch::Contains(std::to_string(status.needed)));
+  std::int64_t stopStep[2] = {}, needed[2] = {};
+  for (int threads = 1; threads <= 2; ++threads) {
+    scene.threads = threads;
+    test::OwnedWorld world(scene, cap);
+    StepStatus status;
+    for (int k = 0; k < 20000 && status.Ok(); ++k) status = world->Step(1);
+    REQUIRE(status.bits == cStepPairsFull);
+    CHECK(status.needed > 200);
+    CHECK_THAT(Describe(status), Catch::Contains("maxPairs") && Catch::Contains(std::to_string(status.needed)));
+    stopStep[threads - 1] = world->StepCount(), needed[threads - 1] = status.needed;
+  }
+  CHECK(stopStep[0] == stopStep[1]);
+  CHECK(needed[0] == needed[1]);
 }
 
 TEST_CASE("a grain that leaves the indexable domain stops the run naming it", "[arena]") {

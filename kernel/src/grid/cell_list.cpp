@@ -109,15 +109,17 @@ namespace {
 
 template <bool kClumps>
 std::int64_t FindPairsOf(const CellList& list, const double* posX, const double* posY, const double* posZ,
-                         const double* radius, const std::int32_t* owner, double skin, std::int32_t* outA,
-                         std::int32_t* outB, std::int64_t capacity) {
+                         const double* radius, const std::int32_t* owner, double skin, std::int64_t firstCell,
+                         std::int64_t endCell, std::int32_t* outA, std::int32_t* outB, std::int64_t capacity) {
   std::int64_t found = 0;
   const auto nx = static_cast<std::uint64_t>(list.nx);
   const auto nz = static_cast<std::uint64_t>(list.nz);
   constexpr int cRows = 4;
   constexpr int cRowDy[cRows] = {0, 1, 1, 1};
   constexpr int cRowDz[cRows] = {1, -1, 0, 1};
-  std::int64_t cursor[cRows] = {0, 0, 0, 0};
+  // Every row a cell searches starts past the cell's own key, so no cursor needs a cell before
+  // the first one.
+  std::int64_t cursor[cRows] = {firstCell, firstCell, firstCell, firstCell};
   std::int32_t overflowA = 0, overflowB = 0;
 
   auto testPair = [&](std::int32_t ka, std::int32_t kb) {
@@ -142,7 +144,7 @@ std::int64_t FindPairsOf(const CellList& list, const double* posX, const double*
       for (std::int32_t kb = otherBegin; kb < otherEnd; ++kb) testPair(ka, kb);
   };
 
-  for (std::int64_t c = 0; c < list.cellCount; ++c) {
+  for (std::int64_t c = firstCell; c < endCell; ++c) {
     const std::uint64_t key = list.cellKey[c];
     const std::uint64_t ix = key % nx;
     const std::uint64_t iz = (key / nx) % nz;
@@ -176,8 +178,15 @@ std::int64_t FindPairsOf(const CellList& list, const double* posX, const double*
 std::int64_t FindPairs(const CellList& list, const double* posX, const double* posY, const double* posZ,
                        const double* radius, const std::int32_t* owner, double skin, std::int32_t* outA,
                        std::int32_t* outB, std::int64_t capacity) {
-  return owner != nullptr ? FindPairsOf<true>(list, posX, posY, posZ, radius, owner, skin, outA, outB, capacity)
-                          : FindPairsOf<false>(list, posX, posY, posZ, radius, owner, skin, outA, outB, capacity);
+  return FindPairsInCells(list, posX, posY, posZ, radius, owner, skin, 0, list.cellCount, outA, outB, capacity);
+}
+
+std::int64_t FindPairsInCells(const CellList& list, const double* posX, const double* posY, const double* posZ,
+                              const double* radius, const std::int32_t* owner, double skin, std::int64_t firstCell,
+                              std::int64_t endCell, std::int32_t* outA, std::int32_t* outB, std::int64_t capacity) {
+  return owner != nullptr
+             ? FindPairsOf<true>(list, posX, posY, posZ, radius, owner, skin, firstCell, endCell, outA, outB, capacity)
+             : FindPairsOf<false>(list, posX, posY, posZ, radius, owner, skin, firstCell, endCell, outA, outB, capacity);
 }
 
 }  // namespace dem

@@ -43,4 +43,10 @@ std::int64_t FindPairs(const CellList& list, const double* posX, const double* p
                        const double* posZ, const double* radius, const std::int32_t* owner, double skin,
                        std::int32_t* outA, std::int32_t* outB, std::int64_t capacity);
 
+/// The pairs FindPairs finds from the cells [firstCell, endCell), in its order: the lists of
+/// consecutive cell ranges, joined in range order, are FindPairs' list.
+std::int64_t FindPairsInCells(const CellList& list, const double* posX, const double* posY, const double* posZ,
+                              const double* radius, const std::int32_t* owner, double skin, std::int64_t firstCell,
+                              std::int64_t endCell, std::int32_t* outA, std::int32_t* outB, std::int64_t capacity);
+
 }  // namespace dem

@@ -13,11 +13,14 @@
 // its own spheres in list order (pair_results.h). Each sphere's sums are therefore taken in one
 // fixed order (its block's pairs, the crossing pairs, the walls), and one thread gives the same
 // bits as two. The walls go one at a time, each wall's candidate spheres split in equal parts
-// (a sphere is listed once per wall, so the parts touch different spheres).
+// (a sphere is listed once per wall, so the parts touch different spheres). A rebuild permutes
+// the store's arrays, searches cell ranges for pairs and restores history in parallel too; the
+// cell list, the history table and the partition of the pairs are built on one thread.
 #include "dem/world.h"
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <string>
 #include <new>
 #include <numbers>
@@ -55,7 +58,7 @@ void WorldImpl::Layout(Arena& arena, const SceneDesc& scene, const Capacity& cap
   LayoutCellList(arena, cap.maxSpheres, cap.maxCells, cells);
   LayoutPairList(arena, cap.maxPairs, features.recordContacts, pairs);
   if (scene.threads > 1 && !features.floatPairs) LayoutPairRows(arena, cap.maxPairs, features.rolling, crossingRows);
-  permuteScratch = arena.Allocate<std::uint64_t>(store.capacity);
+  permuteScratch = arena.Allocate<std::uint64_t>(store.capacity * cWorkBlocks);
 }
 
 StepStatus WorldImpl::Initialise(const SceneDesc& scene) {
@@ -197,22 +200,84 @@ void WorldImpl::InitialiseClumps(const SceneDesc& scene, double& minRadius, doub
   }
 }
 
+namespace {
+
+// The parallel parts of a rebuild. Each gives the serial result: the arrays permute
+// independently, the cell ranges' pair lists join into FindPairs' list, and each pair looks its
+// history up on its own.
+
+void PermuteBlock(void* context, int block) {
+  WorldImpl& w = *static_cast<WorldImpl*>(context);
+  auto* scratch = static_cast<std::uint64_t*>(w.permuteScratch) + block * w.store.capacity;
+  PermuteParticleArrays(w.store, w.cells.order, scratch, block, cWorkBlocks);
+}
+
+/// Block 0 writes straight into the pair list; block k > 0 into its share of the scratch.
+void FindPairsBlock(void* context, int block) {
+  WorldImpl& w = *static_cast<WorldImpl*>(context);
+  const PairList& l = w.pairs;
+  const std::int64_t share = l.capacity / std::max(1, cWorkBlocks - 1);
+  std::int32_t* a = block == 0 ? l.a : l.scratchA + (block - 1) * share;
+  std::int32_t* b = block == 0 ? l.b : l.scratchB + (block - 1) * share;
+  w.blockFound[block] = FindPairsInCells(w.cells, w.store.posX, w.store.posY, w.store.posZ, w.store.radius,
+                                         w.store.owner, w.skin, w.cellSplit[block], w.cellSplit[block + 1], a, b,
+                                         block == 0 ? l.capacity : share);
+}
+
+void RestoreHistoryBlock(void* context, int block) {
+  WorldImpl& w = *static_cast<WorldImpl*>(context);
+  const std::int64_t n = w.pairs.count;
+  PairList part = PairSegment(w.pairs, n * block / cWorkBlocks, n * (block + 1) / cWorkBlocks);
+  RestoreHistory(part, w.store.id);
+}
+
+}  // namespace
+
+std::int64_t WorldImpl::FindNeighbourPairs() {
+  const auto serial = [&] {
+    return FindPairs(cells, store.posX, store.posY, store.posZ, store.radius, store.owner, skin, pairs.a, pairs.b,
+                     pairs.capacity);
+  };
+  if (pool.Threads() == 1) return serial();
+  // Cell ranges holding equal parts of the sorted spheres.
+  for (int k = 0; k < cWorkBlocks; ++k) {
+    const auto sphere = static_cast<std::int32_t>(store.count * k / cWorkBlocks);
+    cellSplit[k] = std::lower_bound(cells.cellStart, cells.cellStart + cells.cellCount, sphere) - cells.cellStart;
+  }
+  cellSplit[cWorkBlocks] = cells.cellCount;
+  pool.Run(FindPairsBlock, this);
+  const std::int64_t share = pairs.capacity / std::max(1, cWorkBlocks - 1);
+  std::int64_t found = blockFound[0];
+  bool fits = found <= pairs.capacity;
+  for (int k = 1; k < cWorkBlocks; ++k) fits &= blockFound[k] <= share, found += blockFound[k];
+  // A list near its capacity goes again in one piece, which also counts the pairs needed.
+  if (!fits || found > pairs.capacity) return serial();
+  std::int64_t at = blockFound[0];
+  for (int k = 1; k < cWorkBlocks; ++k) {
+    const auto bytes = static_cast<std::size_t>(blockFound[k]) * sizeof(std::int32_t);
+    std::memcpy(pairs.a + at, pairs.scratchA + (k - 1) * share, bytes);
+    std::memcpy(pairs.b + at, pairs.scratchB + (k - 1) * share, bytes);
+    at += blockFound[k];
+  }
+  return found;
+}
+
 StepStatus WorldImpl::RebuildNeighbours() {
   SaveHistory(pairs, store.id);
   StepStatus status = BuildCellList(store.posX, store.posY, store.posZ, store.id, store.count, cells);
   if (!status.Ok()) return status;
   peak.cells = std::max(peak.cells, cells.cellCount);
   if (rebuilds % resortEvery == 0) {
-    PermuteParticleStore(store, cells.order, permuteScratch);
+    pool.Run(PermuteBlock, this);
+    IndexSlotsById(store);
     for (std::int64_t k = 0; k < store.count; ++k) cells.order[k] = static_cast<std::int32_t>(k);
   }
   ++rebuilds;
-  const std::int64_t found = FindPairs(cells, store.posX, store.posY, store.posZ, store.radius, store.owner,
-                                       skin, pairs.a, pairs.b, pairs.capacity);
+  const std::int64_t found = FindNeighbourPairs();
   peak.pairs = std::max(peak.pairs, found);
   pairs.count = std::min(found, pairs.capacity);
   PartitionPairs(pairs, sphereBlock, cWorkBlocks, pairSegmentEnd);
-  RestoreHistory(pairs, store.id);
+  pool.Run(RestoreHistoryBlock, this);
   for (std::int64_t i = 0; i < store.count; ++i)
     store.refX[i] = store.posX[i], store.refY[i] = store.posY[i], store.refZ[i] = store.posZ[i];
   RefreshWallCandidates(walls, skin, features.recordContacts, store, wallCandidates);

@@ -28,7 +28,7 @@ class WorldImpl {
   MaterialTable materials;
   CellList cells;
   PairList pairs;
-  void* permuteScratch = nullptr;
+  void* permuteScratch = nullptr;  ///< store capacity x 8 bytes per work block
 
   /// Threads and the fixed partition of the work (see worker_pool.h): slots and bodies in
   /// cWorkBlocks contiguous blocks, the pair list in one segment per block plus the pairs across.
@@ -41,6 +41,9 @@ class WorldImpl {
   PairRows crossingRows;
   int wallInPass = 0;  ///< the wall whose contacts the running parallel phase computes
   double blockMoved2[cWorkBlocks] = {};
+  /// A rebuild on more than one thread: each block's range of cells and the pairs it found.
+  std::int64_t cellSplit[cWorkBlocks + 1] = {};
+  std::int64_t blockFound[cWorkBlocks] = {};
 
   ContactFeatures features;
   Vec3 gravity;
@@ -66,6 +69,8 @@ class WorldImpl {
 
  private:
   StepStatus RebuildNeighbours();
+  /// FindPairs into `pairs`, its cell ranges on every thread; returns the pairs found in all.
+  std::int64_t FindNeighbourPairs();
   void ComputeForces();
   double LargestMove2() const;
   void InitialiseSpheres(const SceneDesc& scene, double& outMinRadius, double& outMaxRadius);

@@ -84,8 +84,13 @@ bool SpheresAlike(const ParticleStore& store) {
 }
 
 void PermuteParticleStore(ParticleStore& ioStore, const std::int32_t* order, void* scratch) {
+  PermuteParticleArrays(ioStore, order, scratch, 0, 1);
+  IndexSlotsById(ioStore);
+}
+
+void PermuteParticleArrays(ParticleStore& ioStore, const std::int32_t* order, void* scratch, int part, int parts) {
   const std::int64_t n = ioStore.count;
-  for (int a = 0; a < ioStore.permutedCount; ++a) {
+  for (int a = part; a < ioStore.permutedCount; a += parts) {
     const PermutedArray& array = ioStore.permuted[a];
     if (array.elementBytes == 8) {
       auto* data = static_cast<std::uint64_t*>(array.data);
@@ -100,7 +105,10 @@ void PermuteParticleStore(ParticleStore& ioStore, const std::int32_t* order, voi
       std::memcpy(data, tmp, static_cast<std::size_t>(n) * 4);
     }
   }
-  for (std::int64_t k = 0; k < n; ++k) ioStore.slotOf[ioStore.id[k]] = static_cast<std::int32_t>(k);
+}
+
+void IndexSlotsById(ParticleStore& ioStore) {
+  for (std::int64_t k = 0; k < ioStore.count; ++k) ioStore.slotOf[ioStore.id[k]] = static_cast<std::int32_t>(k);
 }
 
 }  // namespace dem

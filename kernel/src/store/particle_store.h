@@ -90,4 +90,10 @@ bool SpheresAlike(const ParticleStore& store);
 /// least capacity * 8 bytes. Updates slotOf.
 void PermuteParticleStore(ParticleStore& ioStore, const std::int32_t* order, void* scratch);
 
+/// The same in parts that may run at the same time, each with its own scratch: part p of
+/// `parts` reorders the registered arrays p, p + parts, ...; then IndexSlotsById once.
+void PermuteParticleArrays(ParticleStore& ioStore, const std::int32_t* order, void* scratch, int part, int parts);
+/// slotOf[id[k]] = k for every live slot k.
+void IndexSlotsById(ParticleStore& ioStore);
+
 }  // namespace dem
