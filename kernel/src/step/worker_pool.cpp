@@ -1,11 +1,27 @@
 #include "step/worker_pool.h"
 
+#include <chrono>
+
 namespace dem {
 
 namespace {
 
 /// Blocks of `threads` threads: thread t runs blocks t, t + threads, ...
 inline bool Owns(int thread, int threads, int block) { return block % threads == thread; }
+
+/// Polls `done` for up to cSpin before the caller sleeps on a futex. The phases of a step are
+/// tens of microseconds to milliseconds apart and a futex wake-up costs about as much on a VM,
+/// so a short spin (a few microseconds) made a sleeping thread the common case.
+constexpr auto cSpin = std::chrono::microseconds(200);
+template <class Done>
+inline void SpinUntil(Done&& done) {
+  const auto until = std::chrono::steady_clock::now() + cSpin;
+  for (;;) {
+    for (int k = 0; k < 256; ++k)
+      if (done()) return;
+    if (std::chrono::steady_clock::now() > until) return;
+  }
+}
 
 }  // namespace
 
@@ -34,9 +50,7 @@ void WorkerPool::Run(Task task, void* context) {
   mGeneration.notify_all();
   for (int block = 0; block < cWorkBlocks; ++block)
     if (Owns(0, mThreads, block)) task(context, block);
-  // Workers finish within microseconds of the caller on balanced blocks: spin before sleeping.
-  for (int spin = 0; spin < 4096 && mPending.load(std::memory_order_acquire) != 0; ++spin) {
-  }
+  SpinUntil([&] { return mPending.load(std::memory_order_acquire) == 0; });
   for (int left = mPending.load(std::memory_order_acquire); left != 0; left = mPending.load(std::memory_order_acquire))
     mPending.wait(left);
 }
@@ -44,8 +58,7 @@ void WorkerPool::Run(Task task, void* context) {
 void WorkerPool::WorkerLoop(int worker) {
   std::uint64_t seen = 0;
   for (;;) {
-    for (int spin = 0; spin < 4096 && mGeneration.load(std::memory_order_acquire) == seen; ++spin) {
-    }
+    SpinUntil([&] { return mGeneration.load(std::memory_order_acquire) != seen; });
     mGeneration.wait(seen, std::memory_order_acquire);
     seen = mGeneration.load(std::memory_order_acquire);
     if (mStop.load()) return;
