@@ -8,16 +8,23 @@
 
 namespace dem {
 
+namespace {
+
+/// Forces of the spheres at i to m g, torques (and rollSum) to zero: where each step's sums start.
+template <class T>
+inline void ResetAt(ParticleStore& s, std::int64_t i, const Vec3& gravity) {
+  const T m = LoadLanes<T>(s.mass + i), zero(0.0);
+  StoreLanes<T>(s.forceX + i, m * T(gravity.x));
+  StoreLanes<T>(s.forceY + i, m * T(gravity.y));
+  StoreLanes<T>(s.forceZ + i, m * T(gravity.z));
+  StoreLanes<T>(s.torqueX + i, zero), StoreLanes<T>(s.torqueY + i, zero), StoreLanes<T>(s.torqueZ + i, zero);
+  if (s.rollSum != nullptr) StoreLanes<T>(s.rollSum + i, zero);
+}
+
+}  // namespace
+
 void ResetForces(ParticleStore& ioStore, const Vec3& gravity, std::int64_t begin, std::int64_t end) {
-  ParticleStore& s = ioStore;
-  for (std::int64_t i = begin; i < end; ++i) {
-    s.forceX[i] = s.mass[i] * gravity.x;
-    s.forceY[i] = s.mass[i] * gravity.y;
-    s.forceZ[i] = s.mass[i] * gravity.z;
-    s.torqueX[i] = s.torqueY[i] = s.torqueZ[i] = 0.0;
-  }
-  if (s.rollSum != nullptr)
-    for (std::int64_t i = begin; i < end; ++i) s.rollSum[i] = 0.0;
+  ForLaneGroups(begin, end, [&](std::int64_t i, auto lane) { ResetAt<decltype(lane)>(ioStore, i, gravity); });
 }
 
 namespace {
@@ -63,14 +70,18 @@ inline void DriftAt(ParticleStore& s, std::int64_t i, const T& dt, MoveSinceBuil
   ioLargest.Fold(s, i, x, y, z);
 }
 
-/// The first half kick and the drift in one sweep (kDrift), or the second half kick alone.
+/// The first half kick, the drift and the reset of the forces in one sweep (kDrift), or the
+/// second half kick alone.
 template <bool kRolling, bool kDrift>
-double KickRange(ParticleStore& s, double h, double dt, std::int64_t begin, std::int64_t end) {
+double KickRange(ParticleStore& s, double h, double dt, const Vec3& gravity, std::int64_t begin, std::int64_t end) {
   MoveSinceBuild largest;
   ForLaneGroups(begin, end, [&](std::int64_t i, auto lane) {
     using T = decltype(lane);
     KickAt<T, kRolling>(s, i, T(h));
-    if constexpr (kDrift) DriftAt<T>(s, i, T(dt), largest);
+    if constexpr (kDrift) {
+      DriftAt<T>(s, i, T(dt), largest);
+      ResetAt<T>(s, i, gravity);
+    }
   });
   return largest.Value();
 }
@@ -78,13 +89,15 @@ double KickRange(ParticleStore& s, double h, double dt, std::int64_t begin, std:
 }  // namespace
 
 void Kick(ParticleStore& ioStore, double h, std::int64_t begin, std::int64_t end) {
-  if (ioStore.rollSum != nullptr) KickRange<true, false>(ioStore, h, 0.0, begin, end);
-  else KickRange<false, false>(ioStore, h, 0.0, begin, end);
+  const Vec3 unused{0.0, 0.0, 0.0};
+  if (ioStore.rollSum != nullptr) KickRange<true, false>(ioStore, h, 0.0, unused, begin, end);
+  else KickRange<false, false>(ioStore, h, 0.0, unused, begin, end);
 }
 
-double KickDrift(ParticleStore& ioStore, double h, double dt, std::int64_t begin, std::int64_t end) {
-  if (ioStore.rollSum != nullptr) return KickRange<true, true>(ioStore, h, dt, begin, end);
-  return KickRange<false, true>(ioStore, h, dt, begin, end);
+double KickDrift(ParticleStore& ioStore, double h, double dt, const Vec3& gravity, std::int64_t begin,
+                 std::int64_t end) {
+  if (ioStore.rollSum != nullptr) return KickRange<true, true>(ioStore, h, dt, gravity, begin, end);
+  return KickRange<false, true>(ioStore, h, dt, gravity, begin, end);
 }
 
 }  // namespace dem

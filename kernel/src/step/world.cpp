@@ -1,9 +1,10 @@
 // The step loop and the World facade.
 //
 // One step (velocity Verlet, forces once per step):
-//   kick h = dt/2  ->  drift dt  ->  move walls to t + dt  ->  rebuild neighbours if any sphere
-//   moved more than skin/2 since the last build (or else refresh the wall candidates if a wall
-//   moved skin/2 since their last refresh)  ->  forces  ->  kick h = dt/2.
+//   kick h = dt/2  ->  drift dt (spheres: forces reset to m g in the same sweep)  ->  move walls
+//   to t + dt  ->  rebuild neighbours if any sphere moved more than skin/2 since the last build
+//   (or else refresh the wall candidates if a wall moved skin/2 since their last refresh)  ->
+//   forces  ->  kick h = dt/2.
 // Nothing here allocates: every array was carved in Create from the caller's block.
 //
 // Threads: every phase runs over cWorkBlocks fixed blocks (sphere slots, bodies, pair segments),
@@ -86,6 +87,7 @@ StepStatus WorldImpl::Initialise(const SceneDesc& scene) {
     PlaceClumpSpheres(store, clumps, 0, store.count);
   }
   StepStatus status = RebuildNeighbours();
+  if (!hasClumps) ResetForces(store, gravity, 0, store.count);
   if (status.Ok()) ComputeForces();
   return status;
 }
@@ -304,8 +306,9 @@ namespace {
 
 void ResetAndPairBlock(void* context, int block) {
   WorldImpl& w = *static_cast<WorldImpl*>(context);
-  // In a clump scene a sphere's mass is its body's, so gravity goes onto the bodies instead.
-  ResetForces(w.store, w.hasClumps ? Vec3{0.0, 0.0, 0.0} : w.gravity, w.sphereBlock[block], w.sphereBlock[block + 1]);
+  // A sphere scene's forces were reset by the kick and drift (or Initialise). In a clump scene a
+  // sphere's mass is its body's, so gravity goes onto the bodies instead.
+  if (w.hasClumps) ResetForces(w.store, Vec3{0.0, 0.0, 0.0}, w.sphereBlock[block], w.sphereBlock[block + 1]);
   PairList segment = w.PairSegmentOf(block);
   ComputePairForces(w.store, segment, w.materials, w.dt, w.features);
 }
@@ -339,7 +342,8 @@ void KickBlock(void* context, int block) {
 
 void KickDriftBlock(void* context, int block) {
   WorldImpl& w = *static_cast<WorldImpl*>(context);
-  w.blockMoved2[block] = KickDrift(w.store, 0.5 * w.dt, w.dt, w.sphereBlock[block], w.sphereBlock[block + 1]);
+  w.blockMoved2[block] =
+      KickDrift(w.store, 0.5 * w.dt, w.dt, w.gravity, w.sphereBlock[block], w.sphereBlock[block + 1]);
 }
 
 void ClumpGatherBlock(void* context, int block) {
