@@ -120,7 +120,6 @@ std::int64_t FindPairsOf(const CellList& list, const double* posX, const double*
   // Every row a cell searches starts past the cell's own key, so no cursor needs a cell before
   // the first one.
   std::int64_t cursor[cRows] = {firstCell, firstCell, firstCell, firstCell};
-  std::int32_t overflowA = 0, overflowB = 0;
 
   auto testPair = [&](std::int32_t ka, std::int32_t kb) {
     const std::int32_t a = list.order[ka];
@@ -130,13 +129,12 @@ std::int64_t FindPairsOf(const CellList& list, const double* posX, const double*
     }
     const double dx = posX[b] - posX[a], dy = posY[b] - posY[a], dz = posZ[b] - posZ[a];
     const double reach = radius[a] + radius[b] + skin;
-    // Branch-free: about one tested pair in six is kept, which a branch mispredicts. Past the
-    // capacity the writes go to a dummy slot and only the count goes on.
-    const bool keep = dx * dx + dy * dy + dz * dz < reach * reach;
-    const bool room = found < capacity;
-    *(room ? outA + found : &overflowA) = a;
-    *(room ? outB + found : &overflowB) = b;
-    found += keep;
+    // A branch, not a branch-free store at `found`: that chained every test to the last one's
+    // count and ran 20% slower (bench_cell_list, session 5).
+    if (dx * dx + dy * dy + dz * dz < reach * reach) {
+      if (found < capacity) outA[found] = a, outB[found] = b;
+      ++found;
+    }
   };
   auto pairWithRun = [&](std::int32_t begin, std::int32_t end, std::int32_t otherBegin,
                          std::int32_t otherEnd) {
