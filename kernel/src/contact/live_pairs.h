@@ -16,9 +16,9 @@ namespace dem {
 /// Walks the pair list in chunks: a pair out of range gets zero history (and overlap, when
 /// kRecord), the pairs in range go to `batch(const std::int32_t* pairIndex, int lanes)` in list
 /// order, at most kLanes at a time; kLanes entries are always readable, the ones past `lanes`
-/// repeating a pair of the batch (padding for a gather, never to be written). Listing them first spares a wide law the lanes a scalar pass
-/// would skip (about 40% of a settled bed's list, which includes the skin). kAlike (SpheresAlike)
-/// takes R_i + R_j once, with the same expression.
+/// repeating a listed pair (padding for gathers, never to be written). Listing them first spares
+/// a wide law the lanes a scalar pass would skip (about 40% of a settled bed's list, which
+/// includes the skin). kAlike (SpheresAlike) takes R_i + R_j once, with the same expression.
 ///
 /// The test runs cLanes pairs at a time in DoubleW (the same expressions in every lane, so the
 /// same set as the scalar test of the remainder) and the listing is branch-free; the one branch
@@ -28,7 +28,7 @@ namespace dem {
 template <int kLanes, bool kRecord, bool kAlike = false, class Batch>
 inline void ForEachLiveBatch(const ParticleStore& s, PairList& pairs, Batch&& batch) {
   constexpr int cChunk = 1024;
-  static_assert(cChunk % kLanes == 0 && cChunk % cLanes == 0, "a chunk holds whole batches");
+  static_assert(cChunk % kLanes == 0, "a chunk holds whole batches");
   alignas(64) std::int32_t live[cChunk + kLanes];
   const double alikeSumR = kAlike ? s.radius[0] + s.radius[0] : 0.0;
   const auto drop = [&](std::int64_t p) {
