@@ -72,11 +72,12 @@ struct OntoSpheres {
     scatter.Add(i, j, f, tI, tJ, rI, rJ);
   }
 };
+template <bool kRolling>
 struct IntoRows {
   PairRows& rows;
   void Add(std::int64_t p, std::int32_t, std::int32_t, const V3<double>& f, const V3<double>& tI,
            const V3<double>& tJ, double rI, double rJ) {
-    rows.Write(p, f, tI, tJ, rI, rJ);
+    rows.Write<kRolling>(p, f, tI, tJ, rI, rJ);
   }
 };
 
@@ -209,9 +210,10 @@ void ComputePairForcesWide(ParticleStore& ioStore, PairList& ioPairs, const Mate
 void ComputePairResultsWide(ParticleStore& ioStore, PairList& ioPairs, const MaterialTable& materials, double dt,
                             ContactFeatures features, PairRows& outRows) {
   DEM_ASSERT(!features.floatPairs && outRows.capacity >= ioPairs.count);
+  DEM_ASSERT((outRows.rollA != nullptr) == features.rolling);
   for (std::int64_t p = 0; p < ioPairs.count; ++p) outRows.touching[p] = 0;
-  IntoRows sink{outRows};
   WithFeatures(features, [&](auto lever, auto record, auto alike) {
+    IntoRows<decltype(lever)::value != RollingLever::kNone> sink{outRows};
     PairPassWide<decltype(lever)::value, decltype(record)::value, decltype(alike)::value>(ioStore, ioPairs,
                                                                                           materials, dt, sink);
   });

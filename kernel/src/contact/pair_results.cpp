@@ -29,23 +29,32 @@ PairRows PairRowsSegment(const PairRows& rows, std::int64_t begin) {
   return view;
 }
 
-void ScatterPairRows(ParticleStore& ioStore, const std::int32_t* a, const std::int32_t* b, std::int64_t count,
-                     const PairRows& rows, std::int64_t slotBegin, std::int64_t slotEnd) {
-  ParticleStore& s = ioStore;
-  const PairRows& r = rows;
+namespace {
+
+template <bool kRolling>
+void ScatterRows(ParticleStore& s, const std::int32_t* a, const std::int32_t* b, std::int64_t count,
+                 const PairRows& r, std::int64_t slotBegin, std::int64_t slotEnd) {
   const auto mine = [&](std::int32_t slot) { return slot >= slotBegin && slot < slotEnd; };
   for (std::int64_t p = 0; p < count; ++p) {
     if (!r.touching[p]) continue;
     const V3<double> force{r.forceX[p], r.forceY[p], r.forceZ[p]};
     if (mine(a[p])) {
       ApplyToSphere(s, a[p], 1.0, force, V3<double>{r.torqueAX[p], r.torqueAY[p], r.torqueAZ[p]});
-      if (r.rollA != nullptr) s.rollSum[a[p]] += r.rollA[p];
+      if constexpr (kRolling) s.rollSum[a[p]] += r.rollA[p];
     }
     if (mine(b[p])) {
       ApplyToSphere(s, b[p], -1.0, force, V3<double>{r.torqueBX[p], r.torqueBY[p], r.torqueBZ[p]});
-      if (r.rollB != nullptr) s.rollSum[b[p]] += r.rollB[p];
+      if constexpr (kRolling) s.rollSum[b[p]] += r.rollB[p];
     }
   }
+}
+
+}  // namespace
+
+void ScatterPairRows(ParticleStore& ioStore, const std::int32_t* a, const std::int32_t* b, std::int64_t count,
+                     const PairRows& rows, std::int64_t slotBegin, std::int64_t slotEnd) {
+  if (rows.rollA != nullptr) ScatterRows<true>(ioStore, a, b, count, rows, slotBegin, slotEnd);
+  else ScatterRows<false>(ioStore, a, b, count, rows, slotBegin, slotEnd);
 }
 
 }  // namespace dem

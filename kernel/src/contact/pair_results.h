@@ -31,14 +31,15 @@ struct PairRows {
   double* rollA = nullptr;           ///< rolling-friction sizes onto rollSum (rolling scenes only; unit: N m)
   double* rollB = nullptr;
 
-  /// Row `p`'s results for sphere a (sign +1) and b.
+  /// Row `p`'s results for sphere a (sign +1) and b; kRolling: rows laid out with rolling.
+  template <bool kRolling>
   void Write(std::int64_t p, const V3<double>& force, const V3<double>& torqueA, const V3<double>& torqueB,
              double rollOfA, double rollOfB) {
     touching[p] = 1;
     forceX[p] = force.x, forceY[p] = force.y, forceZ[p] = force.z;
     torqueAX[p] = torqueA.x, torqueAY[p] = torqueA.y, torqueAZ[p] = torqueA.z;
     torqueBX[p] = torqueB.x, torqueBY[p] = torqueB.y, torqueBZ[p] = torqueB.z;
-    if (rollA != nullptr) rollA[p] = rollOfA, rollB[p] = rollOfB;
+    if constexpr (kRolling) rollA[p] = rollOfA, rollB[p] = rollOfB;
   }
 };
 
