@@ -41,6 +41,9 @@ class MoveSinceBuild {
     else mWide = Select((move2 > mWide) | (move2 != move2), move2, mWide);
   }
 
+  /// The fold of one more move into the largest: a NaN sticks.
+  static double Larger(double largest, double m) { return (m > largest || m != m) ? m : largest; }
+
   double Value() const {
     alignas(64) double lanes[cLanes];
     StoreW(lanes, mWide);
@@ -50,8 +53,6 @@ class MoveSinceBuild {
   }
 
  private:
-  static double Larger(double largest, double m) { return (m > largest || m != m) ? m : largest; }
-
   DoubleW mWide = DoubleW(0.0);
   double mOne = 0.0;
 };

@@ -31,6 +31,7 @@
 #include "clump/mass_properties.h"
 #include "step/clump_motion.h"
 #include "step/integrate.h"
+#include "step/lane_loop.h"
 #include "step/world_impl.h"
 
 namespace dem {
@@ -296,7 +297,7 @@ PairList WorldImpl::PairSegmentOf(int segment) const {
 
 double WorldImpl::LargestMove2() const {
   double moved2 = 0.0;
-  for (double m : blockMoved2) moved2 = (m > moved2 || m != m) ? m : moved2;  // a NaN sticks
+  for (double m : blockMoved2) moved2 = MoveSinceBuild::Larger(moved2, m);
   return moved2;
 }
 
