@@ -215,11 +215,14 @@ void PermuteBlock(void* context, int block) {
   PermuteParticleArrays(w.store, w.cells.order, scratch, block, cWorkBlocks);
 }
 
+/// Pairs of scratch for each block k > 0 of a parallel pair search.
+std::int64_t ScratchShare(const PairList& l) { return l.capacity / std::max(1, cWorkBlocks - 1); }
+
 /// Block 0 writes straight into the pair list; block k > 0 into its share of the scratch.
 void FindPairsBlock(void* context, int block) {
   WorldImpl& w = *static_cast<WorldImpl*>(context);
   const PairList& l = w.pairs;
-  const std::int64_t share = l.capacity / std::max(1, cWorkBlocks - 1);
+  const std::int64_t share = ScratchShare(l);
   std::int32_t* a = block == 0 ? l.a : l.scratchA + (block - 1) * share;
   std::int32_t* b = block == 0 ? l.b : l.scratchB + (block - 1) * share;
   w.blockFound[block] = FindPairsInCells(w.cells, w.store.posX, w.store.posY, w.store.posZ, w.store.radius,
@@ -249,7 +252,7 @@ std::int64_t WorldImpl::FindNeighbourPairs() {
   }
   cellSplit[cWorkBlocks] = cells.cellCount;
   pool.Run(FindPairsBlock, this);
-  const std::int64_t share = pairs.capacity / std::max(1, cWorkBlocks - 1);
+  const std::int64_t share = ScratchShare(pairs);
   std::int64_t found = blockFound[0];
   bool fits = found <= pairs.capacity;
   for (int k = 1; k < cWorkBlocks; ++k) fits &= blockFound[k] <= share, found += blockFound[k];
