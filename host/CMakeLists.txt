@@ -21,7 +21,10 @@ endfunction()
 repose_embed_text(host/scenes/paper_repose.toml cPaperReposeToml paper_repose_toml.h)
 repose_embed_text(tests/data/paper_table3.csv cPaperTable3Csv paper_table3_csv.h)
 
-file(GLOB DEM_HOST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+# One folder a room: common/ (errors, signals, text), scene/ (the scene file), repose/ (the test's
+# fill, protocol and angle), run/ (one run), report/ (what a run writes), batch/ (many runs as
+# child processes), sweep/ and fidelity/ (the batch commands); includes name the room.
+file(GLOB_RECURSE DEM_HOST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 list(REMOVE_ITEM DEM_HOST_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
 add_library(repose_host STATIC ${DEM_HOST_SOURCES})
 target_include_directories(repose_host PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}

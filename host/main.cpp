@@ -11,13 +11,13 @@
 #include <CLI/CLI.hpp>
 
 #include "dem/world.h"
-#include "input_error.h"
-#include "interrupt.h"
-#include "run_scene.h"
-#include "scene_file.h"
-#include "summary.h"
-#include "sweep.h"
-#include "version.h"
+#include "common/input_error.h"
+#include "common/interrupt.h"
+#include "run/run_scene.h"
+#include "scene/scene_file.h"
+#include "report/summary.h"
+#include "sweep/sweep.h"
+#include "common/version.h"
 
 namespace {
 

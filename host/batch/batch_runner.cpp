@@ -1,0 +1,228 @@
+#include "batch/batch_runner.h"
+
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <chrono>
+#include <cstring>
+#include <functional>
+#include <sstream>
+
+#include "common/input_error.h"
+#include "common/text_format.h"
+
+namespace repose {
+
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+const char* Plural(std::size_t n, const char* one, const char* many) { return n == 1 ? one : many; }
+
+/// The last non-empty line of a case's log: usually "repose: run failed: ..." or an error.
+std::string LastLogLine(const fs::path& log) {
+  std::istringstream lines(ReadWholeFile(log));
+  std::string line, last;
+  while (std::getline(lines, line)) {
+    if (!line.empty()) last = line;
+  }
+  return last;
+}
+
+/// The events of one Run: what ended, how, and the files after each.
+class RunEvents final : public LaunchEvents {
+ public:
+  RunEvents(const std::vector<BatchCase>& plan, BatchState& state, BatchReport& report, BatchOutcome& outcome,
+            std::FILE* progress, std::size_t toRun, std::size_t slots, bool failedRunsCount,
+            std::function<void()> write)
+      : mPlan(plan), mState(state), mReport(report), mOutcome(outcome), mProgress(progress), mLeft(toRun),
+        mSlots(slots), mFailedRunsCount(failedRunsCount), mWrite(std::move(write)) {}
+
+  void OnCaseNotStarted(std::size_t index, const std::string& why) override {
+    --mLeft;
+    mState.failures[index] = "could not start: " + why;
+    ++mOutcome.failedNow;
+    SayLine(mProgress, mPlan[index].label + ": FAILED, " + mState.failures[index]);
+    mWrite();
+  }
+
+  void OnCaseEnded(std::size_t index, const ChildExit& exit, double seconds, bool stopping) override {
+    --mLeft;
+    const BatchCase& c = mPlan[index];
+    std::string why;
+    std::optional<CaseResult>& result = mState.results[index];
+    // A run whose physics failed exits 3 but writes its result.json; it counts when the command says so.
+    const bool exitOk = exit.exited && (exit.code == 0 || (mFailedRunsCount && exit.code == cBatchExitFailed));
+    result = exitOk ? ReadCaseResult(c, mFailedRunsCount, why) : std::nullopt;
+    if (result) {
+      ++mOutcome.finishedNow;
+      mSeconds += seconds;
+      // Built by appending: GCC 12 warns falsely (-Wrestrict) about "literal" + std::string temporaries.
+      std::string line(1, '[');
+      line += std::to_string(mState.Done()) + "/" + std::to_string(mPlan.size()) + "] " + c.label + ": " +
+              mReport.Describe(*result) + ", " + FormatDuration(seconds) + "; " + std::to_string(mLeft) + " " +
+              Plural(mLeft, "case", "cases") + " left";
+      if (mLeft > 0 && !stopping) {
+        // Cases of one batch take about the same time; spread the rest over the slots.
+        const double perCase = mSeconds / static_cast<double>(mOutcome.finishedNow);
+        const double slots = static_cast<double>(std::min(mSlots, mLeft));
+        line += ", about " + FormatDuration(perCase * static_cast<double>(mLeft) / slots) + " to go";
+      }
+      SayLine(mProgress, line);
+      mWrite();
+      return;
+    }
+    // While stopping, a case that answered the signal (exit 130) or died of it was stopped, not failed.
+    if (stopping && (!exit.exited || exit.code >= 128)) {
+      SayLine(mProgress, c.label + ": stopped (" + exit.Describe() + "); it runs again when the batch resumes");
+      mWrite();
+      return;
+    }
+    ++mOutcome.failedNow;
+    const fs::path log = c.dir / "log.txt";
+    const std::string lastLine = LastLogLine(log);
+    const std::string how = exit.Describe() + (exit.exited && exit.code == 0 ? ", but " + why : "");
+    mState.failures[index] = "failed (" + how + "), log " + log.string() + (lastLine.empty() ? "" : ": " + lastLine);
+    SayLine(mProgress,
+            c.label + ": FAILED (" + how + "); see " + log.string() + (lastLine.empty() ? "" : "\n    " + lastLine));
+    mWrite();
+  }
+
+ private:
+  const std::vector<BatchCase>& mPlan;
+  BatchState& mState;
+  BatchReport& mReport;
+  BatchOutcome& mOutcome;
+  std::FILE* mProgress;
+  std::size_t mLeft;
+  std::size_t mSlots;
+  bool mFailedRunsCount;
+  std::function<void()> mWrite;
+  double mSeconds = 0.0;  ///< wall time of the cases finished now (unit: s)
+};
+
+}  // namespace
+
+/// An exclusive lock on DIR: two batches in one directory would run the same cases twice and
+/// overwrite each other's files.
+class BatchRunner::Lock {
+ public:
+  explicit Lock(const fs::path& dir) {
+    const fs::path path = dir / ".batch.lock";
+    mFd = open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+    if (mFd < 0) throw InputError(path.string() + ": cannot open (" + std::strerror(errno) + ")");
+    if (flock(mFd, LOCK_EX | LOCK_NB) != 0) {
+      close(mFd);
+      throw InputError(dir.string() + ": another batch command is running in this directory");
+    }
+  }
+  ~Lock() { close(mFd); }
+  Lock(const Lock&) = delete;
+  Lock& operator=(const Lock&) = delete;
+
+ private:
+  int mFd = -1;
+};
+
+void SayLine(std::FILE* out, const std::string& line) {
+  std::fputs(line.c_str(), out);
+  std::fputc('\n', out);
+  std::fflush(out);
+}
+
+std::size_t BatchState::Done() const {
+  return static_cast<std::size_t>(std::count_if(results.begin(), results.end(), [](const auto& r) { return r.has_value(); }));
+}
+
+std::vector<std::string> BatchState::Unfinished() const {
+  std::vector<std::string> lines;
+  for (std::size_t i = 0; i < results.size(); ++i) {
+    if (!results[i]) lines.push_back((*plan)[i].label + ": " + (failures[i].empty() ? "not run yet" : failures[i]));
+  }
+  return lines;
+}
+
+std::string BatchReport::Describe(const CaseResult& r) const {
+  if (r.failed) return "run failed (" + r.failure + ")";
+  return "alpha " + FormatG(r.alphaDeg, 5) + " deg (x " + FormatG(r.alphaXDeg, 5) + ", z " + FormatG(r.alphaZDeg, 5) + ")";
+}
+
+BatchRunner::BatchRunner(fs::path outDir, Launcher& launcher, std::string noun, std::FILE* progress, bool failedRunsCount)
+    : mOutDir(std::move(outDir)), mLauncher(launcher), mNoun(std::move(noun)), mProgress(progress),
+      mFailedRunsCount(failedRunsCount) {
+  std::error_code error;
+  fs::create_directories(mOutDir / "cases", error);
+  if (error) throw InputError((mOutDir / "cases").string() + ": cannot create (" + error.message() + ")");
+  mLock = std::make_unique<Lock>(mOutDir);
+}
+
+BatchRunner::~BatchRunner() = default;
+
+BatchOutcome BatchRunner::Run(const std::vector<BatchCase>& plan, const std::string& what, BatchReport& report,
+                              BatchState& state) {
+  const Clock::time_point start = Clock::now();
+  state.plan = &plan;
+  state.results.assign(plan.size(), std::nullopt);
+  state.failures.assign(plan.size(), std::string());
+  std::vector<std::size_t> queue;
+  for (std::size_t i = 0; i < plan.size(); ++i) {
+    std::string why;
+    state.results[i] = ReadCaseResult(plan[i], mFailedRunsCount, why);
+    if (state.results[i] && ReadWholeFile(plan[i].dir / "scene.toml") != plan[i].effectiveToml) {
+      throw InputError(plan[i].dir.string() + ": holds a completed run of another scene (its scene.toml differs "
+                       "from this " + mNoun + "'s); use another --out, or delete that directory to run the case again");
+    }
+    if (!state.results[i]) queue.push_back(i);
+  }
+  const std::size_t done = plan.size() - queue.size();
+  const std::size_t atOnce = std::min(mLauncher.Slots(), std::max<std::size_t>(queue.size(), 1));
+  SayLine(mProgress, mNoun + ": " + std::to_string(plan.size()) + " " + Plural(plan.size(), "case", "cases") + " (" +
+                         what + ") in " + mOutDir.string() + ": " + std::to_string(done) + " " +
+                         Plural(done, "case", "cases") + " done, " + std::to_string(queue.size()) + " to run, " +
+                         std::to_string(atOnce) + " at once");
+
+  BatchOutcome outcome;
+  const auto write = [&] {
+    state.seconds = std::chrono::duration<double>(Clock::now() - start).count();
+    try {
+      report.Write(state);
+    } catch (const InputError& e) {
+      // A failed write is a warning: the results are safe in cases/, and the next write may succeed.
+      std::fprintf(stderr, "repose: warning: %s\n", e.what());
+      outcome.writeFailed = true;
+    }
+  };
+  write();
+  RunEvents events(plan, state, report, outcome, mProgress, queue.size(), mLauncher.Slots(), mFailedRunsCount, write);
+  outcome.stopSignal = queue.empty() ? 0 : mLauncher.Run(plan, queue, events);
+  write();
+  return outcome;
+}
+
+std::string BatchRunner::DoneLine(const BatchOutcome& outcome, const BatchState& state) const {
+  const std::size_t planned = state.results.size();
+  return mNoun + ": " + std::to_string(state.Done()) + " of " + std::to_string(planned) + " " +
+         Plural(planned, "case", "cases") + " done (" + std::to_string(outcome.finishedNow) + " run now), " +
+         std::to_string(outcome.failedNow) + " failed, in " + FormatDuration(state.seconds);
+}
+
+int BatchRunner::Finish(const BatchOutcome& outcome, const BatchState& state) const {
+  if (outcome.stopSignal != 0) {
+    const std::size_t notDone = state.results.size() - state.Done();
+    SayLine(mProgress, mNoun + ": stopped; " + std::to_string(notDone) + " " + Plural(notDone, "case", "cases") +
+                           " not done: rerun the same command to continue");
+    return 128 + outcome.stopSignal;
+  }
+  if (outcome.failedNow > 0) {
+    std::fprintf(stderr, "repose: %zu of %zu %s cases failed; see the lines above and their log.txt\n", outcome.failedNow,
+                 state.results.size(), mNoun.c_str());
+    return cBatchExitFailed;
+  }
+  return outcome.writeFailed ? cBatchExitFailed : 0;
+}
+
+}  // namespace repose

@@ -1,0 +1,132 @@
+// result.json. The keys of design.md section 6 are a stable interface read by scripts outside the
+// code: add keys freely, never rename or drop one. Pile keys are null for a scene that is not a
+// repose test, so readers can tell "not measured" from zero.
+
+#include "report/result_json.h"
+
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+#include <toml++/toml.h>
+
+#include "common/input_error.h"
+#include "common/version.h"
+
+namespace repose {
+
+namespace {
+
+using nlohmann::json;
+
+template <class T>
+json OrNull(const std::optional<T>& value) {
+  return value ? json(*value) : json(nullptr);
+}
+
+/// Rate per wall-clock second, or null when the run took no measurable time.
+json PerSecond(double count, double seconds) { return seconds > 0.0 ? json(count / seconds) : json(nullptr); }
+
+const char* EndName(ERunEnd end) {
+  switch (end) {
+    case ERunEnd::Completed: return "completed";
+    case ERunEnd::Interrupted: return "interrupted";
+    case ERunEnd::Failed: return "failed";
+  }
+  return "unknown";
+}
+
+/// The effective scene (after overrides) as JSON, through toml++'s JSON writer.
+json SceneEcho(const SceneFile& file) {
+  try {
+    const toml::table table = toml::parse(file.effectiveToml);
+    std::ostringstream text;
+    text << toml::json_formatter(table);
+    return json::parse(text.str());
+  } catch (const std::exception&) {
+    return json(nullptr);  // the echo is a courtesy; never fail a finished run over it
+  }
+}
+
+}  // namespace
+
+std::string ResultJsonText(const RunReport& report, const SceneFile& file) {
+  const PileMeasure& pile = report.pile;
+  json result;
+  result["alpha_x_deg"] = OrNull(pile.alphaXDeg);
+  result["alpha_z_deg"] = OrNull(pile.alphaZDeg);
+  result["alpha_deg"] = OrNull(pile.alphaDeg);
+  result["pile_height_m"] = OrNull(pile.pileHeight);
+  result["x_max_m"] = OrNull(pile.xMax);
+  result["z_max_m"] = OrNull(pile.zMax);
+  result["excluded_grains"] = OrNull(pile.excludedGrains);
+  result["pile_grains"] = OrNull(pile.pileGrains);
+  result["pile_center_x_m"] = OrNull(pile.x0);
+  result["pile_center_z_m"] = OrNull(pile.z0);
+  result["pile_radius_m"] = OrNull(pile.footprintRadius);
+  result["alpha_fit_deg"] = OrNull(pile.alphaFitDeg);
+  result["alpha_top_deg"] = OrNull(pile.alphaTopDeg);
+  result["alpha_com_deg"] = OrNull(pile.alphaComDeg);
+  json byGap = json::array();
+  for (const PileMeasure::GapVariant& v : pile.byGap)
+    byGap.push_back({{"pile_gap_ratio", v.gapRatio}, {"alpha_deg", v.alphaDeg}, {"excluded_grains", v.excludedGrains}});
+  result["alpha_by_gap"] = pile.byGap.empty() ? json(nullptr) : byGap;
+  result["grains"] = report.grains;
+  result["spheres"] = report.spheres;
+  result["walls"] = report.walls;
+  result["steps"] = report.steps;
+  result["planned_steps"] = report.plannedSteps;
+  result["dt_s"] = report.dt;
+  result["simulated_s"] = report.simulated;
+  result["duration_s"] = file.run.duration;
+  result["wall_s"] = report.wallSeconds;
+  result["setup_s"] = report.setupSeconds;
+  result["cpu_s"] = report.cpuSeconds;
+  result["steps_per_s"] = PerSecond(static_cast<double>(report.steps), report.wallSeconds);
+  result["sphere_steps_per_s"] =
+      PerSecond(static_cast<double>(report.steps) * static_cast<double>(report.spheres), report.wallSeconds);
+  result["threads"] = report.threads;
+  result["precision"] = file.scene.precision == dem::EPrecision::Float ? "float" : "double";
+  result["rolling_lever"] = file.scene.rollingLever == dem::ERollingLever::Body ? "body" : "sphere";
+  result["arena_bytes"] = report.arenaBytes;
+  result["capacity"] = {{"max_spheres", report.capacity.maxSpheres}, {"max_bodies", report.capacity.maxBodies},
+                        {"max_walls", report.capacity.maxWalls},     {"max_pairs", report.capacity.maxPairs},
+                        {"max_cells", report.capacity.maxCells}};
+  result["peak"] = {{"pairs", report.peak.pairs}, {"cells", report.peak.cells}};
+  result["neighbour_rebuilds"] = report.neighbourRebuilds;
+  result["kinetic_energy_j"] = report.kineticEnergy;
+  result["stopped_at_rest"] = report.stoppedAtRest;
+  result["rest_rms_speed_m_s"] = OrNull(report.restRmsSpeed);
+  result["sphere_steps"] = static_cast<double>(report.steps) * static_cast<double>(report.spheres);
+  result["end"] = EndName(report.end);
+  result["interrupted"] = report.end == ERunEnd::Interrupted;
+  result["failed"] = report.end == ERunEnd::Failed;
+  result["failure"] = report.end == ERunEnd::Failed ? json(report.failure) : json(nullptr);
+  result["build"] = dem::BuildConfigString();
+  result["version"] = std::string(ReposeVersion());
+  result["seed"] = file.run.seed;
+  result["files"] = report.files;
+  result["scene"] = SceneEcho(file);
+  return result.dump(2) + "\n";
+}
+
+void WriteFileAtomically(const std::filesystem::path& path, const std::string& text) {
+  // The temporary sits next to the target so that rename() stays within one file system (atomic).
+  std::filesystem::path temporary = path;
+  temporary += ".tmp." + std::to_string(static_cast<long>(getpid()));
+  std::FILE* out = std::fopen(temporary.c_str(), "w");
+  if (out == nullptr) throw InputError(path.string() + ": cannot write (" + std::strerror(errno) + ")");
+  const bool written = std::fwrite(text.data(), 1, text.size(), out) == text.size();
+  const bool closed = std::fclose(out) == 0;
+  if (!written || !closed || std::rename(temporary.c_str(), path.c_str()) != 0) {
+    const int error = errno;
+    std::remove(temporary.c_str());
+    throw InputError(path.string() + ": cannot write (" + std::strerror(error) + ")");
+  }
+}
+
+}  // namespace repose

@@ -1,0 +1,22 @@
+#pragma once
+/// The paper's repose test (design.md section 4): fill the tube, settle, lift it, measure the pile.
+/// The run loop (run_scene.cpp) calls these two hooks for a scene with a [repose] section.
+
+#include "dem/scene_desc.h"
+#include "dem/world.h"
+#include "run/run_report.h"
+#include "scene/scene_file.h"
+
+namespace repose {
+
+/// Grains the fill makes: repose.count, or repose.total_mass (x scale^3) over one grain's mass.
+std::int64_t ReposeGrainCount(const SceneFile& file);
+
+/// The world of the test: the file's materials, interactions and extra walls, plus the seeded fill
+/// of grains, the floor and the tube lifting from settle_time. Throws InputError.
+dem::SceneDesc BuildReposeScene(const SceneFile& file);
+
+/// The angle and extent of the pile in the world's final state.
+PileMeasure MeasurePile(const dem::World& world, const ReposeSettings& settings);
+
+}  // namespace repose

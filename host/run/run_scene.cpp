@@ -1,0 +1,229 @@
+// The run loop. The world lives in one block from std::aligned_alloc, sized by the kernel for the
+// scene's capacity; nothing is allocated while stepping. Steps go in chunks sized to take about
+// cChunkSeconds of wall time, so that Ctrl-C and the progress line respond quickly without a call
+// per step, and chunks end exactly on trace times.
+
+#include "run/run_scene.h"
+
+#include <algorithm>
+#include <chrono>
+#include <ctime>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <memory>
+#include <optional>
+
+#include "dem/capacity.h"
+#include "dem/world.h"
+#include "common/input_error.h"
+#include "common/interrupt.h"
+#include "common/progress_line.h"
+#include "repose/repose_protocol.h"
+#include "run/rest_stop.h"
+#include "report/result_json.h"
+#include "report/trace_writer.h"
+#include "report/vtk_snapshot.h"
+
+namespace repose {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+/// Target wall time of one chunk of steps (unit: s).
+constexpr double cChunkSeconds = 0.05;
+
+double SecondsSince(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
+
+/// CPU time of the process, all threads (unit: s): unlike wall time, barely moved by other work
+/// on the machine, so batch commands can compare runs made while the machine was busy.
+double ProcessCpuSeconds() {
+  timespec now{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &now);
+  return static_cast<double>(now.tv_sec) + 1.0e-9 * static_cast<double>(now.tv_nsec);
+}
+
+/// Owns the world and its block: destroys the world in place, then frees the block.
+struct WorldDeleter {
+  void* block = nullptr;
+  void operator()(dem::World* world) const {
+    world->~World();
+    std::free(block);
+  }
+};
+using WorldPtr = std::unique_ptr<dem::World, WorldDeleter>;
+
+/// When trace rows are due: the first step at or after each multiple of the interval, so that their
+/// spacing averages to the interval even when dt does not divide it (and an interval below dt
+/// traces every step).
+class TraceSchedule {
+ public:
+  TraceSchedule(double interval, double dt) : mInterval(interval), mDt(dt) { Advance(0); }
+  /// Steps from the start of the run to the next row.
+  std::int64_t Next() const { return mNext; }
+  /// Moves the schedule past `done` steps.
+  void Advance(std::int64_t done) {
+    while (mNext <= done) mNext = StepsForDuration(static_cast<double>(++mIndex) * mInterval, mDt);
+  }
+
+ private:
+  double mInterval;
+  double mDt;
+  std::int64_t mIndex = 0;
+  std::int64_t mNext = 0;
+};
+
+WorldPtr CreateWorld(const dem::SceneDesc& scene, const dem::Capacity& capacity) {
+  const std::size_t bytes = dem::World::RequiredBytes(scene, capacity);
+  // aligned_alloc wants a size that is a multiple of the alignment.
+  const std::size_t rounded = (bytes + dem::World::cAlignment - 1) / dem::World::cAlignment * dem::World::cAlignment;
+  void* block = std::aligned_alloc(dem::World::cAlignment, rounded);
+  if (block == nullptr) throw std::bad_alloc();
+  try {
+    return WorldPtr(dem::World::Create(scene, capacity, block, rounded), WorldDeleter{block});
+  } catch (const dem::SceneError& error) {
+    std::free(block);
+    throw InputError(error.what());
+  } catch (...) {
+    std::free(block);
+    throw;
+  }
+}
+
+std::filesystem::path PrepareOutDir(const std::string& outDir) {
+  std::error_code error;
+  std::filesystem::create_directories(outDir, error);
+  if (error || !std::filesystem::is_directory(outDir)) {
+    throw InputError("--out " + outDir + ": cannot create the output directory (" +
+                     (error ? error.message() : std::string("not a directory")) + ")");
+  }
+  return outDir;
+}
+
+void FillEndState(const dem::World& world, RunReport& ioReport) {
+  ioReport.steps = world.StepCount();
+  ioReport.simulated = world.Time();
+  ioReport.peak = world.Peak();
+  ioReport.neighbourRebuilds = world.NeighbourRebuilds();
+  ioReport.kineticEnergy = world.KineticEnergy();
+}
+
+}  // namespace
+
+std::int64_t StepsForDuration(double duration, double dt) {
+  // A relative slack of 1e-9 absorbs the rounding of duration / dt without ever skipping a real step.
+  const double exact = duration / dt;
+  return std::max<std::int64_t>(1, static_cast<std::int64_t>(std::ceil(exact * (1.0 - 1.0e-9))));
+}
+
+RunReport RunScene(const SceneFile& file, const RunOptions& options) {
+  const dem::SceneDesc scene = file.repose ? BuildReposeScene(file) : file.scene;
+  const std::filesystem::path dir = PrepareOutDir(options.outDir);
+  // Files of an earlier run in the same directory would pass for this run's if it dies before
+  // writing its own (or does not trace at all), so they go first.
+  std::error_code ignored;
+  std::filesystem::remove(dir / "result.json", ignored);
+  std::filesystem::remove(dir / "trace.csv", ignored);
+  WriteFileAtomically(dir / "scene.toml", file.effectiveToml);
+
+  RunReport report;
+  report.files.push_back("scene.toml");
+  const Clock::time_point setupStart = Clock::now();
+  report.capacity = dem::CapacityForScene(scene);
+  WorldPtr world = CreateWorld(scene, report.capacity);
+  report.setupSeconds = SecondsSince(setupStart);
+  report.threads = world->Threads();
+  report.grains = world->BodyCount();
+  report.spheres = world->SphereCount();
+  report.walls = static_cast<std::int64_t>(scene.walls.size());
+  report.arenaBytes = world->ArenaBytes();
+  report.dt = world->Dt();
+  report.plannedSteps = StepsForDuration(file.run.duration, report.dt);
+
+  std::optional<TraceWriter> trace;
+  std::optional<TraceSchedule> schedule;
+  const std::int64_t firstStep = world->StepCount();
+  std::int64_t lastTraced = -1;  // step of the last trace rows
+  const auto writeTrace = [&] {
+    trace->Write(*world);
+    lastTraced = world->StepCount();
+  };
+  if (file.output.traceInterval) {
+    trace.emplace(dir / "trace.csv");
+    report.files.push_back("trace.csv");
+    schedule.emplace(*file.output.traceInterval, report.dt);
+    writeTrace();  // t = 0
+  }
+
+  // VTK snapshots at the first step at or after each requested time.
+  std::vector<std::int64_t> vtkSteps;
+  for (const double t : file.output.vtkTimes) vtkSteps.push_back(t == 0.0 ? 0 : StepsForDuration(t, report.dt));
+  std::size_t vtkNext = 0;
+  const auto writeDueSnapshots = [&] {
+    for (; vtkNext < vtkSteps.size() && world->StepCount() - firstStep >= vtkSteps[vtkNext]; ++vtkNext)
+      report.files.push_back(WriteVtkSnapshot(dir, static_cast<int>(vtkNext), *world));
+  };
+  writeDueSnapshots();
+
+  // The repose test's tube is wall 1 (BuildReposeScene puts the floor and the tube first).
+  std::optional<RestStop> rest;
+  if (file.run.restSpeed) rest.emplace(file.run, report.dt, file.repose ? std::optional<int>(1) : std::nullopt, *world);
+
+  InterruptGuard interrupt;
+  const double cpuStart = ProcessCpuSeconds();
+  ProgressLine progress(options.progress);
+  std::int64_t chunk = 1;  // grows to about cChunkSeconds of work once the step rate is known
+  double stepSeconds = 0.0;
+  while (world->StepCount() - firstStep < report.plannedSteps) {
+    if (interrupt.Requested()) {
+      report.end = ERunEnd::Interrupted;
+      break;
+    }
+    const std::int64_t done = world->StepCount() - firstStep;
+    std::int64_t count = std::min(chunk, report.plannedSteps - done);
+    if (schedule) count = std::min(count, schedule->Next() - done);
+    if (vtkNext < vtkSteps.size()) count = std::max<std::int64_t>(1, std::min(count, vtkSteps[vtkNext] - done));
+    if (rest) count = std::min(count, rest->NextCheck() - done);
+
+    const Clock::time_point chunkStart = Clock::now();
+    const dem::StepStatus status = world->Step(count);
+    const double chunkSeconds = SecondsSince(chunkStart);
+    stepSeconds += chunkSeconds;
+    if (!status.Ok()) {
+      report.end = ERunEnd::Failed;
+      report.failure = dem::Describe(status);
+      break;
+    }
+    writeDueSnapshots();
+    if (schedule && world->StepCount() - firstStep == schedule->Next()) {
+      writeTrace();
+      schedule->Advance(schedule->Next());
+    }
+    if (rest && world->StepCount() - firstStep == rest->NextCheck() && rest->Check(*world, rest->NextCheck())) {
+      report.stoppedAtRest = true;
+      break;
+    }
+
+    // Next chunk: aim at cChunkSeconds, but at most double, so one slow chunk cannot start a runaway.
+    const double perStep = chunkSeconds / static_cast<double>(count);
+    const double wanted = perStep > 0.0 ? cChunkSeconds / perStep : static_cast<double>(2 * chunk);
+    chunk = std::clamp<std::int64_t>(static_cast<std::int64_t>(wanted), 1, 2 * std::max(chunk, count));
+    progress.Update(world->Time(), file.run.duration, world->StepCount() - firstStep, report.plannedSteps, stepSeconds);
+  }
+  progress.Finish();
+  // The last state is always traced: the end of the run, the moment of a failure or of Ctrl-C.
+  if (trace && lastTraced != world->StepCount()) writeTrace();
+  trace.reset();  // closes and flushes trace.csv before result.json says the run is done
+
+  report.wallSeconds = stepSeconds;
+  report.cpuSeconds = ProcessCpuSeconds() - cpuStart;
+  if (rest) report.restRmsSpeed = rest->LastRmsSpeed();
+  FillEndState(*world, report);
+  if (file.repose && report.end == ERunEnd::Completed) report.pile = MeasurePile(*world, *file.repose);
+  report.files.push_back("result.json");
+  WriteFileAtomically(dir / "result.json", ResultJsonText(report, file));
+  return report;
+}
+
+}  // namespace repose

@@ -1,0 +1,76 @@
+#pragma once
+/// A scene file (TOML, design.md section 6) turned into the kernel's SceneDesc plus the host's own
+/// settings. Parsing is strict: unknown keys, out-of-range values and missing material pairs are
+/// InputErrors naming the dotted key, so that a typo never silently changes a run.
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "dem/scene_desc.h"
+
+namespace repose {
+
+/// [simulation] settings that belong to the run loop rather than the kernel.
+struct RunSettings {
+  double duration = 0.0;    ///< simulated time to run (unit: s)
+  std::uint64_t seed = 1;   ///< seed of every random choice the host makes (the fill)
+  int threads = 1;          ///< worker threads (also in SceneDesc::threads); default: all cores
+  /// simulation.rest_speed: end the run early once the grains' RMS speed sqrt(2 E_kin / M) has
+  /// stayed below this for rest_window (in a repose test: only after the tube has cleared every
+  /// grain). Empty: always run the whole duration (unit: m/s).
+  std::optional<double> restSpeed;
+  double restWindow = 0.1;  ///< simulation.rest_window (unit: s)
+};
+
+/// [repose]: the paper's test (design.md section 4). Defaults are the paper's values.
+struct ReposeSettings {
+  double d = 0.0;                  ///< centre distance of a grain's two spheres (unit: m); 0 = one sphere
+  double sphereRadius = 0.0038;    ///< R of each sphere of a grain (unit: m)
+  double cylinderDiameter = 0.2;   ///< inner diameter of the tube (unit: m)
+  double cylinderHeight = 0.75;    ///< (unit: m)
+  double totalMass = 5.56;         ///< mass of all grains (unit: kg); used when count == 0
+  std::int64_t count = 0;          ///< number of grains; 0 = derive it from totalMass
+  double settleTime = 0.6;         ///< the tube starts lifting at this time (unit: s)
+  double liftSpeed = 0.11;         ///< (unit: m/s)
+  double pileGapRatio = 0.1;       ///< surface gap that links grains into the pile, in sphere radii (unit: 1)
+  /// Scales the tube's diameter and height and the fill (mass x scale^3) together, keeping the grain:
+  /// the test is nearly invariant to rig size at fixed particle size, so small runs are quick checks.
+  double scale = 1.0;
+  int grainMaterial = -1;          ///< index into SceneDesc::materials ("grain" by default)
+  int cylinderMaterial = -1;       ///< index into SceneDesc::materials ("steel" by default)
+  int floorMaterial = -1;          ///< index into SceneDesc::materials ("concrete" by default)
+};
+
+/// [output].
+struct OutputSettings {
+  std::optional<double> traceInterval;  ///< write trace.csv at this interval (unit: s)
+  std::vector<double> vtkTimes;         ///< write DIR/particles_NNNN.vtk at these times, ascending (unit: s)
+};
+
+/// Everything a scene file says. A scene with `repose` set runs the repose protocol (which makes its
+/// own grains, floor and tube; [[walls]] in such a file are extra walls); otherwise it runs the
+/// explicit bodies and walls of `scene` for run.duration.
+struct SceneFile {
+  dem::SceneDesc scene;
+  RunSettings run;
+  std::optional<ReposeSettings> repose;
+  OutputSettings output;
+  std::string effectiveToml;  ///< the scene as parsed, with overrides applied (for DIR/scene.toml)
+};
+
+/// Parses scene text. `sourceName` prefixes syntax errors ("scene.toml:12:5: TOML syntax error: ...").
+/// Each override is "KEY=VALUE" with KEY a dotted path (`materials.grain.density`, `bodies[0].radius`)
+/// applied to the TOML before it is converted. Throws InputError.
+SceneFile ParseSceneText(std::string_view text, std::string_view sourceName,
+                         const std::vector<std::string>& overrides = {});
+
+/// Reads and parses a scene file. Throws InputError (also when the file cannot be read).
+SceneFile LoadSceneFile(const std::string& path, const std::vector<std::string>& overrides = {});
+
+/// The paper's scene (host/scenes/paper_repose.toml, embedded in the program).
+std::string_view DefaultSceneText();
+
+}  // namespace repose

@@ -1,0 +1,156 @@
+// The sweep: its plan of (d, seed) cases and its files; the batch engine runs, resumes and collects.
+
+#include "sweep/sweep.h"
+
+#include <cmath>
+
+#include "batch/local_launcher.h"
+#include "common/input_error.h"
+#include "common/text_format.h"
+#include "scene/scene_file.h"
+#include "sweep/sweep_outputs.h"
+#include "sweep/sweep_report.h"
+
+namespace repose {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+/// One (d, seed) of the sweep, beside its batch case.
+struct SweepPoint {
+  double dMm = 0.0;
+  std::uint64_t seed = 1;
+  double dOverDmax = 0.0;  ///< as the case's scene has it: d / (2 sphere_radius)
+};
+
+const char* Plural(std::size_t n, const char* one, const char* many) { return n == 1 ? one : many; }
+
+/// The command that reproduces the sweep's table (--jobs and --out do not change it).
+std::string SettingsLine(const SweepOptions& options) {
+  std::string line = "repose sweep";
+  line += options.scenePath.empty() ? "" : " " + options.scenePath;
+  line += " --d " + JoinNumbers(options.dMm) + " --seeds " + JoinSeeds(options.seeds);
+  for (const std::string& setting : options.overrides) line += " --set " + setting;
+  if (options.scenePath.empty()) line += " (the paper's scene)";
+  return line;
+}
+
+Table3Row RowOf(const SweepPoint& point, const CaseResult& r) {
+  Table3Row row;
+  row.dMm = point.dMm;
+  row.dOverDmax = point.dOverDmax;
+  row.alphaXDeg = r.alphaXDeg;
+  row.alphaZDeg = r.alphaZDeg;
+  row.alphaMeanDeg = r.alphaDeg;
+  row.repetition = static_cast<std::int64_t>(point.seed);
+  row.alphaFitDeg = r.alphaFitDeg;
+  row.excludedGrains = r.excludedGrains;
+  row.wallSeconds = r.wallSeconds;
+  return row;
+}
+
+/// The sweep's four files, from the engine's state.
+class SweepFiles final : public BatchReport {
+ public:
+  SweepFiles(const SweepOptions& options, const std::vector<SweepPoint>& points, fs::path dir)
+      : mPoints(points), mDir(std::move(dir)), mSettings(SettingsLine(options)), mMachine(MachineDescription()) {}
+
+  std::vector<Table3Row> Rows(const BatchState& state) const {
+    std::vector<Table3Row> rows;
+    for (std::size_t i = 0; i < mPoints.size(); ++i) {
+      if (state.results[i]) rows.push_back(RowOf(mPoints[i], *state.results[i]));
+    }
+    return rows;
+  }
+
+  void Write(const BatchState& state) override {
+    SweepOutputsInput input;
+    input.settings = mSettings;
+    input.casesPlanned = static_cast<std::int64_t>(mPoints.size());
+    input.sweepSeconds = state.seconds;
+    input.machine = mMachine;
+    input.rows = Rows(state);
+    input.unfinished = state.Unfinished();
+    WriteSweepOutputs(mDir, input);
+  }
+
+ private:
+  const std::vector<SweepPoint>& mPoints;
+  const fs::path mDir;
+  const std::string mSettings;
+  const std::string mMachine;
+};
+
+}  // namespace
+
+std::vector<double> PaperDValuesMm() { return {0.0, 1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0, 7.6}; }
+
+void RejectBatchKeys(const std::vector<std::string>& overrides, const std::string& noun) {
+  for (const std::string& setting : overrides) {
+    const std::string key = setting.substr(0, setting.find('='));
+    if (key == "repose.d") throw InputError("--set repose.d: the " + noun + " sets d for each case; use --d (in mm)");
+    if (key == "simulation.seed") {
+      throw InputError("--set simulation.seed: the " + noun + " sets the seed for each case; use --seeds");
+    }
+  }
+}
+
+std::vector<std::string> CaseOverrides(const std::vector<std::string>& user, const std::vector<std::string>& own) {
+  std::vector<std::string> overrides{"simulation.threads=1"};
+  overrides.insert(overrides.end(), user.begin(), user.end());
+  overrides.insert(overrides.end(), own.begin(), own.end());
+  return overrides;
+}
+
+int RunSweep(const SweepOptions& options) {
+  if (options.dMm.empty()) throw InputError("--d: no d values");
+  if (options.seeds.empty()) throw InputError("--seeds: no seeds");
+  if (options.jobs < 1) throw InputError("--jobs: must be >= 1, got " + std::to_string(options.jobs));
+  RejectBatchKeys(options.overrides, "sweep");
+  if (!ParseBatchScene(options.scenePath, options.overrides).repose) {
+    throw InputError((options.scenePath.empty() ? std::string("scene") : options.scenePath) +
+                     ": has no [repose] table; the sweep runs the repose test");
+  }
+
+  // Seed by seed, all d for each: a sweep stopped half way already has a whole curve to plot.
+  // Every case's scene is parsed here, so bad input fails before DIR exists.
+  const fs::path outDir = options.outDir;
+  std::vector<BatchCase> plan;
+  std::vector<SweepPoint> points;
+  for (const std::uint64_t seed : options.seeds) {
+    for (const double dMm : options.dMm) {
+      SceneFile file;
+      plan.push_back(PlanRunCase(options.scenePath,
+                                 CaseOverrides(options.overrides, {DOverride(dMm), "simulation.seed=" + std::to_string(seed)}),
+                                 outDir / "cases", CaseDirName(dMm, seed), DSeedLabel(dMm, seed), &file));
+      points.push_back({dMm, seed, file.repose->d / (2.0 * file.repose->sphereRadius)});
+    }
+  }
+
+  LocalLauncher launcher(options.jobs, options.program);
+  BatchRunner runner(outDir, launcher, "sweep", options.progress);
+  SweepFiles files(options, points, outDir);
+  BatchState state;
+  const std::string what = std::to_string(options.dMm.size()) + " d x " + std::to_string(options.seeds.size()) + " " +
+                           Plural(options.seeds.size(), "seed", "seeds");
+  const BatchOutcome outcome = runner.Run(plan, what, files, state);
+
+  SayLine(options.progress, runner.DoneLine(outcome, state));
+  const QuadraticFit fit = FitRows(files.Rows(state));
+  if (fit.HasCurve()) {
+    const auto term = [](double coefficient, const char* suffix) {
+      return (coefficient < 0.0 ? " - " : " + ") + FormatG(std::fabs(coefficient), 5) + suffix;
+    };
+    SayLine(options.progress, "fit:   alpha = " + FormatG(*fit.a2, 5) + " x^2" + term(*fit.a1, " x") +
+                                  term(*fit.a0, "") + (fit.r2 ? ", R^2 = " + FormatG(*fit.r2, 4) : "") +
+                                  " (paper: -12.214 x^2 + 28.052 x + 5.7117, R^2 = 0.9928)");
+  } else {
+    SayLine(options.progress, "fit:   none: " + fit.reason);
+  }
+  const std::string dir = outDir.string() + "/";
+  SayLine(options.progress, "wrote  " + dir + "table3.csv, " + dir + "fit.json, " + dir + "plot.svg, " + dir + "report.md");
+  return runner.Finish(outcome, state);
+}
+
+}  // namespace repose

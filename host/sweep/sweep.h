@@ -1,0 +1,46 @@
+#pragma once
+/// `repose sweep`: the paper's Table 3 cases (design.md section 4), each a `repose run` child
+/// process in DIR/cases/d<mm>_s<seed>, on the batch engine (batch/batch_runner.h). Each case is
+/// deterministic, so the table does not depend on how the cases were spread over processes.
+/// Resumable: a case whose result.json says "completed" (for the same scene) is not run again.
+
+#include <cstdint>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "batch/batch_runner.h"
+#include "batch/case_lists.h"
+
+namespace repose {
+
+struct SweepOptions {
+  std::string scenePath;                ///< scene file; empty: the paper's scene
+  std::vector<std::string> overrides;   ///< --set KEY=VALUE for every case
+  std::vector<double> dMm;              ///< centre distances (unit: mm); the paper's nine by default
+  std::vector<std::uint64_t> seeds;     ///< fill seeds (the repetitions); 1, 2, 3 by default
+  int jobs = 1;                         ///< cases at once
+  std::string outDir = "sweep";
+  std::string program = "/proc/self/exe";  ///< the repose binary the cases run
+  std::FILE* progress = stdout;         ///< gets a line per finished case and the summary
+};
+
+/// The paper's d values: 0, 1, ..., 7 mm and 7.6 mm (unit: mm).
+std::vector<double> PaperDValuesMm();
+
+/// Exit code of a sweep: 0 every case completed, 3 some failed, 128 + signal when stopped.
+constexpr int cSweepExitFailed = cBatchExitFailed;
+
+/// The batch overrides every case gets, in order: threads=1 first (so that a user's --set
+/// simulation.threads=N still wins), the user's, then the case's own (so that they are the
+/// batch's).
+std::vector<std::string> CaseOverrides(const std::vector<std::string>& user, const std::vector<std::string>& own);
+
+/// Refuses a --set of a key the batch sets itself: repose.d (use --d) and simulation.seed (use --seeds).
+void RejectBatchKeys(const std::vector<std::string>& overrides, const std::string& noun);
+
+/// Runs the sweep and writes its files; prints a line per case to options.progress. Throws InputError for
+/// bad input (found before any case starts). Returns the exit code.
+int RunSweep(const SweepOptions& options);
+
+}  // namespace repose

@@ -1,0 +1,34 @@
+#pragma once
+/// The sweep's files in DIR: table3.csv, fit.json, plot.svg and report.md, all four rewritten
+/// (atomically) from every finished case, so an interrupted sweep still leaves a consistent set.
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "sweep/sweep_fit.h"
+#include "sweep/sweep_table.h"
+
+namespace repose {
+
+struct SweepOutputsInput {
+  std::vector<Table3Row> rows;         ///< finished cases, any order (they are sorted)
+  std::string settings;                ///< how the sweep was run, one line
+  std::int64_t casesPlanned = 0;
+  std::vector<std::string> unfinished; ///< one line per case that failed or is still to run
+  double sweepSeconds = 0.0;           ///< (unit: s)
+  std::string machine;                 ///< MachineDescription()
+};
+
+/// fit.json text: our fit (top-level a2, a1, a0, r2, n, with null coefficients and a reason when
+/// they cannot be fitted), the paper's table refitted ("paper") and the paper's printed fit.
+std::string FitJsonText(const QuadraticFit& ours, const QuadraticFit& paper);
+
+/// Our fit over the rows' (d/d_max, mean angle).
+QuadraticFit FitRows(const std::vector<Table3Row>& rows);
+
+/// Writes the four files into `dir`. Throws InputError when one cannot be written.
+void WriteSweepOutputs(const std::filesystem::path& dir, const SweepOutputsInput& input);
+
+}  // namespace repose

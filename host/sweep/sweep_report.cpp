@@ -1,0 +1,177 @@
+// The report compares per d rather than per run: the paper's repetitions and ours use different
+// fills, so run 1 of the paper has nothing to do with our seed 1; means and spreads are what can
+// be compared.
+
+#include "sweep/sweep_report.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <optional>
+
+#include "sweep/sweep_paper.h"
+#include "common/text_format.h"
+
+namespace repose {
+
+namespace {
+
+std::string Format(const char* format, double value) {
+  char text[64];
+  std::snprintf(text, sizeof text, format, value);
+  return text;
+}
+
+std::string OrDash(const std::optional<double>& value, const char* format) {
+  return value ? Format(format, *value) : "–";
+}
+
+/// Rows of one d. Keyed by d rounded to 1 um: ours come from the command line, the paper's from
+/// its table, and both say "7.6".
+std::int64_t DKey(double dMm) { return std::llround(dMm * 1000.0); }
+
+struct Stats {
+  std::int64_t n = 0;
+  double mean = 0.0, spread = 0.0;  ///< (unit: deg)
+};
+
+Stats MeanAndSpread(const std::vector<double>& values) {
+  Stats stats;
+  stats.n = static_cast<std::int64_t>(values.size());
+  if (values.empty()) return stats;
+  double sum = 0.0;
+  for (const double v : values) sum += v;
+  stats.mean = sum / static_cast<double>(values.size());
+  const auto [lo, hi] = std::minmax_element(values.begin(), values.end());
+  stats.spread = *hi - *lo;
+  return stats;
+}
+
+void PointByPoint(std::string& md, const ReportInput& input) {
+  struct PerD {
+    double dMm = 0.0, dOverDmax = 0.0;
+    std::vector<double> ours, paper;
+  };
+  std::map<std::int64_t, PerD> byD;
+  for (const Table3Row& row : input.ours) {
+    PerD& entry = byD[DKey(row.dMm)];
+    entry.dMm = row.dMm;
+    entry.dOverDmax = row.dOverDmax;
+    entry.ours.push_back(row.alphaMeanDeg);
+  }
+  for (const Table3Row& row : input.paper) {
+    PerD& entry = byD[DKey(row.dMm)];
+    if (entry.ours.empty()) {
+      entry.dMm = row.dMm;
+      entry.dOverDmax = row.dOverDmax;
+    }
+    entry.paper.push_back(row.alphaMeanDeg);
+  }
+  md += "| d [mm] | d/d_max | our runs | our mean [deg] | our spread [deg] | paper mean [deg] | "
+        "paper spread [deg] | ours − paper [deg] |\n";
+  md += "| ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n";
+  for (const auto& [key, entry] : byD) {
+    const Stats ours = MeanAndSpread(entry.ours);
+    const Stats paper = MeanAndSpread(entry.paper);
+    md += "| " + Format("%g", entry.dMm) + " | " + Format("%.3f", entry.dOverDmax) + " | " + std::to_string(ours.n) +
+          " | " + (ours.n ? Format("%.3f", ours.mean) : "–") + " | " + (ours.n ? Format("%.3f", ours.spread) : "–") +
+          " | " + (paper.n ? Format("%.3f", paper.mean) : "–") + " | " + (paper.n ? Format("%.3f", paper.spread) : "–") +
+          " | " + (ours.n && paper.n ? Format("%+.3f", ours.mean - paper.mean) : "–") + " |\n";
+  }
+  md += "\nSpread is max − min over the repetitions of one d; the paper's is the scatter its own "
+        "three fills give, a yardstick for how close two codes can be expected to agree.\n";
+}
+
+void Coefficients(std::string& md, const ReportInput& input) {
+  md += "| | this sweep | paper (refitted here) | paper (printed) |\n";
+  md += "| --- | ---: | ---: | ---: |\n";
+  const auto row = [&](const char* name, const std::optional<double>& ours, const std::optional<double>& paper,
+                       double printed, const char* format) {
+    md += std::string("| ") + name + " | " + OrDash(ours, format) + " | " + OrDash(paper, format) + " | " +
+          Format(format, printed) + " |\n";
+  };
+  row("a2 [deg]", input.ourFit.a2, input.paperFit.a2, PaperPrintedFit::a2, "%.4f");
+  row("a1 [deg]", input.ourFit.a1, input.paperFit.a1, PaperPrintedFit::a1, "%.4f");
+  row("a0 [deg]", input.ourFit.a0, input.paperFit.a0, PaperPrintedFit::a0, "%.4f");
+  row("R²", input.ourFit.r2, input.paperFit.r2, PaperPrintedFit::r2, "%.5f");
+  md += "| runs fitted | " + std::to_string(input.ourFit.n) + " | " + std::to_string(input.paperFit.n) + " | 27 |\n";
+  if (!input.ourFit.reason.empty()) md += "\nOur fit: " + input.ourFit.reason + ".\n";
+  if (input.ourFit.HasCurve()) {
+    md += "\nOur fit at x = 0, 0.5, 1: " + Format("%.3f", input.ourFit.At(0.0)) + ", " +
+          Format("%.3f", input.ourFit.At(0.5)) + ", " + Format("%.3f", input.ourFit.At(1.0)) +
+          " deg; the paper's printed fit: " + Format("%.3f", PaperPrintedFit::a0) + ", " +
+          Format("%.3f", PaperPrintedFit::a2 * 0.25 + PaperPrintedFit::a1 * 0.5 + PaperPrintedFit::a0) + ", " +
+          Format("%.3f", PaperPrintedFit::a2 + PaperPrintedFit::a1 + PaperPrintedFit::a0) + " deg.\n";
+  }
+}
+
+void RunTable(std::string& md, const ReportInput& input) {
+  md += "| d [mm] | d/d_max | seed | alpha_x [deg] | alpha_z [deg] | mean [deg] | surface fit [deg] | "
+        "excluded grains | wall [s] |\n";
+  md += "| ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n";
+  for (const Table3Row& row : input.ours) {
+    md += "| " + Format("%g", row.dMm) + " | " + Format("%.3f", row.dOverDmax) + " | " +
+          std::to_string(row.repetition) + " | " + Format("%.3f", row.alphaXDeg) + " | " +
+          Format("%.3f", row.alphaZDeg) + " | " + Format("%.3f", row.alphaMeanDeg) + " | " +
+          OrDash(row.alphaFitDeg, "%.3f") + " | " +
+          (row.excludedGrains ? std::to_string(*row.excludedGrains) : std::string("–")) + " | " +
+          OrDash(row.wallSeconds, "%.1f") + " |\n";
+  }
+}
+
+}  // namespace
+
+std::string ReportMarkdownText(const ReportInput& input) {
+  double caseSeconds = 0.0;
+  for (const Table3Row& row : input.ours) caseSeconds += row.wallSeconds.value_or(0.0);
+
+  std::string md = "# Angle of repose against grain shape: the Table 3 sweep\n\n";
+  md += "Runs finished: " + std::to_string(input.ours.size()) + " of " + std::to_string(input.casesPlanned);
+  md += input.ours.size() == static_cast<std::size_t>(input.casesPlanned) ? ".\n\n"
+                                                                            : " (a partial sweep: rerun the same "
+                                                                              "command to finish it).\n\n";
+  md += "- Settings: " + input.settings + "\n";
+  md += "- Machine: " + input.machine + "\n";
+  md += "- Build: " + input.build + "\n";
+  md += "- Wall time: " + FormatDuration(caseSeconds) + " of stepping summed over the finished runs; " +
+        FormatDuration(input.sweepSeconds) + " elapsed in this invocation of the sweep\n";
+  md += "- Angle: alpha = mean of alpha_x and alpha_z (paper eqs. 4 and 5) over the pile; x = d/d_max with "
+        "d_max = 2 x sphere radius\n\n";
+  if (!input.unfinished.empty()) {
+    md += "Not finished:\n\n";
+    for (const std::string& line : input.unfinished) md += "- " + line + "\n";
+    md += "\n";
+  }
+  md += "## Point by point\n\n";
+  PointByPoint(md, input);
+  md += "\n## Quadratic fit, alpha = a2 x² + a1 x + a0\n\n";
+  Coefficients(md, input);
+  md += "\n## Our runs\n\n";
+  RunTable(md, input);
+  md += "\nFiles: table3.csv (these runs), fit.json (both fits), plot.svg (both, drawn), cases/ (one directory "
+        "per run: result.json, scene.toml, log.txt).\n";
+  return md;
+}
+
+std::string MachineDescription() {
+  std::ifstream in("/proc/cpuinfo");
+  std::string line, model;
+  int processors = 0;
+  while (std::getline(in, line)) {
+    const std::size_t colon = line.find(':');
+    if (colon == std::string::npos) continue;
+    std::string key = line.substr(0, colon);
+    while (!key.empty() && (key.back() == ' ' || key.back() == '\t')) key.pop_back();
+    if (key == "processor") ++processors;
+    if (key == "model name" && model.empty()) {
+      model = line.substr(colon + 1);
+      model.erase(0, model.find_first_not_of(' '));
+    }
+  }
+  if (model.empty()) model = "unknown CPU";
+  return processors > 0 ? model + " (" + std::to_string(processors) + " logical cores)" : model;
+}
+
+}  // namespace repose
