@@ -16,6 +16,7 @@
 #include "run/run_scene.h"
 #include "scene/scene_file.h"
 #include "report/summary.h"
+#include "fidelity/fidelity.h"
 #include "sweep/sweep.h"
 #include "common/version.h"
 
@@ -100,6 +101,44 @@ int main(int argc, char** argv) {
       ->allow_extra_args(false);
   sweep->add_option("--out", sweepOptions.outDir, "Output directory")->capture_default_str();
 
+  CLI::App* fidelity = app.add_subcommand(
+      "fidelity",
+      "Error against run time: run the scene as given (the reference) and a ladder of cheaper settings of it (step, "
+      "float contact law, rig scale, softer grain, a stop when the grains rest; then their best combinations) at each "
+      "d and seed, each a `repose run` child on one thread in DIR/cases, and write DIR/fidelity.csv, fidelity.json "
+      "(the cheapest setting within the tolerance at every d, as --set overrides), pareto.svg and report.md. "
+      "Resumable like sweep");
+  std::string fidelityScene;
+  std::string fidelityD = "0,3.8,7.6";
+  std::string fidelitySeeds = "1,2,3";
+  std::string fidelityVariants;
+  std::vector<std::string> fidelityOverrides;
+  bool fidelityNoCombine = false;
+  repose::FidelityOptions fidelityOptions;
+  fidelityOptions.jobs = sweepOptions.jobs;
+  fidelity->add_option("scene", fidelityScene, "Scene file (TOML) with a [repose] table; default: the paper's scene");
+  fidelity->add_option("--d", fidelityD, "Centre distances IN MILLIMETRES, comma-separated (as for sweep)")
+      ->type_name("LIST")
+      ->capture_default_str();
+  fidelity->add_option("--seeds", fidelitySeeds, "Fill seeds, comma-separated: each variant runs every d with each")
+      ->type_name("LIST")
+      ->capture_default_str();
+  fidelity->add_option("--variants", fidelityVariants,
+                       "Ladder entries to run besides the reference, comma-separated (default: all): dt0.1, dt0.4, "
+                       "dt0.6, dt0.8, float, scale0.4, scale0.6, scale0.8, G1e7, G3e6, G1e6, rest0.05, rest0.01")
+      ->type_name("LIST");
+  fidelity->add_flag("--no-combine", fidelityNoCombine, "Run the single knobs only, no combinations");
+  fidelity->add_option("--tolerance", fidelityOptions.toleranceDeg,
+                       "Largest |seed-mean angle error| at every d that the pick may have, deg")
+      ->capture_default_str();
+  fidelity->add_option("--jobs", fidelityOptions.jobs, "Cases run at once (each with simulation.threads=1)")
+      ->capture_default_str();
+  fidelity->add_option("--set", fidelityOverrides,
+                       "Override a scene key for every case, the reference included (as for sweep); repeatable")
+      ->type_name("KEY=VALUE")
+      ->allow_extra_args(false);
+  fidelity->add_option("--out", fidelityOptions.outDir, "Output directory")->capture_default_str();
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::Success& success) {  // --help, --version
@@ -120,6 +159,22 @@ int main(int argc, char** argv) {
       sweepOptions.dMm = repose::ParseDListMm(sweepD, "--d");
       sweepOptions.seeds = repose::ParseSeedList(sweepSeeds, "--seeds");
       return repose::RunSweep(sweepOptions);
+    }
+    if (fidelity->parsed()) {
+      fidelityOptions.scenePath = fidelityScene;
+      fidelityOptions.overrides = fidelityOverrides;
+      fidelityOptions.dMm = repose::ParseDListMm(fidelityD, "--d");
+      fidelityOptions.seeds = repose::ParseSeedList(fidelitySeeds, "--seeds");
+      fidelityOptions.combine = !fidelityNoCombine;
+      if (!fidelityVariants.empty()) {
+        std::size_t begin = 0;
+        while (begin <= fidelityVariants.size()) {
+          const std::size_t comma = std::min(fidelityVariants.find(',', begin), fidelityVariants.size());
+          fidelityOptions.variants.push_back(fidelityVariants.substr(begin, comma - begin));
+          begin = comma + 1;
+        }
+      }
+      return repose::RunFidelity(fidelityOptions);
     }
     options.progress = !noProgress;
     return Run(scenePath, overrides, options);

@@ -1,0 +1,34 @@
+#pragma once
+/// `repose fidelity`: the error of cheaper settings against run time. Runs the scene as given (the
+/// reference) and a ladder of cheaper variants of it (fidelity_plan.h) at each d and seed, each a
+/// `repose run` child on one thread through the batch engine, then combinations of the knobs that
+/// kept the angle; writes DIR/fidelity.csv, fidelity.json, pareto.svg and report.md after every
+/// case. Resumable and parallel exactly like `repose sweep`.
+
+#include <cstdint>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+namespace repose {
+
+struct FidelityOptions {
+  std::string scenePath;               ///< scene file; empty: the paper's scene
+  std::vector<std::string> overrides;  ///< --set KEY=VALUE for every case (the reference included)
+  std::vector<double> dMm{0.0, 3.8, 7.6};       ///< (unit: mm)
+  std::vector<std::uint64_t> seeds{1, 2, 3};
+  std::vector<std::string> variants;   ///< ladder entries to run (empty: all)
+  bool combine = true;                 ///< plan combinations once the single knobs are in
+  double toleranceDeg = 0.5;           ///< largest |seed-mean error| at every d that a pick may have (unit: deg)
+  int jobs = 1;
+  std::string outDir = "fidelity";
+  std::string program = "/proc/self/exe";
+  std::FILE* progress = stdout;
+};
+
+/// Runs the map and writes its files. Throws InputError for bad input (before any case starts).
+/// Returns the exit code: 0, 3 when a case could not run (a variant whose physics fails is a
+/// result, not a failure), 128 + signal when stopped.
+int RunFidelity(const FidelityOptions& options);
+
+}  // namespace repose

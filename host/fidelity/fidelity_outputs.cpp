@@ -1,0 +1,339 @@
+// The error figure is honest: a difference the seeds cannot tell from zero (|error| <= 2 standard
+// errors of the difference of the two means) is marked "within seed scatter", and every error
+// comes with that standard error. Cost is given two ways: wall seconds of one-thread runs made in
+// this map (ratios of runs from other invocations or machines mean little) and sphere-steps, which
+// do not depend on the machine; CPU seconds sit beside the wall seconds to show a loaded machine.
+
+#include "fidelity/fidelity_outputs.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+
+#include <nlohmann/json.hpp>
+
+#include "batch/case_lists.h"
+#include "common/text_format.h"
+#include "dem/world.h"
+#include "report/markdown_table.h"
+#include "report/result_json.h"
+#include "report/svg_canvas.h"
+#include "sweep/sweep_report.h"
+
+namespace repose {
+
+namespace {
+
+using nlohmann::json;
+
+std::string F(const char* format, double value) {
+  char text[64];
+  std::snprintf(text, sizeof text, format, value);
+  return text;
+}
+
+std::string Joined(const std::vector<std::string>& items, const char* sep) {
+  std::string text;
+  for (const std::string& item : items) {
+    if (!text.empty()) text += sep;
+    text += item;
+  }
+  return text;
+}
+
+std::string RunCommand(const FidelityOptions& options, const FidelityVariant& v) {
+  std::string command = "repose run";
+  if (!options.scenePath.empty()) command += " " + options.scenePath;
+  std::vector<std::string> sets = options.overrides;
+  sets.insert(sets.end(), v.sets.begin(), v.sets.end());
+  if (!sets.empty()) command += " " + SetsText(sets);
+  return command;
+}
+
+std::string ErrorText(const FidelityPoint& p, int seedsUsed) {
+  const double e = seedsUsed == 1 ? p.worstSingleDeg : p.errorDeg;
+  std::string text = (seedsUsed == 1 ? "worst " : "") + F("%+.2f", e) + " ± " + F("%.2f", p.seErrorDeg);
+  if (p.withinScatter) text += " (within seed scatter)";
+  if (p.failed > 0) text += ", " + std::to_string(p.failed) + " failed";
+  return text;
+}
+
+json StatJson(const std::vector<FidelityVariant>& variants, const FidelityOptions& options, const VariantStats& s) {
+  const FidelityVariant& v = variants[s.variant];
+  json out;
+  out["variant"] = s.Name(variants);
+  out["knobs"] = v.knobs;
+  out["sets"] = v.sets;
+  out["command"] = RunCommand(options, v);
+  out["seeds_per_d"] = s.seedsUsed;
+  out["complete"] = s.complete;
+  out["broke"] = s.broke;
+  out["max_abs_error_deg"] = s.maxAbsErrorDeg;
+  out["wall_s_per_evaluation"] = s.wallPerEval;
+  out["cpu_s_per_evaluation"] = s.cpuPerEval;
+  out["sphere_steps_per_evaluation"] = s.sphereStepsPerEval;
+  out["speedup_wall"] = s.speedupWall;
+  out["speedup_sphere_steps"] = s.speedupSphereSteps;
+  json perD = json::array();
+  for (const FidelityPoint& p : s.points) {
+    perD.push_back({{"d_mm", p.dMm},
+                    {"runs", p.runs},
+                    {"failed", p.failed},
+                    {"mean_deg", p.meanDeg},
+                    {"sd_deg", p.sdDeg},
+                    {"error_deg", p.errorDeg},
+                    {"worst_single_run_error_deg", p.worstSingleDeg},
+                    {"se_error_deg", p.seErrorDeg},
+                    {"within_seed_scatter", p.withinScatter}});
+  }
+  out["by_d"] = perD;
+  return out;
+}
+
+/// The markers' colour by the knobs a variant turns.
+const char* Colour(const FidelityVariant& v) {
+  if (v.name == "reference") return "#000000";
+  if (v.combination) return "#7b3294";
+  const std::string& k = v.knobs.front();
+  if (k == "dt") return "#1f5fa8";
+  if (k == "precision") return "#666666";
+  if (k == "scale") return "#d0611a";
+  if (k == "G") return "#2a9d4b";
+  return "#b8860b";  // rest
+}
+
+std::string ParetoSvg(const std::vector<FidelityVariant>& variants, const std::vector<VariantStats>& stats,
+                      const std::vector<std::size_t>& front, double tolerance, const std::string& note) {
+  SvgCanvas canvas(900.0, 620.0, 80.0, 200.0, 62.0, 70.0);
+  double tMin = INFINITY, tMax = 0.0, eMax = tolerance * 2.0;
+  for (const VariantStats& s : stats) {
+    if (s.wallPerEval <= 0.0) continue;
+    tMin = std::min(tMin, s.wallPerEval);
+    tMax = std::max(tMax, s.wallPerEval);
+    double bar = 0.0;
+    for (const FidelityPoint& p : s.points) bar = std::max(bar, p.seErrorDeg);
+    eMax = std::max(eMax, s.maxAbsErrorDeg + bar);
+  }
+  if (!(tMax > 0.0)) {
+    tMin = 1.0;
+    tMax = 10.0;
+  }
+  SvgCanvas::Axis x{std::pow(10.0, std::floor(std::log10(tMin))), std::pow(10.0, std::ceil(std::log10(tMax * 1.0001))),
+                    true, "wall seconds of one angle at every d (one thread each, log scale)"};
+  if (x.max <= x.min) x.max = x.min * 10.0;
+  const double eStep = NiceStep(eMax, 6.0);
+  SvgCanvas::Axis y{0.0, std::ceil(eMax * 1.1 / eStep) * eStep, false, "largest |angle error| over d [deg]"};
+  canvas.SetAxes(x, y);
+  canvas.DrawFrame("Fidelity map: angle error against run time", note);
+
+  canvas.Line(canvas.X(x.min), canvas.Y(tolerance), canvas.X(x.max), canvas.Y(tolerance),
+              "stroke=\"#c00\" stroke-dasharray=\"6,4\"");
+  canvas.Text(canvas.X(x.max) - 4, canvas.Y(tolerance) - 5, "tolerance " + F("%.2g", tolerance) + " deg", "end",
+              " fill=\"#c00\" font-size=\"12\"");
+  // The front as a staircase: from each point, level to the next cheaper-and-better one.
+  std::vector<std::pair<double, double>> stairs;
+  for (std::size_t k = 0; k < front.size(); ++k) {
+    const VariantStats& s = stats[front[k]];
+    if (k > 0) stairs.push_back({canvas.X(s.wallPerEval), stairs.back().second});
+    stairs.push_back({canvas.X(s.wallPerEval), canvas.Y(s.maxAbsErrorDeg)});
+  }
+  if (stairs.size() > 1) canvas.Polyline(stairs, "stroke=\"#7b3294\" stroke-width=\"1.5\" stroke-opacity=\"0.6\"");
+
+  double legendY = 80.0;
+  for (const VariantStats& s : stats) {
+    if (s.wallPerEval <= 0.0) continue;
+    const FidelityVariant& v = variants[s.variant];
+    const double cx = canvas.X(s.wallPerEval), cy = canvas.Y(s.maxAbsErrorDeg);
+    double bar = 0.0;  // the seed spread at the d of the largest error
+    for (const FidelityPoint& p : s.points) {
+      const double e = s.seedsUsed == 1 ? p.worstSingleDeg : std::fabs(p.errorDeg);
+      if (e == s.maxAbsErrorDeg) bar = p.seErrorDeg;
+    }
+    canvas.Line(cx, canvas.Y(std::max(0.0, s.maxAbsErrorDeg - bar)), cx, canvas.Y(s.maxAbsErrorDeg + bar),
+                std::string("stroke=\"") + Colour(v) + "\"");
+    const bool onFront = std::find_if(front.begin(), front.end(), [&](std::size_t i) { return &stats[i] == &s; }) != front.end();
+    const std::string fill = s.seedsUsed == 1 ? "fill=\"white\"" : std::string("fill=\"") + Colour(v) + "\"";
+    canvas.Circle(cx, cy, onFront ? 5.5 : 4.0,
+                  fill + " stroke=\"" + Colour(v) + "\" stroke-width=\"" + (onFront ? "2" : "1") + "\"" +
+                      (s.complete && !s.broke ? "" : " stroke-dasharray=\"2,2\""));
+    canvas.Text(cx + 7, cy - 6, s.Name(variants), "start", " font-size=\"10\" fill=\"#333\"");
+    (void)legendY;
+  }
+  const double lx = 900.0 - 190.0;
+  const char* entries[][2] = {{"#000000", "reference"}, {"#1f5fa8", "step (dt)"},   {"#666666", "float law"},
+                              {"#d0611a", "rig scale"}, {"#2a9d4b", "shear modulus"}, {"#b8860b", "rest stop"},
+                              {"#7b3294", "combination / front"}};
+  double ly = 80.0;
+  for (const auto& entry : entries) {
+    canvas.Circle(lx + 8, ly - 4, 4.0, std::string("fill=\"") + entry[0] + "\"");
+    canvas.Text(lx + 20, ly, entry[1], "start", " font-size=\"12\"");
+    ly += 20.0;
+  }
+  canvas.Circle(lx + 8, ly - 4, 4.0, "fill=\"white\" stroke=\"#000\"");
+  canvas.Text(lx + 20, ly, "one seed per d (x1)", "start", " font-size=\"12\"");
+  ly += 20.0;
+  canvas.Text(lx, ly + 6, "bars: standard error", "start", " font-size=\"11\" fill=\"#555\"");
+  canvas.Text(lx, ly + 22, "dashed: incomplete or broke", "start", " font-size=\"11\" fill=\"#555\"");
+  return canvas.Finish();
+}
+
+}  // namespace
+
+std::string FidelityCsvText(const std::vector<FidelityVariant>& variants, const std::vector<FidelityRun>& runs) {
+  std::string text =
+      "variant,knobs,sets,d_mm,seed,alpha_deg,alpha_x_deg,alpha_z_deg,failed,stopped_at_rest,simulated_s,wall_s,cpu_s,"
+      "sphere_steps,steps\n";
+  for (const FidelityRun& r : runs) {
+    const FidelityVariant& v = variants[r.variant];
+    const CaseResult& c = r.result;
+    text += v.name + "," + Joined(v.knobs, "+") + "," + Joined(v.sets, " ") + "," + F("%.6g", r.dMm) + "," +
+            std::to_string(r.seed) + ",";
+    text += c.failed ? ",,," : F("%.6f", c.alphaDeg) + "," + F("%.6f", c.alphaXDeg) + "," + F("%.6f", c.alphaZDeg) + ",";
+    text += std::string(c.failed ? "true" : "false") + "," + (c.stoppedAtRest ? "true" : "false") + "," +
+            F("%.6g", c.simulatedSeconds) + "," + (c.wallSeconds ? F("%.3f", *c.wallSeconds) : "") + "," +
+            (c.cpuSeconds ? F("%.3f", *c.cpuSeconds) : "") + "," + F("%.0f", c.sphereSteps) + "," + F("%.0f", c.steps) +
+            "\n";
+  }
+  return text;
+}
+
+FidelityFiles::FidelityFiles(const FidelityOptions& options, const std::vector<FidelityVariant>& variants,
+                             std::vector<FidelityCaseKey> keys)
+    : mOptions(options), mVariants(variants), mKeys(std::move(keys)), mMachine(MachineDescription()) {}
+
+std::vector<FidelityRun> FidelityFiles::Runs(const BatchState& state) const {
+  std::vector<FidelityRun> runs;
+  for (std::size_t i = 0; i < mKeys.size() && i < state.results.size(); ++i) {
+    if (state.results[i]) runs.push_back({mKeys[i].variant, mKeys[i].dMm, mKeys[i].seed, *state.results[i]});
+  }
+  std::stable_sort(runs.begin(), runs.end(), [](const FidelityRun& a, const FidelityRun& b) {
+    return a.variant != b.variant ? a.variant < b.variant : a.dMm != b.dMm ? a.dMm < b.dMm : a.seed < b.seed;
+  });
+  return runs;
+}
+
+std::string FidelityFiles::Headline(const BatchState& state) const {
+  const std::vector<VariantStats> stats = SummariseFidelity(mVariants, Runs(state), mOptions.dMm, mOptions.seeds);
+  const std::optional<std::size_t> pick = CheapestWithin(stats, mOptions.toleranceDeg);
+  if (stats.empty() || stats[0].variant != 0 || !stats[0].complete) {
+    return "pick:  none yet: the reference is not complete (" + std::to_string(state.Done()) + " of " +
+           std::to_string(state.results.size()) + " runs done)";
+  }
+  if (!pick) return "pick:  no variant is within " + F("%.2g", mOptions.toleranceDeg) + " deg at every d yet";
+  const VariantStats& s = stats[*pick];
+  return "pick:  " + s.Name(mVariants) + " (" + (mVariants[s.variant].sets.empty() ? "the scene as given" : SetsText(mVariants[s.variant].sets)) +
+         "): within " + F("%.2g", mOptions.toleranceDeg) + " deg at every d (largest " + F("%.2f", s.maxAbsErrorDeg) +
+         " deg), " + F("%.1f", s.speedupWall) + "x cheaper in wall time, " + F("%.1f", s.speedupSphereSteps) +
+         "x in sphere-steps";
+}
+
+void FidelityFiles::Write(const BatchState& state) {
+  namespace fs = std::filesystem;
+  const fs::path dir = mOptions.outDir;
+  const std::vector<FidelityRun> runs = Runs(state);
+  const std::vector<VariantStats> stats = SummariseFidelity(mVariants, runs, mOptions.dMm, mOptions.seeds);
+  const std::vector<std::size_t> front = ParetoFront(stats);
+  const std::optional<std::size_t> pick = CheapestWithin(stats, mOptions.toleranceDeg);
+  const bool refComplete = !stats.empty() && stats[0].variant == 0 && stats[0].complete;
+
+  WriteFileAtomically(dir / "fidelity.csv", FidelityCsvText(mVariants, runs));
+
+  // fidelity.json
+  json j;
+  j["tolerance_deg"] = mOptions.toleranceDeg;
+  j["d_mm"] = mOptions.dMm;
+  j["seeds"] = mOptions.seeds;
+  j["scene"] = mOptions.scenePath.empty() ? json("the paper's scene") : json(mOptions.scenePath);
+  j["overrides"] = mOptions.overrides;
+  j["runs_done"] = state.Done();
+  j["runs_planned"] = state.results.size();
+  j["reference_complete"] = refComplete;
+  j["pick"] = pick && refComplete ? StatJson(mVariants, mOptions, stats[*pick]) : json(nullptr);
+  json frontJson = json::array();
+  for (const std::size_t i : front) frontJson.push_back(stats[i].Name(mVariants));
+  j["front"] = frontJson;
+  json all = json::array();
+  for (const VariantStats& s : stats) all.push_back(StatJson(mVariants, mOptions, s));
+  j["variants"] = all;
+  j["machine"] = mMachine;
+  j["build"] = dem::BuildConfigString();
+  j["error_rule"] = "error = seed-mean alpha_deg of the variant - the reference's, per d; 'within seed scatter' when "
+                    "|error| <= 2 x sqrt(se_variant^2 + se_reference^2); x1 forms: one run per d, judged by the worst seed";
+  WriteFileAtomically(dir / "fidelity.json", j.dump(2) + "\n");
+
+  std::string settings = "repose fidelity" + (mOptions.scenePath.empty() ? std::string() : " " + mOptions.scenePath) +
+                         " --d " + JoinNumbers(mOptions.dMm) + " --seeds " + JoinSeeds(mOptions.seeds);
+  for (const std::string& s : mOptions.overrides) settings += " --set " + s;
+  WriteFileAtomically(dir / "pareto.svg", ParetoSvg(mVariants, stats, front, mOptions.toleranceDeg,
+                                                    settings.size() <= 120 ? settings : settings.substr(0, 117) + "..."));
+
+  // report.md: the answer first.
+  std::string md = "# Fidelity map: angle error against run time\n\n";
+  if (!refComplete) {
+    md += "**No answer yet**: the reference (the scene as given) has not finished at every d and seed.\n\n";
+  } else if (pick) {
+    const VariantStats& s = stats[*pick];
+    md += "**The cheapest setting within " + F("%.2g", mOptions.toleranceDeg) + " deg of the reference at every d: `" +
+          s.Name(mVariants) + "`** (" + (mVariants[s.variant].sets.empty() ? std::string("the scene as given") : "`" + SetsText(mVariants[s.variant].sets) + "`") +
+          "), **" + F("%.1f", s.speedupWall) + "x cheaper in wall time** and " + F("%.1f", s.speedupSphereSteps) +
+          "x in sphere-steps than the reference; largest error " + F("%.2f", s.maxAbsErrorDeg) + " deg.\n\n";
+    if (s.speedupWall < 10.0) {
+      md += "It is below the 10x target. The knobs that break first, by their cheapest level: see the table; a "
+            "variant's error is its seed-mean angle less the reference's.\n\n";
+    }
+  } else {
+    md += "**No variant stays within " + F("%.2g", mOptions.toleranceDeg) + " deg of the reference at every d.**\n\n";
+  }
+  md += "Runs: " + std::to_string(state.Done()) + " of " + std::to_string(state.results.size()) + " done. Reference: " +
+        (mOptions.scenePath.empty() ? std::string("the paper's scene") : mOptions.scenePath) +
+        (mOptions.overrides.empty() ? std::string() : " with `" + SetsText(mOptions.overrides) + "`") + ", d = " +
+        JoinNumbers(mOptions.dMm) + " mm, seeds " + JoinSeeds(mOptions.seeds) + ".\n\n";
+  md += "Error = the variant's seed-mean angle (alpha_deg) less the reference's at that d, ± the standard error of "
+        "that difference; *within seed scatter* when |error| <= 2 standard errors. Cost per evaluation = the runs one "
+        "angle at every d takes (all seeds; `x1` = one seed per d, judged by its worst seed), in wall seconds of "
+        "one-thread runs made side by side in this map, CPU seconds, and sphere-steps (machine-independent).\n\n";
+
+  std::vector<std::string> header{"variant", "knobs"};
+  for (const double d : mOptions.dMm) header.push_back("error at d = " + FormatG(d, 6) + " mm [deg]");
+  header.insert(header.end(), {"max |error|", "wall s", "CPU s", "sphere-steps", "speed-up wall", "speed-up sphere-steps",
+                               "status"});
+  std::vector<std::vector<std::string>> rows;
+  for (const VariantStats& s : stats) {
+    std::vector<std::string> row{s.Name(mVariants), Joined(mVariants[s.variant].knobs, "+")};
+    if (row[1].empty()) row[1] = "–";
+    for (const FidelityPoint& p : s.points) {
+      row.push_back(p.runs + p.failed == 0 ? "–" : s.variant == 0 && s.seedsUsed != 1
+                                                     ? F("%.2f", p.meanDeg) + " (sd " + F("%.2f", p.sdDeg) + ")"
+                                                     : ErrorText(p, s.seedsUsed));
+    }
+    row.push_back(F("%.2f", s.maxAbsErrorDeg));
+    row.push_back(F("%.0f", s.wallPerEval));
+    row.push_back(F("%.0f", s.cpuPerEval));
+    row.push_back(F("%.3g", s.sphereStepsPerEval));
+    row.push_back(F("%.2f", s.speedupWall));
+    row.push_back(F("%.2f", s.speedupSphereSteps));
+    const bool front1 = std::find_if(front.begin(), front.end(), [&](std::size_t i) { return &stats[i] == &s; }) != front.end();
+    row.push_back(std::string(s.broke ? "broke" : s.complete ? "complete" : "incomplete") + (front1 ? ", front" : "") +
+                  (pick && &stats[*pick] == &s ? ", **pick**" : ""));
+    rows.push_back(row);
+  }
+  md += "## Every variant\n\nThe reference row gives its seed-mean angle (and the seed standard deviation).\n\n";
+  md += MarkdownTable(header, rows);
+  md += "\n## The Pareto front\n\nCheapest first: no other variant is both cheaper and closer.\n\n";
+  for (const std::size_t i : front) {
+    md += "- `" + stats[i].Name(mVariants) + "`: " + F("%.2f", stats[i].maxAbsErrorDeg) + " deg, " +
+          F("%.2f", stats[i].speedupWall) + "x wall, `" + RunCommand(mOptions, mVariants[stats[i].variant]) + "`\n";
+  }
+  const std::vector<std::string> unfinished = state.Unfinished();
+  if (!unfinished.empty()) {
+    md += "\n## Not done (" + std::to_string(unfinished.size()) + ")\n\nRerun the same command to continue.\n\n";
+    for (std::size_t k = 0; k < unfinished.size() && k < 40; ++k) md += "- " + unfinished[k] + "\n";
+    if (unfinished.size() > 40) md += "- ... and " + std::to_string(unfinished.size() - 40) + " more\n";
+  }
+  md += "\nMachine: " + mMachine + "; build: " + dem::BuildConfigString() + "; this invocation " +
+        FormatDuration(state.seconds) + ".\n";
+  WriteFileAtomically(dir / "report.md", md);
+}
+
+}  // namespace repose

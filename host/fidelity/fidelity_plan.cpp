@@ -1,0 +1,98 @@
+#include "fidelity/fidelity_plan.h"
+
+#include <algorithm>
+
+#include "common/input_error.h"
+#include "common/text_format.h"
+#include "scene/scene_file.h"
+
+namespace repose {
+
+namespace {
+
+FidelityVariant Single(std::string name, std::string knob, std::string set) {
+  FidelityVariant v;
+  v.name = std::move(name);
+  v.knobs.push_back(std::move(knob));
+  v.sets.push_back(std::move(set));
+  return v;
+}
+
+}  // namespace
+
+std::vector<FidelityVariant> SingleKnobVariants(const SceneFile& reference) {
+  std::vector<FidelityVariant> variants;
+  FidelityVariant ref;
+  ref.name = "reference";
+  variants.push_back(ref);
+
+  // An explicit simulation.dt has no Rayleigh fraction to vary.
+  if (reference.scene.dt == 0.0) {
+    for (const double f : {0.1, 0.4, 0.6, 0.8}) {
+      if (f == reference.scene.dtRayleighFraction) continue;
+      variants.push_back(Single("dt" + FormatG(f, 3), "dt", "simulation.dt_rayleigh_fraction=" + FormatG(f, 6)));
+    }
+  }
+  if (reference.scene.precision != dem::EPrecision::Float) {
+    variants.push_back(Single("float", "precision", "simulation.precision=float"));
+  }
+  if (reference.repose) {
+    for (const double f : {0.4, 0.6, 0.8}) {
+      variants.push_back(
+          Single("scale" + FormatG(f, 3), "scale", "repose.scale=" + FormatG(f * reference.repose->scale, 12)));
+    }
+    const dem::MaterialDesc& grain = reference.scene.materials[static_cast<std::size_t>(reference.repose->grainMaterial)];
+    const std::pair<double, const char*> moduli[] = {{1.0e7, "G1e7"}, {3.0e6, "G3e6"}, {1.0e6, "G1e6"}};
+    for (const auto& [g, name] : moduli) {
+      if (g >= grain.shearModulus) continue;  // a stiffer grain is not a cheaper setting
+      variants.push_back(Single(name, "G", "materials." + grain.name + ".shear_modulus=" + FormatG(g, 6)));
+    }
+  }
+  if (!reference.run.restSpeed) {
+    for (const double v : {0.05, 0.01}) {
+      variants.push_back(Single("rest" + FormatG(v, 3), "rest", "simulation.rest_speed=" + FormatG(v, 6)));
+    }
+  }
+  return variants;
+}
+
+std::vector<FidelityVariant> SelectVariants(const std::vector<FidelityVariant>& all, const std::vector<std::string>& names) {
+  if (names.empty()) return all;
+  std::vector<FidelityVariant> chosen{all.front()};  // the reference, always
+  for (const std::string& name : names) {
+    if (name == "reference") continue;
+    const auto found = std::find_if(all.begin(), all.end(), [&](const FidelityVariant& v) { return v.name == name; });
+    if (found == all.end()) {
+      std::string known;
+      for (std::size_t i = 1; i < all.size(); ++i) known += (i > 1 ? ", " : "") + all[i].name;
+      throw InputError("--variants: no variant \"" + name + "\" for this scene; the ladder has " + known);
+    }
+    if (std::none_of(chosen.begin(), chosen.end(), [&](const FidelityVariant& v) { return v.name == name; })) {
+      chosen.push_back(*found);
+    }
+  }
+  return chosen;
+}
+
+FidelityVariant Combine(const std::vector<const FidelityVariant*>& parts) {
+  FidelityVariant v;
+  v.combination = true;
+  for (const FidelityVariant* part : parts) {
+    v.name += (v.name.empty() ? "" : "+") + part->name;
+    v.knobs.insert(v.knobs.end(), part->knobs.begin(), part->knobs.end());
+    v.sets.insert(v.sets.end(), part->sets.begin(), part->sets.end());
+  }
+  return v;
+}
+
+std::string SetsText(const std::vector<std::string>& sets) {
+  std::string text;
+  for (const std::string& s : sets) {
+    if (!text.empty()) text += ' ';
+    text += "--set ";
+    text += s;
+  }
+  return text;
+}
+
+}  // namespace repose
