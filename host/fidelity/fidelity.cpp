@@ -30,6 +30,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
+/// Wall-time speed-up a knob needs to join the combinations when it saves no sphere-steps.
+constexpr double cClearWallSaving = 1.2;
+
 /// Expected cost of a variant against the reference (1), for the order of the plan only.
 double CostGuess(const FidelityVariant& v, const SceneFile& reference) {
   double factor = 1.0;
@@ -97,8 +100,11 @@ std::vector<FidelityVariant> Combinations(const std::vector<FidelityVariant>& va
   std::map<std::string, const VariantStats*> best;
   for (const VariantStats& s : stats) {
     const FidelityVariant& v = variants[s.variant];
-    if (s.variant == 0 || v.combination || s.seedsUsed == 1 || !s.complete || s.broke) continue;
-    if (s.maxAbsErrorDeg > toleranceDeg || s.speedupWall <= 1.0) continue;
+    if (s.variant == 0 || v.combination || s.oneSeedForm || !s.complete || s.broke) continue;
+    // A knob that saves steps saves time anywhere; one that saves only wall time (float lanes)
+    // must save clearly, since wall times scatter.
+    const bool saves = s.speedupSphereSteps > 1.0 || s.speedupWall > cClearWallSaving;
+    if (s.maxAbsErrorDeg > toleranceDeg || !saves) continue;
     const VariantStats*& slot = best[v.knobs.front()];
     if (slot == nullptr || s.wallPerEval < slot->wallPerEval) slot = &s;
   }

@@ -45,15 +45,22 @@ std::string Joined(const std::vector<std::string>& items, const char* sep) {
 std::string RunCommand(const FidelityOptions& options, const FidelityVariant& v) {
   std::string command = "repose run";
   if (!options.scenePath.empty()) command += " " + options.scenePath;
-  std::vector<std::string> sets = options.overrides;
+  // The variant's own value of a key replaces the user's (it was derived from it).
+  std::vector<std::string> sets;
+  for (const std::string& user : options.overrides) {
+    const std::string key = user.substr(0, user.find('=') + 1);
+    if (std::none_of(v.sets.begin(), v.sets.end(), [&](const std::string& own) { return own.rfind(key, 0) == 0; })) {
+      sets.push_back(user);
+    }
+  }
   sets.insert(sets.end(), v.sets.begin(), v.sets.end());
   if (!sets.empty()) command += " " + SetsText(sets);
   return command;
 }
 
-std::string ErrorText(const FidelityPoint& p, int seedsUsed) {
-  const double e = seedsUsed == 1 ? p.worstSingleDeg : p.errorDeg;
-  std::string text = (seedsUsed == 1 ? "worst " : "") + F("%+.2f", e) + " ± " + F("%.2f", p.seErrorDeg);
+std::string ErrorText(const FidelityPoint& p, bool oneSeedForm) {
+  const double e = oneSeedForm ? p.worstSingleDeg : p.errorDeg;
+  std::string text = (oneSeedForm ? "worst " : "") + F("%+.2f", e) + " ± " + F("%.2f", p.seErrorDeg);
   if (p.withinScatter) text += " (within seed scatter)";
   if (p.failed > 0) text += ", " + std::to_string(p.failed) + " failed";
   return text;
@@ -147,13 +154,13 @@ std::string ParetoSvg(const std::vector<FidelityVariant>& variants, const std::v
     const double cx = canvas.X(s.wallPerEval), cy = canvas.Y(s.maxAbsErrorDeg);
     double bar = 0.0;  // the seed spread at the d of the largest error
     for (const FidelityPoint& p : s.points) {
-      const double e = s.seedsUsed == 1 ? p.worstSingleDeg : std::fabs(p.errorDeg);
+      const double e = s.oneSeedForm ? p.worstSingleDeg : std::fabs(p.errorDeg);
       if (e == s.maxAbsErrorDeg) bar = p.seErrorDeg;
     }
     canvas.Line(cx, canvas.Y(std::max(0.0, s.maxAbsErrorDeg - bar)), cx, canvas.Y(s.maxAbsErrorDeg + bar),
                 std::string("stroke=\"") + Colour(v) + "\"");
     const bool onFront = std::find_if(front.begin(), front.end(), [&](std::size_t i) { return &stats[i] == &s; }) != front.end();
-    const std::string fill = s.seedsUsed == 1 ? "fill=\"white\"" : std::string("fill=\"") + Colour(v) + "\"";
+    const std::string fill = s.oneSeedForm ? "fill=\"white\"" : std::string("fill=\"") + Colour(v) + "\"";
     canvas.Circle(cx, cy, onFront ? 5.5 : 4.0,
                   fill + " stroke=\"" + Colour(v) + "\" stroke-width=\"" + (onFront ? "2" : "1") + "\"" +
                       (s.complete && !s.broke ? "" : " stroke-dasharray=\"2,2\""));
@@ -176,6 +183,40 @@ std::string ParetoSvg(const std::vector<FidelityVariant>& variants, const std::v
   canvas.Text(lx, ly + 6, "bars: standard error", "start", " font-size=\"11\" fill=\"#555\"");
   canvas.Text(lx, ly + 22, "dashed: incomplete or broke", "start", " font-size=\"11\" fill=\"#555\"");
   return canvas.Finish();
+}
+
+/// Per knob, its levels from the mildest to the cheapest: where it stays within the tolerance and
+/// where it breaks first.
+std::string KnobByKnob(const std::vector<FidelityVariant>& variants, const std::vector<VariantStats>& stats,
+                       double tolerance) {
+  std::vector<std::string> knobs;
+  for (const VariantStats& s : stats) {
+    const FidelityVariant& v = variants[s.variant];
+    if (v.knobs.size() != 1 || s.oneSeedForm) continue;
+    if (std::find(knobs.begin(), knobs.end(), v.knobs.front()) == knobs.end()) knobs.push_back(v.knobs.front());
+  }
+  if (knobs.empty()) return "";
+  std::string md = "Knob by knob (levels by cost; *within* = every d within " + F("%.2g", tolerance) + " deg):\n\n";
+  for (const std::string& knob : knobs) {
+    std::vector<const VariantStats*> levels;
+    for (const VariantStats& s : stats) {
+      const FidelityVariant& v = variants[s.variant];
+      if (v.knobs.size() == 1 && v.knobs.front() == knob && !s.oneSeedForm) levels.push_back(&s);
+    }
+    std::sort(levels.begin(), levels.end(), [](const VariantStats* a, const VariantStats* b) {
+      return a->sphereStepsPerEval != b->sphereStepsPerEval ? a->sphereStepsPerEval > b->sphereStepsPerEval
+                                                            : a->wallPerEval > b->wallPerEval;
+    });
+    md += "- **" + knob + "**: ";
+    for (std::size_t k = 0; k < levels.size(); ++k) {
+      const VariantStats& s = *levels[k];
+      md += (k > 0 ? "; " : "") + variants[s.variant].name + " " +
+            (s.broke ? std::string("broke") : F("%.2f", s.maxAbsErrorDeg) + " deg") + " at " + F("%.2f", s.speedupWall) +
+            "x" + (s.complete ? "" : " (incomplete)") + (s.complete && !s.broke && s.maxAbsErrorDeg <= tolerance ? " *within*" : "");
+    }
+    md += "\n";
+  }
+  return md + "\n";
 }
 
 }  // namespace
@@ -222,6 +263,10 @@ std::string FidelityFiles::Headline(const BatchState& state) const {
   }
   if (!pick) return "pick:  no variant is within " + F("%.2g", mOptions.toleranceDeg) + " deg at every d yet";
   const VariantStats& s = stats[*pick];
+  if (s.variant == 0 && !s.oneSeedForm) {
+    return "pick:  none cheaper: no variant is within " + F("%.2g", mOptions.toleranceDeg) +
+           " deg of the reference at every d; run the scene as given";
+  }
   return "pick:  " + s.Name(mVariants) + " (" + (mVariants[s.variant].sets.empty() ? "the scene as given" : SetsText(mVariants[s.variant].sets)) +
          "): within " + F("%.2g", mOptions.toleranceDeg) + " deg at every d (largest " + F("%.2f", s.maxAbsErrorDeg) +
          " deg), " + F("%.1f", s.speedupWall) + "x cheaper in wall time, " + F("%.1f", s.speedupSphereSteps) +
@@ -272,19 +317,18 @@ void FidelityFiles::Write(const BatchState& state) {
   std::string md = "# Fidelity map: angle error against run time\n\n";
   if (!refComplete) {
     md += "**No answer yet**: the reference (the scene as given) has not finished at every d and seed.\n\n";
-  } else if (pick) {
+  } else if (pick && !(stats[*pick].variant == 0 && !stats[*pick].oneSeedForm)) {
     const VariantStats& s = stats[*pick];
     md += "**The cheapest setting within " + F("%.2g", mOptions.toleranceDeg) + " deg of the reference at every d: `" +
           s.Name(mVariants) + "`** (" + (mVariants[s.variant].sets.empty() ? std::string("the scene as given") : "`" + SetsText(mVariants[s.variant].sets) + "`") +
           "), **" + F("%.1f", s.speedupWall) + "x cheaper in wall time** and " + F("%.1f", s.speedupSphereSteps) +
           "x in sphere-steps than the reference; largest error " + F("%.2f", s.maxAbsErrorDeg) + " deg.\n\n";
-    if (s.speedupWall < 10.0) {
-      md += "It is below the 10x target. The knobs that break first, by their cheapest level: see the table; a "
-            "variant's error is its seed-mean angle less the reference's.\n\n";
-    }
+    if (s.speedupWall < 10.0) md += "That is below a 10x saving; the knobs below show where each one breaks.\n\n";
   } else {
-    md += "**No variant stays within " + F("%.2g", mOptions.toleranceDeg) + " deg of the reference at every d.**\n\n";
+    md += "**No cheaper variant stays within " + F("%.2g", mOptions.toleranceDeg) +
+          " deg of the reference at every d**: run the scene as given.\n\n";
   }
+  md += KnobByKnob(mVariants, stats, mOptions.toleranceDeg);
   md += "Runs: " + std::to_string(state.Done()) + " of " + std::to_string(state.results.size()) + " done. Reference: " +
         (mOptions.scenePath.empty() ? std::string("the paper's scene") : mOptions.scenePath) +
         (mOptions.overrides.empty() ? std::string() : " with `" + SetsText(mOptions.overrides) + "`") + ", d = " +
@@ -303,13 +347,13 @@ void FidelityFiles::Write(const BatchState& state) {
     std::vector<std::string> row{s.Name(mVariants), Joined(mVariants[s.variant].knobs, "+")};
     if (row[1].empty()) row[1] = "–";
     for (const FidelityPoint& p : s.points) {
-      row.push_back(p.runs + p.failed == 0 ? "–" : s.variant == 0 && s.seedsUsed != 1
+      row.push_back(p.runs + p.failed == 0 ? "–" : s.variant == 0 && !s.oneSeedForm
                                                      ? F("%.2f", p.meanDeg) + " (sd " + F("%.2f", p.sdDeg) + ")"
-                                                     : ErrorText(p, s.seedsUsed));
+                                                     : ErrorText(p, s.oneSeedForm));
     }
     row.push_back(F("%.2f", s.maxAbsErrorDeg));
-    row.push_back(F("%.0f", s.wallPerEval));
-    row.push_back(F("%.0f", s.cpuPerEval));
+    row.push_back(F("%.4g", s.wallPerEval));
+    row.push_back(F("%.4g", s.cpuPerEval));
     row.push_back(F("%.3g", s.sphereStepsPerEval));
     row.push_back(F("%.2f", s.speedupWall));
     row.push_back(F("%.2f", s.speedupSphereSteps));

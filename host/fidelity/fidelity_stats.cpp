@@ -35,7 +35,7 @@ bool Usable(const VariantStats& s) { return s.complete && !s.broke; }
 }  // namespace
 
 std::string VariantStats::Name(const std::vector<FidelityVariant>& variants) const {
-  return variants[variant].name + (seedsUsed == 1 ? " x1" : "");
+  return variants[variant].name + (oneSeedForm ? " x1" : "");
 }
 
 std::vector<VariantStats> SummariseFidelity(const std::vector<FidelityVariant>& variants,
@@ -65,13 +65,15 @@ std::vector<VariantStats> SummariseFidelity(const std::vector<FidelityVariant>& 
   const double expected = static_cast<double>(dMm.size() * seeds.size());
 
   std::vector<VariantStats> out;
-  for (int seedsUsed : {static_cast<int>(seeds.size()), 1}) {
-    if (seedsUsed == 1 && seeds.size() == 1) break;  // the one-seed form is the variant itself
+  for (const bool derived : {false, true}) {
+    if (derived && seeds.size() == 1) break;  // the one-seed form is the variant itself
+    const int seedsUsed = derived ? 1 : static_cast<int>(seeds.size());
     for (std::size_t v = 0; v < variants.size(); ++v) {
       if (cost[v].n == 0) continue;
       VariantStats s;
       s.variant = v;
       s.seedsUsed = seedsUsed;
+      s.oneSeedForm = derived;
       std::int64_t finished = 0;
       for (const double d : dMm) {
         FidelityPoint p;
@@ -88,18 +90,18 @@ std::vector<VariantStats> SummariseFidelity(const std::vector<FidelityVariant>& 
         const double seRef = ref.n > 0 ? ref.sd / std::sqrt(static_cast<double>(ref.n)) : 0.0;
         p.seErrorDeg = std::hypot(seV, seRef);
         for (const double a : values) p.worstSingleDeg = std::max(p.worstSingleDeg, std::fabs(a - ref.mean));
-        if (seedsUsed == 1) {
+        if (derived) {
           // One run per d: judged by its worst seed, and its scatter is the spread of single runs.
           p.seErrorDeg = std::hypot(m.sd, seRef);
         }
-        p.withinScatter = std::fabs(seedsUsed == 1 ? p.worstSingleDeg : p.errorDeg) <= 2.0 * p.seErrorDeg;
+        p.withinScatter = std::fabs(derived ? p.worstSingleDeg : p.errorDeg) <= 2.0 * p.seErrorDeg;
         s.broke = s.broke || p.failed > 0;
-        s.maxAbsErrorDeg = std::max(s.maxAbsErrorDeg, seedsUsed == 1 ? p.worstSingleDeg : std::fabs(p.errorDeg));
+        s.maxAbsErrorDeg = std::max(s.maxAbsErrorDeg, derived ? p.worstSingleDeg : std::fabs(p.errorDeg));
         s.points.push_back(p);
       }
       const bool refComplete = cost[0].n == static_cast<std::int64_t>(expected);
       s.complete = static_cast<double>(finished) == expected && refComplete;
-      if (seedsUsed == 1 && !s.complete) continue;
+      if (derived && !s.complete) continue;
       const double perRun = 1.0 / static_cast<double>(cost[v].n);
       const double runsPerEval = static_cast<double>(dMm.size()) * seedsUsed;
       s.wallPerEval = cost[v].wall * perRun * runsPerEval;

@@ -43,11 +43,12 @@ struct FidelityPoint {
 
 struct VariantStats {
   std::size_t variant = 0;
-  int seedsUsed = 0;                  ///< seeds per d it is judged on: all of them, or 1 (derived "x1")
+  int seedsUsed = 0;                  ///< seeds per d it is judged on: all of them, or 1 (oneSeedForm)
+  bool oneSeedForm = false;           ///< derived "x1": one run per d, judged by its worst seed
   std::vector<FidelityPoint> points;  ///< one per d of the map, in order
   bool complete = false;              ///< every (d, seed) finished and the reference too
   bool broke = false;                 ///< some run failed
-  double maxAbsErrorDeg = 0.0;        ///< over d (seed means; worst single run for seedsUsed == 1) (unit: deg)
+  double maxAbsErrorDeg = 0.0;        ///< over d (seed means; worst single run for oneSeedForm) (unit: deg)
   double wallPerEval = 0.0;           ///< wall seconds of the runs one angle at every d costs (unit: s)
   double cpuPerEval = 0.0;            ///< (unit: s)
   double sphereStepsPerEval = 0.0;

@@ -20,7 +20,7 @@
 
 #include "support/run_repose.h"
 
-#include "scene_file.h"
+#include "scene/scene_file.h"
 
 namespace {
 
@@ -250,4 +250,38 @@ TEST_CASE("VTK snapshots are written at the times asked for", "[host]") {
     CHECK(text.find("POINTS 1 double") != std::string::npos);
     CHECK(text.find("SCALARS radius double 1") != std::string::npos);
   }
+}
+
+TEST_CASE("simulation.rest_speed ends a run once the grains rest, at a step fixed by the scene", "[host]") {
+  TempDir dir("rest");
+  std::string scene = cDropScene;
+  scene.replace(scene.find("duration = 0.01"), 15, "duration = 1.0\nrest_speed = 0.01\nrest_window = 0.05");
+  scene.replace(scene.find("velocity = [0.0, -0.5, 0.0]"), 27, "velocity = [0.0, 0.0, 0.0]");
+  WriteText(dir.path / "rest.toml", scene);
+  nlohmann::json results[2];
+  for (int k = 0; k < 2; ++k) {
+    const fs::path out = dir.path / ("out" + std::to_string(k));
+    const Outcome outcome = RunRepose("run " + Quote(dir.path / "rest.toml") + " --out " + Quote(out), dir.path);
+    REQUIRE(outcome.exitCode == 0);
+    results[k] = nlohmann::json::parse(ReadText(out / "result.json"));
+  }
+  CHECK(results[0]["end"] == "completed");
+  CHECK(results[0]["stopped_at_rest"] == true);
+  CHECK(results[0]["simulated_s"].get<double>() < 0.1);  // the window and a check or two, not the duration
+  CHECK(results[0]["rest_rms_speed_m_s"].get<double>() < 0.01);
+  CHECK(results[0]["steps"] == results[1]["steps"]);
+
+  // A repose test rests only once the tube has cleared every grain: not at 0.25 s of a 0.75 m tube.
+  const Outcome repose = RunRepose("run --set repose.scale=0.15 --set repose.settle_time=0.1 --set "
+                                   "simulation.duration=0.25 --set simulation.rest_speed=1000 --out " +
+                                       Quote(dir.path / "repose"),
+                                   dir.path);
+  REQUIRE(repose.exitCode == 0);
+  const nlohmann::json tube = nlohmann::json::parse(ReadText(dir.path / "repose" / "result.json"));
+  CHECK(tube["stopped_at_rest"] == false);
+  CHECK(tube["steps"] == tube["planned_steps"]);
+
+  const Outcome alone = RunRepose("run --set simulation.rest_window=0.1 --out " + Quote(dir.path / "bad"), dir.path);
+  CHECK(alone.exitCode == 2);
+  CHECK(alone.err.find("simulation.rest_window: needs simulation.rest_speed") != std::string::npos);
 }

@@ -5,7 +5,7 @@
 
 #include <catch2/catch.hpp>
 
-#include "repose_angle.h"
+#include "repose/repose_angle.h"
 
 using namespace repose;
 

@@ -4,8 +4,8 @@
 
 #include <catch2/catch.hpp>
 
-#include "input_error.h"
-#include "repose_fill.h"
+#include "common/input_error.h"
+#include "repose/repose_fill.h"
 
 using namespace repose;
 
@@ -80,4 +80,19 @@ TEST_CASE("asking for more than the tube holds is a clear error", "[host][fill]"
   CHECK_THROWS_AS(FillCylinder(TwoSphereGrain(0.0038, 0.0), 5000, FillRegion{0.03, 0.1, 1e-5}, 0, 1), InputError);
   CHECK_THROWS_WITH(FillCylinder(TwoSphereGrain(0.0038, 0.0), 5000, FillRegion{0.03, 0.1, 1e-5}, 0, 1),
                     Catch::Contains("repose.total_mass") && Catch::Contains("holds only"));
+}
+
+TEST_CASE("a small tube that random insertion cannot fill gets the rest in a column above it", "[host][fill]") {
+  // scale 0.25 of the paper's rig, d = 7.6 mm: the tube holds only about 156 of the 160 grains by
+  // random insertion, though they fit once settled.
+  const FillRegion region{0.025, 0.1875, 1e-5};
+  const auto bodies = FillCylinder(TwoSphereGrain(0.0038, 0.0076), 160, region, 0, 1);
+  REQUIRE(bodies.size() == 160);
+  std::size_t above = 0;
+  for (const dem::BodyDesc& b : bodies) {
+    if (b.position.y > region.height) ++above;
+    CHECK(std::hypot(b.position.x, b.position.z) < region.radius);
+  }
+  CHECK(above > 0);
+  CHECK(above < 20);
 }

@@ -10,9 +10,9 @@
 #include <string>
 #include <vector>
 
-#include "input_error.h"
-#include "run_scene.h"
-#include "scene_file.h"
+#include "common/input_error.h"
+#include "run/run_scene.h"
+#include "scene/scene_file.h"
 
 namespace {
 

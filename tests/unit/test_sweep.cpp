@@ -10,14 +10,14 @@
 
 #include <nlohmann/json.hpp>
 
-#include "input_error.h"
-#include "sweep.h"
-#include "sweep_fit.h"
-#include "sweep_outputs.h"
-#include "sweep_paper.h"
-#include "sweep_plot.h"
-#include "sweep_report.h"
-#include "sweep_table.h"
+#include "common/input_error.h"
+#include "sweep/sweep.h"
+#include "sweep/sweep_fit.h"
+#include "sweep/sweep_outputs.h"
+#include "sweep/sweep_paper.h"
+#include "sweep/sweep_plot.h"
+#include "sweep/sweep_report.h"
+#include "sweep/sweep_table.h"
 
 using namespace repose;
 

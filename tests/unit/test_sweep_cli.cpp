@@ -23,9 +23,9 @@
 
 #include "support/run_repose.h"
 
-#include "input_error.h"
-#include "sweep.h"
-#include "sweep_table.h"
+#include "common/input_error.h"
+#include "sweep/sweep.h"
+#include "sweep/sweep_table.h"
 
 namespace {
 
