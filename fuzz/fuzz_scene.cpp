@@ -21,8 +21,8 @@
 
 #include "dem/world.h"
 #include "fuzz_support.h"
-#include "input_error.h"
-#include "scene_file.h"
+#include "common/input_error.h"
+#include "scene/scene_file.h"
 
 namespace {
 

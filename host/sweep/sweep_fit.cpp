@@ -7,6 +7,12 @@
 #include <algorithm>
 #include <cmath>
 
+// GCC 12 reports -Wmaybe-uninitialized inside Eigen's AVX-512 packet code once it is inlined here
+// (a false positive: the location is GCC's own avx512fintrin.h, so the system-header rule does not
+// catch it). The warning state is tracked by location, so it must be off where those headers are
+// first read, that is, for this include; it is left off for the rest of this file, which has no
+// other code that could trip it.
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 #include <Eigen/Dense>
 
 namespace repose {
