@@ -94,12 +94,12 @@ void SvgCanvas::Ticks(const Axis& axis, bool horizontal) {
       }
     }
   } else {
-    const double step = NiceStep(axis.max - axis.min, 6.0);
+    const double step = axis.step > 0.0 ? axis.step : NiceStep(axis.max - axis.min, 6.0);
     for (double t = std::ceil(axis.min / step) * step; t <= axis.max + 1e-9 * step; t += step) ticks.push_back(t);
   }
   const double left = mLeft, right = mWidth - mRight, top = mTop, bottom = mHeight - mBottom;
   for (const double t : ticks) {
-    const std::string label = Format("%g", std::fabs(t) < 1e-12 ? 0.0 : t);
+    const std::string label = Format(axis.format, std::fabs(t) < 1e-12 ? 0.0 : t);
     if (horizontal) {
       const double x = X(t);
       Line(x, top, x, bottom, "stroke=\"#e4e4e4\"");

@@ -23,6 +23,8 @@ class SvgCanvas {
     double min = 0.0, max = 1.0;
     bool log = false;  ///< log10 scale (min, max > 0)
     std::string title;
+    double step = 0.0;           ///< linear tick step; 0: a round step for about 6 ticks
+    const char* format = "%g";   ///< printf format of the tick labels
   };
 
   SvgCanvas(double width, double height, double left, double right, double top, double bottom);
