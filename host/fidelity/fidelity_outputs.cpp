@@ -16,10 +16,10 @@
 #include "batch/case_lists.h"
 #include "common/text_format.h"
 #include "dem/world.h"
+#include "report/machine.h"
 #include "report/markdown_table.h"
 #include "report/result_json.h"
 #include "report/svg_canvas.h"
-#include "sweep/sweep_report.h"
 
 namespace repose {
 

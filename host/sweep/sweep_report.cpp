@@ -7,10 +7,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <map>
 #include <optional>
 
+#include "report/markdown_table.h"
 #include "sweep/sweep_paper.h"
 #include "common/text_format.h"
 
@@ -69,34 +69,34 @@ void PointByPoint(std::string& md, const ReportInput& input) {
     }
     entry.paper.push_back(row.alphaMeanDeg);
   }
-  md += "| d [mm] | d/d_max | our runs | our mean [deg] | our spread [deg] | paper mean [deg] | "
-        "paper spread [deg] | ours − paper [deg] |\n";
-  md += "| ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n";
+  std::vector<std::vector<std::string>> rows;
   for (const auto& [key, entry] : byD) {
     const Stats ours = MeanAndSpread(entry.ours);
     const Stats paper = MeanAndSpread(entry.paper);
-    md += "| " + Format("%g", entry.dMm) + " | " + Format("%.3f", entry.dOverDmax) + " | " + std::to_string(ours.n) +
-          " | " + (ours.n ? Format("%.3f", ours.mean) : "–") + " | " + (ours.n ? Format("%.3f", ours.spread) : "–") +
-          " | " + (paper.n ? Format("%.3f", paper.mean) : "–") + " | " + (paper.n ? Format("%.3f", paper.spread) : "–") +
-          " | " + (ours.n && paper.n ? Format("%+.3f", ours.mean - paper.mean) : "–") + " |\n";
+    rows.push_back({Format("%g", entry.dMm), Format("%.3f", entry.dOverDmax), std::to_string(ours.n),
+                    ours.n ? Format("%.3f", ours.mean) : "–", ours.n ? Format("%.3f", ours.spread) : "–",
+                    paper.n ? Format("%.3f", paper.mean) : "–", paper.n ? Format("%.3f", paper.spread) : "–",
+                    ours.n && paper.n ? Format("%+.3f", ours.mean - paper.mean) : "–"});
   }
+  md += MarkdownTable({"d [mm]", "d/d_max", "our runs", "our mean [deg]", "our spread [deg]", "paper mean [deg]",
+                       "paper spread [deg]", "ours − paper [deg]"},
+                      rows, "rrrrrrrr");
   md += "\nSpread is max − min over the repetitions of one d; the paper's is the scatter its own "
         "three fills give, a yardstick for how close two codes can be expected to agree.\n";
 }
 
 void Coefficients(std::string& md, const ReportInput& input) {
-  md += "| | this sweep | paper (refitted here) | paper (printed) |\n";
-  md += "| --- | ---: | ---: | ---: |\n";
+  std::vector<std::vector<std::string>> rows;
   const auto row = [&](const char* name, const std::optional<double>& ours, const std::optional<double>& paper,
                        double printed, const char* format) {
-    md += std::string("| ") + name + " | " + OrDash(ours, format) + " | " + OrDash(paper, format) + " | " +
-          Format(format, printed) + " |\n";
+    rows.push_back({name, OrDash(ours, format), OrDash(paper, format), Format(format, printed)});
   };
   row("a2 [deg]", input.ourFit.a2, input.paperFit.a2, PaperPrintedFit::a2, "%.4f");
   row("a1 [deg]", input.ourFit.a1, input.paperFit.a1, PaperPrintedFit::a1, "%.4f");
   row("a0 [deg]", input.ourFit.a0, input.paperFit.a0, PaperPrintedFit::a0, "%.4f");
   row("R²", input.ourFit.r2, input.paperFit.r2, PaperPrintedFit::r2, "%.5f");
-  md += "| runs fitted | " + std::to_string(input.ourFit.n) + " | " + std::to_string(input.paperFit.n) + " | 27 |\n";
+  rows.push_back({"runs fitted", std::to_string(input.ourFit.n), std::to_string(input.paperFit.n), "27"});
+  md += MarkdownTable({"", "this sweep", "paper (refitted here)", "paper (printed)"}, rows, "lrrr");
   if (!input.ourFit.reason.empty()) md += "\nOur fit: " + input.ourFit.reason + ".\n";
   if (input.ourFit.HasCurve()) {
     md += "\nOur fit at x = 0, 0.5, 1: " + Format("%.3f", input.ourFit.At(0.0)) + ", " +
@@ -108,17 +108,17 @@ void Coefficients(std::string& md, const ReportInput& input) {
 }
 
 void RunTable(std::string& md, const ReportInput& input) {
-  md += "| d [mm] | d/d_max | seed | alpha_x [deg] | alpha_z [deg] | mean [deg] | surface fit [deg] | "
-        "excluded grains | wall [s] |\n";
-  md += "| ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n";
+  std::vector<std::vector<std::string>> rows;
   for (const Table3Row& row : input.ours) {
-    md += "| " + Format("%g", row.dMm) + " | " + Format("%.3f", row.dOverDmax) + " | " +
-          std::to_string(row.repetition) + " | " + Format("%.3f", row.alphaXDeg) + " | " +
-          Format("%.3f", row.alphaZDeg) + " | " + Format("%.3f", row.alphaMeanDeg) + " | " +
-          OrDash(row.alphaFitDeg, "%.3f") + " | " +
-          (row.excludedGrains ? std::to_string(*row.excludedGrains) : std::string("–")) + " | " +
-          OrDash(row.wallSeconds, "%.1f") + " |\n";
+    rows.push_back({Format("%g", row.dMm), Format("%.3f", row.dOverDmax), std::to_string(row.repetition),
+                    Format("%.3f", row.alphaXDeg), Format("%.3f", row.alphaZDeg), Format("%.3f", row.alphaMeanDeg),
+                    OrDash(row.alphaFitDeg, "%.3f"),
+                    row.excludedGrains ? std::to_string(*row.excludedGrains) : std::string("–"),
+                    OrDash(row.wallSeconds, "%.1f")});
   }
+  md += MarkdownTable({"d [mm]", "d/d_max", "seed", "alpha_x [deg]", "alpha_z [deg]", "mean [deg]", "surface fit [deg]",
+                       "excluded grains", "wall [s]"},
+                      rows, "rrrrrrrrr");
 }
 
 }  // namespace
@@ -153,25 +153,6 @@ std::string ReportMarkdownText(const ReportInput& input) {
   md += "\nFiles: table3.csv (these runs), fit.json (both fits), plot.svg (both, drawn), cases/ (one directory "
         "per run: result.json, scene.toml, log.txt).\n";
   return md;
-}
-
-std::string MachineDescription() {
-  std::ifstream in("/proc/cpuinfo");
-  std::string line, model;
-  int processors = 0;
-  while (std::getline(in, line)) {
-    const std::size_t colon = line.find(':');
-    if (colon == std::string::npos) continue;
-    std::string key = line.substr(0, colon);
-    while (!key.empty() && (key.back() == ' ' || key.back() == '\t')) key.pop_back();
-    if (key == "processor") ++processors;
-    if (key == "model name" && model.empty()) {
-      model = line.substr(colon + 1);
-      model.erase(0, model.find_first_not_of(' '));
-    }
-  }
-  if (model.empty()) model = "unknown CPU";
-  return processors > 0 ? model + " (" + std::to_string(processors) + " logical cores)" : model;
 }
 
 }  // namespace repose

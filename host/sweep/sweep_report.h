@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "report/machine.h"
 #include "sweep/sweep_fit.h"
 #include "sweep/sweep_table.h"
 
@@ -26,8 +27,5 @@ struct ReportInput {
 
 /// The Markdown text.
 std::string ReportMarkdownText(const ReportInput& input);
-
-/// "<model name> (<n> logical cores)" from /proc/cpuinfo; "unknown CPU" when it cannot be read.
-std::string MachineDescription();
 
 }  // namespace repose
