@@ -125,7 +125,7 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   fidelity->add_option("--variants", fidelityVariants,
                        "Ladder entries to run besides the reference, comma-separated (default: all): dt0.1, dt0.4, "
-                       "dt0.6, dt0.8, float, scale0.4, scale0.6, scale0.8, G1e7, G3e6, G1e6, rest0.05, rest0.01")
+                       "dt0.6, dt0.8, float, scale0.4, scale0.6, scale0.8, G1e7, G3e6, G1e6, rest0.05")
       ->type_name("LIST");
   fidelity->add_flag("--no-combine", fidelityNoCombine, "Run the single knobs only, no combinations");
   fidelity->add_option("--tolerance", fidelityOptions.toleranceDeg,

@@ -49,9 +49,9 @@ std::vector<FidelityVariant> SingleKnobVariants(const SceneFile& reference) {
     }
   }
   if (!reference.run.restSpeed) {
-    for (const double v : {0.05, 0.01}) {
-      variants.push_back(Single("rest" + FormatG(v, 3), "rest", "simulation.rest_speed=" + FormatG(v, 6)));
-    }
+    // One level: at the paper's 2.5 s the grains' RMS speed is still about 0.02 m/s for two-sphere
+    // grains and 0.1 m/s for spheres (strays roll on), so a lower threshold would never end a run.
+    variants.push_back(Single("rest0.05", "rest", "simulation.rest_speed=0.05"));
   }
   return variants;
 }

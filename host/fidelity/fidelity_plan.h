@@ -24,7 +24,7 @@ struct FidelityVariant {
 ///   precision  simulation.precision = "float"
 ///   scale      repose.scale x 0.4, 0.6, 0.8 (the grain stays; the tube and the mass shrink)
 ///   G          the grain's shear modulus 1e7, 3e6, 1e6 Pa (the Rayleigh step grows as 1/sqrt(G))
-///   rest       simulation.rest_speed 0.05, 0.01 m/s (end when the grains rest, not at the duration)
+///   rest       simulation.rest_speed 0.05 m/s (end when the grains rest, not at the duration)
 /// Levels equal to the reference's own are left out. The reference comes first.
 std::vector<FidelityVariant> SingleKnobVariants(const SceneFile& reference);
 

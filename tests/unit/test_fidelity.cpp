@@ -53,7 +53,7 @@ TEST_CASE("the ladder of the paper's scene: every knob, the reference first", "[
   REQUIRE(ladder.front().name == "reference");
   CHECK(ladder.front().sets.empty());
   for (const char* name : {"dt0.1", "dt0.4", "dt0.6", "dt0.8", "float", "scale0.4", "scale0.6", "scale0.8", "G1e7",
-                           "G3e6", "G1e6", "rest0.05", "rest0.01"}) {
+                           "G3e6", "G1e6", "rest0.05"}) {
     CHECK(HasVariant(ladder, name));
   }
   CHECK_FALSE(HasVariant(ladder, "dt0.25"));  // the reference's own step is no variant
