@@ -16,6 +16,7 @@
 #include "run/run_scene.h"
 #include "scene/scene_file.h"
 #include "report/summary.h"
+#include "batch/launcher_choice.h"
 #include "fidelity/fidelity.h"
 #include "sweep/sweep.h"
 #include "common/version.h"
@@ -100,6 +101,7 @@ int main(int argc, char** argv) {
       ->type_name("KEY=VALUE")
       ->allow_extra_args(false);
   sweep->add_option("--out", sweepOptions.outDir, "Output directory")->capture_default_str();
+  repose::AddLauncherOptions(*sweep, sweepOptions.launcher);
 
   CLI::App* fidelity = app.add_subcommand(
       "fidelity",
@@ -138,6 +140,7 @@ int main(int argc, char** argv) {
       ->type_name("KEY=VALUE")
       ->allow_extra_args(false);
   fidelity->add_option("--out", fidelityOptions.outDir, "Output directory")->capture_default_str();
+  repose::AddLauncherOptions(*fidelity, fidelityOptions.launcher);
 
   try {
     app.parse(argc, argv);

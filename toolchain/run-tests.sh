@@ -2,7 +2,7 @@
 # The test command: installs dependencies, then configures, builds and tests the `asan` preset
 # (AddressSanitizer + UndefinedBehaviorSanitizer), the `fuzz` preset (each libFuzzer target for
 # 20 s from its seed corpus, fuzz/README.md) and the `release` preset, release last so that the
-# final ctest summary is the release one. Exits non-zero if any step fails; a failure in an
+# final ctest summary is the release one; then the Slurm launcher on a real one-node cluster. Exits non-zero if any step fails; a failure in an
 # earlier stage is reported but the later stages still run.
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
@@ -35,6 +35,17 @@ run_preset() {
 run_preset asan
 run_preset fuzz
 run_preset release
+
+# The Slurm launcher against a real one-node cluster started by the script (tests/slurm/run.sh),
+# with the release build. Exit 77 means the packages could not be installed: a skip, said as such.
+echo "== run-tests: slurm =="
+slurm_status=0
+./tests/slurm/run.sh build/release/host/repose || slurm_status=$?
+if [ "$slurm_status" -eq 77 ]; then
+  echo "run-tests: slurm: SKIPPED (slurm-wlm and munge cannot be installed on this machine)"
+elif [ "$slurm_status" -ne 0 ]; then
+  failed+=("slurm: test")
+fi
 
 if [ "${#failed[@]}" -ne 0 ]; then
   printf 'run-tests: FAILED (%s)\n' "$(IFS=','; echo "${failed[*]}")" >&2

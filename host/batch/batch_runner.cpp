@@ -128,12 +128,6 @@ class BatchRunner::Lock {
   int mFd = -1;
 };
 
-void SayLine(std::FILE* out, const std::string& line) {
-  std::fputs(line.c_str(), out);
-  std::fputc('\n', out);
-  std::fflush(out);
-}
-
 std::size_t BatchState::Done() const {
   return static_cast<std::size_t>(std::count_if(results.begin(), results.end(), [](const auto& r) { return r.has_value(); }));
 }

@@ -86,7 +86,4 @@ class BatchRunner {
   std::unique_ptr<Lock> mLock;
 };
 
-/// Each line goes out at once, even into a pipe or a log: they are a batch's progress.
-void SayLine(std::FILE* out, const std::string& line);
-
 }  // namespace repose

@@ -48,6 +48,7 @@ void ChildSay(const char* text) {
 }  // namespace
 
 std::string ChildExit::Describe() const {
+  if (!note.empty()) return note;
   return exited ? "exit " + std::to_string(code) : "killed by signal " + std::to_string(signal);
 }
 

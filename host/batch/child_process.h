@@ -16,8 +16,9 @@ struct ChildExit {
   bool exited = false;  ///< exited normally; `code` is its exit code
   int code = 0;
   int signal = 0;       ///< the signal that killed it, when !exited
+  std::string note;     ///< how it ended when neither is known (a cluster task cancelled), else empty
 
-  /// "exit 3" or "killed by signal 9".
+  /// "exit 3", "killed by signal 9", or the note.
   std::string Describe() const;
 };
 

@@ -33,4 +33,10 @@ std::string ReadWholeFile(const std::filesystem::path& path) {
   return text.str();
 }
 
+void SayLine(std::FILE* out, const std::string& line) {
+  std::fputs(line.c_str(), out);
+  std::fputc('\n', out);
+  std::fflush(out);
+}
+
 }  // namespace repose

@@ -1,6 +1,7 @@
 #pragma once
 /// Host-internal, for the sweep: small text helpers its files share.
 
+#include <cstdio>
 #include <filesystem>
 #include <string>
 
@@ -11,6 +12,10 @@ std::string FormatG(double value, int digits);
 
 /// "12.3 s", "4 min 05 s", "1 h 03 min" (unit: s).
 std::string FormatDuration(double seconds);
+
+/// Writes `line` and a newline and flushes: each goes out at once, even into a pipe or a log,
+/// since they are a batch's progress.
+void SayLine(std::FILE* out, const std::string& line);
 
 /// The whole file, or "" when it cannot be read.
 std::string ReadWholeFile(const std::filesystem::path& path);

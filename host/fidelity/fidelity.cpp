@@ -16,7 +16,6 @@
 
 #include "batch/batch_runner.h"
 #include "batch/case_lists.h"
-#include "batch/local_launcher.h"
 #include "common/input_error.h"
 #include "common/text_format.h"
 #include "fidelity/fidelity_outputs.h"
@@ -138,8 +137,9 @@ int RunFidelity(const FidelityOptions& options) {
   Planned plan;
   PlanVariants(options, variants, singles, reference, plan);  // every case's scene parsed: bad input fails here
 
-  LocalLauncher launcher(options.jobs, options.program);
-  BatchRunner runner(options.outDir, launcher, "fidelity", options.progress, /*failedRunsCount=*/true);
+  const std::unique_ptr<Launcher> launcher =
+      MakeLauncher(options.launcher, options.jobs, options.program, options.outDir, "fidelity", options.progress);
+  BatchRunner runner(options.outDir, *launcher, "fidelity", options.progress, /*failedRunsCount=*/true);
   FidelityFiles files(options, variants, plan.keys);
   BatchState state;
   const std::string what = std::to_string(variants.size()) + " variants x " + std::to_string(options.dMm.size()) +

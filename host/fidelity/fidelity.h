@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include "batch/launcher_choice.h"
+
 namespace repose {
 
 struct FidelityOptions {
@@ -24,6 +26,7 @@ struct FidelityOptions {
   std::string outDir = "fidelity";
   std::string program = "/proc/self/exe";
   std::FILE* progress = stdout;
+  LauncherChoice launcher;             ///< where the cases run
 };
 
 /// Runs the map and writes its files. Throws InputError for bad input (before any case starts).

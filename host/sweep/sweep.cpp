@@ -4,7 +4,6 @@
 
 #include <cmath>
 
-#include "batch/local_launcher.h"
 #include "common/input_error.h"
 #include "common/text_format.h"
 #include "scene/scene_file.h"
@@ -128,8 +127,9 @@ int RunSweep(const SweepOptions& options) {
     }
   }
 
-  LocalLauncher launcher(options.jobs, options.program);
-  BatchRunner runner(outDir, launcher, "sweep", options.progress);
+  const std::unique_ptr<Launcher> launcher =
+      MakeLauncher(options.launcher, options.jobs, options.program, outDir, "sweep", options.progress);
+  BatchRunner runner(outDir, *launcher, "sweep", options.progress);
   SweepFiles files(options, points, outDir);
   BatchState state;
   const std::string what = std::to_string(options.dMm.size()) + " d x " + std::to_string(options.seeds.size()) + " " +

@@ -11,6 +11,7 @@
 
 #include "batch/batch_runner.h"
 #include "batch/case_lists.h"
+#include "batch/launcher_choice.h"
 
 namespace repose {
 
@@ -23,6 +24,7 @@ struct SweepOptions {
   std::string outDir = "sweep";
   std::string program = "/proc/self/exe";  ///< the repose binary the cases run
   std::FILE* progress = stdout;         ///< gets a line per finished case and the summary
+  LauncherChoice launcher;              ///< where the cases run
 };
 
 /// The paper's d values: 0, 1, ..., 7 mm and 7.6 mm (unit: mm).
