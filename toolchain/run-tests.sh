@@ -2,8 +2,9 @@
 # The test command: installs dependencies, then configures, builds and tests the `asan` preset
 # (AddressSanitizer + UndefinedBehaviorSanitizer), the `fuzz` preset (each libFuzzer target for
 # 20 s from its seed corpus, fuzz/README.md) and the `release` preset, release last so that the
-# final ctest summary is the release one; then the Slurm launcher on a real one-node cluster. Exits non-zero if any step fails; a failure in an
-# earlier stage is reported but the later stages still run.
+# final ctest summary is the release one; then the Slurm launcher on a real one-node cluster.
+# Exits non-zero if any step fails; a failure in an earlier stage is reported but the later stages
+# still run.
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 
