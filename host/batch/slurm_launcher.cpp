@@ -174,8 +174,11 @@ std::string SlurmArrayScript(const SlurmSettings& settings, const std::string& j
   s += "trap 'echo \"slurm: task got SIGTERM\" >&2' TERM\n";
   s += ShellQuote(program) + " \"$@\" > \"$dir/log.txt\" 2>&1 &\n";
   s += "pid=$!\n";
-  s += "while ! wait \"$pid\"; do kill -0 \"$pid\" 2>/dev/null || break; done\n";
-  s += "wait \"$pid\"; code=$?\n";
+  s += "# wait returns early (143) when the trapped SIGTERM arrives while repose still runs: wait again.\n";
+  s += "while :; do\n";
+  s += "  wait \"$pid\"; code=$?\n";
+  s += "  kill -0 \"$pid\" 2>/dev/null || break\n";
+  s += "done\n";
   s += "echo \"$code\" > \"$dir/slurm_exit\"\n";
   s += "exit \"$code\"\n";
   return s;
@@ -208,8 +211,12 @@ int SlurmLauncher::Run(const std::vector<BatchCase>& plan, const std::vector<std
   std::vector<Tracked> tracked;
   std::set<std::size_t> followed;
   std::set<std::string> jobs;
-  const std::optional<std::vector<QueueLine>> live = Queue();
-  if (!live) throw InputError("squeue failed: is this a Slurm cluster (and SLURM_CONF set)? Use --launcher local");
+  // --no-submit may write a script where no Slurm answers (to copy to the cluster); then nothing is queued.
+  std::optional<std::vector<QueueLine>> live = Queue();
+  if (!live && !mSettings.noSubmit) {
+    throw InputError("squeue failed: is this a Slurm cluster (and SLURM_CONF set)? Use --launcher local");
+  }
+  if (!live) live.emplace();
   for (const QueueLine& q : *live) {
     if (q.name.rfind(prefix, 0) != 0) continue;
     const std::vector<std::string> names = ReadLines(slurmDir / ("array_" + q.name.substr(prefix.size()) + ".cases"));
