@@ -2,7 +2,8 @@
 # The test command: installs dependencies, then configures, builds and tests the `asan` preset
 # (AddressSanitizer + UndefinedBehaviorSanitizer), the `fuzz` preset (each libFuzzer target for
 # 20 s from its seed corpus, fuzz/README.md) and the `release` preset, release last so that the
-# final ctest summary is the release one; then the Slurm launcher on a real one-node cluster.
+# final ctest summary is the release one; then examples/ against the installed kernel, and the
+# Slurm launcher on a real one-node cluster.
 # Exits non-zero if any step fails; a failure in an earlier stage is reported but the later stages
 # still run.
 set -euo pipefail
@@ -36,6 +37,19 @@ run_preset() {
 run_preset asan
 run_preset fuzz
 run_preset release
+
+# The kernel as another project uses it: `cmake --install` of the release build, then examples/
+# configured on its own against the installed package (find_package(dem)), built and run.
+echo "== run-tests: examples against the installed kernel =="
+rm -rf build/install build/examples
+if cmake --install build/release --prefix build/install &&
+   cmake -S examples -B build/examples -G Ninja -DCMAKE_PREFIX_PATH="$PWD/build/install" &&
+   cmake --build build/examples -j "$jobs" &&
+   build/examples/drop_spheres; then
+  echo "run-tests: examples: passed"
+else
+  failed+=("examples")
+fi
 
 # The Slurm launcher against a real one-node cluster started by the script (tests/slurm/run.sh),
 # with the release build. Exit 77 means the packages could not be installed: a skip, said as such.
