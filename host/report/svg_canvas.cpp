@@ -126,13 +126,15 @@ void SvgCanvas::DrawFrame(const std::string& title, const std::string& subtitle)
            "font-size=\"14\">" + EscapeXml(mY.title) + "</text>\n";
 }
 
-std::string SvgCanvas::Finish() const {
+std::string SvgCanvas::Document(double width, double height, const std::string& elements) {
   std::string svg = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
-  svg += "<svg xmlns=\"http://www.w3.org/2000/svg\" version=\"1.1\" width=\"" + Px(mWidth) + "\" height=\"" +
-         Px(mHeight) + "\" viewBox=\"0 0 " + Px(mWidth) + " " + Px(mHeight) +
+  svg += "<svg xmlns=\"http://www.w3.org/2000/svg\" version=\"1.1\" width=\"" + Px(width) + "\" height=\"" +
+         Px(height) + "\" viewBox=\"0 0 " + Px(width) + " " + Px(height) +
          "\" font-family=\"Helvetica, Arial, sans-serif\" font-size=\"13\">\n";
   svg += "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
-  return svg + mBody + "</svg>\n";
+  return svg + elements + "</svg>\n";
 }
+
+std::string SvgCanvas::Finish() const { return Document(mWidth, mHeight, mBody); }
 
 }  // namespace repose

@@ -46,6 +46,12 @@ class SvgCanvas {
   /// The whole document.
   std::string Finish() const;
 
+  /// The elements drawn so far, to place in a document of several panels.
+  const std::string& Elements() const { return mBody; }
+
+  /// A document of `width` x `height` px holding `elements` (white background, the plots' font).
+  static std::string Document(double width, double height, const std::string& elements);
+
  private:
   void Ticks(const Axis& axis, bool horizontal);
 

@@ -131,7 +131,7 @@ double Degrees(double radians) { return radians * 180.0 / std::numbers::pi; }
 }  // namespace
 
 PileAngles MeasurePileAngles(const std::vector<PileSphere>& spheres, std::int64_t grains, double gapRatio,
-                             const std::vector<GrainCentre>* centres) {
+                             const std::vector<GrainCentre>* centres, std::vector<std::uint8_t>* outInPile) {
   PileAngles out;
   if (spheres.empty() || grains == 0) return out;
   const std::vector<std::int64_t> label = ClusterGrains(spheres, grains, gapRatio);
@@ -144,6 +144,10 @@ PileAngles MeasurePileAngles(const std::vector<PileSphere>& spheres, std::int64_
 
   std::vector<const PileSphere*> members;
   std::vector<std::pair<double, double>> footprint;
+  if (outInPile != nullptr) {
+    outInPile->clear();
+    for (const PileSphere& s : spheres) outInPile->push_back(label[static_cast<std::size_t>(s.grain)] == pile ? 1 : 0);
+  }
   for (const PileSphere& s : spheres)
     if (label[static_cast<std::size_t>(s.grain)] == pile) {
       members.push_back(&s);
@@ -195,6 +199,10 @@ PileAngles MeasurePileAngles(const std::vector<PileSphere>& spheres, std::int64_
   if (out.fitRings >= 3) {
     const double slope = (sw * sxy - sx * sy) / (sw * sxx - sx * sx);
     out.alphaFitDeg = Degrees(std::atan(-slope));
+    out.fitSlope = slope;
+    out.fitIntercept = (sy - slope * sx) / sw;
+    out.fitRhoMin = 0.15 * out.footprintRadius;
+    out.fitRhoMax = 0.85 * out.footprintRadius;
   }
   return out;
 }

@@ -40,13 +40,17 @@ struct PileAngles {
   std::int64_t excludedGrains = 0;
   double alphaFitDeg = 0;           ///< slope of the fitted surface line (unit: deg); 0 if too few rings
   std::int64_t fitRings = 0;        ///< rings used by the fit
+  double fitSlope = 0, fitIntercept = 0;  ///< the line y = fitIntercept + fitSlope rho (unit: 1, m)
+  double fitRhoMin = 0, fitRhoMax = 0;    ///< the radii it was fitted over (unit: m)
   double alphaTopDeg = 0;           ///< alpha with y_max + the radius of the highest sphere (unit: deg)
   double alphaComDeg = 0;           ///< alpha from the grains' centres of mass; 0 without them (unit: deg)
 };
 
 /// Measures the pile. `grains` is the number of distinct grain ids (0 .. grains-1); with
-/// `centres` (one per grain) it also gives alphaComDeg.
+/// `centres` (one per grain) it also gives alphaComDeg; with `outInPile`, 1 for each sphere of the
+/// pile and 0 for each stray, in the order of `spheres`.
 PileAngles MeasurePileAngles(const std::vector<PileSphere>& spheres, std::int64_t grains, double gapRatio,
-                             const std::vector<GrainCentre>* centres = nullptr);
+                             const std::vector<GrainCentre>* centres = nullptr,
+                             std::vector<std::uint8_t>* outInPile = nullptr);
 
 }  // namespace repose

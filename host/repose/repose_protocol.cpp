@@ -14,6 +14,7 @@
 #include "common/input_error.h"
 #include "repose/repose_angle.h"
 #include "repose/repose_fill.h"
+#include "report/pile_svg.h"
 
 namespace repose {
 
@@ -69,7 +70,8 @@ dem::SceneDesc BuildReposeScene(const SceneFile& file) {
   return scene;
 }
 
-PileMeasure MeasurePile(const dem::World& world, const ReposeSettings& settings) {
+PileMeasure MeasurePile(const dem::World& world, const ReposeSettings& settings, std::string* outPileSvg,
+                        const std::string& title) {
   std::vector<PileSphere> spheres;
   spheres.reserve(static_cast<std::size_t>(world.SphereCount()));
   for (std::int64_t k = 0; k < world.SphereCount(); ++k) {
@@ -82,7 +84,9 @@ PileMeasure MeasurePile(const dem::World& world, const ReposeSettings& settings)
     const dem::Vec3 c = world.Body(g).position;
     centres.push_back({c.x, c.y, c.z});
   }
-  const PileAngles a = MeasurePileAngles(spheres, world.BodyCount(), settings.pileGapRatio, &centres);
+  std::vector<std::uint8_t> inPile;
+  const PileAngles a = MeasurePileAngles(spheres, world.BodyCount(), settings.pileGapRatio, &centres, &inPile);
+  if (outPileSvg != nullptr) *outPileSvg = PileSvgText(spheres, inPile, a, title);
   PileMeasure out;
   out.alphaXDeg = a.alphaXDeg;
   out.alphaZDeg = a.alphaZDeg;

@@ -2,6 +2,8 @@
 /// The paper's repose test (design.md section 4): fill the tube, settle, lift it, measure the pile.
 /// The run loop (run_scene.cpp) calls these two hooks for a scene with a [repose] section.
 
+#include <string>
+
 #include "dem/scene_desc.h"
 #include "dem/world.h"
 #include "run/run_report.h"
@@ -16,7 +18,9 @@ std::int64_t ReposeGrainCount(const SceneFile& file);
 /// of grains, the floor and the tube lifting from settle_time. Throws InputError.
 dem::SceneDesc BuildReposeScene(const SceneFile& file);
 
-/// The angle and extent of the pile in the world's final state.
-PileMeasure MeasurePile(const dem::World& world, const ReposeSettings& settings);
+/// The angle and extent of the pile in the world's final state; with `outPileSvg`, its picture
+/// (report/pile_svg.h) titled `title`.
+PileMeasure MeasurePile(const dem::World& world, const ReposeSettings& settings, std::string* outPileSvg = nullptr,
+                        const std::string& title = "");
 
 }  // namespace repose

@@ -9,6 +9,7 @@
 #include <chrono>
 #include <ctime>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <memory>
@@ -220,7 +221,15 @@ RunReport RunScene(const SceneFile& file, const RunOptions& options) {
   report.cpuSeconds = ProcessCpuSeconds() - cpuStart;
   if (rest) report.restRmsSpeed = rest->LastRmsSpeed();
   FillEndState(*world, report);
-  if (file.repose && report.end == ERunEnd::Completed) report.pile = MeasurePile(*world, *file.repose);
+  if (file.repose && report.end == ERunEnd::Completed) {
+    std::string pileSvg;
+    char title[160];
+    std::snprintf(title, sizeof title, "The pile at t = %.3g s: d = %.3g mm, seed %llu", world->Time(),
+                  file.repose->d * 1000.0, static_cast<unsigned long long>(file.run.seed));
+    report.pile = MeasurePile(*world, *file.repose, &pileSvg, title);
+    WriteFileAtomically(dir / "pile.svg", pileSvg);
+    report.files.push_back("pile.svg");
+  }
   report.files.push_back("result.json");
   WriteFileAtomically(dir / "result.json", ResultJsonText(report, file));
   return report;
