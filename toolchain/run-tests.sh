@@ -2,8 +2,8 @@
 # The test command: installs dependencies, then configures, builds and tests the `asan` preset
 # (AddressSanitizer + UndefinedBehaviorSanitizer), the `fuzz` preset (each libFuzzer target for
 # 20 s from its seed corpus, fuzz/README.md) and the `release` preset, release last so that the
-# final ctest summary is the release one; then examples/ against the installed kernel, and the
-# Slurm launcher on a real one-node cluster.
+# final ctest summary is the release one; then examples/ against the installed kernel, a ParaView
+# series read back by VTK, and the Slurm launcher on a real one-node cluster.
 # Exits non-zero if any step fails; a failure in an earlier stage is reported but the later stages
 # still run.
 set -euo pipefail
@@ -49,6 +49,16 @@ if cmake --install build/release --prefix build/install &&
   echo "run-tests: examples: passed"
 else
   failed+=("examples")
+fi
+
+# A reduced run's ParaView series read back by VTK itself (tests/vtk/run.sh); 77 = skipped.
+echo "== run-tests: ParaView series read by VTK =="
+vtk_status=0
+./tests/vtk/run.sh build/release/host/repose || vtk_status=$?
+if [ "$vtk_status" -eq 77 ]; then
+  echo "run-tests: vtk: SKIPPED (python3-vtk9 cannot be installed on this machine)"
+elif [ "$vtk_status" -ne 0 ]; then
+  failed+=("vtk: test")
 fi
 
 # The Slurm launcher against a real one-node cluster started by the script (tests/slurm/run.sh),

@@ -24,7 +24,7 @@
 #include "run/rest_stop.h"
 #include "report/result_json.h"
 #include "report/trace_writer.h"
-#include "report/vtk_snapshot.h"
+#include "report/vtk_series.h"
 
 namespace repose {
 
@@ -158,12 +158,26 @@ RunReport RunScene(const SceneFile& file, const RunOptions& options) {
   }
 
   // VTK snapshots at the first step at or after each requested time.
+  // ParaView snapshots at the first step at or after each requested time and each interval.
   std::vector<std::int64_t> vtkSteps;
-  for (const double t : file.output.vtkTimes) vtkSteps.push_back(t == 0.0 ? 0 : StepsForDuration(t, report.dt));
+  const auto stepAt = [&](double t) { return t == 0.0 ? std::int64_t{0} : StepsForDuration(t, report.dt); };
+  for (const double t : file.output.vtkTimes) vtkSteps.push_back(stepAt(t));
+  if (file.output.vtkInterval) {
+    for (std::int64_t k = 0; static_cast<double>(k) * *file.output.vtkInterval <= file.run.duration * (1.0 + 1e-12); ++k)
+      vtkSteps.push_back(stepAt(static_cast<double>(k) * *file.output.vtkInterval));
+  }
+  std::sort(vtkSteps.begin(), vtkSteps.end());
+  vtkSteps.erase(std::unique(vtkSteps.begin(), vtkSteps.end()), vtkSteps.end());
+  std::optional<VtkSeries> vtk;
+  if (!vtkSteps.empty()) {
+    vtk.emplace(dir, scene);
+    report.files.push_back("run.pvd");
+  }
   std::size_t vtkNext = 0;
   const auto writeDueSnapshots = [&] {
-    for (; vtkNext < vtkSteps.size() && world->StepCount() - firstStep >= vtkSteps[vtkNext]; ++vtkNext)
-      report.files.push_back(WriteVtkSnapshot(dir, static_cast<int>(vtkNext), *world));
+    for (; vtkNext < vtkSteps.size() && world->StepCount() - firstStep >= vtkSteps[vtkNext]; ++vtkNext) {
+      for (std::string& name : vtk->Write(static_cast<int>(vtkNext), *world)) report.files.push_back(std::move(name));
+    }
   };
   writeDueSnapshots();
 

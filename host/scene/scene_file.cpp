@@ -92,6 +92,8 @@ void ReadOutput(const toml::table& table, OutputSettings& outOutput) {
   TableReader reader(table, "output");
   outOutput.traceInterval = reader.Number("trace_interval");
   if (outOutput.traceInterval) CheckPositive(reader.KeyPath("trace_interval"), *outOutput.traceInterval);
+  outOutput.vtkInterval = reader.Number("vtk_interval");
+  if (outOutput.vtkInterval) CheckPositive(reader.KeyPath("vtk_interval"), *outOutput.vtkInterval);
   if (const toml::node* times = reader.Node("vtk_times")) {
     const toml::array* array = times->as_array();
     const std::string path = reader.KeyPath("vtk_times");

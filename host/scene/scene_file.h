@@ -47,7 +47,8 @@ struct ReposeSettings {
 /// [output].
 struct OutputSettings {
   std::optional<double> traceInterval;  ///< write trace.csv at this interval (unit: s)
-  std::vector<double> vtkTimes;         ///< write DIR/particles_NNNN.vtk at these times, ascending (unit: s)
+  std::vector<double> vtkTimes;         ///< write a ParaView snapshot at these times, ascending (unit: s)
+  std::optional<double> vtkInterval;    ///< and one every this often from t = 0 (unit: s)
 };
 
 /// Everything a scene file says. A scene with `repose` set runs the repose protocol (which makes its

@@ -20,6 +20,8 @@
 
 #include "support/run_repose.h"
 
+#include "report/vtk_series.h"
+
 #include "scene/scene_file.h"
 
 namespace {
@@ -235,21 +237,35 @@ TEST_CASE("Ctrl-C stops a run, keeps what it had and exits 130", "[host]") {
   CHECK(LineCount(ReadText(fs::path(out) / "trace.csv")) >= 2);
 }
 
-TEST_CASE("VTK snapshots are written at the times asked for", "[host]") {
+TEST_CASE("ParaView series: particles and walls at the times asked for, and run.pvd listing them", "[host]") {
   TempDir dir("vtk");
   WriteText(dir.path / "drop.toml", cDropScene);
   const Outcome outcome = RunRepose("run " + Quote(dir.path / "drop.toml") + " --set \"output.vtk_times=[0.0, 0.005]\" --out " +
                                         Quote(dir.path / "out"),
                                     dir.path);
   REQUIRE(outcome.exitCode == 0);
-  for (const char* name : {"particles_0000.vtk", "particles_0001.vtk"}) {
-    std::ifstream in(dir.path / "out" / name);
-    REQUIRE(in.good());
-    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    CHECK(text.rfind("# vtk DataFile Version 3.0\n", 0) == 0);
-    CHECK(text.find("POINTS 1 double") != std::string::npos);
-    CHECK(text.find("SCALARS radius double 1") != std::string::npos);
+  for (const char* name : {"particles_0000.vtp", "particles_0001.vtp"}) {
+    const std::string text = ReadText(dir.path / "out" / name);
+    CHECK(text.rfind("<?xml version=\"1.0\"?>\n<VTKFile type=\"PolyData\"", 0) == 0);
+    CHECK(text.find("NumberOfPoints=\"1\" NumberOfVerts=\"1\"") != std::string::npos);
+    for (const char* array : {"\"radius\"", "\"velocity\"", "\"angular_velocity\"", "\"body\"", "\"material\""})
+      CHECK(text.find(std::string("Name=") + array) != std::string::npos);
+    CHECK(text.find("format=\"binary\"") != std::string::npos);
+    CHECK(text.find("format=\"ascii\"") == std::string::npos);
   }
+  CHECK(ReadText(dir.path / "out" / "walls_0001.vtp").find("NumberOfPolys=\"1\"") != std::string::npos);  // the floor
+  const std::string pvd = ReadText(dir.path / "out" / "run.pvd");
+  CHECK(pvd.find("<DataSet timestep=\"0\" part=\"0\" file=\"particles_0000.vtp\"/>") != std::string::npos);
+  CHECK(pvd.find("part=\"1\" file=\"walls_0001.vtp\"") != std::string::npos);
+}
+
+TEST_CASE("base64 of VTK's binary arrays follows RFC 4648", "[host]") {
+  CHECK(repose::Base64("") == "");
+  CHECK(repose::Base64("f") == "Zg==");
+  CHECK(repose::Base64("fo") == "Zm8=");
+  CHECK(repose::Base64("foo") == "Zm9v");
+  CHECK(repose::Base64("foobar") == "Zm9vYmFy");
+  CHECK(repose::Base64(std::string("\xff\x00\x10", 3)) == "/wAQ");
 }
 
 TEST_CASE("simulation.rest_speed ends a run once the grains rest, at a step fixed by the scene", "[host]") {
