@@ -21,6 +21,7 @@
 #include "common/progress_line.h"
 #include "repose/repose_protocol.h"
 #include "run/rest_stop.h"
+#include "run/setup_checks.h"
 #include "report/result_json.h"
 #include "report/trace_writer.h"
 #include "report/vtk_snapshot.h"
@@ -118,7 +119,13 @@ std::int64_t StepsForDuration(double duration, double dt) {
 }
 
 RunReport RunScene(const SceneFile& file, const RunOptions& options) {
+  // Setup checks (docs/stability.md), all before the world's block exists: a repose fill is sized
+  // against the memory before it is made.
+  if (file.repose) CheckReposeMemory(file);
   const dem::SceneDesc scene = file.repose ? BuildReposeScene(file) : file.scene;
+  CheckContactResolution(scene);
+  const dem::Capacity capacity = dem::CapacityForScene(scene);
+  if (!file.repose) CheckMemory(scene, capacity, 0, "bodies");
   const std::filesystem::path dir = PrepareOutDir(options.outDir);
   // Files of an earlier run in the same directory would pass for this run's if it dies before
   // writing its own (or does not trace at all), so they go first.
@@ -130,7 +137,7 @@ RunReport RunScene(const SceneFile& file, const RunOptions& options) {
   RunReport report;
   report.files.push_back("scene.toml");
   const Clock::time_point setupStart = Clock::now();
-  report.capacity = dem::CapacityForScene(scene);
+  report.capacity = capacity;
   WorldPtr world = CreateWorld(scene, report.capacity);
   report.setupSeconds = SecondsSince(setupStart);
   report.threads = world->Threads();

@@ -81,6 +81,12 @@ void ReadSimulation(const toml::table& table, SceneFile& file) {
     file.run.restWindow = *window;
   }
 
+  if (const toml::node* allow = reader.Node("allow_initial_overlap")) {
+    if (!allow->is_boolean())
+      Fail(reader.KeyPath("allow_initial_overlap"), "must be true or false, got " + detail::DescribeValue(*allow));
+    file.run.allowInitialOverlap = allow->as_boolean()->get();
+  }
+
   const std::string lever = reader.String("rolling_lever").value_or("sphere");
   if (lever == "body") scene.rollingLever = dem::ERollingLever::Body;
   else if (lever != "sphere")
@@ -120,6 +126,7 @@ void CheckWholeScene(const SceneFile& file) {
     Fail("bodies", "the scene has no [[bodies]] and no [repose] section: nothing to run");
   }
   detail::CheckInteractionCoverage(file);
+  detail::CheckScenePhysics(file);
 }
 
 std::string OneLine(std::string text) {

@@ -23,6 +23,9 @@ struct RunSettings {
   /// grain). Empty: always run the whole duration (unit: m/s).
   std::optional<double> restSpeed;
   double restWindow = 0.1;  ///< simulation.rest_window (unit: s)
+  /// simulation.allow_initial_overlap: accept [[bodies]] that start overlapping by more than
+  /// detail::cMaxInitialOverlapRatio of the smaller radius (on purpose; the watchdog still runs).
+  bool allowInitialOverlap = false;
 };
 
 /// [repose]: the paper's test (design.md section 4). Defaults are the paper's values.

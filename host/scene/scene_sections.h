@@ -29,6 +29,16 @@ void ReadWalls(const toml::array* walls, dem::SceneDesc& outScene);
 /// [repose]: the paper's test settings, with the paper's defaults.
 ReposeSettings ReadRepose(const toml::table& repose, const dem::SceneDesc& scene);
 
+/// Overlap of two bodies at the start above which a scene is refused, as a fraction of the smaller
+/// sphere radius (scene_physics.cpp says why).
+inline constexpr double cMaxInitialOverlapRatio = 0.01;
+
+/// The physics a scene asks for, checked before any step (docs/stability.md): an explicit
+/// simulation.dt above the Rayleigh step of the grain material, and [[bodies]] (or bodies and
+/// plane walls) that start overlapping by more than cMaxInitialOverlapRatio of the smaller radius
+/// unless simulation.allow_initial_overlap. Fails naming the key, the limit and the value.
+void CheckScenePhysics(const SceneFile& file);
+
 /// Every pair of materials that can touch (body-body, body-wall, and the repose grain with its
 /// floor, tube and itself) needs an interaction; fails naming the first pair that has none.
 void CheckInteractionCoverage(const SceneFile& file);

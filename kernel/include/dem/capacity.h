@@ -20,4 +20,8 @@ struct Capacity {
 /// a bound for a dense random packing with the scene's skin (pairsPerSphere each).
 Capacity CapacityForScene(const SceneDesc& scene, double pairsPerSphere = 8.0);
 
+/// The same capacity from the counts alone, for sizing a scene before its bodies exist (the host
+/// checks a large fill against the machine's memory before making it).
+Capacity CapacityForCounts(std::int64_t spheres, std::int64_t bodies, std::int64_t walls, double pairsPerSphere = 8.0);
+
 }  // namespace dem

@@ -52,6 +52,14 @@ struct ContactRecord {
   double staticFriction = 0.0;   ///< mu_s of the pair
 };
 
+/// The contact that overlaps most for its size at the current positions (World::DeepestOverlap).
+struct DeepestContact {
+  std::int64_t bodyA = -1;   ///< stable body id; -1 when nothing touches
+  std::int64_t bodyB = -1;   ///< stable body id, or -1 - wall index for a wall
+  double overlap = 0.0;      ///< delta_n (unit: m)
+  double radius = 0.0;       ///< the smaller sphere radius of the two; the sphere's own for a wall (unit: m)
+};
+
 /// High-water marks since Create, to size a Capacity.
 struct PeakUsage {
   std::int64_t pairs = 0;
@@ -94,6 +102,11 @@ class World {
   /// Copies up to `max` active contacts into `out`; returns how many there are in all.
   /// Forces are those of the last step; only filled when SceneDesc::recordContacts is set.
   std::int64_t Contacts(ContactRecord* out, std::int64_t max) const;
+
+  /// The contact of largest overlap / smaller radius at the current positions, over the neighbour
+  /// pairs and the wall candidates (every contact there can be). Reads only; O(pairs + spheres near
+  /// walls), for a watchdog called every many steps, not for the step itself.
+  DeepestContact DeepestOverlap() const;
 
   PeakUsage Peak() const;
   std::size_t ArenaBytes() const;   ///< bytes of the block in use

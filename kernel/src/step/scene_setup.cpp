@@ -30,12 +30,17 @@ double SceneTimeStep(const SceneDesc& scene) {
 }
 
 Capacity CapacityForScene(const SceneDesc& scene, double pairsPerSphere) {
-  Capacity cap;
   std::int64_t spheres = 0;
   for (const BodyDesc& b : scene.bodies) spheres += b.spheres.empty() ? 1 : static_cast<std::int64_t>(b.spheres.size());
+  return CapacityForCounts(spheres, static_cast<std::int64_t>(scene.bodies.size()),
+                           static_cast<std::int64_t>(scene.walls.size()), pairsPerSphere);
+}
+
+Capacity CapacityForCounts(std::int64_t spheres, std::int64_t bodies, std::int64_t walls, double pairsPerSphere) {
+  Capacity cap;
   cap.maxSpheres = spheres;
-  cap.maxBodies = static_cast<std::int64_t>(scene.bodies.size());
-  cap.maxWalls = static_cast<std::int64_t>(scene.walls.size());
+  cap.maxBodies = bodies;
+  cap.maxWalls = walls;
   cap.maxPairs = std::max<std::int64_t>(64, static_cast<std::int64_t>(std::ceil(pairsPerSphere * static_cast<double>(spheres))));
   // Every occupied cell holds at least one sphere, so this bound can never be exceeded.
   cap.maxCells = std::max<std::int64_t>(1, spheres);
