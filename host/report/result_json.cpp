@@ -106,6 +106,8 @@ std::string ResultJsonText(const RunReport& report, const SceneFile& file) {
   result["interrupted"] = report.end == ERunEnd::Interrupted;
   result["failed"] = report.end == ERunEnd::Failed;
   result["failure"] = report.end == ERunEnd::Failed ? json(report.failure) : json(nullptr);
+  result["failure_quantity"] = report.end == ERunEnd::Failed ? json(report.failureQuantity) : json(nullptr);
+  result["watchdog_checks"] = report.watchdogChecks;
   result["build"] = dem::BuildConfigString();
   result["version"] = std::string(ReposeVersion());
   result["seed"] = file.run.seed;

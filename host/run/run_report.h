@@ -43,7 +43,10 @@ struct PileMeasure {
 
 struct RunReport {
   ERunEnd end = ERunEnd::Completed;
-  std::string failure;              ///< dem::Describe(status) when end == Failed
+  std::string failure;              ///< dem::Describe(status) or the watchdog's line when end == Failed
+  /// What failed: "step" (a StepStatus), or the watchdog's "overlap", "speed", "non_finite", "energy".
+  std::string failureQuantity;
+  std::int64_t watchdogChecks = 0;  ///< checks the watchdog made (run/watchdog.h)
   std::int64_t grains = 0;          ///< rigid bodies
   std::int64_t spheres = 0;         ///< component spheres
   std::int64_t walls = 0;

@@ -22,6 +22,7 @@
 #include "repose/repose_protocol.h"
 #include "run/rest_stop.h"
 #include "run/setup_checks.h"
+#include "run/watchdog.h"
 #include "report/result_json.h"
 #include "report/trace_writer.h"
 #include "report/vtk_snapshot.h"
@@ -177,6 +178,22 @@ RunReport RunScene(const SceneFile& file, const RunOptions& options) {
   std::optional<RestStop> rest;
   if (file.run.restSpeed) rest.emplace(file.run, report.dt, file.repose ? std::optional<int>(1) : std::nullopt, *world);
 
+  Watchdog watchdog(scene, *world);
+  const auto fail = [&](std::string quantity, std::string text) {
+    report.end = ERunEnd::Failed;
+    report.failureQuantity = std::move(quantity);
+    report.failure = std::move(text);
+  };
+  // The watchdog at its regular steps and before any output is written, so no file gets a state it
+  // would refuse (a NaN, say). True when it stopped the run.
+  const auto watchdogStops = [&](bool outputDue) {
+    const std::int64_t done = world->StepCount() - firstStep;
+    if (done != watchdog.NextCheck() && !outputDue) return false;
+    std::optional<WatchdogFailure> failure = watchdog.Check(*world, done);
+    if (failure) fail(failure->quantity, failure->text);
+    return failure.has_value();
+  };
+
   InterruptGuard interrupt;
   const double cpuStart = ProcessCpuSeconds();
   ProgressLine progress(options.progress);
@@ -192,16 +209,20 @@ RunReport RunScene(const SceneFile& file, const RunOptions& options) {
     if (schedule) count = std::min(count, schedule->Next() - done);
     if (vtkNext < vtkSteps.size()) count = std::max<std::int64_t>(1, std::min(count, vtkSteps[vtkNext] - done));
     if (rest) count = std::min(count, rest->NextCheck() - done);
+    count = std::min(count, watchdog.NextCheck() - done);
 
     const Clock::time_point chunkStart = Clock::now();
     const dem::StepStatus status = world->Step(count);
     const double chunkSeconds = SecondsSince(chunkStart);
     stepSeconds += chunkSeconds;
     if (!status.Ok()) {
-      report.end = ERunEnd::Failed;
-      report.failure = dem::Describe(status);
+      fail("step", dem::Describe(status));
       break;
     }
+    const std::int64_t now = world->StepCount() - firstStep;
+    const bool outputDue =
+        (vtkNext < vtkSteps.size() && now >= vtkSteps[vtkNext]) || (schedule && now == schedule->Next());
+    if (watchdogStops(outputDue)) break;
     writeDueSnapshots();
     if (schedule && world->StepCount() - firstStep == schedule->Next()) {
       writeTrace();
@@ -219,8 +240,13 @@ RunReport RunScene(const SceneFile& file, const RunOptions& options) {
     progress.Update(world->Time(), file.run.duration, world->StepCount() - firstStep, report.plannedSteps, stepSeconds);
   }
   progress.Finish();
-  // The last state is always traced: the end of the run, the moment of a failure or of Ctrl-C.
-  if (trace && lastTraced != world->StepCount()) writeTrace();
+  // A run that reached its end is checked there too, whatever the step count.
+  if (report.end == ERunEnd::Completed && world->StepCount() - firstStep != watchdog.NextCheck() - cWatchdogEvery)
+    watchdogStops(true);
+  report.watchdogChecks = watchdog.Checks();
+  // The last state is always traced: the end of the run, the moment of a failure or of Ctrl-C;
+  // unless it is not finite (trace.csv holds numbers only).
+  if (trace && lastTraced != world->StepCount() && Watchdog::StateFinite(*world)) writeTrace();
   trace.reset();  // closes and flushes trace.csv before result.json says the run is done
 
   report.wallSeconds = stepSeconds;
