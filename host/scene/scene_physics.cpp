@@ -9,6 +9,7 @@
 #include <numeric>
 #include <vector>
 
+#include "common/text_format.h"
 #include "scene/scene_sections.h"
 #include "scene/toml_reader.h"
 
@@ -34,9 +35,9 @@ void CheckExplicitStep(const SceneFile& file) {
   if (file.scene.dt <= 0.0) return;
   const double rayleigh = GrainRayleighStep(file);
   if (file.scene.dt > rayleigh) {
-    Fail("simulation.dt", "must be <= the Rayleigh step of the grain material, T_R = " + FormatNumber(rayleigh) +
+    Fail("simulation.dt", "must be <= the Rayleigh step of the grain material, T_R = " + FormatG(rayleigh, 4) +
                               " s (as dt_rayleigh_fraction <= 1), got " + FormatNumber(file.scene.dt) + " s = " +
-                              FormatNumber(std::round(100.0 * file.scene.dt / rayleigh) / 100.0) + " T_R");
+                              FormatG(file.scene.dt / rayleigh, 3) + " T_R");
   }
 }
 
@@ -130,9 +131,8 @@ void CheckInitialOverlaps(const SceneFile& file) {
   if (!(worst.ratio > cMaxInitialOverlapRatio)) return;
   const std::string other = worst.wall ? IndexPath("walls", worst.other) : IndexPath("bodies", worst.other);
   Fail(IndexPath("bodies", worst.body) + ".position",
-       "starts overlapping " + other + " by " + FormatNumber(worst.depth) + " m = " +
-           FormatNumber(std::round(1000.0 * worst.ratio) / 1000.0) + " x the smaller radius " +
-           FormatNumber(worst.radius) + " m; the limit is " + FormatNumber(cMaxInitialOverlapRatio) +
+       "starts overlapping " + other + " by " + FormatG(worst.depth, 4) + " m = " + FormatG(worst.ratio, 3) +
+           " x the smaller radius " + FormatG(worst.radius, 4) + " m; the limit is " + FormatNumber(cMaxInitialOverlapRatio) +
            " x (set simulation.allow_initial_overlap = true to start so on purpose)");
 }
 

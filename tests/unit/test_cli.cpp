@@ -140,23 +140,37 @@ TEST_CASE("repose run with a bad key exits 2 with one line naming it", "[host]")
   CHECK(LineCount(option.err) == 1);
 }
 
-TEST_CASE("repose run exits 3 when a step fails", "[host]") {
+TEST_CASE("repose run exits 3 when the run fails", "[host]") {
   TempDir dir("failed");
-  // A second body shot away at 1e9 m/s leaves the indexable domain in the first step.
+  // A second body started deep inside the first (allowed on purpose) is thrown out far faster
+  // than anything in the scene could make it go: the watchdog stops the run (docs/stability.md).
   WriteText(dir.path / "drop.toml", std::string(cDropScene) + R"(
+[[bodies]]
+material = "grain"
+radius = 0.0038
+position = [0.0, 0.0085, 0.0]
+)");
+  const std::string out = " --out " + Quote(dir.path / "out");
+  const Outcome outcome = RunRepose("run " + Quote(dir.path / "drop.toml") + out + " --set simulation.allow_initial_overlap=true",
+                                    dir.path);
+  CHECK(outcome.exitCode == 3);
+  CHECK(outcome.err.find("repose: run failed: watchdog: ") == 0);
+  const nlohmann::json result = nlohmann::json::parse(ReadText(dir.path / "out" / "result.json"));
+  CHECK(result["failed"] == true);
+  CHECK(result["failure"].get<std::string>().find("body ") != std::string::npos);
+
+  // A body shot at 1e9 m/s (it used to leave the indexable domain in the first step) is now refused
+  // before any step: no step resolves its contacts.
+  WriteText(dir.path / "shot.toml", std::string(cDropScene) + R"(
 [[bodies]]
 material = "grain"
 radius = 0.0038
 position = [0.1, 0.0045, 0.0]
 velocity = [1.0e9, 0.0, 0.0]
 )");
-  const Outcome outcome = RunRepose("run " + Quote(dir.path / "drop.toml") + " --out " + Quote(dir.path / "out"),
-                                    dir.path);
-  CHECK(outcome.exitCode == 3);
-  CHECK(outcome.err.find("repose: run failed: ") == 0);
-  const nlohmann::json result = nlohmann::json::parse(ReadText(dir.path / "out" / "result.json"));
-  CHECK(result["failed"] == true);
-  CHECK(result["failure"].get<std::string>().find("body 1") != std::string::npos);
+  const Outcome shot = RunRepose("run " + Quote(dir.path / "shot.toml") + out, dir.path);
+  CHECK(shot.exitCode == 2);
+  CHECK(shot.err.find("repose: error: simulation.dt_rayleigh_fraction: ") == 0);
 }
 
 TEST_CASE("repose scene prints the embedded paper scene", "[host]") {

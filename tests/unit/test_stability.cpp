@@ -1,0 +1,211 @@
+// The stability guards (docs/stability.md) on the four cases of issue 14, through the binary as a
+// user meets them, plus the paper's scene that they must accept: two spheres of the grain
+// (G = 3e7 Pa, R = 4 mm) over a concrete floor, each run a fraction of a second.
+
+#include <catch2/catch.hpp>
+
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "support/run_repose.h"
+
+#include "repose/repose_protocol.h"
+#include "run/setup_checks.h"
+#include "run/watchdog.h"
+#include "scene/scene_file.h"
+
+namespace {
+
+using namespace repose::test;
+
+/// Two grains, 3 cm and 4 cm above the floor, and a soft material for the sinking case.
+const char* const cTwoSpheres = R"(
+[simulation]
+duration = 0.2
+threads = 1
+
+[materials.grain]
+shear_modulus = 3.0e7
+poisson = 0.31
+density = 1180.0
+
+[materials.soft]
+shear_modulus = 1.0e3
+poisson = 0.31
+density = 1180.0
+
+[materials.concrete]
+shear_modulus = 1.0e6
+poisson = 0.2
+density = 2400.0
+
+[[interactions]]
+materials = ["grain", "grain"]
+restitution = 0.1
+static_friction = 0.2
+
+[[interactions]]
+materials = ["grain", "soft"]
+restitution = 0.1
+static_friction = 0.2
+
+[[interactions]]
+materials = ["soft", "soft"]
+restitution = 0.1
+static_friction = 0.2
+
+[[interactions]]
+materials = ["grain", "concrete"]
+restitution = 0.1
+static_friction = 0.53
+
+[[interactions]]
+materials = ["soft", "concrete"]
+restitution = 0.1
+static_friction = 0.53
+
+[[bodies]]
+material = "grain"
+radius = 0.004
+position = [0.0, 0.03, 0.0]
+
+[[bodies]]
+material = "grain"
+radius = 0.004
+position = [0.0, 0.04, 0.0]
+
+[[walls]]
+type = "plane"
+material = "concrete"
+normal = [0.0, 1.0, 0.0]
+)";
+
+struct Scene {
+  TempDir dir;
+  std::string path;
+  explicit Scene(const std::string& name) : dir(name), path(Quote(dir.path / "scene.toml")) {
+    WriteText(dir.path / "scene.toml", cTwoSpheres);
+  }
+  Outcome Run(const std::string& sets) const {
+    return RunRepose("run " + path + " --no-progress --out " + Quote(dir.path / "out") + " " + sets, dir.path);
+  }
+  nlohmann::json Result() const { return nlohmann::json::parse(ReadText(dir.path / "out" / "result.json")); }
+};
+
+bool Has(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+
+}  // namespace
+
+TEST_CASE("the two-sphere scene runs clean: the watchdog checks and passes", "[host][stability]") {
+  const Scene scene("stable");
+  const Outcome outcome = scene.Run("");
+  INFO(outcome.err);
+  REQUIRE(outcome.exitCode == 0);
+  const nlohmann::json result = scene.Result();
+  CHECK(result["failed"] == false);
+  CHECK(result["failure_quantity"].is_null());
+  CHECK(result["watchdog_checks"].get<int>() >= result["steps"].get<int>() / repose::cWatchdogEvery);
+}
+
+TEST_CASE("an explicit dt above the Rayleigh step is a setup error naming simulation.dt", "[host][stability]") {
+  const Scene scene("dt");
+  const Outcome outcome = scene.Run("--set simulation.dt=1e-3");
+  CHECK(outcome.exitCode == 2);
+  CHECK(LineCount(outcome.err) == 1);
+  CHECK(Has(outcome.err, "simulation.dt: must be <= the Rayleigh step"));
+  CHECK(Has(outcome.err, "T_R = 8.5e-05 s"));
+  CHECK(Has(outcome.err, "got 0.001 s"));
+  CHECK_FALSE(repose::test::fs::exists(scene.dir.path / "out" / "result.json"));
+  // Below it (and resolving the contacts, 4 steps each) the scene is accepted.
+  CHECK(scene.Run("--set simulation.dt=5e-5").exitCode == 0);
+}
+
+TEST_CASE("a step too long for the fastest impact is a setup error naming the step key", "[host][stability]") {
+  const Scene scene("impact");
+  // Thrown at the floor at 30 m/s, a grain's contact lasts about 1.2e-4 s: the Rayleigh step
+  // (8.5e-5 s) resolves it in under 2 steps.
+  const Outcome outcome = scene.Run("--set simulation.dt_rayleigh_fraction=1 --set 'bodies[0].velocity=[0,-30,0]'");
+  CHECK(outcome.exitCode == 2);
+  CHECK(LineCount(outcome.err) == 1);
+  CHECK(Has(outcome.err, "simulation.dt_rayleigh_fraction: 1 (dt 8.5e-05 s) resolves the Hertz contact"));
+  CHECK(Has(outcome.err, "it needs at least 4"));
+  // The paper's fraction resolves it.
+  CHECK(scene.Run("--set 'bodies[0].velocity=[0,-30,0]'").exitCode == 0);
+}
+
+TEST_CASE("spheres placed 1 mm apart are a setup error naming both; allowed, the watchdog stops them", "[host][stability]") {
+  const Scene scene("overlap");
+  const std::string apart = "--set 'bodies[1].position=[0.0,0.031,0.0]' --set output.trace_interval=1e-4";
+  const Outcome refused = scene.Run(apart);
+  CHECK(refused.exitCode == 2);
+  CHECK(LineCount(refused.err) == 1);
+  CHECK(Has(refused.err, "bodies[1].position: starts overlapping bodies[0] by 0.007 m = 1.75 x the smaller radius"));
+  CHECK(Has(refused.err, "simulation.allow_initial_overlap"));
+
+  const Outcome allowed = scene.Run(apart + " --set simulation.allow_initial_overlap=true");
+  CHECK(allowed.exitCode == 3);
+  const nlohmann::json result = scene.Result();
+  CHECK(result["failed"] == true);
+  CHECK(result["failure_quantity"] == "speed");
+  CHECK(Has(result["failure"].get<std::string>(), "watchdog: speed of body"));
+  CHECK(Has(allowed.out, "watchdog: speed of body"));
+  // Every file written stays numbers only.
+  const std::string trace = ReadText(scene.dir.path / "out" / "trace.csv");
+  CHECK_FALSE(trace.empty());
+  for (const char* bad : {"nan", "inf"}) {
+    CHECK_FALSE(Has(trace, bad));
+    CHECK_FALSE(Has(ReadText(scene.dir.path / "out" / "result.json"), bad));
+  }
+}
+
+TEST_CASE("a soft grain squashed by a falling one stops the run on its overlap", "[host][stability]") {
+  const Scene scene("soft");
+  const Outcome outcome =
+      scene.Run("--set 'bodies[0].material=\"soft\"' --set 'bodies[0].position=[0,0.004,0]' --set simulation.duration=0.5");
+  CHECK(outcome.exitCode == 3);
+  CHECK(Has(outcome.err, "repose: run failed: watchdog: overlap of body 0 and body 1"));
+  const nlohmann::json result = scene.Result();
+  CHECK(result["failure_quantity"] == "overlap");
+  const std::string failure = result["failure"].get<std::string>();
+  CHECK(Has(failure, "x the smaller radius, above 0.5 x"));
+  CHECK(Has(failure, " at step "));
+  CHECK(Has(failure, ", t = "));
+  CHECK(result["steps"].get<int>() % repose::cWatchdogEvery == 0);  // caught at a fixed step
+}
+
+TEST_CASE("energy made by an overlap released without gravity stops the run on the energy", "[host][stability]") {
+  const Scene scene("energy");
+  // 2% of R overlap (allowed on purpose) and no gravity: the budget is zero, and the released
+  // spring energy throws the spheres apart below the speed ceiling (1 m/s).
+  const Outcome outcome = scene.Run("--set 'bodies[1].position=[0.0,0.0379,0.0]' --set 'bodies[0].position=[0.0,0.03,0.0]' "
+                                    "--set 'simulation.gravity=[0,0,0]' --set simulation.allow_initial_overlap=true");
+  CHECK(outcome.exitCode == 3);
+  const nlohmann::json result = scene.Result();
+  CHECK(result["failure_quantity"] == "energy");
+  CHECK(Has(result["failure"].get<std::string>(), "watchdog: total energy (kinetic + gravity) rose by"));
+}
+
+TEST_CASE("a repose fill too large for the memory is a setup error naming the count and the bytes", "[host][stability]") {
+  TempDir dir("memory");
+  const Outcome outcome = RunRepose("run --no-progress --set repose.count=2000000000 --out " + Quote(dir.path / "out"), dir.path);
+  CHECK(outcome.exitCode == 2);
+  CHECK(LineCount(outcome.err) == 1);
+  CHECK(Has(outcome.err, "repose.count: the scene needs about"));
+  CHECK(Has(outcome.err, "max_spheres = 2000000000"));
+  CHECK(Has(outcome.err, "available (MemAvailable)"));
+}
+
+TEST_CASE("the paper's scene passes every setup check unchanged", "[host][stability]") {
+  const repose::SceneFile file = repose::ParseSceneText(repose::DefaultSceneText(), "paper_repose.toml");
+  const dem::SceneDesc scene = repose::BuildReposeScene(file);
+  CHECK_NOTHROW(repose::CheckReposeMemory(file));
+  CHECK_NOTHROW(repose::CheckContactResolution(scene));
+  const repose::SceneSpeeds speeds = repose::EstimateSpeeds(scene);
+  CHECK(speeds.height == Approx(0.75).epsilon(0.01));  // the fill reaches the top of the tube
+  CHECK(speeds.wall == Approx(0.11));
+  // The longest grain (d = 7.6 mm) too.
+  const repose::SceneFile clumps =
+      repose::ParseSceneText(repose::DefaultSceneText(), "paper_repose.toml", {"repose.d=0.0076"});
+  CHECK_NOTHROW(repose::CheckContactResolution(repose::BuildReposeScene(clumps)));
+}
