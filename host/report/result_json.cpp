@@ -108,6 +108,7 @@ std::string ResultJsonText(const RunReport& report, const SceneFile& file) {
   result["failure"] = report.end == ERunEnd::Failed ? json(report.failure) : json(nullptr);
   result["failure_quantity"] = report.end == ERunEnd::Failed ? json(report.failureQuantity) : json(nullptr);
   result["watchdog_checks"] = report.watchdogChecks;
+  result["watchdog_s"] = report.watchdogSeconds;
   result["build"] = dem::BuildConfigString();
   result["version"] = std::string(ReposeVersion());
   result["seed"] = file.run.seed;

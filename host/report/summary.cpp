@@ -30,7 +30,7 @@ void PrintSummary(std::FILE* out, const RunReport& report, const SceneFile& file
   std::fprintf(out, "run     %s: %.4g s simulated in %.3g s (%.3g steps/s, %.3g sphere-steps/s); setup %.3g s\n", end,
                report.simulated, report.wallSeconds, rate, rate * static_cast<double>(report.spheres),
                report.setupSeconds);
-  if (report.end == ERunEnd::Failed) std::fprintf(out, "        %s\n", report.failure.c_str());
+  if (report.end == ERunEnd::Failed) std::fprintf(out, "failure %s\n", report.failure.c_str());
   std::fprintf(out, "memory  arena %.3g MiB; peak %lld pairs (capacity %lld), %lld cells (capacity %lld)\n",
                static_cast<double>(report.arenaBytes) / (1024.0 * 1024.0), static_cast<long long>(report.peak.pairs),
                static_cast<long long>(report.capacity.maxPairs), static_cast<long long>(report.peak.cells),

@@ -47,6 +47,7 @@ struct RunReport {
   /// What failed: "step" (a StepStatus), or the watchdog's "overlap", "speed", "non_finite", "energy".
   std::string failureQuantity;
   std::int64_t watchdogChecks = 0;  ///< checks the watchdog made (run/watchdog.h)
+  double watchdogSeconds = 0.0;     ///< wall-clock time of those checks, outside wallSeconds (unit: s)
   std::int64_t grains = 0;          ///< rigid bodies
   std::int64_t spheres = 0;         ///< component spheres
   std::int64_t walls = 0;

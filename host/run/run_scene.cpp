@@ -189,7 +189,9 @@ RunReport RunScene(const SceneFile& file, const RunOptions& options) {
   const auto watchdogStops = [&](bool outputDue) {
     const std::int64_t done = world->StepCount() - firstStep;
     if (done != watchdog.NextCheck() && !outputDue) return false;
+    const Clock::time_point checkStart = Clock::now();
     std::optional<WatchdogFailure> failure = watchdog.Check(*world, done);
+    report.watchdogSeconds += SecondsSince(checkStart);
     if (failure) fail(failure->quantity, failure->text);
     return failure.has_value();
   };

@@ -1,8 +1,11 @@
 // The watchdog's guards and why their thresholds are where they are (docs/stability.md).
 //
 // Cost: a check reads every body once (World::Body), the neighbour pairs and wall candidates once
-// (World::DeepestOverlap) and the kinetic energy: about one pass over the data, against a step
-// that makes several, so checking every 100 steps costs well under 1% of the stepping.
+// (World::DeepestOverlap) and the kinetic energy: about 0.8 ms for the paper's 20,500 grains on
+// one core, or the time of half a step of the settling pile and of two steps while nothing yet
+// touches. Every 200 steps that is 0.25% of the settling run and 1% of its contact-free start
+// (result.json's watchdog_s); a blow-up, which grows within tens of steps, is caught 4 ms of
+// simulated time later at most, and before any output is written.
 //
 // - Overlap, 0.5 R: Hertz's law assumes delta << R. A grain of the fidelity ladder's softest
 //   modulus (G = 1e6 Pa) hitting the floor at the fastest speed the paper's tube allows reaches
@@ -90,11 +93,13 @@ bool Watchdog::StateFinite(const dem::World& world) {
 std::optional<WatchdogFailure> Watchdog::Check(const dem::World& world, std::int64_t done) {
   mNextCheck = (done / cWatchdogEvery + 1) * cWatchdogEvery;
   ++mChecks;
-  // Non-finite values and the fastest body, in one pass over the bodies.
+  // Non-finite values, the fastest body and the potential energy, in one pass over the bodies.
   double fastest = 0.0;
   std::int64_t fastestBody = -1;
+  double potential = 0.0;
   for (std::int64_t b = 0; b < world.BodyCount(); ++b) {
     const dem::BodyState s = world.Body(b);
+    potential -= s.mass * (mScene.gravity.x * s.position.x + mScene.gravity.y * s.position.y + mScene.gravity.z * s.position.z);
     if (!Finite(s.position) || !Finite(s.velocity) || !Finite(s.angularVelocity)) {
       return WatchdogFailure{"non_finite", "watchdog: body " + std::to_string(b) +
                                                " has a non-finite position, velocity or angular velocity" + Where(world, done)};
@@ -119,7 +124,7 @@ std::optional<WatchdogFailure> Watchdog::Check(const dem::World& world, std::int
                                         FormatG(cSpeedCeilingFactor, 3) + " x the fastest impact the scene can reach, " +
                                         FormatG(mSpeeds.impact, 3) + " m/s)" + Where(world, done)};
   }
-  const double energy = world.KineticEnergy() + PotentialEnergy(world);
+  const double energy = world.KineticEnergy() + potential;
   const double walls = WallWorkBound(world.Time());
   const double allowed = walls + cEnergyMargin * (mBudget + walls) + mRounding;
   if (!(energy - mStartEnergy <= allowed)) {

@@ -17,7 +17,7 @@
 namespace repose {
 
 /// Steps between two regular checks (why: watchdog.cpp).
-inline constexpr std::int64_t cWatchdogEvery = 100;
+inline constexpr std::int64_t cWatchdogEvery = 200;
 /// Overlap of a contact, as a fraction of the smaller sphere radius, that stops the run.
 inline constexpr double cMaxOverlapRatio = 0.5;
 /// The speed ceiling, as a multiple of the fastest impact the scene can reach (SceneSpeeds::impact).
