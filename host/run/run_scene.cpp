@@ -19,6 +19,7 @@
 #include "common/input_error.h"
 #include "common/interrupt.h"
 #include "common/progress_line.h"
+#include "common/text_format.h"
 #include "repose/repose_protocol.h"
 #include "run/rest_stop.h"
 #include "run/setup_checks.h"
@@ -218,7 +219,9 @@ RunReport RunScene(const SceneFile& file, const RunOptions& options) {
     const double chunkSeconds = SecondsSince(chunkStart);
     stepSeconds += chunkSeconds;
     if (!status.Ok()) {
-      fail("step", dem::Describe(status));
+      // The world stops at the step that failed: name it and its time, as the watchdog does.
+      fail("step", dem::Describe(status) + " at step " + std::to_string(world->StepCount() - firstStep) + ", t = " +
+                       FormatG(world->Time(), 6) + " s");
       break;
     }
     const std::int64_t now = world->StepCount() - firstStep;
