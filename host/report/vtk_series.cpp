@@ -83,8 +83,16 @@ std::string Cells(const char* tag, const std::vector<std::int64_t>& connectivity
   std::string c, o;
   for (const std::int64_t v : connectivity) Put(c, v);
   for (const std::int64_t v : offsets) Put(o, v);
-  return "<" + std::string(tag) + ">\n" + DataArray("Int64", "connectivity", 1, c) + DataArray("Int64", "offsets", 1, o) +
-         "</" + tag + ">\n";
+  // Built by appending: GCC 12 warns falsely (-Wrestrict) about "literal" + std::string temporaries.
+  std::string xml(1, '<');
+  xml += tag;
+  xml += ">\n";
+  xml += DataArray("Int64", "connectivity", 1, c);
+  xml += DataArray("Int64", "offsets", 1, o);
+  xml += "</";
+  xml += tag;
+  xml += ">\n";
+  return xml;
 }
 
 const char* cTail = "</Piece>\n</PolyData>\n</VTKFile>\n";

@@ -20,8 +20,11 @@
 #include "common/input_error.h"
 #include "common/interrupt.h"
 #include "common/progress_line.h"
+#include "common/text_format.h"
 #include "repose/repose_protocol.h"
 #include "run/rest_stop.h"
+#include "run/setup_checks.h"
+#include "run/watchdog.h"
 #include "report/result_json.h"
 #include "report/trace_writer.h"
 #include "report/vtk_series.h"
@@ -119,7 +122,13 @@ std::int64_t StepsForDuration(double duration, double dt) {
 }
 
 RunReport RunScene(const SceneFile& file, const RunOptions& options) {
+  // Setup checks (docs/stability.md), all before the world's block exists: a repose fill is sized
+  // against the memory before it is made.
+  if (file.repose) CheckReposeMemory(file);
   const dem::SceneDesc scene = file.repose ? BuildReposeScene(file) : file.scene;
+  CheckContactResolution(scene);
+  const dem::Capacity capacity = dem::CapacityForScene(scene);
+  if (!file.repose) CheckMemory(scene, capacity, 0, "bodies");
   const std::filesystem::path dir = PrepareOutDir(options.outDir);
   // Files of an earlier run in the same directory would pass for this run's if it dies before
   // writing its own (or does not trace at all), so they go first.
@@ -131,7 +140,7 @@ RunReport RunScene(const SceneFile& file, const RunOptions& options) {
   RunReport report;
   report.files.push_back("scene.toml");
   const Clock::time_point setupStart = Clock::now();
-  report.capacity = dem::CapacityForScene(scene);
+  report.capacity = capacity;
   WorldPtr world = CreateWorld(scene, report.capacity);
   report.setupSeconds = SecondsSince(setupStart);
   report.threads = world->Threads();
@@ -185,6 +194,24 @@ RunReport RunScene(const SceneFile& file, const RunOptions& options) {
   std::optional<RestStop> rest;
   if (file.run.restSpeed) rest.emplace(file.run, report.dt, file.repose ? std::optional<int>(1) : std::nullopt, *world);
 
+  Watchdog watchdog(scene, *world);
+  const auto fail = [&](std::string quantity, std::string text) {
+    report.end = ERunEnd::Failed;
+    report.failureQuantity = std::move(quantity);
+    report.failure = std::move(text);
+  };
+  // The watchdog at its regular steps and before any output is written, so no file gets a state it
+  // would refuse (a NaN, say). True when it stopped the run.
+  const auto watchdogStops = [&](bool outputDue) {
+    const std::int64_t done = world->StepCount() - firstStep;
+    if (done != watchdog.NextCheck() && !outputDue) return false;
+    const Clock::time_point checkStart = Clock::now();
+    std::optional<WatchdogFailure> failure = watchdog.Check(*world, done);
+    report.watchdogSeconds += SecondsSince(checkStart);
+    if (failure) fail(failure->quantity, failure->text);
+    return failure.has_value();
+  };
+
   InterruptGuard interrupt;
   const double cpuStart = ProcessCpuSeconds();
   ProgressLine progress(options.progress);
@@ -200,16 +227,22 @@ RunReport RunScene(const SceneFile& file, const RunOptions& options) {
     if (schedule) count = std::min(count, schedule->Next() - done);
     if (vtkNext < vtkSteps.size()) count = std::max<std::int64_t>(1, std::min(count, vtkSteps[vtkNext] - done));
     if (rest) count = std::min(count, rest->NextCheck() - done);
+    count = std::min(count, watchdog.NextCheck() - done);
 
     const Clock::time_point chunkStart = Clock::now();
     const dem::StepStatus status = world->Step(count);
     const double chunkSeconds = SecondsSince(chunkStart);
     stepSeconds += chunkSeconds;
     if (!status.Ok()) {
-      report.end = ERunEnd::Failed;
-      report.failure = dem::Describe(status);
+      // The world stops at the step that failed: name it and its time, as the watchdog does.
+      fail("step", dem::Describe(status) + " at step " + std::to_string(world->StepCount() - firstStep) + ", t = " +
+                       FormatG(world->Time(), 6) + " s");
       break;
     }
+    const std::int64_t now = world->StepCount() - firstStep;
+    const bool outputDue =
+        (vtkNext < vtkSteps.size() && now >= vtkSteps[vtkNext]) || (schedule && now == schedule->Next());
+    if (watchdogStops(outputDue)) break;
     writeDueSnapshots();
     if (schedule && world->StepCount() - firstStep == schedule->Next()) {
       writeTrace();
@@ -227,8 +260,13 @@ RunReport RunScene(const SceneFile& file, const RunOptions& options) {
     progress.Update(world->Time(), file.run.duration, world->StepCount() - firstStep, report.plannedSteps, stepSeconds);
   }
   progress.Finish();
-  // The last state is always traced: the end of the run, the moment of a failure or of Ctrl-C.
-  if (trace && lastTraced != world->StepCount()) writeTrace();
+  // A run that reached its end is checked there too, whatever the step count.
+  if (report.end == ERunEnd::Completed && world->StepCount() - firstStep != watchdog.NextCheck() - cWatchdogEvery)
+    watchdogStops(true);
+  report.watchdogChecks = watchdog.Checks();
+  // The last state is always traced: the end of the run, the moment of a failure or of Ctrl-C;
+  // unless it is not finite (trace.csv holds numbers only).
+  if (trace && lastTraced != world->StepCount() && Watchdog::StateFinite(*world)) writeTrace();
   trace.reset();  // closes and flushes trace.csv before result.json says the run is done
 
   report.wallSeconds = stepSeconds;
