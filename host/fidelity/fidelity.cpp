@@ -95,7 +95,8 @@ std::vector<FidelityRun> RunsOf(const Planned& plan, const BatchState& state) {
 /// Stage 2: the combinations, from complete stage-1 stats. Empty when fewer than two knobs kept the angle.
 std::vector<FidelityVariant> Combinations(const std::vector<FidelityVariant>& variants,
                                           const std::vector<VariantStats>& stats, double toleranceDeg) {
-  // Per knob, its cheapest level within the tolerance (3-seed forms of single-knob variants).
+  // Per knob, its cheapest level within the tolerance (3-seed forms of single-knob variants),
+  // cheapest in sphere-steps for the same reason as the order below.
   std::map<std::string, const VariantStats*> best;
   for (const VariantStats& s : stats) {
     const FidelityVariant& v = variants[s.variant];
@@ -105,11 +106,19 @@ std::vector<FidelityVariant> Combinations(const std::vector<FidelityVariant>& va
     const bool saves = s.speedupSphereSteps > 1.0 || s.speedupWall > cClearWallSaving;
     if (s.maxAbsErrorDeg > toleranceDeg || !saves) continue;
     const VariantStats*& slot = best[v.knobs.front()];
-    if (slot == nullptr || s.wallPerEval < slot->wallPerEval) slot = &s;
+    if (slot == nullptr || s.sphereStepsPerEval < slot->sphereStepsPerEval ||
+        (s.sphereStepsPerEval == slot->sphereStepsPerEval && s.wallPerEval < slot->wallPerEval)) {
+      slot = &s;
+    }
   }
   std::vector<const VariantStats*> kept;
   for (const auto& [knob, s] : best) kept.push_back(s);
-  std::sort(kept.begin(), kept.end(), [](const VariantStats* a, const VariantStats* b) { return a->speedupWall > b->speedupWall; });
+  // By the saving in sphere-steps, which does not depend on the machine or its load, so that a
+  // rerun plans the same combinations; wall time only breaks ties (float lanes save no steps).
+  std::sort(kept.begin(), kept.end(), [](const VariantStats* a, const VariantStats* b) {
+    return a->speedupSphereSteps != b->speedupSphereSteps ? a->speedupSphereSteps > b->speedupSphereSteps
+                                                          : a->speedupWall > b->speedupWall;
+  });
   std::vector<FidelityVariant> combos;
   std::vector<const FidelityVariant*> parts;
   for (const VariantStats* s : kept) {
