@@ -1,5 +1,6 @@
 // The repose program: command line only. Everything it runs lives in repose_host (tests link it).
-// Exit codes: 0 success, 2 bad input (one line on stderr), 3 the run failed, 130 interrupted.
+// Exit codes: 0 success, 2 bad input or a scene the setup checks refuse (one line on stderr), 3 the
+// run failed, 130 interrupted.
 
 #include <algorithm>
 #include <cstdio>
@@ -37,6 +38,7 @@ int Run(const std::string& scenePath, const std::vector<std::string>& overrides,
                                      ? repose::ParseSceneText(repose::DefaultSceneText(), "paper_repose.toml", overrides)
                                      : repose::LoadSceneFile(scenePath, overrides);
   const repose::RunReport report = repose::RunScene(file, options);
+  if (report.end == repose::ERunEnd::Refused) return Error(report.failure, cExitBadInput);
   repose::PrintSummary(stdout, report, file, options.outDir);
   std::fflush(stdout);
   switch (report.end) {
@@ -47,6 +49,7 @@ int Run(const std::string& scenePath, const std::vector<std::string>& overrides,
     case repose::ERunEnd::Failed:
       std::fprintf(stderr, "repose: run failed: %s\n", report.failure.c_str());
       return cExitRunFailed;
+    case repose::ERunEnd::Refused: break;  // handled above
   }
   return cExitRunFailed;
 }

@@ -52,7 +52,7 @@ std::optional<CaseResult> ReadCaseResult(const BatchCase& c, bool failedRunsCoun
     return std::nullopt;
   }
   const std::string end = result.is_object() ? result.value("end", std::string()) : std::string();
-  const bool failed = end == "failed";
+  const bool failed = end == "failed" || end == "refused";
   if (end != "completed" && !(failed && failedRunsCount)) {
     outWhy = "the run did not complete";
     return std::nullopt;
@@ -64,6 +64,7 @@ std::optional<CaseResult> ReadCaseResult(const BatchCase& c, bool failedRunsCoun
   };
   CaseResult out;
   out.failed = failed;
+  out.refused = end == "refused";
   if (failed) out.failure = result.value("failure", std::string("failed"));
   const std::optional<double> alphaX = number("alpha_x_deg"), alphaZ = number("alpha_z_deg"),
                               alpha = number("alpha_deg");

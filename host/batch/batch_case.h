@@ -22,7 +22,8 @@ struct BatchCase {
 
 /// What a finished case's result.json says.
 struct CaseResult {
-  bool failed = false;                 ///< the run ended "failed" (its physics, not its process)
+  bool failed = false;                 ///< the run ended "failed" (its physics, not its process) or "refused"
+  bool refused = false;                ///< its setup checks refused the scene: nothing was stepped
   std::string failure;                 ///< why, when failed
   double alphaXDeg = 0.0, alphaZDeg = 0.0, alphaDeg = 0.0;  ///< (unit: deg); 0 when failed
   std::optional<double> alphaFitDeg;   ///< (unit: deg)

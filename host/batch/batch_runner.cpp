@@ -23,6 +23,9 @@ using Clock = std::chrono::steady_clock;
 
 const char* Plural(std::size_t n, const char* one, const char* many) { return n == 1 ? one : many; }
 
+/// The exit code of a `repose run` whose scene its setup checks refused (as for bad input).
+constexpr int cRefusedExit = 2;
+
 /// The last non-empty line of a case's log: usually "repose: run failed: ..." or an error.
 std::string LastLogLine(const fs::path& log) {
   std::istringstream lines(ReadWholeFile(log));
@@ -55,8 +58,10 @@ class RunEvents final : public LaunchEvents {
     const BatchCase& c = mPlan[index];
     std::string why;
     std::optional<CaseResult>& result = mState.results[index];
-    // A run whose physics failed exits 3 but writes its result.json; it counts when the command says so.
-    const bool exitOk = exit.exited && (exit.code == 0 || (mFailedRunsCount && exit.code == cBatchExitFailed));
+    // A run whose physics failed exits 3, one its setup checks refused exits 2; both write their
+    // result.json, and count as results when the command says so.
+    const bool exitOk =
+        exit.exited && (exit.code == 0 || (mFailedRunsCount && (exit.code == cBatchExitFailed || exit.code == cRefusedExit)));
     result = exitOk ? ReadCaseResult(c, mFailedRunsCount, why) : std::nullopt;
     if (result) {
       ++mOutcome.finishedNow;
@@ -141,7 +146,7 @@ std::vector<std::string> BatchState::Unfinished() const {
 }
 
 std::string BatchReport::Describe(const CaseResult& r) const {
-  if (r.failed) return "run failed (" + r.failure + ")";
+  if (r.failed) return std::string(r.refused ? "refused at setup (" : "run failed (") + r.failure + ")";
   return "alpha " + FormatG(r.alphaDeg, 5) + " deg (x " + FormatG(r.alphaXDeg, 5) + ", z " + FormatG(r.alphaZDeg, 5) + ")";
 }
 

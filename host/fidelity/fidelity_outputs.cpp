@@ -369,6 +369,15 @@ void FidelityFiles::Write(const BatchState& state) {
     md += "- `" + stats[i].Name(mVariants) + "`: " + F("%.2f", stats[i].maxAbsErrorDeg) + " deg, " +
           F("%.2f", stats[i].speedupWall) + "x wall, `" + RunCommand(mOptions, mVariants[stats[i].variant]) + "`\n";
   }
+  // Why each broken variant broke: its first failed run.
+  std::string broke;
+  for (std::size_t v = 0; v < mVariants.size(); ++v) {
+    const auto first = std::find_if(runs.begin(), runs.end(), [&](const FidelityRun& r) { return r.variant == v && r.result.failed; });
+    if (first == runs.end()) continue;
+    broke += "- `" + mVariants[v].name + "` at d = " + FormatG(first->dMm, 6) + " mm, seed " + std::to_string(first->seed) +
+             ": " + (first->result.refused ? "refused at setup: " : "the run failed: ") + first->result.failure + "\n";
+  }
+  if (!broke.empty()) md += "\n## Variants that broke\n\n" + broke;
   const std::vector<std::string> unfinished = state.Unfinished();
   if (!unfinished.empty()) {
     md += "\n## Not done (" + std::to_string(unfinished.size()) + ")\n\nRerun the same command to continue.\n\n";

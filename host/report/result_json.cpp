@@ -36,6 +36,7 @@ const char* EndName(ERunEnd end) {
     case ERunEnd::Completed: return "completed";
     case ERunEnd::Interrupted: return "interrupted";
     case ERunEnd::Failed: return "failed";
+    case ERunEnd::Refused: return "refused";
   }
   return "unknown";
 }
@@ -104,8 +105,9 @@ std::string ResultJsonText(const RunReport& report, const SceneFile& file) {
   result["sphere_steps"] = static_cast<double>(report.steps) * static_cast<double>(report.spheres);
   result["end"] = EndName(report.end);
   result["interrupted"] = report.end == ERunEnd::Interrupted;
-  result["failed"] = report.end == ERunEnd::Failed;
-  result["failure"] = report.end == ERunEnd::Failed ? json(report.failure) : json(nullptr);
+  result["failed"] = report.end == ERunEnd::Failed || report.end == ERunEnd::Refused;
+  result["refused"] = report.end == ERunEnd::Refused;
+  result["failure"] = report.end == ERunEnd::Failed || report.end == ERunEnd::Refused ? json(report.failure) : json(nullptr);
   result["failure_quantity"] = report.end == ERunEnd::Failed ? json(report.failureQuantity) : json(nullptr);
   result["watchdog_checks"] = report.watchdogChecks;
   result["watchdog_s"] = report.watchdogSeconds;

@@ -13,7 +13,9 @@
 namespace repose {
 
 /// How a run ended; main() maps it to the exit code (0, 130, 3).
-enum class ERunEnd { Completed, Interrupted, Failed };
+/// Refused: a setup check on the built scene (docs/stability.md) said the run would be
+/// meaningless; nothing was stepped, and result.json says why (so a batch can record it).
+enum class ERunEnd { Completed, Interrupted, Failed, Refused };
 
 /// The repose test's measures of the final pile (design.md section 4); all empty for other scenes.
 struct PileMeasure {

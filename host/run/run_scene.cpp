@@ -122,13 +122,6 @@ std::int64_t StepsForDuration(double duration, double dt) {
 }
 
 RunReport RunScene(const SceneFile& file, const RunOptions& options) {
-  // Setup checks (docs/stability.md), all before the world's block exists: a repose fill is sized
-  // against the memory before it is made.
-  if (file.repose) CheckReposeMemory(file);
-  const dem::SceneDesc scene = file.repose ? BuildReposeScene(file) : file.scene;
-  CheckContactResolution(scene);
-  const dem::Capacity capacity = dem::CapacityForScene(scene);
-  if (!file.repose) CheckMemory(scene, capacity, 0, "bodies");
   const std::filesystem::path dir = PrepareOutDir(options.outDir);
   // Files of an earlier run in the same directory would pass for this run's if it dies before
   // writing its own (or does not trace at all), so they go first.
@@ -138,6 +131,24 @@ RunReport RunScene(const SceneFile& file, const RunOptions& options) {
   WriteFileAtomically(dir / "scene.toml", file.effectiveToml);
 
   RunReport report;
+  // Setup checks (docs/stability.md), all before the world's block exists: a repose fill is sized
+  // against the memory before it is made. A refusal is written down like a failure, so that a
+  // batch (a fidelity variant with too coarse a step) records it rather than trying it again.
+  dem::SceneDesc scene;
+  dem::Capacity capacity;
+  try {
+    if (file.repose) CheckReposeMemory(file);
+    scene = file.repose ? BuildReposeScene(file) : file.scene;
+    CheckContactResolution(scene);
+    capacity = dem::CapacityForScene(scene);
+    if (!file.repose) CheckMemory(scene, capacity, 0, "bodies");
+  } catch (const InputError& error) {
+    report.end = ERunEnd::Refused;
+    report.failure = error.what();
+    report.files = {"scene.toml", "result.json"};
+    WriteFileAtomically(dir / "result.json", ResultJsonText(report, file));
+    return report;
+  }
   report.files.push_back("scene.toml");
   const Clock::time_point setupStart = Clock::now();
   report.capacity = capacity;

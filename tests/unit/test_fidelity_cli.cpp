@@ -128,6 +128,27 @@ TEST_CASE("the knobs that keep the angle are combined, cheapest saving first", "
   CHECK(ReadText(out / "fidelity.csv").find("G1e6+dt0.4,G+dt,") != std::string::npos);
 }
 
+TEST_CASE("a variant the setup checks refuse is a result: broke, with the reason, and not run again", "[host][fidelity]") {
+  TempDir dir("fidelity_refused");
+  const fs::path out = dir.path / "out";
+  // A 1 m tube: the fastest fall resolves the grain contact in about 3.4 steps at 0.8 T_R, below the 4 needed.
+  const std::string args = "fidelity --d 0 --seeds 1 --variants dt0.8 --no-combine" + cReduced + " --out " + Quote(out);
+  const Outcome run = RunRepose(args, dir.path);
+  INFO(run.out << run.err);
+  REQUIRE(run.exitCode == 0);
+  CHECK(run.out.find("dt0.8, d = 0 mm, seed 1: refused at setup (simulation.dt_rayleigh_fraction: 0.8") != std::string::npos);
+  const nlohmann::json result = nlohmann::json::parse(ReadText(out / "cases" / "dt0.8_d0_s1" / "result.json"));
+  CHECK(result["end"] == "refused");
+  CHECK(result["steps"] == 0);
+  const nlohmann::json json = nlohmann::json::parse(ReadText(out / "fidelity.json"));
+  bool broke = false;
+  for (const auto& v : json["variants"]) broke = broke || (v["variant"] == "dt0.8" && v["broke"] == true);
+  CHECK(broke);
+  CHECK(ReadText(out / "report.md").find("`dt0.8` at d = 0 mm, seed 1: refused at setup: ") != std::string::npos);
+  const Outcome again = RunRepose(args, dir.path);
+  CHECK(again.out.find("2 cases done, 0 to run") != std::string::npos);
+}
+
 TEST_CASE("bad fidelity input exits 2 with one line, before any case runs", "[host][fidelity]") {
   TempDir dir("fidelity_bad");
   const std::string out = " --out " + Quote(dir.path / "out");
