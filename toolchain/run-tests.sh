@@ -51,26 +51,22 @@ else
   failed+=("examples")
 fi
 
-# A reduced run's ParaView series read back by VTK itself (tests/vtk/run.sh); 77 = skipped.
-echo "== run-tests: ParaView series read by VTK =="
-vtk_status=0
-./tests/vtk/run.sh build/release/host/repose || vtk_status=$?
-if [ "$vtk_status" -eq 77 ]; then
-  echo "run-tests: vtk: SKIPPED (python3-vtk9 cannot be installed on this machine)"
-elif [ "$vtk_status" -ne 0 ]; then
-  failed+=("vtk: test")
-fi
-
-# The Slurm launcher against a real one-node cluster started by the script (tests/slurm/run.sh),
-# with the release build. Exit 77 means the packages could not be installed: a skip, said as such.
-echo "== run-tests: slurm =="
-slurm_status=0
-./tests/slurm/run.sh build/release/host/repose || slurm_status=$?
-if [ "$slurm_status" -eq 77 ]; then
-  echo "run-tests: slurm: SKIPPED (slurm-wlm and munge cannot be installed on this machine)"
-elif [ "$slurm_status" -ne 0 ]; then
-  failed+=("slurm: test")
-fi
+# A test script with the release build; exit 77 means what it needs cannot be installed here: a
+# skip, said as such, not a pass.
+run_script() {
+  local name="$1" script="$2" needs="$3" status=0
+  echo "== run-tests: ${name} =="
+  "$script" build/release/host/repose || status=$?
+  if [ "$status" -eq 77 ]; then
+    echo "run-tests: ${name}: SKIPPED (${needs} cannot be installed on this machine)"
+  elif [ "$status" -ne 0 ]; then
+    failed+=("${name}: test")
+  fi
+}
+# A reduced run's ParaView series read back by VTK itself, and the Slurm launcher against a real
+# one-node cluster started by the script.
+run_script vtk ./tests/vtk/run.sh python3-vtk9
+run_script slurm ./tests/slurm/run.sh "slurm-wlm and munge"
 
 if [ "${#failed[@]}" -ne 0 ]; then
   printf 'run-tests: FAILED (%s)\n' "$(IFS=','; echo "${failed[*]}")" >&2

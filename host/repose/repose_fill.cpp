@@ -7,6 +7,7 @@
 #include <string>
 
 #include "common/input_error.h"
+#include "common/quat_rotate.h"
 #include "repose/seeded_random.h"
 
 namespace repose {
@@ -40,15 +41,6 @@ dem::Quat RandomOrientation(SeededRandom& random) {
   const double a = std::sqrt(1.0 - u1), b = std::sqrt(u1);
   const double t2 = 2.0 * std::numbers::pi * u2, t3 = 2.0 * std::numbers::pi * u3;
   return {b * std::cos(t3), a * std::sin(t2), a * std::cos(t2), b * std::sin(t3)};
-}
-
-dem::Vec3 Rotate(const dem::Quat& q, const dem::Vec3& v) {
-  // v' = v + 2 w (u x v) + 2 u x (u x v), u = (x, y, z).
-  const double tx = 2.0 * (q.y * v.z - q.z * v.y);
-  const double ty = 2.0 * (q.z * v.x - q.x * v.z);
-  const double tz = 2.0 * (q.x * v.y - q.y * v.x);
-  return {v.x + q.w * tx + (q.y * tz - q.z * ty), v.y + q.w * ty + (q.z * tx - q.x * tz),
-          v.z + q.w * tz + (q.x * ty - q.y * tx)};
 }
 
 /// Spheres placed so far, bucketed in a uniform grid over the region's bounding box.

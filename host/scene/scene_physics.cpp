@@ -9,6 +9,7 @@
 #include <numeric>
 #include <vector>
 
+#include "common/quat_rotate.h"
 #include "common/text_format.h"
 #include "scene/scene_sections.h"
 #include "scene/toml_reader.h"
@@ -39,15 +40,6 @@ void CheckExplicitStep(const SceneFile& file) {
                               " s (as dt_rayleigh_fraction <= 1), got " + FormatNumber(file.scene.dt) + " s = " +
                               FormatG(file.scene.dt / rayleigh, 3) + " T_R");
   }
-}
-
-dem::Vec3 Rotate(const dem::Quat& q, const dem::Vec3& v) {
-  // v' = v + 2 w (u x v) + 2 u x (u x v), u = (x, y, z).
-  const double tx = 2.0 * (q.y * v.z - q.z * v.y);
-  const double ty = 2.0 * (q.z * v.x - q.x * v.z);
-  const double tz = 2.0 * (q.x * v.y - q.y * v.x);
-  return {v.x + q.w * tx + (q.y * tz - q.z * ty), v.y + q.w * ty + (q.z * tx - q.x * tz),
-          v.z + q.w * tz + (q.x * ty - q.y * tx)};
 }
 
 struct PlacedSphere {
