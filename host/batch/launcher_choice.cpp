@@ -7,6 +7,17 @@
 
 namespace repose {
 
+namespace {
+
+/// --collect-only: a launcher that runs nothing, so the batch only reads what DIR holds.
+class CollectOnlyLauncher final : public Launcher {
+ public:
+  std::size_t Slots() const override { return 0; }
+  int Run(const std::vector<BatchCase>&, const std::vector<std::size_t>&, LaunchEvents&) override { return 0; }
+};
+
+}  // namespace
+
 void AddLauncherOptions(CLI::App& command, LauncherChoice& choice) {
   command.add_option("--launcher", choice.kind,
                      "Where the cases run: local (child processes here, --jobs at once) or slurm (one job array per "
@@ -25,11 +36,15 @@ void AddLauncherOptions(CLI::App& command, LauncherChoice& choice) {
   command.add_flag("--no-submit", choice.slurm.noSubmit,
                    "With --launcher slurm: write DIR/slurm/array_N.sh only; submit it yourself, then run the same "
                    "command again to follow and collect it");
+  command.add_flag("--collect-only", choice.collectOnly,
+                   "Run no case: collect the finished cases in DIR and rewrite the files (after copying results "
+                   "in, or to see where a batch that another process is running stands)");
 }
 
 std::unique_ptr<Launcher> MakeLauncher(const LauncherChoice& choice, int jobs, const std::string& program,
                                        const std::filesystem::path& outDir, const std::string& noun,
                                        std::FILE* progress) {
+  if (choice.collectOnly) return std::make_unique<CollectOnlyLauncher>();
   if (choice.kind == "slurm") return std::make_unique<SlurmLauncher>(choice.slurm, program, outDir, noun, progress);
   if (choice.kind != "local") throw InputError("--launcher: must be local or slurm, got \"" + choice.kind + "\"");
   if (choice.slurm.noSubmit) throw InputError("--no-submit: only with --launcher slurm");

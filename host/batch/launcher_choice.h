@@ -18,10 +18,12 @@ namespace repose {
 
 struct LauncherChoice {
   std::string kind = "local";  ///< "local" or "slurm"
+  bool collectOnly = false;    ///< run nothing: collect the finished cases and rewrite the files
   SlurmSettings slurm;
 };
 
-/// Adds --launcher, --slurm-partition, --slurm-time, --slurm-cpus, --slurm-extra and --no-submit.
+/// Adds --launcher, --slurm-partition, --slurm-time, --slurm-cpus, --slurm-extra, --no-submit and
+/// --collect-only.
 void AddLauncherOptions(CLI::App& command, LauncherChoice& choice);
 
 /// The launcher chosen. `jobs` is the local launcher's. Throws InputError.

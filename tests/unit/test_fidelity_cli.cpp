@@ -109,6 +109,16 @@ TEST_CASE("a reduced fidelity map writes consistent files, and a rerun runs noth
   CHECK(second.exitCode == 0);
   CHECK(second.out.find("6 cases done, 0 to run") != std::string::npos);
   CHECK(fs::last_write_time(out / "cases" / "reference_d0_s1" / "result.json") == stamp);
+
+  // --collect-only rewrites the files from what DIR holds and runs nothing, even a missing case.
+  fs::remove(out / "report.md");
+  fs::remove_all(out / "cases" / "G1e6_d0_s2");
+  const Outcome collect = RunRepose(args + " --collect-only", dir.path);
+  CHECK(collect.exitCode == 0);
+  CHECK(collect.out.find("5 cases done, 1 to run") != std::string::npos);
+  CHECK(collect.out.find("(0 run now)") != std::string::npos);
+  CHECK(fs::exists(out / "report.md"));
+  CHECK_FALSE(fs::exists(out / "cases" / "G1e6_d0_s2"));
 }
 
 TEST_CASE("the knobs that keep the angle are combined, cheapest saving first", "[host][fidelity]") {
