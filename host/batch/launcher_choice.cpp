@@ -37,8 +37,8 @@ void AddLauncherOptions(CLI::App& command, LauncherChoice& choice) {
                    "With --launcher slurm: write DIR/slurm/array_N.sh only; submit it yourself, then run the same "
                    "command again to follow and collect it");
   command.add_flag("--collect-only", choice.collectOnly,
-                   "Run no case: collect the finished cases in DIR and rewrite the files (after copying results "
-                   "in, or to see where a batch that another process is running stands)");
+                   "Run no case: collect the finished cases in DIR and rewrite the files (after copying results in, "
+                   "or after changing how the report is written)");
 }
 
 std::unique_ptr<Launcher> MakeLauncher(const LauncherChoice& choice, int jobs, const std::string& program,
