@@ -7,3 +7,11 @@ foreach(source ${DEM_BENCH_SOURCES})
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   target_link_libraries(${name} PRIVATE benchmark::benchmark dem_kernel_internal)
 endforeach()
+
+# The stability map (docs/stability.md): impacts over G, e, speed and step, with the host's guards
+# run on each, so it links the host library rather than the kernel's internals.
+if(TARGET repose_host)
+  add_executable(stability_map stability/stability_map.cpp stability/stability_impact.cpp
+                               stability/stability_heat_map.cpp)
+  target_link_libraries(stability_map PRIVATE dem_kernel repose_host)
+endif()
