@@ -9,9 +9,9 @@ namespace stability {
 
 namespace {
 
-constexpr double cCell = 22.0;      // one (dt, speed) cell (unit: px)
+constexpr double cCell = 16.0;      // one (dt, speed) cell (unit: px)
 constexpr double cGap = 26.0;       // between panels (unit: px)
-constexpr double cLeft = 110.0, cTop = 92.0, cBottom = 120.0;
+constexpr double cLeft = 140.0, cTop = 92.0, cBottom = 120.0;
 
 std::string Format(const char* format, double value) {
   char text[32];
@@ -57,11 +57,11 @@ std::string HeatMapSvg(const std::vector<Cell>& cells, const MapAxes& axes, EImp
     const double x0 = cLeft + double(ie) * (panelW + cGap);
     svg.Text(x0 + 0.5 * panelW, cTop - 30.0, "e = " + Format("%g", axes.restitutions[ie]), "middle", " font-weight=\"bold\"");
     for (std::size_t id = 0; id < axes.dtFractions.size(); ++id)
-      svg.Text(x0 + (double(id) + 0.5) * cCell, cTop - 6.0, Format("%g", axes.dtFractions[id]), "middle", " font-size=\"8\"");
+      svg.Text(x0 + (double(id) + 0.5) * cCell, cTop - 6.0, Format("%g", axes.dtFractions[id]), "middle", " font-size=\"6\"");
   }
   for (std::size_t ig = 0; ig < axes.shearModuli.size(); ++ig) {
     const double y0 = cTop + double(ig) * (panelH + cGap);
-    svg.Text(12.0, y0 + 0.5 * panelH, "G = " + Format("%.0e", axes.shearModuli[ig]) + " Pa", "start", " font-weight=\"bold\"");
+    svg.Text(12.0, y0 + 0.5 * panelH, "G = " + Format("%.0e", axes.shearModuli[ig]) + " Pa", "start", " font-size=\"12\" font-weight=\"bold\"");
     for (std::size_t iv = 0; iv < axes.speeds.size(); ++iv)
       svg.Text(cLeft - 4.0, y0 + panelH - (double(iv) + 0.5) * cCell + 3.0, Format("%g", axes.speeds[iv]), "end", " font-size=\"8\"");
   }
@@ -80,7 +80,7 @@ std::string HeatMapSvg(const std::vector<Cell>& cells, const MapAxes& axes, EImp
     const double y = cTop + ig * (panelH + cGap) + panelH - (iv + 1.0) * cCell;
     svg.Rect(x, y, cCell, cCell, std::string("fill=\"") + ErrorColour(c.result.restitutionError) + "\" stroke=\"white\"");
     const std::string mark = Mark(c.result);
-    if (!mark.empty()) svg.Text(x + 0.5 * cCell, y + 0.68 * cCell, mark, "middle", " font-size=\"9\"");
+    if (!mark.empty()) svg.Text(x + 0.5 * cCell, y + 0.68 * cCell, mark, "middle", " font-size=\"7\"");
   }
   // Legend.
   const double ly = height - cBottom + 24.0;

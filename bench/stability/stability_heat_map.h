@@ -13,6 +13,10 @@ namespace stability {
 struct Cell {
   CellInput input;
   CellResult result;
+  /// The restitution of the same impact at a fine step (cFineFraction T_R): the contact law's own
+  /// answer, so that result.restitution / fineRestitution - 1 is the error the step alone makes.
+  double fineRestitution = 0.0;
+  double stepError = 0.0;  ///< |result.restitution / fineRestitution - 1|; 0 when neither rebounds
 };
 
 struct MapAxes {

@@ -21,9 +21,6 @@ namespace {
 constexpr double cRadius = 0.004;   // the smaller sphere (unit: m)
 constexpr double cPoisson = 0.31;
 constexpr double cDensity = 1180.0;  // (unit: kg/m^3)
-// The first touch falls this far into a step, so that every cell meets the contact at the same
-// phase (the Verlet scan shows the outcome depends on it; one fixed phase keeps the map comparable).
-constexpr double cTouchPhase = 0.37;
 constexpr std::int64_t cMaxSteps = 200000;
 
 double SphereMass(double r) { return cDensity * 4.0 / 3.0 * std::numbers::pi * r * r * r; }
@@ -148,11 +145,11 @@ const char* KindName(EImpactKind kind) {
 CellResult RunCell(const CellInput& in) {
   CellResult out;
   // T_R and the step first (T_R depends on the radii only), then the gap that puts the first
-  // touch cTouchPhase into the third step.
+  // touch touchPhase into the third step (the Verlet scan shows the outcome depends on it).
   dem::SceneDesc scene = BuildScene(in, 0.0);
   out.rayleighStep = dem::RayleighTimeStep(scene);
   out.dt = in.dtFraction * out.rayleighStep;
-  scene = BuildScene(in, (2.0 + cTouchPhase) * in.speed * out.dt);
+  scene = BuildScene(in, (2.0 + in.touchPhase) * in.speed * out.dt);
   scene.dt = out.dt;  // explicit: the kernel takes it above 1 T_R, which the file check would refuse
 
   double contactMass = 0.0, contactRadius = cRadius;
@@ -223,6 +220,30 @@ CellResult RunCell(const CellInput& in) {
   out.energyRatio = world.KineticEnergy() / startEnergy;
   out.energyCreated = !(out.energyRatio <= 1.001);  // NaN counts as created
   return out;
+}
+
+}  // namespace stability
+
+namespace stability {
+
+CellResult Worst(const CellResult& a, const CellResult& b) {
+  const bool bWorse = !(b.restitutionError <= a.restitutionError);  // NaN (no rebound) is worst
+  CellResult w = bWorse ? b : a;
+  const CellResult& other = bWorse ? a : b;
+  w.touched = a.touched && b.touched;
+  w.separated = a.separated && b.separated;
+  w.maxOverlapRatio = std::max(a.maxOverlapRatio, b.maxOverlapRatio);
+  w.energyRatio = std::isnan(other.energyRatio) ? other.energyRatio : std::max(w.energyRatio, other.energyRatio);
+  w.energyCreated = a.energyCreated || b.energyCreated;
+  w.refused = a.refused || b.refused;
+  if (w.watchdog.empty()) {
+    w.watchdog = other.watchdog;
+    w.watchdogStep = other.watchdogStep;
+  }
+  if (w.watchdogDense.empty()) w.watchdogDense = other.watchdogDense;
+  if (w.kernelStatus.empty()) w.kernelStatus = other.kernelStatus;
+  w.steps = std::max(a.steps, b.steps);
+  return w;
 }
 
 }  // namespace stability

@@ -28,6 +28,7 @@ struct CellInput {
   double speed = 1.0;           ///< normal approach speed (unit: m/s)
   double dtFraction = 0.25;     ///< the step as a fraction of the Rayleigh step T_R
   double radiusRatio = 1.0;     ///< larger over smaller radius (sphere-sphere only)
+  double touchPhase = 0.37;     ///< how far into a step the first touch falls (0 .. 1)
 };
 
 /// What came out of one cell.
@@ -51,5 +52,9 @@ struct CellResult {
 };
 
 CellResult RunCell(const CellInput& input);
+
+/// The worse of two runs of one cell at different touch phases: the larger restitution error, and
+/// the worst of every other column (any guard, the deepest overlap, the larger energy ratio).
+CellResult Worst(const CellResult& a, const CellResult& b);
 
 }  // namespace stability
