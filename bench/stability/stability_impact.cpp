@@ -152,14 +152,13 @@ CellResult RunCell(const CellInput& in) {
   scene = BuildScene(in, (2.0 + in.touchPhase) * in.speed * out.dt);
   scene.dt = out.dt;  // explicit: the kernel takes it above 1 T_R, which the file check would refuse
 
-  double contactMass = 0.0, contactRadius = cRadius;
+  // The reduced mass and radius of one contact, for its Hertz time (set for the clump below, from
+  // the world's mass of it: each of its two sphere-plane contacts carries half).
+  double contactMass = SphereMass(cRadius), contactRadius = cRadius;
   if (in.kind == EImpactKind::SphereSphere) {
-    const double m0 = SphereMass(cRadius), m1 = SphereMass(cRadius * in.radiusRatio);
-    contactMass = m0 * m1 / (m0 + m1);
+    const double m1 = SphereMass(cRadius * in.radiusRatio);
+    contactMass = contactMass * m1 / (contactMass + m1);
     contactRadius = cRadius * in.radiusRatio / (1.0 + in.radiusRatio);
-  } else {
-    // Each sphere of the level clump carries half its mass; the lone sphere all of its own.
-    contactMass = in.kind == EImpactKind::ClumpWall ? 0.0 : SphereMass(cRadius);
   }
 
   try {
