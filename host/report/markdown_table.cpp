@@ -16,8 +16,13 @@ std::string Cell(const std::string& text) {
 
 std::string Row(const std::vector<std::string>& cells) {
   std::string line = "|";
-  for (const std::string& c : cells) line += " " + Cell(c) + " |";
-  return line + "\n";
+  for (const std::string& c : cells) {
+    line += ' ';
+    line += Cell(c);
+    line += " |";
+  }
+  line += '\n';
+  return line;
 }
 
 }  // namespace

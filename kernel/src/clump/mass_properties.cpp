@@ -4,6 +4,11 @@
 #include <cmath>
 #include <numbers>
 
+// GCC 12 reports -Wmaybe-uninitialized inside Eigen's AVX-512 packet code once it is inlined here
+// (a false positive located in GCC's own avx512fintrin.h, which the system-header rule misses).
+// The warning state is tracked by location, so it goes off before the include that first reads
+// those headers and stays off for this file.
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 #include <Eigen/Dense>
 
 namespace dem {
