@@ -33,6 +33,12 @@ std::string ReadWholeFile(const std::filesystem::path& path) {
   return text.str();
 }
 
+std::string Format(const char* format, double value) {
+  char text[64];
+  std::snprintf(text, sizeof text, format, value);
+  return text;
+}
+
 void SayLine(std::FILE* out, const std::string& line) {
   std::fputs(line.c_str(), out);
   std::fputc('\n', out);

@@ -27,11 +27,7 @@ namespace {
 
 using nlohmann::json;
 
-std::string F(const char* format, double value) {
-  char text[64];
-  std::snprintf(text, sizeof text, format, value);
-  return text;
-}
+const auto F = Format;  // short: the report formats many numbers
 
 std::string Joined(const std::vector<std::string>& items, const char* sep) {
   std::string text;

@@ -8,6 +8,8 @@
 
 #include "report/svg_canvas.h"
 
+#include "common/text_format.h"
+
 namespace repose {
 
 namespace {
@@ -16,11 +18,7 @@ constexpr double cPanelWidth = 620.0, cPanelHeight = 520.0;
 constexpr const char* cPileColour = "#1f5fa8";
 constexpr const char* cStrayColour = "#b0b0b0";
 
-std::string F(const char* format, double value) {
-  char text[64];
-  std::snprintf(text, sizeof text, format, value);
-  return text;
-}
+const auto F = Format;  // short: the report formats many numbers
 
 double RoundUp(double value) {
   const double step = NiceStep(value, 5.0);

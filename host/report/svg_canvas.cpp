@@ -3,15 +3,11 @@
 #include <cmath>
 #include <cstdio>
 
+#include "common/text_format.h"
+
 namespace repose {
 
 namespace {
-
-std::string Format(const char* format, double value) {
-  char text[64];
-  std::snprintf(text, sizeof text, format, value);
-  return text;
-}
 
 double Scaled(const SvgCanvas::Axis& a, double v) {
   return a.log ? (std::log10(v) - std::log10(a.min)) / (std::log10(a.max) - std::log10(a.min))

@@ -11,6 +11,8 @@
 
 #include "report/svg_canvas.h"
 
+#include "common/text_format.h"
+
 namespace repose {
 
 namespace {
@@ -22,12 +24,6 @@ constexpr int cCurveSamples = 100;  ///< line segments per fit curve
 
 constexpr const char* cOurColour = "#1f5fa8";
 constexpr const char* cPaperColour = "#d0611a";
-
-std::string Format(const char* format, double value) {
-  char text[64];
-  std::snprintf(text, sizeof text, format, value);
-  return text;
-}
 
 /// A signed "+ 28.052 x" term of the legend's equation.
 std::string Term(double coefficient, const char* suffix, bool first) {

@@ -18,12 +18,6 @@ namespace repose {
 
 namespace {
 
-std::string Format(const char* format, double value) {
-  char text[64];
-  std::snprintf(text, sizeof text, format, value);
-  return text;
-}
-
 std::string OrDash(const std::optional<double>& value, const char* format) {
   return value ? Format(format, *value) : "–";
 }
