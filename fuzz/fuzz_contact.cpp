@@ -5,7 +5,9 @@
 // ranges: sphere k > 0 sits at a chosen direction and fraction of the contact distance from an
 // earlier sphere, so overlaps run from none through rounding-size to deep, and spheres are shared
 // by several pairs (the scatter order matters). Velocities, spins, tangential history and dt are
-// bounded too; nothing is NaN or infinite.
+// bounded too; nothing is NaN or infinite. A last byte reaches the stability map's corners
+// (impacts to 50 m/s, steps of 0.05-1.5 Rayleigh steps); with E 1e5-2e11 Pa, e 0.01-1, radius
+// ratios to 100 and both precisions, every corner of the map's sphere-sphere cells is reachable.
 //
 // Checked, per input:
 //  - ComputePairForcesWide (or, for a float case, ComputePairForcesFloatWide), ComputePairForces
@@ -151,6 +153,23 @@ Case Decode(fuzz::ByteReader& in) {
   c.features.alikeSpheres = (features & 16u) != 0;
   if (c.features.alikeSpheres)
     for (SphereSpec& s : c.spheres) s.radius = c.spheres[0].radius, s.material = c.spheres[0].material;
+  // The stability map's corners (docs/stability.md), from one more byte, 0 (the cases above) when
+  // an input ends before it: bit 1 takes every speed and spin to 5 x (impacts up to 50 m/s); bit 2
+  // replaces dt by 0.05-1.5 Rayleigh steps of the smallest sphere of the stiffest material.
+  const std::uint8_t corners = in.U8();
+  if ((corners & 1u) != 0)
+    for (SphereSpec& s : c.spheres) {
+      s.vx *= 5.0, s.vy *= 5.0, s.vz *= 5.0;
+      s.wx *= 5.0, s.wy *= 5.0, s.wz *= 5.0;
+    }
+  if ((corners & 2u) != 0) {
+    double rayleigh = INFINITY;
+    for (const SphereSpec& s : c.spheres) {
+      const MaterialDesc& m = c.scene.materials[static_cast<std::size_t>(s.material)];
+      rayleigh = std::min(rayleigh, std::numbers::pi * s.radius * std::sqrt(m.density / m.shearModulus) / (0.1631 * m.poisson + 0.8766));
+    }
+    c.dt = in.Log8(0.05, 1.5) * rayleigh;
+  }
   return c;
 }
 

@@ -91,7 +91,7 @@ std::string HeatMapSvg(const std::vector<Cell>& cells, const MapAxes& axes, EImp
     svg.Text(cLeft + i * 120.0 + 18.0, ly + 11.0, labels[i], "start", " font-size=\"11\"");
   }
   svg.Text(cLeft, ly + 36.0,
-           "R: refused by the setup check (CheckContactResolution)   W: stopped by the run loop's watchdog (every 200 steps)",
+           "R: refused by the setup checks (CheckContacts: step or depth)   W: stopped by the run loop's watchdog (every 200 steps)",
            "start", " font-size=\"11\"");
   svg.Text(cLeft, ly + 52.0, "w: caught only by the same guards checked every step   E: energy created (KE_end > 1.001 KE_start), no guard",
            "start", " font-size=\"11\"");

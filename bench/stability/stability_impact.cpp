@@ -10,6 +10,7 @@
 #include "common/input_error.h"
 #include "dem/capacity.h"
 #include "dem/world.h"
+#include "run/owned_world.h"
 #include "run/setup_checks.h"
 #include "run/watchdog.h"
 
@@ -30,34 +31,6 @@ double HertzContactTime(double mass, double radius, double effectiveYoung, doubl
   const double k = 16.0 / 15.0 * effectiveYoung * std::sqrt(radius);
   return 2.9432 * std::pow(mass / k, 0.4) * std::pow(speed, -0.2);
 }
-
-/// A world in its own aligned block (the kernel allocates nothing itself).
-class OwnedWorld {
- public:
-  explicit OwnedWorld(const dem::SceneDesc& scene) {
-    const dem::Capacity cap = dem::CapacityForScene(scene);
-    const std::size_t bytes = dem::World::RequiredBytes(scene, cap);
-    const std::size_t rounded = (bytes + dem::World::cAlignment - 1) / dem::World::cAlignment * dem::World::cAlignment;
-    mBlock = std::aligned_alloc(dem::World::cAlignment, rounded);
-    try {
-      mWorld = dem::World::Create(scene, cap, mBlock, bytes);
-    } catch (...) {
-      std::free(mBlock);
-      throw;
-    }
-  }
-  ~OwnedWorld() {
-    mWorld->~World();
-    std::free(mBlock);
-  }
-  OwnedWorld(const OwnedWorld&) = delete;
-  OwnedWorld& operator=(const OwnedWorld&) = delete;
-  dem::World& operator*() const { return *mWorld; }
-
- private:
-  void* mBlock = nullptr;
-  dem::World* mWorld = nullptr;
-};
 
 dem::BodyDesc SphereBody(double radius, dem::Vec3 position, dem::Vec3 velocity) {
   dem::BodyDesc b;
@@ -162,12 +135,12 @@ CellResult RunCell(const CellInput& in) {
   }
 
   try {
-    repose::CheckContactResolution(scene);
+    repose::CheckContacts(scene);
   } catch (const repose::InputError&) {
     out.refused = true;
   }
 
-  OwnedWorld owned(scene);
+  const repose::WorldPtr owned = repose::CreateWorld(scene, dem::CapacityForScene(scene));
   dem::World& world = *owned;
   if (in.kind == EImpactKind::ClumpWall) contactMass = 0.5 * world.Body(0).mass;
   const double contactTime = HertzContactTime(contactMass, contactRadius, EffectiveYoung(in.shearModulus), in.speed);

@@ -22,6 +22,7 @@
 #include "common/progress_line.h"
 #include "common/text_format.h"
 #include "repose/repose_protocol.h"
+#include "run/owned_world.h"
 #include "run/rest_stop.h"
 #include "run/setup_checks.h"
 #include "run/watchdog.h"
@@ -48,16 +49,6 @@ double ProcessCpuSeconds() {
   return static_cast<double>(now.tv_sec) + 1.0e-9 * static_cast<double>(now.tv_nsec);
 }
 
-/// Owns the world and its block: destroys the world in place, then frees the block.
-struct WorldDeleter {
-  void* block = nullptr;
-  void operator()(dem::World* world) const {
-    world->~World();
-    std::free(block);
-  }
-};
-using WorldPtr = std::unique_ptr<dem::World, WorldDeleter>;
-
 /// When trace rows are due: the first step at or after each multiple of the interval, so that their
 /// spacing averages to the interval even when dt does not divide it (and an interval below dt
 /// traces every step).
@@ -77,23 +68,6 @@ class TraceSchedule {
   std::int64_t mIndex = 0;
   std::int64_t mNext = 0;
 };
-
-WorldPtr CreateWorld(const dem::SceneDesc& scene, const dem::Capacity& capacity) {
-  const std::size_t bytes = dem::World::RequiredBytes(scene, capacity);
-  // aligned_alloc wants a size that is a multiple of the alignment.
-  const std::size_t rounded = (bytes + dem::World::cAlignment - 1) / dem::World::cAlignment * dem::World::cAlignment;
-  void* block = std::aligned_alloc(dem::World::cAlignment, rounded);
-  if (block == nullptr) throw std::bad_alloc();
-  try {
-    return WorldPtr(dem::World::Create(scene, capacity, block, rounded), WorldDeleter{block});
-  } catch (const dem::SceneError& error) {
-    std::free(block);
-    throw InputError(error.what());
-  } catch (...) {
-    std::free(block);
-    throw;
-  }
-}
 
 std::filesystem::path PrepareOutDir(const std::string& outDir) {
   std::error_code error;
@@ -139,7 +113,7 @@ RunReport RunScene(const SceneFile& file, const RunOptions& options) {
   try {
     if (file.repose) CheckReposeMemory(file);
     scene = file.repose ? BuildReposeScene(file) : file.scene;
-    CheckContactResolution(scene);
+    CheckContacts(scene);
     capacity = dem::CapacityForScene(scene);
     if (!file.repose) CheckMemory(scene, capacity, 0, "bodies");
   } catch (const InputError& error) {

@@ -52,28 +52,87 @@ BodyExtent Extent(const dem::BodyDesc& b) {
   return e;
 }
 
-/// The lightest body of a material and its smallest sphere: the shortest contact that material's
-/// bodies can have (t_c grows with m*^(2/5) and falls with R*^(1/5); for alike bodies that is the
-/// smallest). A clump's mass is bounded below by its largest sphere's (the union holds it).
-struct MaterialBodies {
-  bool present = false;
-  double mass = INFINITY;  ///< (unit: kg)
-  double radius = INFINITY;  ///< (unit: m)
-};
-
 /// E* of two materials (design.md section 1).
 double EffectiveYoung(const dem::MaterialDesc& a, const dem::MaterialDesc& b) {
   const double ea = 2.0 * a.shearModulus * (1.0 + a.poisson), eb = 2.0 * b.shearModulus * (1.0 + b.poisson);
   return 1.0 / ((1.0 - a.poisson * a.poisson) / ea + (1.0 - b.poisson * b.poisson) / eb);
 }
 
-/// Hertz contact time at approach speed v (Johnson 1985, eq. 11.24; 2.9432 = 2 int_0^1 dx / sqrt(1 - x^(5/2))).
-double HertzContactTime(double mass, double radius, double young, double speed) {
-  const double deltaMax = std::pow(15.0 * mass * speed * speed / (16.0 * young * std::sqrt(radius)), 0.4);
-  return 2.9432 * deltaMax / speed;
+/// Deepest overlap of a Hertz impact at approach speed v (Johnson 1985, eq. 11.23).
+double HertzMaxOverlap(double mass, double radius, double young, double speed) {
+  return std::pow(15.0 * mass * speed * speed / (16.0 * young * std::sqrt(radius)), 0.4);
 }
 
 std::string Bytes(double bytes) { return FormatG(bytes, 3) + " bytes (" + FormatG(bytes / (1024.0 * 1024.0 * 1024.0), 3) + " GiB)"; }
+
+/// One kind of contact the scene can have at SceneSpeeds::impact, with the bodies that make it
+/// shortest (for the step) and deepest for its size (for the overlap).
+struct ContactKind {
+  std::string name;          ///< "grain-concrete (body-wall)"
+  std::string softer;        ///< the material with the smaller shear modulus
+  double young = 0.0;        ///< E* (unit: Pa)
+  double lightMass = 0.0;    ///< m* of the lightest bodies (unit: kg)
+  double radius = 0.0;       ///< R* of the smallest spheres (unit: m)
+  /// Bound on m*^(2/5) R*^(-1/5) / r over the contacts of this kind, r the smaller sphere of the
+  /// contact: delta_max / r is (15 v^2 / (16 E*))^(2/5) times it.
+  double depthFactor = 0.0;
+};
+
+/// Every pair of materials whose bodies can touch (body-body and body-wall), from the bodies'
+/// extremes per material: bounds, conservative for mixtures of sizes.
+std::vector<ContactKind> ContactKinds(const dem::SceneDesc& scene) {
+  struct MaterialBodies {
+    int count = 0;
+    double light = INFINITY;  ///< lightest body (unit: kg)
+    double radius = INFINITY; ///< smallest sphere (unit: m)
+    double bodyDepth = 0.0;   ///< largest depthFactor of its bodies' spheres against any body
+    double wallDepth = 0.0;   ///< largest depthFactor of its bodies' spheres against a wall
+  };
+  // A clump's mass lies between its largest sphere's (the union holds it) and the sum of its
+  // spheres'. For the depth, the body that owns the contact's smaller sphere (radius r, mass M)
+  // bounds it whatever the other one is: m* <= M and R* >= r / 2 (against a wall R* = r).
+  std::vector<MaterialBodies> byMaterial(scene.materials.size());
+  for (const dem::BodyDesc& b : scene.bodies) {
+    const BodyExtent e = Extent(b);
+    const dem::MaterialDesc& m = scene.materials[static_cast<std::size_t>(b.material)];
+    const double ball = m.density * 4.0 / 3.0 * std::numbers::pi;
+    double sum = 0.0;
+    if (b.spheres.empty()) sum = ball * b.radius * b.radius * b.radius;
+    for (const dem::ClumpSphere& s : b.spheres) sum += ball * s.radius * s.radius * s.radius;
+    MaterialBodies& k = byMaterial[static_cast<std::size_t>(b.material)];
+    ++k.count;
+    k.light = std::min(k.light, ball * e.largest * e.largest * e.largest);
+    k.radius = std::min(k.radius, e.smallest);
+    const double r = e.smallest;
+    k.bodyDepth = std::max(k.bodyDepth, std::pow(sum, 0.4) * std::pow(0.5 * r, -0.2) / r);
+    k.wallDepth = std::max(k.wallDepth, std::pow(sum, 0.4) * std::pow(r, -0.2) / r);
+  }
+  std::vector<ContactKind> kinds;
+  const auto add = [&](std::size_t a, std::size_t b, double light, double radius, double depth, const char* what) {
+    const dem::MaterialDesc &ma = scene.materials[a], &mb = scene.materials[b];
+    kinds.push_back({ma.name + "-" + mb.name + " (" + what + ")", ma.shearModulus <= mb.shearModulus ? ma.name : mb.name,
+                     EffectiveYoung(ma, mb), light, radius, depth});
+  };
+  for (std::size_t a = 0; a < byMaterial.size(); ++a) {
+    const MaterialBodies& ka = byMaterial[a];
+    if (ka.count == 0) continue;
+    for (std::size_t b = a; b < byMaterial.size(); ++b) {
+      const MaterialBodies& kb = byMaterial[b];
+      if (kb.count < (b == a ? 2 : 1)) continue;  // a lone body of a material never meets its own kind
+      add(a, b, ka.light * kb.light / (ka.light + kb.light), ka.radius * kb.radius / (ka.radius + kb.radius),
+          std::max(ka.bodyDepth, kb.bodyDepth), "body-body");
+    }
+    for (const dem::WallDesc& w : scene.walls) {
+      add(a, static_cast<std::size_t>(w.material), ka.light, ka.radius, ka.wallDepth, "body-wall");
+    }
+  }
+  return kinds;
+}
+
+std::string ImpactText(const SceneSpeeds& speeds) {
+  return FormatG(speeds.impact, 3) + " m/s: start speed " + FormatG(speeds.body, 3) + " m/s, a fall of " +
+         FormatG(speeds.height, 3) + " m, walls at " + FormatG(speeds.wall, 3) + " m/s";
+}
 
 }  // namespace
 
@@ -105,45 +164,48 @@ SceneSpeeds EstimateSpeeds(const dem::SceneDesc& scene) {
 void CheckContactResolution(const dem::SceneDesc& scene) {
   const SceneSpeeds speeds = EstimateSpeeds(scene);
   if (!(speeds.impact > 0.0)) return;  // nothing can ever hit anything
-  std::vector<MaterialBodies> byMaterial(scene.materials.size());
-  for (const dem::BodyDesc& b : scene.bodies) {
-    const BodyExtent e = Extent(b);
-    const dem::MaterialDesc& m = scene.materials[static_cast<std::size_t>(b.material)];
-    MaterialBodies& k = byMaterial[static_cast<std::size_t>(b.material)];
-    k.present = true;
-    k.mass = std::min(k.mass, m.density * 4.0 / 3.0 * std::numbers::pi * e.largest * e.largest * e.largest);
-    k.radius = std::min(k.radius, e.smallest);
-  }
   const double dt = dem::SceneTimeStep(scene);
   double shortest = INFINITY;
   std::string pair;
-  const auto consider = [&](std::size_t a, std::size_t b, double mass, double radius, const char* what) {
-    const double young = EffectiveYoung(scene.materials[a], scene.materials[b]);
-    const double time = HertzContactTime(mass, radius, young, speeds.impact);
-    if (time < shortest) {
-      shortest = time;
-      pair = scene.materials[a].name + "-" + scene.materials[b].name + " (" + what + ")";
-    }
-  };
-  for (std::size_t a = 0; a < byMaterial.size(); ++a) {
-    if (!byMaterial[a].present) continue;
-    const MaterialBodies& ka = byMaterial[a];
-    for (std::size_t b = a; b < byMaterial.size(); ++b) {
-      if (!byMaterial[b].present) continue;
-      const MaterialBodies& kb = byMaterial[b];
-      consider(a, b, ka.mass * kb.mass / (ka.mass + kb.mass), ka.radius * kb.radius / (ka.radius + kb.radius), "body-body");
-    }
-    for (const dem::WallDesc& w : scene.walls) consider(a, static_cast<std::size_t>(w.material), ka.mass, ka.radius, "body-wall");
+  for (const ContactKind& k : ContactKinds(scene)) {
+    const double time = 2.9432 * HertzMaxOverlap(k.lightMass, k.radius, k.young, speeds.impact) / speeds.impact;
+    if (time < shortest) shortest = time, pair = k.name;
   }
   const double steps = shortest / dt;
   if (steps >= cMinStepsPerContact) return;
   const std::string key = scene.dt > 0.0 ? "simulation.dt" : "simulation.dt_rayleigh_fraction";
   const std::string value = scene.dt > 0.0 ? FormatG(scene.dt, 4) + " s" : FormatG(scene.dtRayleighFraction, 4) + " (dt " + FormatG(dt, 4) + " s)";
   throw InputError(key + ": " + value + " resolves the Hertz contact " + pair + " at the fastest impact the scene can reach (" +
-                   FormatG(speeds.impact, 3) + " m/s: start speed " + FormatG(speeds.body, 3) + " m/s, a fall of " +
-                   FormatG(speeds.height, 3) + " m, walls at " + FormatG(speeds.wall, 3) + " m/s; contact time " +
-                   FormatG(shortest, 3) + " s) in " + FormatG(steps, 3) + " steps; it needs at least " +
-                   FormatG(cMinStepsPerContact, 3) + " (dt <= " + FormatG(shortest / cMinStepsPerContact, 3) + " s)");
+                   ImpactText(speeds) + "; contact time " + FormatG(shortest, 3) + " s) in " + FormatG(steps, 3) +
+                   " steps; it needs at least " + FormatG(cMinStepsPerContact, 3) + " (dt <= " +
+                   FormatG(shortest / cMinStepsPerContact, 3) + " s)");
+}
+
+void CheckContactDepth(const dem::SceneDesc& scene) {
+  const SceneSpeeds speeds = EstimateSpeeds(scene);
+  if (!(speeds.impact > 0.0)) return;
+  const std::vector<ContactKind> kinds = ContactKinds(scene);
+  double depth = 0.0;
+  const ContactKind* deepest = nullptr;
+  for (const ContactKind& k : kinds) {
+    const double d = std::pow(15.0 * speeds.impact * speeds.impact / (16.0 * k.young), 0.4) * k.depthFactor;
+    if (d > depth) depth = d, deepest = &k;
+  }
+  if (depth > cMaxOverlapRatio) {
+    const ContactKind& k = *deepest;
+    // delta_max goes as E*^(-2/5): the E* that brings it down to the limit.
+    const double young = k.young * std::pow(depth / cMaxOverlapRatio, 2.5);
+    throw InputError("materials." + k.softer + ".shear_modulus: the Hertz contact " + k.name +
+                     " at the fastest impact the scene can reach (" + ImpactText(speeds) + ") overlaps by " +
+                     FormatG(depth, 3) + " x the smaller radius; Hertz's law holds to " + FormatG(cMaxOverlapRatio, 3) +
+                     " x, and past it the bodies go through each other (E* " + FormatG(k.young, 3) +
+                     " Pa; it needs E* >= " + FormatG(young, 3) + " Pa, or slower bodies)");
+  }
+}
+
+void CheckContacts(const dem::SceneDesc& scene) {
+  CheckContactResolution(scene);
+  CheckContactDepth(scene);
 }
 
 std::optional<std::uint64_t> AvailableMemoryBytes() {

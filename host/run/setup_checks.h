@@ -16,6 +16,10 @@ namespace repose {
 
 /// Fewest steps a Hertz contact at the scene's fastest impact may take (why: setup_checks.cpp).
 inline constexpr double cMinStepsPerContact = 4.0;
+/// Deepest overlap of a contact, as a fraction of the smaller sphere radius, that a scene may
+/// reach: the setup check refuses a scene whose fastest impact goes deeper, and the watchdog stops
+/// a run whose contact does (why: watchdog.cpp).
+inline constexpr double cMaxOverlapRatio = 0.5;
 
 /// Speeds a scene can reach, from its start state alone: the bound the step check resolves and
 /// the watchdog's speed ceiling is built on.
@@ -33,6 +37,15 @@ SceneSpeeds EstimateSpeeds(const dem::SceneDesc& scene);
 /// material pair that can touch, at SceneSpeeds::impact, in at least cMinStepsPerContact steps.
 /// Fails naming simulation.dt or simulation.dt_rayleigh_fraction.
 void CheckContactResolution(const dem::SceneDesc& scene);
+
+/// The Hertz overlap of every contact the scene can have, at SceneSpeeds::impact and bounded per
+/// body (its mass on its smallest sphere), must stay within cMaxOverlapRatio of the smaller radius:
+/// a deeper impact goes through in a few steps, between two of the watchdog's checks.
+/// Fails naming the softer material's shear modulus and the E* the pair needs.
+void CheckContactDepth(const dem::SceneDesc& scene);
+
+/// Both contact checks, step first: what `repose run` makes before the first step.
+void CheckContacts(const dem::SceneDesc& scene);
 
 /// Bytes the machine can still give this process: MemAvailable of /proc/meminfo, else the free
 /// physical pages; empty when neither can be read.

@@ -93,13 +93,11 @@ bool Watchdog::StateFinite(const dem::World& world) {
 std::optional<WatchdogFailure> Watchdog::Check(const dem::World& world, std::int64_t done) {
   mNextCheck = (done / cWatchdogEvery + 1) * cWatchdogEvery;
   ++mChecks;
-  // Non-finite values, the fastest body and the potential energy, in one pass over the bodies.
+  // Non-finite values and the fastest body, in one pass over the bodies.
   double fastest = 0.0;
   std::int64_t fastestBody = -1;
-  double potential = 0.0;
   for (std::int64_t b = 0; b < world.BodyCount(); ++b) {
     const dem::BodyState s = world.Body(b);
-    potential -= s.mass * (mScene.gravity.x * s.position.x + mScene.gravity.y * s.position.y + mScene.gravity.z * s.position.z);
     if (!Finite(s.position) || !Finite(s.velocity) || !Finite(s.angularVelocity)) {
       return WatchdogFailure{"non_finite", "watchdog: body " + std::to_string(b) +
                                                " has a non-finite position, velocity or angular velocity" + Where(world, done)};
@@ -124,7 +122,11 @@ std::optional<WatchdogFailure> Watchdog::Check(const dem::World& world, std::int
                                         FormatG(cSpeedCeilingFactor, 3) + " x the fastest impact the scene can reach, " +
                                         FormatG(mSpeeds.impact, 3) + " m/s)" + Where(world, done)};
   }
-  const double energy = world.KineticEnergy() + potential;
+  return CheckEnergy(world, done);
+}
+
+std::optional<WatchdogFailure> Watchdog::CheckEnergy(const dem::World& world, std::int64_t done) const {
+  const double energy = world.KineticEnergy() + PotentialEnergy(world);
   const double walls = WallWorkBound(world.Time());
   const double allowed = walls + cEnergyMargin * (mBudget + walls) + mRounding;
   if (!(energy - mStartEnergy <= allowed)) {

@@ -18,8 +18,6 @@ namespace repose {
 
 /// Steps between two regular checks (why: watchdog.cpp).
 inline constexpr std::int64_t cWatchdogEvery = 200;
-/// Overlap of a contact, as a fraction of the smaller sphere radius, that stops the run.
-inline constexpr double cMaxOverlapRatio = 0.5;
 /// The speed ceiling, as a multiple of the fastest impact the scene can reach (SceneSpeeds::impact).
 inline constexpr double cSpeedCeilingFactor = 4.0;
 /// Least speed ceiling, for scenes that start at rest without gravity (unit: m/s).
@@ -43,6 +41,10 @@ class Watchdog {
 
   /// Checks the state `done` steps into the run; the first guard that trips, if any.
   std::optional<WatchdogFailure> Check(const dem::World& world, std::int64_t done);
+
+  /// The energy guard alone, which Check applies last (the guards' fuzz target applies it at every
+  /// step to see whether the cadence misses a rise).
+  std::optional<WatchdogFailure> CheckEnergy(const dem::World& world, std::int64_t done) const;
 
   /// Whether every body's position, velocity and angular velocity is finite (before writing a state).
   static bool StateFinite(const dem::World& world);

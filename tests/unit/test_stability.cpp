@@ -11,6 +11,7 @@
 #include "support/run_repose.h"
 
 #include "repose/repose_protocol.h"
+#include "run/owned_world.h"
 #include "run/setup_checks.h"
 #include "run/watchdog.h"
 #include "scene/scene_file.h"
@@ -130,8 +131,13 @@ TEST_CASE("a step too long for the fastest impact is a setup error naming the st
   CHECK(LineCount(outcome.err) == 1);
   CHECK(Has(outcome.err, "simulation.dt_rayleigh_fraction: 1 (dt 8.5e-05 s) resolves the Hertz contact"));
   CHECK(Has(outcome.err, "it needs at least 4"));
-  // The paper's fraction resolves it.
-  CHECK(scene.Run("--set 'bodies[0].velocity=[0,-30,0]'").exitCode == 0);
+  // The paper's fraction resolves the step, and the depth check refuses what is left: at 30 m/s
+  // the grain would sink about 1.2 R into the soft concrete floor (G = 1e6 Pa).
+  const Outcome paperStep = scene.Run("--set 'bodies[0].velocity=[0,-30,0]'");
+  CHECK(paperStep.exitCode == 2);
+  CHECK_FALSE(Has(paperStep.err, "simulation.dt_rayleigh_fraction"));
+  CHECK(Has(paperStep.err, "materials.concrete.shear_modulus: the Hertz contact grain-concrete (body-wall)"));
+  CHECK(scene.Run("--set 'bodies[0].velocity=[0,-3,0]'").exitCode == 0);
 }
 
 TEST_CASE("spheres placed 1 mm apart are a setup error naming both; allowed, the watchdog stops them", "[host][stability]") {
@@ -159,19 +165,42 @@ TEST_CASE("spheres placed 1 mm apart are a setup error naming both; allowed, the
   }
 }
 
-TEST_CASE("a soft grain squashed by a falling one stops the run on its overlap", "[host][stability]") {
+TEST_CASE("a soft grain a falling one would go through is a setup error naming its shear modulus", "[host][stability]") {
   const Scene scene("soft");
   const Outcome outcome =
       scene.Run("--set 'bodies[0].material=\"soft\"' --set 'bodies[0].position=[0,0.004,0]' --set simulation.duration=0.5");
-  CHECK(outcome.exitCode == 3);
-  CHECK(Has(outcome.err, "repose: run failed: watchdog: overlap of body 0 and body 1"));
+  CHECK(outcome.exitCode == 2);
+  CHECK(LineCount(outcome.err) == 1);
+  CHECK(Has(outcome.err, "materials.soft.shear_modulus: the Hertz contact grain-soft (body-body) at the fastest impact"));
+  CHECK(Has(outcome.err, "x the smaller radius; Hertz's law holds to 0.5 x"));
+  CHECK(Has(outcome.err, "it needs E* >= "));
   const nlohmann::json result = scene.Result();
-  CHECK(result["failure_quantity"] == "overlap");
-  const std::string failure = result["failure"].get<std::string>();
-  CHECK(Has(failure, "x the smaller radius, above 0.5 x"));
-  CHECK(Has(failure, " at step "));
-  CHECK(Has(failure, ", t = "));
-  CHECK(result["steps"].get<int>() % repose::cWatchdogEvery == 0);  // caught at a fixed step
+  CHECK(result["end"] == "refused");
+}
+
+TEST_CASE("a contact deeper than half the radius stops the run on its overlap, naming both bodies", "[host][stability]") {
+  // Built by hand, as no scene file passes the setup checks with such a contact: the upper sphere
+  // sunk 0.6 R into the lower one.
+  dem::SceneDesc scene;
+  scene.materials.push_back({"grain", 3.0e7, 0.31, 1180.0});
+  dem::InteractionDesc pair;
+  pair.materialA = pair.materialB = 0;
+  pair.restitution = 0.1;
+  scene.interactions.push_back(pair);
+  for (const double y : {0.0, 0.0056}) {
+    dem::BodyDesc b;
+    b.material = 0;
+    b.radius = 0.004;
+    b.position = {0.0, y, 0.0};
+    scene.bodies.push_back(b);
+  }
+  const repose::WorldPtr world = repose::CreateWorld(scene, dem::CapacityForScene(scene));
+  repose::Watchdog watchdog(scene, *world);
+  const std::optional<repose::WatchdogFailure> failure = watchdog.Check(*world, 0);
+  REQUIRE(failure);
+  CHECK(failure->quantity == "overlap");
+  CHECK(Has(failure->text, "watchdog: overlap of body 0 and body 1 is 0.0024 m = 0.6 x the smaller radius, above 0.5 x"));
+  CHECK(Has(failure->text, " at step 0, t = 0 s"));
 }
 
 TEST_CASE("energy made by an overlap released without gravity stops the run on the energy", "[host][stability]") {
@@ -200,12 +229,16 @@ TEST_CASE("the paper's scene passes every setup check unchanged", "[host][stabil
   const repose::SceneFile file = repose::ParseSceneText(repose::DefaultSceneText(), "paper_repose.toml");
   const dem::SceneDesc scene = repose::BuildReposeScene(file);
   CHECK_NOTHROW(repose::CheckReposeMemory(file));
-  CHECK_NOTHROW(repose::CheckContactResolution(scene));
+  CHECK_NOTHROW(repose::CheckContacts(scene));
   const repose::SceneSpeeds speeds = repose::EstimateSpeeds(scene);
   CHECK(speeds.height == Approx(0.75).epsilon(0.01));  // the fill reaches the top of the tube
   CHECK(speeds.wall == Approx(0.11));
   // The longest grain (d = 7.6 mm) too.
   const repose::SceneFile clumps =
       repose::ParseSceneText(repose::DefaultSceneText(), "paper_repose.toml", {"repose.d=0.0076"});
-  CHECK_NOTHROW(repose::CheckContactResolution(repose::BuildReposeScene(clumps)));
+  CHECK_NOTHROW(repose::CheckContacts(repose::BuildReposeScene(clumps)));
+  // And the fidelity ladder's softest grain, whose contacts are the deepest the map runs.
+  const repose::SceneFile soft = repose::ParseSceneText(repose::DefaultSceneText(), "paper_repose.toml",
+                                                        {"repose.d=0.0076", "materials.grain.shear_modulus=1e6"});
+  CHECK_NOTHROW(repose::CheckContacts(repose::BuildReposeScene(soft)));
 }
