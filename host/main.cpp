@@ -18,6 +18,7 @@
 #include "scene/scene_file.h"
 #include "report/summary.h"
 #include "batch/launcher_choice.h"
+#include "calibrate/calibrate_cli.h"
 #include "fidelity/fidelity.h"
 #include "sweep/sweep.h"
 #include "common/version.h"
@@ -145,6 +146,10 @@ int main(int argc, char** argv) {
   fidelity->add_option("--out", fidelityOptions.outDir, "Output directory")->capture_default_str();
   repose::AddLauncherOptions(*fidelity, fidelityOptions.launcher);
 
+  repose::CalibrateCommandLine calibrateLine;
+  calibrateLine.options.jobs = sweepOptions.jobs;
+  CLI::App* calibrate = repose::AddCalibrateCommand(app, calibrateLine);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::Success& success) {  // --help, --version
@@ -182,6 +187,7 @@ int main(int argc, char** argv) {
       }
       return repose::RunFidelity(fidelityOptions);
     }
+    if (calibrate->parsed()) return repose::RunCalibrate(repose::CalibrateOptionsOf(calibrateLine));
     options.progress = !noProgress;
     return Run(scenePath, overrides, options);
   } catch (const repose::InputError& error) {

@@ -1,0 +1,53 @@
+#pragma once
+/// `repose calibrate`: the value of a scene parameter that gives a measured angle of repose. Runs
+/// the repose test at the values calibration_search.h asks for, each value at every seed (or the
+/// cheap fidelity's seeds), each run a `repose run` child on one thread through the batch engine,
+/// and writes DIR/calibration.json, calibrated.toml, curve.svg and report.md after every run.
+/// With a second parameter it traces the iso-angle curve: the first parameter calibrated at each
+/// value of a grid of the second. Resumable and parallel exactly like `repose sweep`.
+
+#include <cstdint>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "batch/launcher_choice.h"
+
+namespace repose {
+
+/// --param KEY --range LO,HI
+struct CalibrateParam {
+  std::string key;  ///< a numeric scene key in --set syntax: interactions.0.rolling_friction
+  double lo = 0.0, hi = 0.0;
+};
+
+struct CalibrateOptions {
+  std::string scenePath;               ///< scene file; empty: the paper's scene
+  std::vector<std::string> overrides;  ///< --set KEY=VALUE for every run
+  double targetDeg = 0.0;              ///< the measured angle (unit: deg)
+  std::vector<CalibrateParam> params;  ///< one (calibrated) or two (an iso-angle curve)
+  std::vector<std::uint64_t> seeds{1, 2, 3};
+  double toleranceDeg = 0.25;          ///< how close to the target the angle must come (unit: deg)
+  int gridPoints = 5;                  ///< of the coarse grid of the first parameter
+  int isoPoints = 4;                   ///< values of the second parameter on the iso-angle curve
+  /// The cheap setting of the early runs: "map" (the pick of fidelityMap, if that file exists),
+  /// "none", a fidelity.json path, or a ladder variant of `repose fidelity` ("G3e6", "dt0.4",
+  /// "G3e6+dt0.4", with " x1" for one seed).
+  std::string fidelity = "map";
+  std::string fidelityMap = "docs/results/fidelity/fidelity.json";
+  int jobs = 1;
+  std::string outDir = "calibration";
+  std::string program = "/proc/self/exe";
+  std::FILE* progress = stdout;
+  LauncherChoice launcher;
+};
+
+/// Parses "LO,HI" (two numbers, LO < HI). Throws InputError naming `option`.
+CalibrateParam ParseRange(const std::string& key, const std::string& text, const std::string& option);
+
+/// Runs the calibration and writes its files. Throws InputError for bad input (before any run) and
+/// when the parameter cannot give the target (after writing the files, which show the curve).
+/// Returns the exit code: 0, 3 when a run could not be made, 128 + signal when stopped.
+int RunCalibrate(const CalibrateOptions& options);
+
+}  // namespace repose
