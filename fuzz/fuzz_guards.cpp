@@ -18,6 +18,9 @@
 // Checked (issue 14's property): a run no guard stops keeps every state finite and within the
 // energy bound, both evaluated at *every* step (Watchdog::StateFinite, Watchdog::CheckEnergy),
 // not only where the watchdog looks. A violation names the step and the decoded scene.
+// The energy bound is not asserted when a wall moves: its allowance for the walls' work (lifting
+// every body at the wall speed and one throw) is no bound for a body squeezed by a closing wall,
+// which takes real work without limit (docs/stability.md); the overlap guard stops the crush.
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -161,14 +164,15 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   }
 
   repose::Watchdog watchdog(file.scene, *world);
+  const bool wallMoves = std::any_of(file.scene.walls.begin(), file.scene.walls.end(), [](const dem::WallDesc& w) { return w.moving; });
   std::optional<std::string> missed;  // the first bad state no guard has stopped yet
   for (std::int64_t done = 1; done <= cSteps; ++done) {
     if (!world->Step(1).Ok()) return 0;  // the kernel stopped it (left the domain, a capacity)
     if (!missed) {
       if (!repose::Watchdog::StateFinite(*world)) {
         missed = "a non-finite state at step " + std::to_string(done);
-      } else if (const std::optional<repose::WatchdogFailure> energy = watchdog.CheckEnergy(*world, done)) {
-        missed = energy->text;
+      } else if (!wallMoves) {
+        if (const std::optional<repose::WatchdogFailure> energy = watchdog.CheckEnergy(*world, done)) missed = energy->text;
       }
     }
     if (done == watchdog.NextCheck() || done == cSteps) {

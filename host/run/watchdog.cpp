@@ -16,9 +16,9 @@
 //   bound, while the runs the issue describes went 100 to 400 times too fast.
 // - Energy, +50% of the budget: kinetic + gravity potential never rises in this model except by
 //   the work of the moving walls, which is bounded by lifting every body at the wall speed and
-//   throwing it at twice that speed. A step that makes energy makes it exponentially, so a wide
-//   margin delays a catch by a few checks at most and never trips on elastic energy released
-//   from the contacts a scene starts with.
+//   throwing it at twice that speed, and by the spring energy of the contacts the scene starts
+//   with (World::ElasticEnergy), which the first steps release. A step that makes energy makes it
+//   exponentially, so a wide margin delays a catch by a few checks at most.
 
 #include "run/watchdog.h"
 
@@ -57,7 +57,10 @@ Watchdog::Watchdog(const dem::SceneDesc& scene, const dem::World& world)
   }
   const double kinetic = world.KineticEnergy();
   mStartEnergy = kinetic + PotentialEnergy(world);
-  mBudget = kinetic + mTotalMass * mGravity * mSpeeds.height;
+  // Contacts the scene starts with (allowed overlaps) hold spring energy that the first steps turn
+  // into motion: not made by the step, so the bound lets it out.
+  mStartElastic = world.ElasticEnergy();
+  mBudget = kinetic + mStartElastic + mTotalMass * mGravity * mSpeeds.height;
   // The potential is a sum of m g.x over the bodies: its rounding grows with their distance from
   // the origin, whatever the motion.
   mRounding = 1.0e-9 * mGravity * moment;
@@ -128,12 +131,13 @@ std::optional<WatchdogFailure> Watchdog::Check(const dem::World& world, std::int
 std::optional<WatchdogFailure> Watchdog::CheckEnergy(const dem::World& world, std::int64_t done) const {
   const double energy = world.KineticEnergy() + PotentialEnergy(world);
   const double walls = WallWorkBound(world.Time());
-  const double allowed = walls + cEnergyMargin * (mBudget + walls) + mRounding;
+  const double allowed = mStartElastic + walls + cEnergyMargin * (mBudget + walls) + mRounding;
   if (!(energy - mStartEnergy <= allowed)) {
     return WatchdogFailure{"energy", "watchdog: total energy (kinetic + gravity) rose by " + FormatG(energy - mStartEnergy, 4) +
                                          " J since the start, above the " + FormatG(allowed, 4) +
                                          " J the start state and the moving walls can put in (" + FormatG(walls, 4) +
-                                         " J of wall work and a margin of " + FormatG(cEnergyMargin, 3) +
+                                         " J of wall work, " + FormatG(mStartElastic, 4) +
+                                         " J in the contacts at the start and a margin of " + FormatG(cEnergyMargin, 3) +
                                          " x the budget)" + Where(world, done)};
   }
   return std::nullopt;

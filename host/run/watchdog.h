@@ -63,7 +63,8 @@ class Watchdog {
   double mGravity = 0.0;      ///< |g| (unit: m/s^2)
   double mTotalMass = 0.0;    ///< (unit: kg)
   double mStartEnergy = 0.0;  ///< kinetic + gravity potential at the start (unit: J)
-  double mBudget = 0.0;       ///< start kinetic energy + M |g| height (unit: J)
+  double mStartElastic = 0.0; ///< in the contacts' springs at the start (unit: J)
+  double mBudget = 0.0;       ///< start kinetic and elastic energy + M |g| height (unit: J)
   double mRounding = 0.0;     ///< rounding allowance of the potential sum (unit: J)
   std::int64_t mNextCheck = cWatchdogEvery;
   std::int64_t mChecks = 0;

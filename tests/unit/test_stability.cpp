@@ -203,16 +203,46 @@ TEST_CASE("a contact deeper than half the radius stops the run on its overlap, n
   CHECK(Has(failure->text, " at step 0, t = 0 s"));
 }
 
-TEST_CASE("energy made by an overlap released without gravity stops the run on the energy", "[host][stability]") {
+TEST_CASE("an overlap released without gravity is spring energy, not energy made: the run completes", "[host][stability]") {
   const Scene scene("energy");
-  // 2% of R overlap (allowed on purpose) and no gravity: the budget is zero, and the released
-  // spring energy throws the spheres apart below the speed ceiling (1 m/s).
+  // 2% of R overlap (allowed on purpose) and no gravity: the start state's kinetic and potential
+  // budget is zero, and the released spring energy (World::ElasticEnergy) is what moves them.
   const Outcome outcome = scene.Run("--set 'bodies[1].position=[0.0,0.0379,0.0]' --set 'bodies[0].position=[0.0,0.03,0.0]' "
                                     "--set 'simulation.gravity=[0,0,0]' --set simulation.allow_initial_overlap=true");
-  CHECK(outcome.exitCode == 3);
-  const nlohmann::json result = scene.Result();
-  CHECK(result["failure_quantity"] == "energy");
-  CHECK(Has(result["failure"].get<std::string>(), "watchdog: total energy (kinetic + gravity) rose by"));
+  INFO(outcome.err);
+  CHECK(outcome.exitCode == 0);
+  CHECK(scene.Result()["end"] == "completed");
+}
+
+TEST_CASE("energy made by a step far too long for the contact stops the run on the energy", "[host][stability]") {
+  // Built by hand, as the setup checks refuse such a step: two grains meeting head-on at 1 m/s,
+  // elastic, without gravity, at 1.5 Rayleigh steps (about 2 steps per contact: the rebound comes
+  // out faster than it went in).
+  dem::SceneDesc scene;
+  scene.materials.push_back({"grain", 3.0e7, 0.31, 1180.0});
+  dem::InteractionDesc pair;
+  pair.materialA = pair.materialB = 0;
+  pair.restitution = 1.0;
+  scene.interactions.push_back(pair);
+  scene.gravity = {0.0, 0.0, 0.0};
+  for (const double x : {-0.004, 0.004}) {
+    dem::BodyDesc b;
+    b.material = 0;
+    b.radius = 0.004;
+    b.position = {x, 0.0, 0.0};
+    b.velocity = {x > 0.0 ? -0.5 : 0.5, 0.0, 0.0};
+    scene.bodies.push_back(b);
+  }
+  scene.dt = 1.5 * dem::RayleighTimeStep(scene);
+  const repose::WorldPtr world = repose::CreateWorld(scene, dem::CapacityForScene(scene));
+  const double start = world->KineticEnergy();
+  repose::Watchdog watchdog(scene, *world);
+  REQUIRE(world->Step(40).Ok());
+  INFO("kinetic energy " << world->KineticEnergy() << " J, from " << start << " J");
+  const std::optional<repose::WatchdogFailure> failure = watchdog.Check(*world, 40);
+  REQUIRE(failure);
+  CHECK(failure->quantity == "energy");
+  CHECK(Has(failure->text, "watchdog: total energy (kinetic + gravity) rose by"));
 }
 
 TEST_CASE("a repose fill too large for the memory is a setup error naming the count and the bytes", "[host][stability]") {

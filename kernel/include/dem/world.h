@@ -108,6 +108,10 @@ class World {
   /// walls), for a watchdog called every many steps, not for the step itself.
   DeepestContact DeepestOverlap() const;
 
+  /// Energy held in the normal Hertz springs of the contacts at the current positions (unit: J):
+  /// what a start state with overlaps can release. Reads only, as DeepestOverlap.
+  double ElasticEnergy() const;
+
   PeakUsage Peak() const;
   std::size_t ArenaBytes() const;   ///< bytes of the block in use
   std::int64_t NeighbourRebuilds() const;

@@ -1,6 +1,7 @@
-// World::DeepestOverlap: a probe for the host's watchdog, outside the step. It reads the current
-// positions, the neighbour pairs and the wall candidate lists (which together hold every contact
-// there can be until the next rebuild), and never writes, so calling it changes no bits.
+// World::DeepestOverlap and World::ElasticEnergy: probes for the host's watchdog, outside the step.
+// They read the current positions, the neighbour pairs and the wall candidate lists (which together
+// hold every contact there can be until the next rebuild), and never write, so calling them changes
+// no bits.
 
 #include <cmath>
 
@@ -54,6 +55,33 @@ DeepestContact World::DeepestOverlap() const {
     }
   }
   return deepest;
+}
+
+double World::ElasticEnergy() const {
+  const WorldImpl& w = *mImpl;
+  const ParticleStore& s = w.store;
+  // Hertz's normal spring holds (8/15) E* sqrt(R*) delta^(5/2) (the integral of (4/3) E* sqrt(R*) delta^(3/2)).
+  const auto hertz = [](double eStar, double rStar, double overlap) {
+    return overlap > 0.0 ? 8.0 / 15.0 * eStar * std::sqrt(rStar) * std::pow(overlap, 2.5) : 0.0;
+  };
+  double energy = 0.0;
+  for (std::int64_t p = 0; p < w.pairs.count; ++p) {
+    const std::int32_t i = w.pairs.a[p], j = w.pairs.b[p];
+    const double dx = s.posX[j] - s.posX[i], dy = s.posY[j] - s.posY[i], dz = s.posZ[j] - s.posZ[i];
+    const double overlap = s.radius[i] + s.radius[j] - std::sqrt(dx * dx + dy * dy + dz * dz);
+    const double rStar = s.radius[i] * s.radius[j] / (s.radius[i] + s.radius[j]);
+    energy += hertz(w.materials.Pair(s.material[i], s.material[j]).eStar, rStar, overlap);
+  }
+  for (int k = 0; k < w.walls.count; ++k) {
+    const Wall& wall = w.walls.walls[k];
+    const std::int32_t* slots = w.wallCandidates.slots + static_cast<std::int64_t>(k) * w.wallCandidates.stride;
+    for (std::int64_t c = 0; c < w.wallCandidates.count[k]; ++c) {
+      const std::int32_t i = slots[c];
+      const double overlap = s.radius[i] - WallDistance(wall, s.posX[i], s.posY[i], s.posZ[i]);
+      energy += hertz(w.materials.Pair(s.material[i], wall.material).eStar, s.radius[i], overlap);
+    }
+  }
+  return energy;
 }
 
 }  // namespace dem
