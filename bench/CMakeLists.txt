@@ -7,6 +7,11 @@ foreach(source ${DEM_BENCH_SOURCES})
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   target_link_libraries(${name} PRIVATE benchmark::benchmark dem_kernel_internal)
 endforeach()
+# bench_step also times the host's watchdog against the step it guards (BM_Step_Watchdog).
+if(TARGET repose_host)
+  target_link_libraries(bench_step PRIVATE repose_host)
+  target_compile_definitions(bench_step PRIVATE DEM_BENCH_HOST=1)
+endif()
 
 # The stability map (docs/stability.md): impacts over G, e, speed and step, with the host's guards
 # run on each, so it links the host library rather than the kernel's internals.

@@ -7,6 +7,10 @@
 //   BM_Step_MovingTube  the tube lifting at 0.11 m/s from t = 0 (the paper's lift)
 //   BM_Step_Float       simulation.precision = "float" (the contact law in float lanes)
 //   BM_Step_TwoThreads  the plain bed on two worker threads (same bits as one)
+//   BM_Step_Watchdog    the plain bed with the host's watchdog checked every cWatchdogEvery
+//                       steps, as `repose run` does; `watchdog_%` is the checks' time over the
+//                       steps' time, both timed inside each iteration (one iteration: 200 steps
+//                       and a check), so the share holds on a busy machine too
 // Each reports steps/s and sphere-steps/s, rates over wall-clock time (so the second thread of
 // BM_Step_TwoThreads counts; on a busy machine every figure is a loaded one). One iteration is
 // one step.
@@ -39,6 +43,9 @@
 
 #include "dem/world.h"
 #include "support/scenes.h"
+#if defined(DEM_BENCH_HOST)
+#include "run/watchdog.h"
+#endif
 
 namespace {
 
@@ -218,6 +225,42 @@ void BM_StepVariant(benchmark::State& state, EVariant variant) {
   state.counters["pairs_peak/sphere"] = static_cast<double>(world->Peak().pairs) / spheres;
 }
 
+#if defined(DEM_BENCH_HOST)
+void BM_StepWatchdog(benchmark::State& state) {
+  const SceneDesc scene = SettledBed(static_cast<int>(state.range(0)));
+  dem::test::OwnedWorld world(scene);
+  if (const StepStatus s = world->Step(cWarmupSteps); !s.Ok()) {
+    state.SkipWithError(Describe(s).c_str());
+    return;
+  }
+  repose::Watchdog watchdog(scene, *world);
+  using Clock = std::chrono::steady_clock;
+  double stepSeconds = 0.0, checkSeconds = 0.0;
+  std::int64_t done = 0;
+  for (auto _ : state) {
+    const Clock::time_point t0 = Clock::now();
+    const StepStatus s = world->Step(repose::cWatchdogEvery);
+    const Clock::time_point t1 = Clock::now();
+    done += repose::cWatchdogEvery;
+    benchmark::DoNotOptimize(watchdog.Check(*world, done));
+    const Clock::time_point t2 = Clock::now();
+    if (!s.Ok()) {
+      state.SkipWithError(Describe(s).c_str());
+      break;
+    }
+    stepSeconds += std::chrono::duration<double>(t1 - t0).count();
+    checkSeconds += std::chrono::duration<double>(t2 - t1).count();
+  }
+  const double steps = static_cast<double>(state.iterations()) * static_cast<double>(repose::cWatchdogEvery);
+  const double spheres = static_cast<double>(world->SphereCount());
+  state.counters["spheres"] = spheres;
+  state.counters["steps/s"] = benchmark::Counter(steps, benchmark::Counter::kIsRate);
+  state.counters["sphere-steps/s"] = benchmark::Counter(steps * spheres, benchmark::Counter::kIsRate);
+  state.counters["watchdog_%"] = stepSeconds > 0.0 ? 100.0 * checkSeconds / stepSeconds : 0.0;
+  state.counters["check_ms"] = 1e3 * checkSeconds / static_cast<double>(state.iterations());
+}
+#endif
+
 void Register(const char* name, EVariant variant, const std::vector<int>& sizes) {
   for (int n : sizes) {
     benchmark::internal::Benchmark* b =
@@ -251,6 +294,9 @@ int main(int argc, char** argv) {
   Register("BM_Step_MovingTube", EVariant::MovingTube, sizes);
   Register("BM_Step_Float", EVariant::Float, sizes);
   Register("BM_Step_TwoThreads", EVariant::TwoThreads, plainSizes);
+#if defined(DEM_BENCH_HOST)
+  for (const int n : sizes) benchmark::RegisterBenchmark("BM_Step_Watchdog", BM_StepWatchdog)->Arg(n)->Unit(benchmark::kMillisecond)->UseRealTime();
+#endif
 
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;

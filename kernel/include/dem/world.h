@@ -112,6 +112,17 @@ class World {
   /// what a start state with overlaps can release. Reads only, as DeepestOverlap.
   double ElasticEnergy() const;
 
+  /// Checkpoints: the whole dynamic state (every store, list and contact history, the time and the
+  /// counters) as an image in a caller-given buffer, which RestoreState puts back into a world made
+  /// from the same scene and capacity on any thread count: stepping on then gives the same bits as
+  /// never having stopped. Neither allocates.
+  std::size_t StateBytes() const;
+  /// Writes the image into out[0, StateBytes()). Throws SceneError when `bytes` is too small.
+  void SaveState(void* out, std::size_t bytes) const;
+  /// Replaces the state by an image of SaveState. Throws SceneError naming the mismatch when the
+  /// image is not one of this scene's layout (the state is then unchanged).
+  void RestoreState(const void* image, std::size_t bytes);
+
   PeakUsage Peak() const;
   std::size_t ArenaBytes() const;   ///< bytes of the block in use
   std::int64_t NeighbourRebuilds() const;

@@ -37,6 +37,7 @@
 namespace dem {
 
 void WorldImpl::Layout(Arena& arena, const SceneDesc& scene, const Capacity& cap) {
+  stateBegin = arena.Used();
   features.rolling = false;
   for (const InteractionDesc& it : scene.interactions) features.rolling |= it.rollingFriction > 0.0;
   features.recordContacts = scene.recordContacts;
@@ -59,6 +60,9 @@ void WorldImpl::Layout(Arena& arena, const SceneDesc& scene, const Capacity& cap
   LayoutMaterialTable(arena, scene, materials);
   LayoutCellList(arena, cap.maxSpheres, cap.maxCells, cells);
   LayoutPairList(arena, cap.maxPairs, features.recordContacts, pairs);
+  // Everything above is the state a checkpoint holds (world_state.cpp); what follows is scratch
+  // of a step, and the crossing rows exist only on more than one thread.
+  stateEnd = arena.Used();
   if (scene.threads > 1 && !features.floatPairs) LayoutPairRows(arena, cap.maxPairs, features.rolling, crossingRows);
   permuteScratch = arena.Allocate<std::uint64_t>(store.capacity * cWorkBlocks);
 }

@@ -55,6 +55,9 @@ class WorldImpl {
   int resortEvery = 1;
   std::int64_t rebuilds = 0;
   std::size_t arenaBytes = 0;
+  /// The block's bytes [stateBegin, stateEnd) hold every array of the state (SaveState), the same
+  /// layout for any thread count.
+  std::size_t stateBegin = 0, stateEnd = 0;
   PeakUsage peak;
 
   /// Carves every array for this scene and capacity (a measuring arena only counts).
