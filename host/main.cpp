@@ -45,8 +45,9 @@ int Run(const std::string& scenePath, const std::vector<std::string>& overrides,
   switch (report.end) {
     case repose::ERunEnd::Completed: return cExitOk;
     case repose::ERunEnd::Interrupted:
-      std::fprintf(stderr, "repose: interrupted at t = %g s; wrote what it had\n", report.simulated);
-      return repose::cInterruptedExitCode;
+      std::fprintf(stderr, "repose: interrupted at t = %g s; wrote what it had and a checkpoint: repose run --resume %s\n",
+                   report.simulated, options.outDir.c_str());
+      return 128 + (report.stopSignal != 0 ? report.stopSignal : 2);
     case repose::ERunEnd::Failed:
       std::fprintf(stderr, "repose: run failed: %s\n", report.failure.c_str());
       return cExitRunFailed;
@@ -75,6 +76,11 @@ int main(int argc, char** argv) {
       ->allow_extra_args(false);
   run->add_option("--out", options.outDir, "Output directory")->capture_default_str();
   run->add_flag("--no-progress", noProgress, "Never show the progress line (it shows only on a terminal anyway)");
+  std::string resumeDir;
+  run->add_option("--resume", resumeDir,
+                  "Continue the run stopped in DIR from DIR/checkpoint.bin, bit for bit: its scene is DIR/scene.toml "
+                  "(no SCENE or --out with it; --set simulation.threads=N may change the thread count)")
+      ->type_name("DIR");
 
   CLI::App* scene = app.add_subcommand("scene", "Print the default (paper) scene as TOML");
   CLI::App* sweep = app.add_subcommand(
@@ -189,6 +195,19 @@ int main(int argc, char** argv) {
     }
     if (calibrate->parsed()) return repose::RunCalibrate(repose::CalibrateOptionsOf(calibrateLine));
     options.progress = !noProgress;
+    if (!resumeDir.empty()) {
+      const bool threadsOnly = std::all_of(overrides.begin(), overrides.end(), [](const std::string& s) {
+        return s.rfind("simulation.threads=", 0) == 0;
+      });
+      if (!scenePath.empty() || !threadsOnly || run->count("--out") > 0) {
+        return Error("--resume " + resumeDir + ": the scene is the one in DIR/scene.toml; give no SCENE or --out with it, "
+                     "and --set only simulation.threads (the one key that changes no bit)",
+                     cExitBadInput);
+      }
+      options.outDir = resumeDir;
+      options.resume = true;
+      return Run(resumeDir + "/scene.toml", overrides, options);
+    }
     return Run(scenePath, overrides, options);
   } catch (const repose::InputError& error) {
     return Error(error.what(), cExitBadInput);

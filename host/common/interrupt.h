@@ -1,10 +1,10 @@
 #pragma once
-/// Ctrl-C during a run: the first SIGINT asks the run loop to stop at the next chunk and write what
-/// it has; a second one kills the program as usual.
+/// Ctrl-C (or SIGTERM) during a run: the first one asks the run loop to stop at the next chunk and
+/// write what it has, a checkpoint included; a second one kills the program as usual.
 
 namespace repose {
 
-/// Installs the SIGINT handler for its lifetime and restores the previous one after.
+/// Installs the SIGINT and SIGTERM handler for its lifetime and restores the previous ones after.
 class InterruptGuard {
  public:
   InterruptGuard();
@@ -12,8 +12,10 @@ class InterruptGuard {
   InterruptGuard(const InterruptGuard&) = delete;
   InterruptGuard& operator=(const InterruptGuard&) = delete;
 
-  /// Whether SIGINT arrived since the guard was made.
+  /// Whether SIGINT or SIGTERM arrived since the guard was made.
   bool Requested() const;
+  /// The signal that arrived (SIGINT or SIGTERM), or 0.
+  int Signal() const;
 };
 
 /// The exit code of a run stopped by SIGINT (128 + SIGINT, as shells report it).

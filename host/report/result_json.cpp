@@ -111,6 +111,14 @@ std::string ResultJsonText(const RunReport& report, const SceneFile& file) {
   result["failure_quantity"] = report.end == ERunEnd::Failed ? json(report.failureQuantity) : json(nullptr);
   result["watchdog_checks"] = report.watchdogChecks;
   result["watchdog_s"] = report.watchdogSeconds;
+  char hash[17];
+  std::snprintf(hash, sizeof hash, "%016llx", static_cast<unsigned long long>(report.stateHash));
+  result["state_hash"] = hash;
+  result["resumed_at_step"] = report.resumedAtStep ? nlohmann::json(*report.resumedAtStep) : nlohmann::json(nullptr);
+  result["checkpoints_written"] = report.checkpointsWritten;
+  result["checkpoint_s"] = report.checkpointSeconds;
+  result["checkpoint_bytes"] = report.checkpointBytes;
+  result["stop_signal"] = report.stopSignal == 0 ? nlohmann::json(nullptr) : nlohmann::json(report.stopSignal);
   result["build"] = dem::BuildConfigString();
   result["version"] = std::string(ReposeVersion());
   result["seed"] = file.run.seed;

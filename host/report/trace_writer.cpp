@@ -25,7 +25,28 @@ TraceWriter::TraceWriter(const std::filesystem::path& path)
   std::fputs("t,body,x,y,z,vx,vy,vz,wx,wy,wz,qw,qx,qy,qz\n", mFile);
 }
 
+TraceWriter::TraceWriter(const std::filesystem::path& path, std::uint64_t bytes)
+    : mFile(nullptr), mPath(path.string()), mLastFlush(std::chrono::steady_clock::now()) {
+  std::error_code error;
+  const std::uintmax_t size = std::filesystem::file_size(path, error);
+  if (error || size < bytes) {
+    throw InputError(mPath + ": the trace to resume holds " + (error ? std::string("nothing") : std::to_string(size) + " bytes") +
+                     ", less than the " + std::to_string(bytes) + " of the checkpoint");
+  }
+  std::filesystem::resize_file(path, bytes, error);
+  if (!error) mFile = std::fopen(path.c_str(), "a");
+  if (mFile == nullptr) throw InputError(mPath + ": cannot resume the trace (" + std::strerror(errno) + ")");
+}
+
 TraceWriter::~TraceWriter() { std::fclose(mFile); }
+
+std::uint64_t TraceWriter::FlushedBytes() {
+  if (std::fflush(mFile) != 0) throw InputError(mPath + ": cannot write the trace (" + std::strerror(errno) + ")");
+  mLastFlush = std::chrono::steady_clock::now();
+  const long at = std::ftell(mFile);
+  if (at < 0) throw InputError(mPath + ": cannot tell the trace's length");
+  return static_cast<std::uint64_t>(at);
+}
 
 void TraceWriter::Write(const dem::World& world) {
   const double t = world.Time();

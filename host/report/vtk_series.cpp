@@ -196,10 +196,22 @@ VtkSeries::VtkSeries(fs::path dir, const dem::SceneDesc& scene) : mDir(std::move
   for (const dem::BodyDesc& b : scene.bodies) mBodyMaterial.push_back(b.material);
 }
 
+namespace {
+
+std::string Numbered(const char* stem, int index) {
+  char name[40];
+  std::snprintf(name, sizeof name, "%s_%04d.vtp", stem, index);
+  return name;
+}
+
+}  // namespace
+
+void VtkSeries::Adopt(int index, double time) {
+  mEntries.push_back({time, Numbered("particles", index), Numbered("walls", index)});
+}
+
 std::vector<std::string> VtkSeries::Write(int index, const dem::World& world) {
-  char particles[40], walls[40];
-  std::snprintf(particles, sizeof particles, "particles_%04d.vtp", index);
-  std::snprintf(walls, sizeof walls, "walls_%04d.vtp", index);
+  const std::string particles = Numbered("particles", index), walls = Numbered("walls", index);
   WriteFileAtomically(mDir / particles, ParticlesVtpText(world, mBodyMaterial));
   WriteFileAtomically(mDir / walls, WallsVtpText(world, mWalls));
   mEntries.push_back({world.Time(), particles, walls});

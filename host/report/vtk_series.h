@@ -27,6 +27,9 @@ class VtkSeries {
   /// names of the files written. Throws InputError when one cannot be written.
   std::vector<std::string> Write(int index, const dem::World& world);
 
+  /// Lists snapshot `index`, written at `time` by the run this one resumes, in run.pvd again.
+  void Adopt(int index, double time);
+
  private:
   std::filesystem::path mDir;
   std::vector<int> mBodyMaterial;

@@ -40,4 +40,16 @@ bool RestStop::Check(const dem::World& world, std::int64_t done) {
   return done - *mQuietSince >= mWindowSteps;
 }
 
+void RestStop::Save(RunLoopState& out) const {
+  out.restNextCheck = mNextCheck;
+  out.restQuietSince = mQuietSince ? *mQuietSince : -1;
+  out.restLastRms = mLastRms;
+}
+
+void RestStop::Restore(const RunLoopState& in) {
+  mNextCheck = in.restNextCheck;
+  mQuietSince = in.restQuietSince >= 0 ? std::optional<std::int64_t>(in.restQuietSince) : std::nullopt;
+  mLastRms = in.restLastRms;
+}
+
 }  // namespace repose

@@ -7,6 +7,7 @@
 #include <optional>
 
 #include "dem/world.h"
+#include "run/checkpoint.h"
 #include "scene/scene_file.h"
 
 namespace repose {
@@ -25,6 +26,10 @@ class RestStop {
 
   /// sqrt(2 E_kin / M) at the last check (unit: m/s).
   double LastRmsSpeed() const { return mLastRms; }
+
+  /// Its state, for a checkpoint (RunLoopState), and back.
+  void Save(RunLoopState& out) const;
+  void Restore(const RunLoopState& in);
 
  private:
   bool TubeClear(const dem::World& world) const;

@@ -48,6 +48,14 @@ struct RunReport {
   std::string failure;              ///< dem::Describe(status) or the watchdog's line when end == Failed
   /// What failed: "step" (a StepStatus), or the watchdog's "overlap", "speed", "non_finite", "energy".
   std::string failureQuantity;
+  int stopSignal = 0;               ///< SIGINT or SIGTERM when end == Interrupted
+  /// FNV-1a over every body's position, velocity and angular velocity at the end, by stable id (the
+  /// tests' golden state hash): equal for runs that end in the same bits, on any thread count.
+  std::uint64_t stateHash = 0;
+  std::optional<std::int64_t> resumedAtStep;  ///< the checkpoint's step, for a resumed run
+  std::int64_t checkpointsWritten = 0;
+  double checkpointSeconds = 0.0;   ///< wall time writing them (unit: s)
+  std::size_t checkpointBytes = 0;  ///< the size of one (unit: bytes)
   std::int64_t watchdogChecks = 0;  ///< checks the watchdog made (run/watchdog.h)
   double watchdogSeconds = 0.0;     ///< wall-clock time of those checks, outside wallSeconds (unit: s)
   std::int64_t grains = 0;          ///< rigid bodies

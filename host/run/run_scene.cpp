@@ -22,6 +22,7 @@
 #include "common/progress_line.h"
 #include "common/text_format.h"
 #include "repose/repose_protocol.h"
+#include "run/checkpoint.h"
 #include "run/owned_world.h"
 #include "run/rest_stop.h"
 #include "run/setup_checks.h"
@@ -49,12 +50,12 @@ double ProcessCpuSeconds() {
   return static_cast<double>(now.tv_sec) + 1.0e-9 * static_cast<double>(now.tv_nsec);
 }
 
-/// When trace rows are due: the first step at or after each multiple of the interval, so that their
-/// spacing averages to the interval even when dt does not divide it (and an interval below dt
-/// traces every step).
-class TraceSchedule {
+/// When trace rows (or checkpoints) are due: the first step at or after each multiple of the
+/// interval, so that their spacing averages to the interval even when dt does not divide it (and
+/// an interval below dt gives every step).
+class IntervalSchedule {
  public:
-  TraceSchedule(double interval, double dt) : mInterval(interval), mDt(dt) { Advance(0); }
+  IntervalSchedule(double interval, double dt) : mInterval(interval), mDt(dt) { Advance(0); }
   /// Steps from the start of the run to the next row.
   std::int64_t Next() const { return mNext; }
   /// Moves the schedule past `done` steps.
@@ -79,7 +80,19 @@ std::filesystem::path PrepareOutDir(const std::string& outDir) {
   return outDir;
 }
 
+std::uint64_t StateHash(const dem::World& world) {
+  std::uint64_t hash = 0xcbf29ce484222325ull;
+  for (std::int64_t id = 0; id < world.BodyCount(); ++id) {
+    const dem::BodyState b = world.Body(id);
+    const double values[] = {b.position.x, b.position.y, b.position.z, b.velocity.x, b.velocity.y, b.velocity.z,
+                             b.angularVelocity.x, b.angularVelocity.y, b.angularVelocity.z};
+    hash = Fnv1a64(values, sizeof values, hash);
+  }
+  return hash;
+}
+
 void FillEndState(const dem::World& world, RunReport& ioReport) {
+  ioReport.stateHash = StateHash(world);
   ioReport.steps = world.StepCount();
   ioReport.simulated = world.Time();
   ioReport.peak = world.Peak();
@@ -99,9 +112,10 @@ RunReport RunScene(const SceneFile& file, const RunOptions& options) {
   const std::filesystem::path dir = PrepareOutDir(options.outDir);
   // Files of an earlier run in the same directory would pass for this run's if it dies before
   // writing its own (or does not trace at all), so they go first.
+  // A resumed run keeps its trace (cut back to the checkpoint below) and its snapshots.
   std::error_code ignored;
   std::filesystem::remove(dir / "result.json", ignored);
-  std::filesystem::remove(dir / "trace.csv", ignored);
+  if (!options.resume) std::filesystem::remove(dir / "trace.csv", ignored);
   WriteFileAtomically(dir / "scene.toml", file.effectiveToml);
 
   RunReport report;
@@ -136,19 +150,31 @@ RunReport RunScene(const SceneFile& file, const RunOptions& options) {
   report.dt = world->Dt();
   report.plannedSteps = StepsForDuration(file.run.duration, report.dt);
 
-  std::optional<TraceWriter> trace;
-  std::optional<TraceSchedule> schedule;
+  // The checkpoint's buffer, sized once for this world; a resumed run continues from its file here,
+  // after the watchdog below has taken its budget from the start state the world was made in.
+  Checkpoint checkpoint(*world, file.checkpointToml);
   const std::int64_t firstStep = world->StepCount();
-  std::int64_t lastTraced = -1;  // step of the last trace rows
+  Watchdog watchdog(scene, *world);
+  std::optional<RunLoopState> resumed;
+  if (options.resume) resumed = checkpoint.Read(dir / "checkpoint.bin", *world);
+
+  std::optional<TraceWriter> trace;
+  std::optional<IntervalSchedule> schedule;
+  std::int64_t lastTraced = resumed ? resumed->lastTraced : -1;  // step of the last trace rows
   const auto writeTrace = [&] {
     trace->Write(*world);
     lastTraced = world->StepCount();
   };
   if (file.output.traceInterval) {
-    trace.emplace(dir / "trace.csv");
     report.files.push_back("trace.csv");
     schedule.emplace(*file.output.traceInterval, report.dt);
-    writeTrace();  // t = 0
+    if (resumed) {
+      trace.emplace(dir / "trace.csv", resumed->traceBytes);
+      schedule->Advance(world->StepCount() - firstStep);
+    } else {
+      trace.emplace(dir / "trace.csv");
+      writeTrace();  // t = 0
+    }
   }
 
   // VTK snapshots at the first step at or after each requested time.
@@ -168,6 +194,11 @@ RunReport RunScene(const SceneFile& file, const RunOptions& options) {
     report.files.push_back("run.pvd");
   }
   std::size_t vtkNext = 0;
+  if (resumed) {
+    // The snapshots up to the checkpoint were written by the run this one continues.
+    for (; vtkNext < vtkSteps.size() && vtkSteps[vtkNext] <= world->StepCount() - firstStep; ++vtkNext)
+      vtk->Adopt(static_cast<int>(vtkNext), static_cast<double>(firstStep + vtkSteps[vtkNext]) * report.dt);
+  }
   const auto writeDueSnapshots = [&] {
     for (; vtkNext < vtkSteps.size() && world->StepCount() - firstStep >= vtkSteps[vtkNext]; ++vtkNext) {
       for (std::string& name : vtk->Write(static_cast<int>(vtkNext), *world)) report.files.push_back(std::move(name));
@@ -178,8 +209,12 @@ RunReport RunScene(const SceneFile& file, const RunOptions& options) {
   // The repose test's tube is wall 1 (BuildReposeScene puts the floor and the tube first).
   std::optional<RestStop> rest;
   if (file.run.restSpeed) rest.emplace(file.run, report.dt, file.repose ? std::optional<int>(1) : std::nullopt, *world);
-
-  Watchdog watchdog(scene, *world);
+  if (resumed) {
+    if (rest) rest->Restore(*resumed);
+    watchdog.Resume(world->StepCount() - firstStep, resumed->watchdogChecks);
+    report.watchdogSeconds = resumed->watchdogSeconds;
+    report.resumedAtStep = world->StepCount();
+  }
   const auto fail = [&](std::string quantity, std::string text) {
     report.end = ERunEnd::Failed;
     report.failureQuantity = std::move(quantity);
@@ -198,13 +233,38 @@ RunReport RunScene(const SceneFile& file, const RunOptions& options) {
   };
 
   InterruptGuard interrupt;
-  const double cpuStart = ProcessCpuSeconds();
+  const double cpuStart = ProcessCpuSeconds() - (resumed ? resumed->cpuSeconds : 0.0);
   ProgressLine progress(options.progress);
   std::int64_t chunk = 1;  // grows to about cChunkSeconds of work once the step rate is known
-  double stepSeconds = 0.0;
+  double stepSeconds = resumed ? resumed->stepSeconds : 0.0;
+
+  // Checkpoints at their simulated and wall intervals, and when the run is stopped.
+  std::optional<IntervalSchedule> checkpoints;
+  if (file.output.checkpointInterval) {
+    checkpoints.emplace(*file.output.checkpointInterval, report.dt);
+    checkpoints->Advance(world->StepCount() - firstStep);
+  }
+  Clock::time_point lastCheckpoint = Clock::now();
+  const auto writeCheckpoint = [&] {
+    RunLoopState loop;
+    if (rest) rest->Save(loop);
+    loop.watchdogChecks = watchdog.Checks();
+    loop.stepSeconds = stepSeconds;
+    loop.cpuSeconds = ProcessCpuSeconds() - cpuStart;
+    loop.watchdogSeconds = report.watchdogSeconds;
+    loop.traceBytes = trace ? trace->FlushedBytes() : 0;
+    loop.lastTraced = lastTraced;
+    checkpoint.Write(dir, *world, loop);
+    ++report.checkpointsWritten;
+    report.checkpointSeconds += checkpoint.LastWriteSeconds();
+    lastCheckpoint = Clock::now();
+  };
+
   while (world->StepCount() - firstStep < report.plannedSteps) {
     if (interrupt.Requested()) {
       report.end = ERunEnd::Interrupted;
+      report.stopSignal = interrupt.Signal();
+      writeCheckpoint();
       break;
     }
     const std::int64_t done = world->StepCount() - firstStep;
@@ -212,6 +272,7 @@ RunReport RunScene(const SceneFile& file, const RunOptions& options) {
     if (schedule) count = std::min(count, schedule->Next() - done);
     if (vtkNext < vtkSteps.size()) count = std::max<std::int64_t>(1, std::min(count, vtkSteps[vtkNext] - done));
     if (rest) count = std::min(count, rest->NextCheck() - done);
+    if (checkpoints) count = std::min(count, checkpoints->Next() - done);
     count = std::min(count, watchdog.NextCheck() - done);
 
     const Clock::time_point chunkStart = Clock::now();
@@ -237,6 +298,14 @@ RunReport RunScene(const SceneFile& file, const RunOptions& options) {
       report.stoppedAtRest = true;
       break;
     }
+    // After every output of this step, so that a resumed run starts exactly past them.
+    const bool checkpointDue = checkpoints && world->StepCount() - firstStep == checkpoints->Next();
+    if (checkpointDue) checkpoints->Advance(checkpoints->Next());
+    if (world->StepCount() - firstStep < report.plannedSteps &&
+        (checkpointDue || (file.output.checkpointWallInterval &&
+                           SecondsSince(lastCheckpoint) >= *file.output.checkpointWallInterval))) {
+      writeCheckpoint();
+    }
 
     // Next chunk: aim at cChunkSeconds, but at most double, so one slow chunk cannot start a runaway.
     const double perStep = chunkSeconds / static_cast<double>(count);
@@ -254,6 +323,10 @@ RunReport RunScene(const SceneFile& file, const RunOptions& options) {
   if (trace && lastTraced != world->StepCount() && Watchdog::StateFinite(*world)) writeTrace();
   trace.reset();  // closes and flushes trace.csv before result.json says the run is done
 
+  // Only a stopped run can be continued; a finished or failed one leaves no checkpoint behind.
+  if (report.end != ERunEnd::Interrupted) std::filesystem::remove(dir / "checkpoint.bin", ignored);
+  else report.files.push_back("checkpoint.bin");
+  report.checkpointBytes = checkpoint.Bytes();
   report.wallSeconds = stepSeconds;
   report.cpuSeconds = ProcessCpuSeconds() - cpuStart;
   if (rest) report.restRmsSpeed = rest->LastRmsSpeed();

@@ -13,6 +13,7 @@ namespace repose {
 struct RunOptions {
   std::string outDir = "out";  ///< created if missing; gets result.json, scene.toml, trace.csv
   bool progress = true;        ///< show the progress line (only ever when stderr is a terminal)
+  bool resume = false;         ///< continue from outDir/checkpoint.bin (the scene must be the one it holds)
 };
 
 /// Runs the scene and writes its files. Throws InputError for a scene the kernel rejects or an

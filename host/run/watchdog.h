@@ -49,6 +49,13 @@ class Watchdog {
   /// Whether every body's position, velocity and angular velocity is finite (before writing a state).
   static bool StateFinite(const dem::World& world);
 
+  /// Continues a run resumed `done` steps in, after `checks` checks (the budget stays the one of
+  /// the run's start, which the watchdog was made from).
+  void Resume(std::int64_t done, std::int64_t checks) {
+    mNextCheck = (done / cWatchdogEvery + 1) * cWatchdogEvery;
+    mChecks = checks;
+  }
+
   double SpeedCeiling() const { return mSpeedCeiling; }  ///< (unit: m/s)
   std::int64_t Checks() const { return mChecks; }
 

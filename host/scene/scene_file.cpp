@@ -100,6 +100,12 @@ void ReadOutput(const toml::table& table, OutputSettings& outOutput) {
   if (outOutput.traceInterval) CheckPositive(reader.KeyPath("trace_interval"), *outOutput.traceInterval);
   outOutput.vtkInterval = reader.Number("vtk_interval");
   if (outOutput.vtkInterval) CheckPositive(reader.KeyPath("vtk_interval"), *outOutput.vtkInterval);
+  outOutput.checkpointInterval = reader.Number("checkpoint_interval");
+  if (outOutput.checkpointInterval) CheckPositive(reader.KeyPath("checkpoint_interval"), *outOutput.checkpointInterval);
+  outOutput.checkpointWallInterval = reader.Number("checkpoint_wall_interval");
+  if (outOutput.checkpointWallInterval) {
+    CheckPositive(reader.KeyPath("checkpoint_wall_interval"), *outOutput.checkpointWallInterval);
+  }
   if (const toml::node* times = reader.Node("vtk_times")) {
     const toml::array* array = times->as_array();
     const std::string path = reader.KeyPath("vtk_times");
@@ -173,6 +179,11 @@ SceneFile ParseSceneText(std::string_view text, std::string_view sourceName, con
   std::ostringstream effective;
   effective << toml::toml_formatter(root) << "\n";
   file.effectiveToml = effective.str();
+  // The scene a checkpoint belongs to: the same but for the thread count, which changes no bit.
+  if (toml::table* sim = root["simulation"].as_table()) sim->erase("threads");
+  std::ostringstream bits;
+  bits << toml::toml_formatter(root) << "\n";
+  file.checkpointToml = bits.str();
   return file;
 }
 

@@ -52,6 +52,10 @@ struct OutputSettings {
   std::optional<double> traceInterval;  ///< write trace.csv at this interval (unit: s)
   std::vector<double> vtkTimes;         ///< write a ParaView snapshot at these times, ascending (unit: s)
   std::optional<double> vtkInterval;    ///< and one every this often from t = 0 (unit: s)
+  /// DIR/checkpoint.bin every this much simulated time (unit: s), and/or wall time (unit: s); a run
+  /// stopped by SIGINT or SIGTERM writes one in any case.
+  std::optional<double> checkpointInterval;
+  std::optional<double> checkpointWallInterval;
 };
 
 /// Everything a scene file says. A scene with `repose` set runs the repose protocol (which makes its
@@ -63,6 +67,7 @@ struct SceneFile {
   std::optional<ReposeSettings> repose;
   OutputSettings output;
   std::string effectiveToml;  ///< the scene as parsed, with overrides applied (for DIR/scene.toml)
+  std::string checkpointToml; ///< effectiveToml without simulation.threads: what a checkpoint's scene hash covers
 };
 
 /// Parses scene text. `sourceName` prefixes syntax errors ("scene.toml:12:5: TOML syntax error: ...").

@@ -1,0 +1,65 @@
+#pragma once
+/// DIR/checkpoint.bin: everything a run needs to continue where it stopped, bit for bit. A header
+/// (format version, the build, a hash of the effective scene, the step), the run loop's own state
+/// (RunLoopState) and the world's state image (World::SaveState), with a checksum over all of it.
+/// Written atomically (a temporary file, flushed, renamed); read back only into a world made from
+/// the same scene, and refused with one line naming the problem otherwise.
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace dem {
+class World;
+}
+
+namespace repose {
+
+/// The checkpoint format this build writes and reads.
+inline constexpr std::uint32_t cCheckpointVersion = 1;
+
+/// The run loop's state besides the world's (run_scene.cpp).
+struct RunLoopState {
+  std::int64_t restNextCheck = 0;   ///< RestStop
+  std::int64_t restQuietSince = -1; ///< RestStop: -1 when no quiet run is under way
+  double restLastRms = 0.0;         ///< RestStop (unit: m/s)
+  std::int64_t watchdogChecks = 0;
+  double stepSeconds = 0.0;         ///< stepping wall time so far (unit: s)
+  double cpuSeconds = 0.0;          ///< CPU time so far (unit: s)
+  double watchdogSeconds = 0.0;     ///< (unit: s)
+  std::uint64_t traceBytes = 0;     ///< trace.csv's length at the checkpoint (0: no trace)
+  std::int64_t lastTraced = -1;     ///< step of the last trace rows
+};
+
+/// FNV-1a, 64 bits: the scene hash and the checksum.
+std::uint64_t Fnv1a64(const void* data, std::size_t bytes, std::uint64_t hash = 0xcbf29ce484222325ull);
+
+/// Whether a checkpoint of build `written` gives this build's bits: the same build, or two
+/// deterministic builds (every ISA of them gives the same bits; tests/determinism).
+bool SameBits(const std::string& written, const std::string& reading);
+
+/// The checkpoint file of a run: its buffer is sized once, for its world, so that writing one
+/// allocates nothing while stepping.
+class Checkpoint {
+ public:
+  Checkpoint(const dem::World& world, const std::string& sceneToml);
+
+  /// Writes DIR/checkpoint.bin atomically. Throws InputError when it cannot.
+  void Write(const std::filesystem::path& dir, const dem::World& world, const RunLoopState& loop);
+
+  /// Reads `file` into `world` (made from the same scene) and returns the loop's state. Throws
+  /// InputError with one line when the file is missing, truncated or corrupt (checksum), of another
+  /// format version, scene (hash) or build, or of another layout.
+  RunLoopState Read(const std::filesystem::path& file, dem::World& world);
+
+  std::size_t Bytes() const { return mBuffer.size(); }
+  double LastWriteSeconds() const { return mLastWriteSeconds; }
+
+ private:
+  std::uint64_t mSceneHash = 0;
+  std::vector<std::byte> mBuffer;  ///< header + loop state + state image
+  double mLastWriteSeconds = 0.0;
+};
+
+}  // namespace repose

@@ -1,0 +1,175 @@
+// Checkpoint and restart through the binary, as a user meets them: a small repose run stopped by
+// SIGINT or SIGTERM (after a checkpoint at its interval) and resumed, perhaps several times and on
+// another thread count, ends in the same state hash, angles and trace as the run that never
+// stopped; bad checkpoints are refused with one line each.
+
+#include <catch2/catch.hpp>
+
+#include <chrono>
+#include <csignal>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <fcntl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <nlohmann/json.hpp>
+
+#include "support/run_repose.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+using namespace repose::test;
+
+/// The small rig of the calibration tests: about 1,100 steps of stepping a second on one core.
+std::vector<std::string> SmallRig(bool clumps, int threads) {
+  return {"--set", std::string("repose.d=") + (clumps ? "0.0038" : "0"), "--set", "repose.scale=0.25",
+          "--set", "repose.cylinder_height=0.4", "--set", "repose.settle_time=0.25", "--set", "simulation.duration=1.4",
+          "--set", "simulation.threads=" + std::to_string(threads), "--set", "output.trace_interval=0.1"};
+}
+
+nlohmann::json Result(const fs::path& out) { return nlohmann::json::parse(ReadText(out / "result.json")); }
+
+/// Starts `repose run <args> --out out`, waits until it has written `checkpoints` checkpoints (the
+/// file appears, then changes), sends `signal` and waits for it. Returns the exit code.
+int RunAndStop(const std::vector<std::string>& args, const fs::path& out, int signal) {
+  std::vector<std::string> all{"run"};
+  all.insert(all.end(), args.begin(), args.end());
+  all.insert(all.end(), {"--no-progress", "--out", out.string()});
+  const pid_t child = fork();
+  REQUIRE(child >= 0);
+  if (child == 0) {
+    const int devnull = ::open("/dev/null", O_WRONLY);
+    dup2(devnull, 1), dup2(devnull, 2);
+    std::vector<char*> argv{const_cast<char*>(REPOSE_BINARY)};
+    for (std::string& a : all) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    execv(REPOSE_BINARY, argv.data());
+    _exit(127);
+  }
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (!fs::exists(out / "checkpoint.bin") && std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  kill(child, signal);
+  int status = 0;
+  waitpid(child, &status, 0);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+/// The physics of a result.json, which a resumed run must reproduce.
+void CheckSamePhysics(const nlohmann::json& a, const nlohmann::json& b) {
+  for (const char* key : {"state_hash", "alpha_deg", "alpha_x_deg", "alpha_z_deg", "steps", "simulated_s",
+                          "kinetic_energy_j", "excluded_grains", "pile_height_m", "neighbour_rebuilds"}) {
+    INFO(key);
+    CHECK(a[key] == b[key]);
+  }
+}
+
+}  // namespace
+
+TEST_CASE("a run stopped by SIGINT or SIGTERM and resumed ends in the bits of the run that never stopped",
+          "[host][checkpoint]") {
+  for (const bool clumps : {false, true}) {
+    INFO("two-sphere grains " << clumps);
+    TempDir dir(clumps ? "checkpoint_clumps" : "checkpoint_spheres");
+    const fs::path straight = dir.path / "straight", cut = dir.path / "cut";
+    std::string args;
+    for (const std::string& a : SmallRig(clumps, 1)) args += " " + (a[0] == '-' ? a : "'" + a + "'");
+    REQUIRE(RunRepose("run" + args + " --no-progress --out " + Quote(straight), dir.path).exitCode == 0);
+    CHECK_FALSE(fs::exists(straight / "checkpoint.bin"));  // a finished run leaves none
+
+    // Written on two threads with a checkpoint every 0.2 s, stopped by SIGTERM; resumed on one
+    // thread and stopped again by SIGINT; resumed to the end on two.
+    std::vector<std::string> first = SmallRig(clumps, 2);
+    first.insert(first.end(), {"--set", "output.checkpoint_interval=0.2"});
+    CHECK(RunAndStop(first, cut, SIGTERM) == 128 + SIGTERM);
+    const nlohmann::json stopped = Result(cut);
+    CHECK(stopped["end"] == "interrupted");
+    CHECK(stopped["stop_signal"] == SIGTERM);
+    CHECK(stopped["checkpoints_written"].get<int>() >= 1);
+    REQUIRE(fs::exists(cut / "checkpoint.bin"));
+
+    const pid_t second = fork();
+    REQUIRE(second >= 0);
+    if (second == 0) {
+      const int devnull = ::open("/dev/null", O_WRONLY);
+      dup2(devnull, 1), dup2(devnull, 2);
+      execl(REPOSE_BINARY, REPOSE_BINARY, "run", "--resume", cut.c_str(), "--set", "simulation.threads=1", "--no-progress",
+            static_cast<char*>(nullptr));
+      _exit(127);
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    kill(second, SIGINT);
+    int status = 0;
+    waitpid(second, &status, 0);
+    // It may have finished before the SIGINT came; either way the next resume (or none) ends the run.
+    const int code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    CHECK((code == 0 || code == 128 + SIGINT));
+    if (code != 0) {
+      const Outcome last = RunRepose("run --no-progress --resume " + Quote(cut), dir.path);
+      INFO(last.err);
+      REQUIRE(last.exitCode == 0);
+    }
+    const nlohmann::json resumed = Result(cut);
+    CHECK(resumed["end"] == "completed");
+    CHECK(resumed["resumed_at_step"].get<long>() > 0);
+    CheckSamePhysics(Result(straight), resumed);
+    CHECK(ReadText(straight / "trace.csv") == ReadText(cut / "trace.csv"));
+    CHECK_FALSE(fs::exists(cut / "checkpoint.bin"));
+  }
+}
+
+TEST_CASE("bad checkpoints are refused with one line naming the problem", "[host][checkpoint]") {
+  TempDir dir("checkpoint_bad");
+  const fs::path cut = dir.path / "cut";
+  std::vector<std::string> args = SmallRig(false, 1);
+  args.insert(args.end(), {"--set", "output.checkpoint_interval=0.05"});
+  REQUIRE(RunAndStop(args, cut, SIGINT) == 128 + SIGINT);
+  const fs::path file = cut / "checkpoint.bin";
+  const std::string good = ReadText(file);
+  REQUIRE(good.size() > 1000);
+  const auto refused = [&](const std::string& bytes, const std::string& why) {
+    WriteText(file, bytes);
+    const Outcome o = RunRepose("run --no-progress --resume " + Quote(cut), dir.path);
+    INFO(o.err);
+    CHECK(o.exitCode == 2);
+    CHECK(LineCount(o.err) == 1);
+    CHECK(o.err.find(why) != std::string::npos);
+  };
+  refused(good.substr(0, good.size() - 10), "truncated");
+  refused(good.substr(0, 40), "truncated");
+  std::string flipped = good;
+  flipped[good.size() / 2] = static_cast<char>(flipped[good.size() / 2] ^ 0x10);
+  refused(flipped, "corrupt (the checksum does not match)");
+  std::string version = good;
+  version[8] = 9;  // the format version follows the 8-byte magic
+  refused(version, "checkpoint format version 9; this build reads version 1");
+  refused("not a checkpoint at all, but long enough to have a header of its own, so it is read as one........"
+          "................................................................................................",
+          "not a repose checkpoint");
+  // Another scene: the run's scene.toml changed under its checkpoint.
+  WriteText(file, good);
+  const std::string scene = ReadText(cut / "scene.toml");
+  std::string edited = scene;
+  const std::size_t at = edited.find("settle_time = 0.25");
+  REQUIRE(at != std::string::npos);
+  edited.replace(at, 18, "settle_time = 0.26");
+  WriteText(cut / "scene.toml", edited);
+  const Outcome other = RunRepose("run --no-progress --resume " + Quote(cut), dir.path);
+  CHECK(other.exitCode == 2);
+  CHECK(other.err.find("a checkpoint of another scene") != std::string::npos);
+  WriteText(cut / "scene.toml", scene);
+  fs::remove(file);
+  const Outcome none = RunRepose("run --no-progress --resume " + Quote(cut), dir.path);
+  CHECK(none.exitCode == 2);
+  CHECK(none.err.find("no checkpoint to resume from") != std::string::npos);
+  const Outcome withScene = RunRepose("run some.toml --resume " + Quote(cut), dir.path);
+  CHECK(withScene.exitCode == 2);
+  CHECK(withScene.err.find("--set only simulation.threads") != std::string::npos);
+}
