@@ -196,8 +196,22 @@ BatchOutcome BatchRunner::Run(const std::vector<BatchCase>& plan, const std::str
     }
   };
   write();
+  // A case stopped part way (a Ctrl-C, a SIGTERM, a Slurm time limit) continues from its checkpoint
+  // when that belongs to the case's scene, instead of starting again.
+  std::vector<BatchCase> launched = plan;
+  std::size_t resumable = 0;
+  for (const std::size_t i : queue) {
+    BatchCase& c = launched[i];
+    if (!fs::exists(c.dir / "checkpoint.bin") || ReadWholeFile(c.dir / "scene.toml") != c.effectiveToml) continue;
+    c.args = {"run", "--resume", c.dir.string(), "--no-progress"};
+    ++resumable;
+  }
+  if (resumable > 0) {
+    SayLine(mProgress, mNoun + ": " + (resumable == 1 ? std::string("1 case continues from its checkpoint")
+                                                      : std::to_string(resumable) + " cases continue from their checkpoints"));
+  }
   RunEvents events(plan, state, report, outcome, mProgress, queue.size(), mLauncher.Slots(), mFailedRunsCount, write);
-  outcome.stopSignal = queue.empty() ? 0 : mLauncher.Run(plan, queue, events);
+  outcome.stopSignal = queue.empty() ? 0 : mLauncher.Run(launched, queue, events);
   write();
   return outcome;
 }

@@ -35,12 +35,9 @@ std::vector<std::string> SmallRig(bool clumps, int threads) {
 
 nlohmann::json Result(const fs::path& out) { return nlohmann::json::parse(ReadText(out / "result.json")); }
 
-/// Starts `repose run <args> --out out`, waits until it has written `checkpoints` checkpoints (the
-/// file appears, then changes), sends `signal` and waits for it. Returns the exit code.
-int RunAndStop(const std::vector<std::string>& args, const fs::path& out, int signal) {
-  std::vector<std::string> all{"run"};
-  all.insert(all.end(), args.begin(), args.end());
-  all.insert(all.end(), {"--no-progress", "--out", out.string()});
+/// Starts `repose <all>`, waits until `checkpoint` exists, sends `signal` and waits for the
+/// program. Returns the exit code.
+int StartAndStop(std::vector<std::string> all, const fs::path& checkpoint, int signal) {
   const pid_t child = fork();
   REQUIRE(child >= 0);
   if (child == 0) {
@@ -53,13 +50,21 @@ int RunAndStop(const std::vector<std::string>& args, const fs::path& out, int si
     _exit(127);
   }
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
-  while (!fs::exists(out / "checkpoint.bin") && std::chrono::steady_clock::now() < deadline) {
+  while (!fs::exists(checkpoint) && std::chrono::steady_clock::now() < deadline) {
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }
   kill(child, signal);
   int status = 0;
   waitpid(child, &status, 0);
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+/// `repose run <args> --out out`, stopped by `signal` once it has written a checkpoint.
+int RunAndStop(const std::vector<std::string>& args, const fs::path& out, int signal) {
+  std::vector<std::string> all{"run"};
+  all.insert(all.end(), args.begin(), args.end());
+  all.insert(all.end(), {"--no-progress", "--out", out.string()});
+  return StartAndStop(all, out / "checkpoint.bin", signal);
 }
 
 /// The physics of a result.json, which a resumed run must reproduce.
@@ -172,4 +177,34 @@ TEST_CASE("bad checkpoints are refused with one line naming the problem", "[host
   const Outcome withScene = RunRepose("run some.toml --resume " + Quote(cut), dir.path);
   CHECK(withScene.exitCode == 2);
   CHECK(withScene.err.find("--set only simulation.threads") != std::string::npos);
+}
+
+TEST_CASE("a sweep stopped part way continues its case from the checkpoint", "[host][checkpoint]") {
+  TempDir dir("checkpoint_sweep");
+  const fs::path out = dir.path / "out";
+  const std::string rig = " --set repose.scale=0.25 --set repose.cylinder_height=0.4 --set repose.settle_time=0.25"
+                          " --set simulation.duration=1.4 --set output.checkpoint_interval=0.2";
+  const std::string sweep = "sweep --d 3.8 --seeds 1 --jobs 1" + rig + " --out " + Quote(out);
+  const fs::path caseDir = out / "cases" / "d3.8_s1";
+  // The sweep passes the signal on to its case.
+  std::vector<std::string> args{"sweep", "--d", "3.8", "--seeds", "1", "--jobs", "1", "--out", out.string()};
+  for (const char* set : {"repose.scale=0.25", "repose.cylinder_height=0.4", "repose.settle_time=0.25",
+                          "simulation.duration=1.4", "output.checkpoint_interval=0.2"})
+    args.insert(args.end(), {"--set", set});
+  CHECK(StartAndStop(args, caseDir / "checkpoint.bin", SIGTERM) == 128 + SIGTERM);
+  REQUIRE(fs::exists(caseDir / "checkpoint.bin"));
+  REQUIRE(Result(caseDir)["end"] == "interrupted");
+
+  const Outcome again = RunRepose(sweep, dir.path);
+  INFO(again.out << again.err);
+  REQUIRE(again.exitCode == 0);
+  CHECK(again.out.find("sweep: 1 case continues from its checkpoint") != std::string::npos);
+  const nlohmann::json resumed = Result(caseDir);
+  CHECK(resumed["resumed_at_step"].get<long>() > 0);
+  // The same case run straight through.
+  const Outcome straight = RunRepose("run --no-progress --set repose.d=0.0038 --set simulation.seed=1 --set simulation.threads=1" +
+                                         rig + " --out " + Quote(dir.path / "straight"),
+                                     dir.path);
+  REQUIRE(straight.exitCode == 0);
+  CheckSamePhysics(Result(dir.path / "straight"), resumed);
 }
