@@ -1,5 +1,5 @@
 # Coverage-guided fuzz targets (libFuzzer, Clang only): the sphere-sphere pair pass, the cell list,
-# the scene parser and the stability guards. See README.md for running them longer and handling a crash.
+# the scene parser, the stability guards and the checkpoint reader. See README.md for running them longer and handling a crash.
 #
 # With DEM_BUILD_FUZZ every target of the build (kernel, host, fuzz) is compiled with coverage
 # instrumentation and AddressSanitizer + UndefinedBehaviorSanitizer, so libFuzzer is guided by
@@ -48,6 +48,7 @@ dem_add_fuzzer(fuzz_cell_list 4096 dem_kernel_internal)
 if(TARGET repose_host)
   dem_add_fuzzer(fuzz_scene 16384 repose_host)
   dem_add_fuzzer(fuzz_guards 256 repose_host)
+  dem_add_fuzzer(fuzz_checkpoint 65536 repose_host)
 endif()
 
 # ctest looks for tests from the top of the build tree, which enables testing only with

@@ -112,10 +112,18 @@ RunLoopState Checkpoint::Read(const fs::path& file, dem::World& world) {
   const std::string name = file.string();
   std::ifstream in(file, std::ios::binary);
   if (!in) throw InputError(name + ": no checkpoint to resume from");
-  std::vector<std::byte> bytes(mBuffer.size());
+  // Into the checkpoint's own buffer (sized at setup), one byte more to see a file that is too long.
+  std::vector<std::byte>& bytes = mBuffer;
   in.read(reinterpret_cast<char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
-  const auto got = static_cast<std::size_t>(in.gcount());
-  const bool longer = in.peek() != std::char_traits<char>::eof();
+  std::size_t got = static_cast<std::size_t>(in.gcount());
+  if (got == bytes.size() && in.peek() != std::char_traits<char>::eof()) ++got;
+  return Load(got, name, world);
+}
+
+RunLoopState Checkpoint::Load(std::size_t got, const std::string& name, dem::World& world) {
+  std::vector<std::byte>& bytes = mBuffer;
+  const bool longer = got > bytes.size();
+  if (longer) got = bytes.size();
   Header h{};
   if (got < sizeof h) throw InputError(name + ": truncated (" + std::to_string(got) + " bytes, less than its header)");
   std::memcpy(&h, bytes.data(), sizeof h);
@@ -128,9 +136,9 @@ RunLoopState Checkpoint::Read(const fs::path& file, dem::World& world) {
     throw InputError(name + ": of another layout (" + std::to_string(h.bodyBytes + h.headerBytes) + " bytes; this scene's is " +
                      std::to_string(mBuffer.size()) + "): another scene, capacity or build");
   }
-  if (got != bytes.size() || longer) {
-    throw InputError(name + ": truncated or padded (" + std::to_string(got) + (longer ? "+" : "") + " bytes of " +
-                     std::to_string(bytes.size()) + ")");
+  if (longer) throw InputError(name + ": longer than this scene's checkpoint (" + std::to_string(bytes.size()) + " bytes)");
+  if (got != bytes.size()) {
+    throw InputError(name + ": truncated (" + std::to_string(got) + " bytes of " + std::to_string(bytes.size()) + ")");
   }
   if (Checksum(bytes) != h.checksum) throw InputError(name + ": corrupt (the checksum does not match)");
   if (h.sceneHash != mSceneHash) {

@@ -53,6 +53,11 @@ class Checkpoint {
   /// format version, scene (hash) or build, or of another layout.
   RunLoopState Read(const std::filesystem::path& file, dem::World& world);
 
+  /// The checkpoint's buffer, for a reader that has the bytes already (the fuzz target): Load checks
+  /// and restores its first `bytes` bytes (more than Bytes(): a file that was too long) as Read does.
+  std::vector<std::byte>& Buffer() { return mBuffer; }
+  RunLoopState Load(std::size_t bytes, const std::string& name, dem::World& world);
+
   std::size_t Bytes() const { return mBuffer.size(); }
   double LastWriteSeconds() const { return mLastWriteSeconds; }
 
