@@ -208,3 +208,20 @@ TEST_CASE("a sweep stopped part way continues its case from the checkpoint", "[h
   REQUIRE(straight.exitCode == 0);
   CheckSamePhysics(Result(dir.path / "straight"), resumed);
 }
+
+TEST_CASE("a run killed without warning continues from its last checkpoint at the interval", "[host][checkpoint]") {
+  TempDir dir("checkpoint_killed");
+  const fs::path straight = dir.path / "straight", cut = dir.path / "cut";
+  std::vector<std::string> args = SmallRig(true, 1);
+  std::string line;
+  for (const std::string& a : args) line += " " + (a[0] == '-' ? a : "'" + a + "'");
+  REQUIRE(RunRepose("run" + line + " --no-progress --out " + Quote(straight), dir.path).exitCode == 0);
+  args.insert(args.end(), {"--set", "output.checkpoint_interval=0.3"});
+  CHECK(RunAndStop(args, cut, SIGKILL) == -1);  // killed: no result.json, only the interval's checkpoint
+  CHECK_FALSE(fs::exists(cut / "result.json"));
+  const Outcome resumed = RunRepose("run --no-progress --resume " + Quote(cut), dir.path);
+  INFO(resumed.err);
+  REQUIRE(resumed.exitCode == 0);
+  CheckSamePhysics(Result(straight), Result(cut));
+  CHECK(ReadText(straight / "trace.csv") == ReadText(cut / "trace.csv"));
+}
