@@ -6,6 +6,7 @@
 #include <catch2/catch.hpp>
 
 #include <chrono>
+#include <cstdint>
 #include <csignal>
 #include <filesystem>
 #include <fstream>
@@ -155,9 +156,27 @@ TEST_CASE("bad checkpoints are refused with one line naming the problem", "[host
   std::string version = good;
   version[8] = 9;  // the format version follows the 8-byte magic
   refused(version, "checkpoint format version 9; this build reads version 1");
+  // Another build: the build string sits at bytes 16-111 and the checksum at 136-143 (checkpoint.cpp).
+  const auto withBuild = [&](const std::string& build) {
+    std::string bytes = good;
+    std::string field = build;
+    field.resize(96, '\0');
+    bytes.replace(16, 96, field);
+    bytes.replace(136, 8, std::string(8, '\0'));
+    std::uint64_t hash = 0xcbf29ce484222325ull;
+    for (const char c : bytes) hash = (hash ^ static_cast<unsigned char>(c)) * 0x100000001b3ull;
+    for (int k = 0; k < 8; ++k) bytes[136 + k] = static_cast<char>((hash >> (8 * k)) & 0xff);
+    return bytes;
+  };
+  refused(withBuild("simd=avx2 deterministic=off fp-contract=on"), "whose bits differ from this build's");
   refused("not a checkpoint at all, but long enough to have a header of its own, so it is read as one........"
           "................................................................................................",
           "not a repose checkpoint");
+  // Another deterministic build (another ISA, the same bits): taken.
+  WriteText(file, withBuild("simd=scalar deterministic=on fp-contract=off"));
+  const Outcome otherIsa = RunRepose("run --no-progress --resume " + Quote(cut), dir.path);
+  INFO(otherIsa.err);
+  CHECK(otherIsa.exitCode == 0);
   // Another scene: the run's scene.toml changed under its checkpoint.
   WriteText(file, good);
   const std::string scene = ReadText(cut / "scene.toml");
