@@ -11,20 +11,6 @@ using namespace dem;
 
 namespace {
 
-/// A mini repose scene: a column settles in a tube that starts lifting at once.
-SceneDesc MiniRepose(bool clumps) {
-  SceneDesc scene = test::ColumnInCylinder(300, 0.03, 9);
-  scene.walls[1].moving = true;
-  scene.walls[1].motion = {0.01, {0.0, 0.5, 0.0}};
-  if (clumps)
-    for (std::size_t k = 0; k < scene.bodies.size(); k += 3) {
-      BodyDesc& b = scene.bodies[k];
-      b.spheres = {{{-0.001, 0, 0}, 0.0038}, {{0.001, 0, 0}, 0.0038}};
-      b.position.y += 0.05;  // room for the longer grain above the lattice
-    }
-  return scene;
-}
-
 std::uint64_t HashAfter(SceneDesc scene, int steps, int threads = 1) {
   scene.threads = threads;
   test::OwnedWorld world(scene);
@@ -36,13 +22,13 @@ std::uint64_t HashAfter(SceneDesc scene, int steps, int threads = 1) {
 }  // namespace
 
 TEST_CASE("golden state hash: spheres", "[determinism]") {
-  const std::uint64_t hash = HashAfter(MiniRepose(false), 4000);
+  const std::uint64_t hash = HashAfter(test::MiniRepose(false), 4000);
   std::printf("MEASURED: golden hash spheres %016llx (%s)\n", static_cast<unsigned long long>(hash), BuildConfigString());
   CHECK(hash == 0xcdf082ffe1a3bb2aull);
 }
 
 TEST_CASE("golden state hash: clumps", "[determinism]") {
-  const std::uint64_t hash = HashAfter(MiniRepose(true), 4000);
+  const std::uint64_t hash = HashAfter(test::MiniRepose(true), 4000);
   std::printf("MEASURED: golden hash clumps %016llx (%s)\n", static_cast<unsigned long long>(hash), BuildConfigString());
   // Changed from 0x4cff5e9926ec9d46 when the clump rotation's sine and cosine moved from libm
   // to a series of + and * (step/small_angle.h): the same rotation to well below an ulp, but
@@ -57,7 +43,7 @@ TEST_CASE("one thread and two threads give the same bits", "[determinism]") {
   for (Variant variant : {kSpheres, kClumps, kBodyLeverRecorded, kFloat}) {
     INFO("variant " << variant);
     const bool clumps = variant == kClumps || variant == kBodyLeverRecorded;
-    SceneDesc one = MiniRepose(clumps);
+    SceneDesc one = test::MiniRepose(clumps);
     if (variant == kBodyLeverRecorded) one.rollingLever = ERollingLever::Body, one.recordContacts = true;
     if (variant == kFloat) one.precision = EPrecision::Float;
     SceneDesc two = one;

@@ -12,17 +12,8 @@ using namespace dem;
 
 namespace {
 
-/// The golden hash's mini repose scene: a column settling in a tube that lifts at once.
 SceneDesc Column(bool clumps, int threads) {
-  SceneDesc scene = test::ColumnInCylinder(300, 0.03, 9);
-  scene.walls[1].moving = true;
-  scene.walls[1].motion = {0.01, {0.0, 0.5, 0.0}};
-  if (clumps)
-    for (std::size_t k = 0; k < scene.bodies.size(); k += 3) {
-      BodyDesc& b = scene.bodies[k];
-      b.spheres = {{{-0.001, 0, 0}, 0.0038}, {{0.001, 0, 0}, 0.0038}};
-      b.position.y += 0.05;
-    }
+  SceneDesc scene = test::MiniRepose(clumps);
   scene.threads = threads;
   return scene;
 }

@@ -81,6 +81,21 @@ inline SceneDesc ColumnInCylinder(int count, double tubeRadius, std::uint32_t se
   return scene;
 }
 
+/// A mini repose scene: a column of 300 spheres settles in a tube that starts lifting at 0.01 s;
+/// with `clumps`, every third body a two-sphere grain (the golden hashes' and the checkpoints' scene).
+inline SceneDesc MiniRepose(bool clumps) {
+  SceneDesc scene = ColumnInCylinder(300, 0.03, 9);
+  scene.walls[1].moving = true;
+  scene.walls[1].motion = {0.01, {0.0, 0.5, 0.0}};
+  if (clumps)
+    for (std::size_t k = 0; k < scene.bodies.size(); k += 3) {
+      BodyDesc& b = scene.bodies[k];
+      b.spheres = {{{-0.001, 0, 0}, 0.0038}, {{0.001, 0, 0}, 0.0038}};
+      b.position.y += 0.05;  // room for the longer grain above the lattice
+    }
+  return scene;
+}
+
 /// FNV-1a over the bits of every body's position and velocity, by stable id.
 inline std::uint64_t StateHash(const World& world) {
   std::uint64_t h = 1469598103934665603ull;

@@ -4,6 +4,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <initializer_list>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -96,6 +97,25 @@ struct Scene {
 
 bool Has(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
 
+/// A world's scene built by hand, past the checks a scene file gets: the grain material, one pair,
+/// and a grain (R = 4 mm) at each position.
+dem::SceneDesc GrainsAt(std::initializer_list<dem::Vec3> positions, double restitution) {
+  dem::SceneDesc scene;
+  scene.materials.push_back({"grain", 3.0e7, 0.31, 1180.0});
+  dem::InteractionDesc pair;
+  pair.materialA = pair.materialB = 0;
+  pair.restitution = restitution;
+  scene.interactions.push_back(pair);
+  for (const dem::Vec3& p : positions) {
+    dem::BodyDesc b;
+    b.material = 0;
+    b.radius = 0.004;
+    b.position = p;
+    scene.bodies.push_back(b);
+  }
+  return scene;
+}
+
 }  // namespace
 
 TEST_CASE("the two-sphere scene runs clean: the watchdog checks and passes", "[host][stability]") {
@@ -181,19 +201,7 @@ TEST_CASE("a soft grain a falling one would go through is a setup error naming i
 TEST_CASE("a contact deeper than half the radius stops the run on its overlap, naming both bodies", "[host][stability]") {
   // Built by hand, as no scene file passes the setup checks with such a contact: the upper sphere
   // sunk 0.6 R into the lower one.
-  dem::SceneDesc scene;
-  scene.materials.push_back({"grain", 3.0e7, 0.31, 1180.0});
-  dem::InteractionDesc pair;
-  pair.materialA = pair.materialB = 0;
-  pair.restitution = 0.1;
-  scene.interactions.push_back(pair);
-  for (const double y : {0.0, 0.0056}) {
-    dem::BodyDesc b;
-    b.material = 0;
-    b.radius = 0.004;
-    b.position = {0.0, y, 0.0};
-    scene.bodies.push_back(b);
-  }
+  const dem::SceneDesc scene = GrainsAt({{0.0, 0.0, 0.0}, {0.0, 0.0056, 0.0}}, 0.1);
   const repose::WorldPtr world = repose::CreateWorld(scene, dem::CapacityForScene(scene));
   repose::Watchdog watchdog(scene, *world);
   const std::optional<repose::WatchdogFailure> failure = watchdog.Check(*world, 0);
@@ -218,21 +226,10 @@ TEST_CASE("energy made by a step far too long for the contact stops the run on t
   // Built by hand, as the setup checks refuse such a step: two grains meeting head-on at 1 m/s,
   // elastic, without gravity, at 1.5 Rayleigh steps (about 2 steps per contact: the rebound comes
   // out faster than it went in).
-  dem::SceneDesc scene;
-  scene.materials.push_back({"grain", 3.0e7, 0.31, 1180.0});
-  dem::InteractionDesc pair;
-  pair.materialA = pair.materialB = 0;
-  pair.restitution = 1.0;
-  scene.interactions.push_back(pair);
+  dem::SceneDesc scene = GrainsAt({{-0.004, 0.0, 0.0}, {0.004, 0.0, 0.0}}, 1.0);
   scene.gravity = {0.0, 0.0, 0.0};
-  for (const double x : {-0.004, 0.004}) {
-    dem::BodyDesc b;
-    b.material = 0;
-    b.radius = 0.004;
-    b.position = {x, 0.0, 0.0};
-    b.velocity = {x > 0.0 ? -0.5 : 0.5, 0.0, 0.0};
-    scene.bodies.push_back(b);
-  }
+  scene.bodies[0].velocity = {0.5, 0.0, 0.0};
+  scene.bodies[1].velocity = {-0.5, 0.0, 0.0};
   scene.dt = 1.5 * dem::RayleighTimeStep(scene);
   const repose::WorldPtr world = repose::CreateWorld(scene, dem::CapacityForScene(scene));
   const double start = world->KineticEnergy();
