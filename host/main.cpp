@@ -6,7 +6,6 @@
 #include <cstdio>
 #include <exception>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include <CLI/CLI.hpp>
@@ -19,8 +18,8 @@
 #include "report/summary.h"
 #include "batch/launcher_choice.h"
 #include "calibrate/calibrate_cli.h"
-#include "fidelity/fidelity.h"
-#include "sweep/sweep.h"
+#include "fidelity/fidelity_cli.h"
+#include "sweep/sweep_cli.h"
 #include "common/version.h"
 
 namespace {
@@ -83,77 +82,13 @@ int main(int argc, char** argv) {
       ->type_name("DIR");
 
   CLI::App* scene = app.add_subcommand("scene", "Print the default (paper) scene as TOML");
-  CLI::App* sweep = app.add_subcommand(
-      "sweep",
-      "Run the paper's Table 3 cases (d x seeds), each a `repose run` child process in DIR/cases/d<mm>_s<seed>, "
-      "and write DIR/table3.csv, fit.json, plot.svg and report.md. Resumable: rerun the same command after a "
-      "Ctrl-C or a failure and only the unfinished cases run");
-  std::string sweepScene;
-  std::string sweepD = "0,1,2,3,4,5,6,7,7.6";
-  std::string sweepSeeds = "1,2,3";
-  std::vector<std::string> sweepOverrides;
-  repose::SweepOptions sweepOptions;
-  sweepOptions.jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  sweep->add_option("scene", sweepScene, "Scene file (TOML) with a [repose] table; default: the paper's scene");
-  sweep->add_option("--d", sweepD,
-                    "Centre distances of the grain's two spheres IN MILLIMETRES, comma-separated (0 = one sphere); "
-                    "d/d_max = d / (2 x repose.sphere_radius), so 7.6 is the paper's touching spheres")
-      ->type_name("LIST")
-      ->capture_default_str();
-  sweep->add_option("--seeds", sweepSeeds, "Fill seeds, comma-separated: the repetitions of each d")
-      ->type_name("LIST")
-      ->capture_default_str();
-  sweep->add_option("--jobs", sweepOptions.jobs, "Cases run at once (each with simulation.threads=1)")
-      ->capture_default_str();
-  sweep->add_option("--set", sweepOverrides,
-                    "Override a scene key for every case (as for run, in SI units: repose.scale=0.2); "
-                    "repose.d and simulation.seed are the sweep's (use --d, --seeds); repeatable")
-      ->type_name("KEY=VALUE")
-      ->allow_extra_args(false);
-  sweep->add_option("--out", sweepOptions.outDir, "Output directory")->capture_default_str();
-  repose::AddLauncherOptions(*sweep, sweepOptions.launcher);
-
-  CLI::App* fidelity = app.add_subcommand(
-      "fidelity",
-      "Error against run time: run the scene as given (the reference) and a ladder of cheaper settings of it (step, "
-      "float contact law, rig scale, softer grain, a stop when the grains rest; then their best combinations) at each "
-      "d and seed, each a `repose run` child on one thread in DIR/cases, and write DIR/fidelity.csv, fidelity.json "
-      "(the cheapest setting within the tolerance at every d, as --set overrides), pareto.svg and report.md. "
-      "Resumable like sweep");
-  std::string fidelityScene;
-  std::string fidelityD = "0,3.8,7.6";
-  std::string fidelitySeeds = "1,2,3";
-  std::string fidelityVariants;
-  std::vector<std::string> fidelityOverrides;
-  bool fidelityNoCombine = false;
-  repose::FidelityOptions fidelityOptions;
-  fidelityOptions.jobs = sweepOptions.jobs;
-  fidelity->add_option("scene", fidelityScene, "Scene file (TOML) with a [repose] table; default: the paper's scene");
-  fidelity->add_option("--d", fidelityD, "Centre distances IN MILLIMETRES, comma-separated (as for sweep)")
-      ->type_name("LIST")
-      ->capture_default_str();
-  fidelity->add_option("--seeds", fidelitySeeds, "Fill seeds, comma-separated: each variant runs every d with each")
-      ->type_name("LIST")
-      ->capture_default_str();
-  fidelity->add_option("--variants", fidelityVariants,
-                       "Ladder entries to run besides the reference, comma-separated (default: all): dt0.1, dt0.4, "
-                       "dt0.6, dt0.8, float, scale0.4, scale0.6, scale0.8, G1e7, G3e6, G1e6, rest0.05")
-      ->type_name("LIST");
-  fidelity->add_flag("--no-combine", fidelityNoCombine, "Run the single knobs only, no combinations");
-  fidelity->add_option("--tolerance", fidelityOptions.toleranceDeg,
-                       "Largest |seed-mean angle error| at every d that the pick may have, deg")
-      ->capture_default_str();
-  fidelity->add_option("--jobs", fidelityOptions.jobs, "Cases run at once (each with simulation.threads=1)")
-      ->capture_default_str();
-  fidelity->add_option("--set", fidelityOverrides,
-                       "Override a scene key for every case, the reference included (as for sweep); repeatable")
-      ->type_name("KEY=VALUE")
-      ->allow_extra_args(false);
-  fidelity->add_option("--out", fidelityOptions.outDir, "Output directory")->capture_default_str();
-  repose::AddLauncherOptions(*fidelity, fidelityOptions.launcher);
-
+  repose::SweepCommandLine sweepLine;
+  CLI::App* sweep = repose::AddSweepCommand(app, sweepLine);
+  repose::FidelityCommandLine fidelityLine;
+  fidelityLine.options.jobs = sweepLine.options.jobs;
+  CLI::App* fidelity = repose::AddFidelityCommand(app, fidelityLine);
   repose::CalibrateCommandLine calibrateLine;
-  calibrateLine.options.jobs = sweepOptions.jobs;
+  calibrateLine.options.jobs = sweepLine.options.jobs;
   CLI::App* calibrate = repose::AddCalibrateCommand(app, calibrateLine);
 
   try {
@@ -170,29 +105,8 @@ int main(int argc, char** argv) {
       std::fwrite(text.data(), 1, text.size(), stdout);
       return cExitOk;
     }
-    if (sweep->parsed()) {
-      sweepOptions.scenePath = sweepScene;
-      sweepOptions.overrides = sweepOverrides;
-      sweepOptions.dMm = repose::ParseDListMm(sweepD, "--d");
-      sweepOptions.seeds = repose::ParseSeedList(sweepSeeds, "--seeds");
-      return repose::RunSweep(sweepOptions);
-    }
-    if (fidelity->parsed()) {
-      fidelityOptions.scenePath = fidelityScene;
-      fidelityOptions.overrides = fidelityOverrides;
-      fidelityOptions.dMm = repose::ParseDListMm(fidelityD, "--d");
-      fidelityOptions.seeds = repose::ParseSeedList(fidelitySeeds, "--seeds");
-      fidelityOptions.combine = !fidelityNoCombine;
-      if (!fidelityVariants.empty()) {
-        std::size_t begin = 0;
-        while (begin <= fidelityVariants.size()) {
-          const std::size_t comma = std::min(fidelityVariants.find(',', begin), fidelityVariants.size());
-          fidelityOptions.variants.push_back(fidelityVariants.substr(begin, comma - begin));
-          begin = comma + 1;
-        }
-      }
-      return repose::RunFidelity(fidelityOptions);
-    }
+    if (sweep->parsed()) return repose::RunSweep(repose::SweepOptionsOf(sweepLine));
+    if (fidelity->parsed()) return repose::RunFidelity(repose::FidelityOptionsOf(fidelityLine));
     if (calibrate->parsed()) return repose::RunCalibrate(repose::CalibrateOptionsOf(calibrateLine));
     options.progress = !noProgress;
     if (!resumeDir.empty()) {

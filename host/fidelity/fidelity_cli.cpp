@@ -1,0 +1,60 @@
+#include "fidelity/fidelity_cli.h"
+
+#include <algorithm>
+
+#include "batch/case_lists.h"
+
+namespace repose {
+
+CLI::App* AddFidelityCommand(CLI::App& app, FidelityCommandLine& line) {
+  CLI::App* fidelity = app.add_subcommand(
+      "fidelity",
+      "Error against run time: run the scene as given (the reference) and a ladder of cheaper settings of it (step, "
+      "float contact law, rig scale, softer grain, a stop when the grains rest; then their best combinations) at each "
+      "d and seed, each a `repose run` child on one thread in DIR/cases, and write DIR/fidelity.csv, fidelity.json "
+      "(the cheapest setting within the tolerance at every d, as --set overrides), pareto.svg and report.md. "
+      "Resumable like sweep");
+  FidelityOptions& o = line.options;
+  fidelity->add_option("scene", line.scene, "Scene file (TOML) with a [repose] table; default: the paper's scene");
+  fidelity->add_option("--d", line.d, "Centre distances IN MILLIMETRES, comma-separated (as for sweep)")
+      ->type_name("LIST")
+      ->capture_default_str();
+  fidelity->add_option("--seeds", line.seeds, "Fill seeds, comma-separated: each variant runs every d with each")
+      ->type_name("LIST")
+      ->capture_default_str();
+  fidelity->add_option("--variants", line.variants,
+                       "Ladder entries to run besides the reference, comma-separated (default: all): dt0.1, dt0.4, "
+                       "dt0.6, dt0.8, float, scale0.4, scale0.6, scale0.8, G1e7, G3e6, G1e6, rest0.05")
+      ->type_name("LIST");
+  fidelity->add_flag("--no-combine", line.noCombine, "Run the single knobs only, no combinations");
+  fidelity->add_option("--tolerance", o.toleranceDeg, "Largest |seed-mean angle error| at every d that the pick may have, deg")
+      ->capture_default_str();
+  fidelity->add_option("--jobs", o.jobs, "Cases run at once (each with simulation.threads=1)")->capture_default_str();
+  fidelity->add_option("--set", line.overrides,
+                       "Override a scene key for every case, the reference included (as for sweep); repeatable")
+      ->type_name("KEY=VALUE")
+      ->allow_extra_args(false);
+  fidelity->add_option("--out", o.outDir, "Output directory")->capture_default_str();
+  AddLauncherOptions(*fidelity, o.launcher);
+  return fidelity;
+}
+
+FidelityOptions FidelityOptionsOf(const FidelityCommandLine& line) {
+  FidelityOptions o = line.options;
+  o.scenePath = line.scene;
+  o.overrides = line.overrides;
+  o.dMm = ParseDListMm(line.d, "--d");
+  o.seeds = ParseSeedList(line.seeds, "--seeds");
+  o.combine = !line.noCombine;
+  if (!line.variants.empty()) {
+    std::size_t begin = 0;
+    while (begin <= line.variants.size()) {
+      const std::size_t comma = std::min(line.variants.find(',', begin), line.variants.size());
+      o.variants.push_back(line.variants.substr(begin, comma - begin));
+      begin = comma + 1;
+    }
+  }
+  return o;
+}
+
+}  // namespace repose
