@@ -202,7 +202,7 @@ std::string CurveSvg(const CalibrateOptions& o, const std::vector<CurveSearch>& 
     std::sort(sorted.begin(), sorted.end(), [](const auto* a, const auto* b) { return a->value < b->value; });
     std::vector<std::pair<double, double>> line;
     for (const CalibrationPoint* p : sorted) line.emplace_back(canvas.X(p->value), canvas.Y(p->MeanDeg()));
-    if (line.size() > 1) canvas.Polyline(line, std::string("fill=\"none\" stroke=\"") + cFullColour + "\" stroke-opacity=\"0.5\"");
+    if (line.size() > 1) canvas.Polyline(line, std::string("stroke=\"") + cFullColour + "\" stroke-opacity=\"0.5\"");
     for (const CalibrationPoint& p : c.history) {
       if (p.anglesDeg.empty()) continue;
       const char* colour = p.fidelity == EFidelity::Cheap ? cCheapColour : cFullColour;
@@ -213,14 +213,23 @@ std::string CurveSvg(const CalibrateOptions& o, const std::vector<CurveSearch>& 
       canvas.Circle(x, canvas.Y(m), 5.0, std::string("fill=\"none\" stroke=\"") + colour + "\" stroke-width=\"1.5\"");
     }
   }
+  // The legend: a row for the cheap runs only when there are some.
+  bool anyCheap = false;
+  for (const CurveSearch& c : curves)
+    for (const CalibrationPoint& p : c.history) anyCheap = anyCheap || p.fidelity == EFidelity::Cheap;
   const double lx = canvas.X(ParamAxis(o.params[0]).min) + 14, ly = canvas.Y(AngleAxis(curves, o.targetDeg).max) + 14;
-  canvas.Rect(lx - 8, ly - 8, 330, 3 * 20 + 8, "fill=\"white\" fill-opacity=\"0.9\" stroke=\"#999\"");
+  const int rows = anyCheap ? 3 : 2;
+  canvas.Rect(lx - 8, ly - 8, 330, rows * 20 + 8, "fill=\"white\" fill-opacity=\"0.9\" stroke=\"#999\"");
   canvas.Circle(lx + 6, ly + 6, 5.0, std::string("fill=\"none\" stroke=\"") + cFullColour + "\" stroke-width=\"1.5\"");
   canvas.Text(lx + 20, ly + 10, "at the scene's own settings", "start");
-  canvas.Circle(lx + 6, ly + 26, 5.0, std::string("fill=\"none\" stroke=\"") + cCheapColour + "\" stroke-width=\"1.5\"");
-  canvas.Text(lx + 20, ly + 30, "cheap runs (the early search)", "start");
-  canvas.Line(lx, ly + 46, lx + 12, ly + 46, std::string("stroke=\"") + cAnswerColour + "\" stroke-width=\"1.5\"");
-  canvas.Text(lx + 20, ly + 50, "the answer and its interval", "start");
+  double row = ly + 20;
+  if (anyCheap) {
+    canvas.Circle(lx + 6, row + 6, 5.0, std::string("fill=\"none\" stroke=\"") + cCheapColour + "\" stroke-width=\"1.5\"");
+    canvas.Text(lx + 20, row + 10, "cheap runs (the early search)", "start");
+    row += 20;
+  }
+  canvas.Line(lx, row + 6, lx + 12, row + 6, std::string("stroke=\"") + cAnswerColour + "\" stroke-width=\"1.5\"");
+  canvas.Text(lx + 20, row + 10, "the answer and its interval", "start");
   return canvas.Finish();
 }
 
@@ -246,7 +255,7 @@ std::string IsoSvg(const CalibrateOptions& o, const std::vector<CurveSearch>& cu
     canvas.Circle(x, canvas.Y(a.value), 5.0, std::string("fill=\"") + cFullColour + "\"");
     line.emplace_back(x, canvas.Y(a.value));
   }
-  if (line.size() > 1) canvas.Polyline(line, std::string("fill=\"none\" stroke=\"") + cFullColour + "\" stroke-opacity=\"0.6\"");
+  if (line.size() > 1) canvas.Polyline(line, std::string("stroke=\"") + cFullColour + "\" stroke-opacity=\"0.6\"");
   return canvas.Finish();
 }
 

@@ -7,6 +7,8 @@
 #include <catch2/catch.hpp>
 
 #include <filesystem>
+#include <regex>
+#include <set>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -23,6 +25,24 @@ const std::string cSmallRig =
     " --set simulation.duration=1.4";
 
 bool Has(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+
+/// Whether no element of the SVG gives an attribute twice (which makes it malformed XML: a viewer
+/// refuses the file).
+bool NoRepeatedAttributes(const std::string& svg) {
+  const std::regex attribute(R"(([A-Za-z_:][-A-Za-z0-9_:.]*)=")");
+  std::size_t at = 0;
+  while ((at = svg.find('<', at)) != std::string::npos) {
+    const std::size_t end = svg.find('>', at);
+    if (end == std::string::npos) return false;
+    const std::string tag = svg.substr(at, end - at);
+    std::set<std::string> names;
+    for (auto it = std::sregex_iterator(tag.begin(), tag.end(), attribute); it != std::sregex_iterator(); ++it) {
+      if (!names.insert((*it)[1]).second) return false;
+    }
+    at = end;
+  }
+  return true;
+}
 
 }  // namespace
 
@@ -69,6 +89,7 @@ TEST_CASE("a small calibration finds a value, writes consistent files, and a rer
   CHECK(Has(calibrated, "d = 0.0038"));
   CHECK(Has(ReadText(out / "report.md"), "Run it: `repose run --set repose.d=0.0038"));
   CHECK(Has(ReadText(out / "curve.svg"), "</svg>"));
+  CHECK(NoRepeatedAttributes(ReadText(out / "curve.svg")));
 
   const Outcome again = RunRepose(args, dir.path);
   INFO(again.out << again.err);
@@ -93,6 +114,8 @@ TEST_CASE("two parameters trace the iso-angle curve", "[host][calibrate]") {
   CHECK(json["curves"][1]["secondary"].get<double>() == 0.05);
   for (const nlohmann::json& c : json["curves"]) CHECK((c["answer"].is_object() || c["error"].is_string()));
   CHECK(Has(ReadText(out / "iso.svg"), "</svg>"));
+  CHECK(NoRepeatedAttributes(ReadText(out / "iso.svg")));
+  CHECK(NoRepeatedAttributes(ReadText(out / "curve.svg")));
   CHECK(fs::exists(out / "cases" / "full_interactions.0.static_friction_0.05_interactions.0.rolling_friction_0.005_s1"));
 }
 
