@@ -6,6 +6,16 @@ include(Catch)
 add_library(dem_catch_main OBJECT support/catch_main.cpp)
 target_link_libraries(dem_catch_main PUBLIC Catch2::Catch2 dem_options)
 
+# Tests tagged [rig] run whole repose runs on a small rig through the binary (calibrations,
+# checkpoints): seconds each in a release build, many minutes under the sanitizers' -O1, where the
+# code they drive is covered by its own tests instead (the synthetic search, the state image, the
+# checkpoint fuzzer). The sanitizer build leaves them out.
+if(DEM_SANITIZE)
+  set(DEM_TEST_SPEC "~[rig]")
+else()
+  set(DEM_TEST_SPEC "*")
+endif()
+
 foreach(kind unit property regression determinism)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${kind}/*.cpp)
   if(NOT sources)
@@ -21,5 +31,5 @@ foreach(kind unit property regression determinism)
   endif()
   target_compile_definitions(dem_${kind}_tests PRIVATE
                              DEM_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
-  catch_discover_tests(dem_${kind}_tests TEST_PREFIX "${kind}: " PROPERTIES LABELS ${kind})
+  catch_discover_tests(dem_${kind}_tests TEST_PREFIX "${kind}: " PROPERTIES LABELS ${kind} TEST_SPEC ${DEM_TEST_SPEC})
 endforeach()

@@ -46,7 +46,7 @@ bool NoRepeatedAttributes(const std::string& svg) {
 
 }  // namespace
 
-TEST_CASE("a small calibration finds a value, writes consistent files, and a rerun runs nothing", "[host][calibrate]") {
+TEST_CASE("a small calibration finds a value, writes consistent files, and a rerun runs nothing", "[host][calibrate][rig]") {
   TempDir dir("calibrate");
   const fs::path out = dir.path / "out";
   const std::string args = "calibrate --target 15 --param interactions.0.static_friction --range 0.05,0.6 --seeds 1,2 "
@@ -98,7 +98,7 @@ TEST_CASE("a small calibration finds a value, writes consistent files, and a rer
   CHECK(nlohmann::json::parse(ReadText(out / "calibration.json"))["answer"]["value"].get<double>() == value);
 }
 
-TEST_CASE("two parameters trace the iso-angle curve", "[host][calibrate]") {
+TEST_CASE("two parameters trace the iso-angle curve", "[host][calibrate][rig]") {
   TempDir dir("calibrate_iso");
   const fs::path out = dir.path / "out";
   const Outcome run = RunRepose("calibrate --target 15 --param interactions.0.static_friction --range 0.05,0.6 "
@@ -142,7 +142,7 @@ TEST_CASE("bad calibration input exits 2 with one line naming it, before any run
   CHECK_FALSE(fs::exists(dir.path / "out"));
 }
 
-TEST_CASE("a target the range cannot reach is an error after the grid, and the files show the curve", "[host][calibrate]") {
+TEST_CASE("a target the range cannot reach is an error after the grid, and the files show the curve", "[host][calibrate][rig]") {
   TempDir dir("calibrate_unreachable");
   const fs::path out = dir.path / "out";
   const Outcome run = RunRepose("calibrate --target 60 --param interactions.0.static_friction --range 0.05,0.6 --seeds 1 "

@@ -80,7 +80,7 @@ void CheckSamePhysics(const nlohmann::json& a, const nlohmann::json& b) {
 }  // namespace
 
 TEST_CASE("a run stopped by SIGINT or SIGTERM and resumed ends in the bits of the run that never stopped",
-          "[host][checkpoint]") {
+          "[host][checkpoint][rig]") {
   for (const bool clumps : {false, true}) {
     INFO("two-sphere grains " << clumps);
     TempDir dir(clumps ? "checkpoint_clumps" : "checkpoint_spheres");
@@ -131,7 +131,7 @@ TEST_CASE("a run stopped by SIGINT or SIGTERM and resumed ends in the bits of th
   }
 }
 
-TEST_CASE("bad checkpoints are refused with one line naming the problem", "[host][checkpoint]") {
+TEST_CASE("bad checkpoints are refused with one line naming the problem", "[host][checkpoint][rig]") {
   TempDir dir("checkpoint_bad");
   const fs::path cut = dir.path / "cut";
   std::vector<std::string> args = SmallRig(false, 1);
@@ -198,7 +198,7 @@ TEST_CASE("bad checkpoints are refused with one line naming the problem", "[host
   CHECK(withScene.err.find("--set only simulation.threads") != std::string::npos);
 }
 
-TEST_CASE("a sweep stopped part way continues its case from the checkpoint", "[host][checkpoint]") {
+TEST_CASE("a sweep stopped part way continues its case from the checkpoint", "[host][checkpoint][rig]") {
   TempDir dir("checkpoint_sweep");
   const fs::path out = dir.path / "out";
   const std::string rig = " --set repose.scale=0.25 --set repose.cylinder_height=0.4 --set repose.settle_time=0.25"
@@ -228,7 +228,7 @@ TEST_CASE("a sweep stopped part way continues its case from the checkpoint", "[h
   CheckSamePhysics(Result(dir.path / "straight"), resumed);
 }
 
-TEST_CASE("a run killed without warning continues from its last checkpoint at the interval", "[host][checkpoint]") {
+TEST_CASE("a run killed without warning continues from its last checkpoint at the interval", "[host][checkpoint][rig]") {
   TempDir dir("checkpoint_killed");
   const fs::path straight = dir.path / "straight", cut = dir.path / "cut";
   std::vector<std::string> args = SmallRig(true, 1);
