@@ -85,10 +85,8 @@ int main(int argc, char** argv) {
   repose::SweepCommandLine sweepLine;
   CLI::App* sweep = repose::AddSweepCommand(app, sweepLine);
   repose::FidelityCommandLine fidelityLine;
-  fidelityLine.options.jobs = sweepLine.options.jobs;
   CLI::App* fidelity = repose::AddFidelityCommand(app, fidelityLine);
   repose::CalibrateCommandLine calibrateLine;
-  calibrateLine.options.jobs = sweepLine.options.jobs;
   CLI::App* calibrate = repose::AddCalibrateCommand(app, calibrateLine);
 
   try {

@@ -10,9 +10,7 @@
 
 namespace repose {
 
-namespace {
-
-std::vector<std::string> SplitList(const std::string& text, const std::string& option, const char* example) {
+std::vector<std::string> SplitCommaList(const std::string& text, const std::string& option, const char* example) {
   std::vector<std::string> items;
   std::size_t begin = 0;
   while (true) {
@@ -27,7 +25,7 @@ std::vector<std::string> SplitList(const std::string& text, const std::string& o
   }
 }
 
-double ParseFinite(const std::string& item, const std::string& option, const char* what) {
+double ParseFiniteNumber(const std::string& item, const std::string& option, const char* what) {
   char* end = nullptr;
   const double value = std::strtod(item.c_str(), &end);
   if (end != item.c_str() + item.size() || !std::isfinite(value)) {
@@ -36,12 +34,10 @@ double ParseFinite(const std::string& item, const std::string& option, const cha
   return value;
 }
 
-}  // namespace
-
 std::vector<double> ParseDListMm(const std::string& text, const std::string& option) {
   std::vector<double> values;
-  for (const std::string& item : SplitList(text, option, "0,1,7.6 (mm)")) {
-    const double value = ParseFinite(item, option, " of mm");
+  for (const std::string& item : SplitCommaList(text, option, "0,1,7.6 (mm)")) {
+    const double value = ParseFiniteNumber(item, option, " of mm");
     if (value < 0.0) throw InputError(option + ": d must be >= 0 mm, got " + item);
     // The case directory and --set repose.d carry 6 significant digits; keep exactly those.
     values.push_back(std::strtod(FormatG(value, 6).c_str(), nullptr));
@@ -53,7 +49,7 @@ std::vector<double> ParseDListMm(const std::string& text, const std::string& opt
 
 std::vector<std::uint64_t> ParseSeedList(const std::string& text, const std::string& option) {
   std::vector<std::uint64_t> values;
-  for (const std::string& item : SplitList(text, option, "1,2,3")) {
+  for (const std::string& item : SplitCommaList(text, option, "1,2,3")) {
     const bool digits = std::all_of(item.begin(), item.end(), [](char c) { return c >= '0' && c <= '9'; });
     errno = 0;
     const unsigned long long value = digits ? std::strtoull(item.c_str(), nullptr, 10) : 0;
@@ -67,8 +63,8 @@ std::vector<std::uint64_t> ParseSeedList(const std::string& text, const std::str
 
 std::vector<double> ParseNumberList(const std::string& text, const std::string& option) {
   std::vector<double> values;
-  for (const std::string& item : SplitList(text, option, "0.4,0.6")) {
-    const double value = ParseFinite(item, option, "");
+  for (const std::string& item : SplitCommaList(text, option, "0.4,0.6")) {
+    const double value = ParseFiniteNumber(item, option, "");
     if (!(value > 0.0)) throw InputError(option + ": must be > 0, got " + item);
     values.push_back(value);
   }

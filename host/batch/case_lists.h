@@ -1,11 +1,18 @@
 #pragma once
-/// The lists of the batch commands' command lines: --d (mm) and --seeds.
+/// The lists of the batch commands' command lines: --d (mm), --seeds, and the comma lists of others.
 
 #include <cstdint>
 #include <string>
 #include <vector>
 
 namespace repose {
+
+/// Splits "a,b,c" at the commas, each item trimmed of blanks. An empty item is an InputError naming
+/// `option` and showing `example`.
+std::vector<std::string> SplitCommaList(const std::string& text, const std::string& option, const char* example);
+
+/// Parses one finite number; `what` follows "not a number" in the InputError (" of mm", or "").
+double ParseFiniteNumber(const std::string& item, const std::string& option, const char* what);
 
 /// Parses "0,1,7.6" (unit: mm): comma-separated, each >= 0; sorted, duplicates dropped.
 /// `option` names the option in errors. Throws InputError.

@@ -231,22 +231,9 @@ std::string AnswerLine(const CalibrateOptions& o, const CurveSearch& c) {
 
 CalibrateParam ParseRange(const std::string& key, const std::string& text, const std::string& option) {
   std::vector<double> numbers;
-  std::size_t begin = 0;
-  while (begin <= text.size()) {
-    const std::size_t comma = std::min(text.find(',', begin), text.size());
-    const std::string item = text.substr(begin, comma - begin);
-    std::size_t used = 0;
-    double value = NAN;
-    try {
-      value = std::stod(item, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (used == 0 || used != item.size() || !std::isfinite(value)) {
-      throw InputError(option + ": \"" + item + "\" is not a number (give LO,HI for --param " + key + ")");
-    }
-    numbers.push_back(value);
-    begin = comma + 1;
+  const std::string what = " (give LO,HI for --param " + key + ")";
+  for (const std::string& item : SplitCommaList(text, option, "0.002,0.05")) {
+    numbers.push_back(ParseFiniteNumber(item, option, what.c_str()));
   }
   if (numbers.size() != 2) throw InputError(option + ": give LO,HI (two numbers), got \"" + text + "\"");
   if (!(numbers[0] < numbers[1])) throw InputError(option + ": LO must be below HI, got \"" + text + "\"");

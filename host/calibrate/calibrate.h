@@ -7,11 +7,10 @@
 /// value of a grid of the second. Resumable and parallel exactly like `repose sweep`.
 
 #include <cstdint>
-#include <cstdio>
 #include <string>
 #include <vector>
 
-#include "batch/launcher_choice.h"
+#include "batch/batch_options.h"
 
 namespace repose {
 
@@ -21,9 +20,8 @@ struct CalibrateParam {
   double lo = 0.0, hi = 0.0;
 };
 
-struct CalibrateOptions {
-  std::string scenePath;               ///< scene file; empty: the paper's scene
-  std::vector<std::string> overrides;  ///< --set KEY=VALUE for every run
+struct CalibrateOptions : BatchOptions {
+  CalibrateOptions() { outDir = "calibration"; }
   double targetDeg = 0.0;              ///< the measured angle (unit: deg)
   std::vector<CalibrateParam> params;  ///< one (calibrated) or two (an iso-angle curve)
   std::vector<std::uint64_t> seeds{1, 2, 3};
@@ -35,11 +33,6 @@ struct CalibrateOptions {
   /// "G3e6+dt0.4", with " x1" for one seed).
   std::string fidelity = "map";
   std::string fidelityMap = "docs/results/fidelity/fidelity.json";
-  int jobs = 1;
-  std::string outDir = "calibration";
-  std::string program = "/proc/self/exe";
-  std::FILE* progress = stdout;
-  LauncherChoice launcher;
 };
 
 /// Parses "LO,HI" (two numbers, LO < HI). Throws InputError naming `option`.

@@ -14,7 +14,6 @@ CLI::App* AddCalibrateCommand(CLI::App& app, CalibrateCommandLine& line) {
       "With --param twice, the iso-angle curve: the first parameter calibrated at values of the second. Writes "
       "DIR/calibration.json, calibrated.toml, curve.svg (iso.svg) and report.md. Resumable like sweep");
   CalibrateOptions& o = line.options;
-  c->add_option("scene", line.scene, "Scene file (TOML) with a [repose] table; default: the paper's scene");
   c->add_option("--target", o.targetDeg, "The measured angle of repose, deg")->required();
   c->add_option("--param", line.params,
                 "A numeric scene key in --set syntax, e.g. interactions.0.rolling_friction, interactions.0.static_friction "
@@ -37,19 +36,12 @@ CLI::App* AddCalibrateCommand(CLI::App& app, CalibrateCommandLine& line) {
                 "or ladder variants of `repose fidelity` joined by + (e.g. G3e6+dt0.4, \"dt0.4 x1\" for one seed)")
       ->capture_default_str();
   c->add_option("--fidelity-map", o.fidelityMap, "The fidelity map whose pick --fidelity map uses")->capture_default_str();
-  c->add_option("--jobs", o.jobs, "Runs at once (each with simulation.threads=1)")->capture_default_str();
-  c->add_option("--set", line.overrides, "Override a scene key for every run (as for sweep); repeatable")
-      ->type_name("KEY=VALUE")
-      ->allow_extra_args(false);
-  c->add_option("--out", o.outDir, "Output directory")->capture_default_str();
-  AddLauncherOptions(*c, o.launcher);
+  AddBatchOptions(*c, o, "Override a scene key for every run (as for sweep); repeatable");
   return c;
 }
 
 CalibrateOptions CalibrateOptionsOf(const CalibrateCommandLine& line) {
   CalibrateOptions o = line.options;
-  o.scenePath = line.scene;
-  o.overrides = line.overrides;
   o.seeds = ParseSeedList(line.seeds, "--seeds");
   if (line.params.size() != line.ranges.size()) {
     throw InputError("--range: give one LO,HI per --param (" + std::to_string(line.params.size()) + " --param, " +

@@ -12,11 +12,9 @@ namespace repose {
 
 /// What the command line gives, before it is checked.
 struct CalibrateCommandLine {
-  std::string scene;
   std::vector<std::string> params;
   std::vector<std::string> ranges;
   std::string seeds = "1,2,3";
-  std::vector<std::string> overrides;
   CalibrateOptions options;
 };
 

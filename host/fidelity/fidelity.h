@@ -6,27 +6,21 @@
 /// case. Resumable and parallel exactly like `repose sweep`.
 
 #include <cstdint>
-#include <cstdio>
 #include <string>
 #include <vector>
 
-#include "batch/launcher_choice.h"
+#include "batch/batch_options.h"
 
 namespace repose {
 
-struct FidelityOptions {
-  std::string scenePath;               ///< scene file; empty: the paper's scene
-  std::vector<std::string> overrides;  ///< --set KEY=VALUE for every case (the reference included)
+/// The overrides (--set) hold for every case, the reference included.
+struct FidelityOptions : BatchOptions {
+  FidelityOptions() { outDir = "fidelity"; }
   std::vector<double> dMm{0.0, 3.8, 7.6};       ///< (unit: mm)
   std::vector<std::uint64_t> seeds{1, 2, 3};
   std::vector<std::string> variants;   ///< ladder entries to run (empty: all)
   bool combine = true;                 ///< plan combinations once the single knobs are in
   double toleranceDeg = 0.5;           ///< largest |seed-mean error| at every d that a pick may have (unit: deg)
-  int jobs = 1;
-  std::string outDir = "fidelity";
-  std::string program = "/proc/self/exe";
-  std::FILE* progress = stdout;
-  LauncherChoice launcher;             ///< where the cases run
 };
 
 /// Runs the map and writes its files. Throws InputError for bad input (before any case starts).

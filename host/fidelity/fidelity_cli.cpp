@@ -1,7 +1,5 @@
 #include "fidelity/fidelity_cli.h"
 
-#include <algorithm>
-
 #include "batch/case_lists.h"
 
 namespace repose {
@@ -15,7 +13,6 @@ CLI::App* AddFidelityCommand(CLI::App& app, FidelityCommandLine& line) {
       "(the cheapest setting within the tolerance at every d, as --set overrides), pareto.svg and report.md. "
       "Resumable like sweep");
   FidelityOptions& o = line.options;
-  fidelity->add_option("scene", line.scene, "Scene file (TOML) with a [repose] table; default: the paper's scene");
   fidelity->add_option("--d", line.d, "Centre distances IN MILLIMETRES, comma-separated (as for sweep)")
       ->type_name("LIST")
       ->capture_default_str();
@@ -29,31 +26,16 @@ CLI::App* AddFidelityCommand(CLI::App& app, FidelityCommandLine& line) {
   fidelity->add_flag("--no-combine", line.noCombine, "Run the single knobs only, no combinations");
   fidelity->add_option("--tolerance", o.toleranceDeg, "Largest |seed-mean angle error| at every d that the pick may have, deg")
       ->capture_default_str();
-  fidelity->add_option("--jobs", o.jobs, "Cases run at once (each with simulation.threads=1)")->capture_default_str();
-  fidelity->add_option("--set", line.overrides,
-                       "Override a scene key for every case, the reference included (as for sweep); repeatable")
-      ->type_name("KEY=VALUE")
-      ->allow_extra_args(false);
-  fidelity->add_option("--out", o.outDir, "Output directory")->capture_default_str();
-  AddLauncherOptions(*fidelity, o.launcher);
+  AddBatchOptions(*fidelity, o, "Override a scene key for every case, the reference included (as for sweep); repeatable");
   return fidelity;
 }
 
 FidelityOptions FidelityOptionsOf(const FidelityCommandLine& line) {
   FidelityOptions o = line.options;
-  o.scenePath = line.scene;
-  o.overrides = line.overrides;
   o.dMm = ParseDListMm(line.d, "--d");
   o.seeds = ParseSeedList(line.seeds, "--seeds");
   o.combine = !line.noCombine;
-  if (!line.variants.empty()) {
-    std::size_t begin = 0;
-    while (begin <= line.variants.size()) {
-      const std::size_t comma = std::min(line.variants.find(',', begin), line.variants.size());
-      o.variants.push_back(line.variants.substr(begin, comma - begin));
-      begin = comma + 1;
-    }
-  }
+  if (!line.variants.empty()) o.variants = SplitCommaList(line.variants, "--variants", "dt0.4,G3e6");
   return o;
 }
 

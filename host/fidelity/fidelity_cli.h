@@ -12,11 +12,9 @@ namespace repose {
 
 /// What the command line gives, before it is checked.
 struct FidelityCommandLine {
-  std::string scene;
   std::string d = "0,3.8,7.6";
   std::string seeds = "1,2,3";
   std::string variants;
-  std::vector<std::string> overrides;
   bool noCombine = false;
   FidelityOptions options;
 };

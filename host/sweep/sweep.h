@@ -5,26 +5,19 @@
 /// Resumable: a case whose result.json says "completed" (for the same scene) is not run again.
 
 #include <cstdint>
-#include <cstdio>
 #include <string>
 #include <vector>
 
 #include "batch/batch_runner.h"
 #include "batch/case_lists.h"
-#include "batch/launcher_choice.h"
+#include "batch/batch_options.h"
 
 namespace repose {
 
-struct SweepOptions {
-  std::string scenePath;                ///< scene file; empty: the paper's scene
-  std::vector<std::string> overrides;   ///< --set KEY=VALUE for every case
+struct SweepOptions : BatchOptions {
+  SweepOptions() { outDir = "sweep"; }
   std::vector<double> dMm;              ///< centre distances (unit: mm); the paper's nine by default
   std::vector<std::uint64_t> seeds;     ///< fill seeds (the repetitions); 1, 2, 3 by default
-  int jobs = 1;                         ///< cases at once
-  std::string outDir = "sweep";
-  std::string program = "/proc/self/exe";  ///< the repose binary the cases run
-  std::FILE* progress = stdout;         ///< gets a line per finished case and the summary
-  LauncherChoice launcher;              ///< where the cases run
 };
 
 /// The paper's d values: 0, 1, ..., 7 mm and 7.6 mm (unit: mm).

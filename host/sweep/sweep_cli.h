@@ -12,10 +12,8 @@ namespace repose {
 
 /// What the command line gives, before it is checked.
 struct SweepCommandLine {
-  std::string scene;
   std::string d = "0,1,2,3,4,5,6,7,7.6";
   std::string seeds = "1,2,3";
-  std::vector<std::string> overrides;
   SweepOptions options;
 };
 

@@ -1,0 +1,32 @@
+#pragma once
+/// What every batch command (sweep, fidelity, calibrate) takes alike: the scene, --set overrides,
+/// --jobs, --out and the launcher. The one place that adds them to a command line, so the four
+/// read and behave the same.
+
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "batch/launcher_choice.h"
+
+namespace CLI {
+class App;
+}
+
+namespace repose {
+
+struct BatchOptions {
+  std::string scenePath;                   ///< scene file; empty: the paper's scene
+  std::vector<std::string> overrides;      ///< --set KEY=VALUE for every case
+  int jobs = 1;                            ///< cases at once (each on one thread)
+  std::string outDir;                      ///< the batch's directory
+  std::string program = "/proc/self/exe";  ///< the repose binary the cases run
+  std::FILE* progress = stdout;            ///< gets a line per finished case and the summary
+  LauncherChoice launcher;                 ///< where the cases run
+};
+
+/// Adds the scene positional, --jobs (default: one per core), --set (`setHelp` says what it
+/// overrides for this command), --out (default: options.outDir) and the launcher's options.
+void AddBatchOptions(CLI::App& command, BatchOptions& options, const std::string& setHelp);
+
+}  // namespace repose
