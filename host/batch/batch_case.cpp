@@ -6,6 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "batch/finished_runs.h"
 #include "common/text_format.h"
 #include "scene/scene_file.h"
 
@@ -88,6 +89,7 @@ std::optional<CaseResult> ReadCaseResult(const BatchCase& c, bool failedRunsCoun
   out.simulatedSeconds = number("simulated_s").value_or(0.0);
   const auto rest = result.find("stopped_at_rest");
   out.stoppedAtRest = rest != result.end() && rest->is_boolean() && rest->get<bool>();
+  out.reusedFrom = ReusedFrom(c.dir);
   return out;
 }
 

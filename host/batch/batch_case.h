@@ -34,6 +34,7 @@ struct CaseResult {
   double sphereSteps = 0.0;            ///< spheres x steps: cost without the machine
   double simulatedSeconds = 0.0;       ///< (unit: s)
   bool stoppedAtRest = false;
+  std::optional<std::string> reusedFrom;  ///< the finished run it was taken from (finished_runs.h), if any
 };
 
 /// A case that runs `repose run [scenePath] --set <overrides>... --out <casesDir/name> --no-progress`.

@@ -13,6 +13,14 @@ void AddBatchOptions(CLI::App& command, BatchOptions& options, const std::string
   command.add_option("--jobs", options.jobs, "Cases run at once (each with simulation.threads=1)")->capture_default_str();
   command.add_option("--set", options.overrides, setHelp)->type_name("KEY=VALUE")->allow_extra_args(false);
   command.add_option("--out", options.outDir, "Output directory")->capture_default_str();
+  command
+      .add_option("--reuse", options.reuse,
+                  "Take the finished runs of the very same scenes found under DIR (a sweep's, a fidelity map's, another "
+                  "calibration's) instead of running them: the same scene and seed give the same bits (checked: scene.toml "
+                  "byte for byte, physics version, a deterministic build); repeatable. The batch's own finished runs are "
+                  "always taken")
+      ->type_name("DIR")
+      ->allow_extra_args(false);
   AddLauncherOptions(command, options.launcher);
 }
 

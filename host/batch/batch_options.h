@@ -23,10 +23,11 @@ struct BatchOptions {
   std::string program = "/proc/self/exe";  ///< the repose binary the cases run
   std::FILE* progress = stdout;            ///< gets a line per finished case and the summary
   LauncherChoice launcher;                 ///< where the cases run
+  std::vector<std::string> reuse;          ///< --reuse: directories of finished runs to take (finished_runs.h)
 };
 
 /// Adds the scene positional, --jobs (default: one per core), --set (`setHelp` says what it
-/// overrides for this command), --out (default: options.outDir) and the launcher's options.
+/// overrides for this command), --out (default: options.outDir), --reuse and the launcher's options.
 void AddBatchOptions(CLI::App& command, BatchOptions& options, const std::string& setHelp);
 
 }  // namespace repose

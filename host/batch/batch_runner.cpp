@@ -161,6 +161,14 @@ BatchRunner::BatchRunner(fs::path outDir, Launcher& launcher, std::string noun, 
 
 BatchRunner::~BatchRunner() = default;
 
+void BatchRunner::ReuseFrom(const std::vector<std::string>& dirs) {
+  mFinished = FinishedRuns(std::vector<fs::path>(dirs.begin(), dirs.end()));
+  if (!dirs.empty()) {
+    SayLine(mProgress, mNoun + ": " + std::to_string(mFinished.Size()) + " finished " + Plural(mFinished.Size(), "run", "runs") +
+                           " to reuse under --reuse");
+  }
+}
+
 BatchOutcome BatchRunner::Run(const std::vector<BatchCase>& plan, const std::string& what, BatchReport& report,
                               BatchState& state) {
   const Clock::time_point start = Clock::now();
@@ -177,12 +185,33 @@ BatchOutcome BatchRunner::Run(const std::vector<BatchCase>& plan, const std::str
     }
     if (!state.results[i]) queue.push_back(i);
   }
+  // A queued case whose scene a finished run has (its own batch's included) takes that run: the
+  // same scene and seed give the same bits (finished_runs.h).
+  FinishedRuns own = mFinished;
+  own.Add(mOutDir / "cases");
+  std::size_t reused = 0;
+  std::vector<std::size_t> toRun;
+  for (const std::size_t i : queue) {
+    const std::optional<fs::path> from = own.Find(plan[i].effectiveToml);
+    std::string why;
+    if (from && fs::absolute(*from).lexically_normal() != fs::absolute(plan[i].dir).lexically_normal()) {
+      AdoptFinishedRun(*from, plan[i].dir);
+      state.results[i] = ReadCaseResult(plan[i], mFailedRunsCount, why);
+    }
+    if (state.results[i]) ++reused;
+    else toRun.push_back(i);
+  }
+  queue = std::move(toRun);
   const std::size_t done = plan.size() - queue.size();
   const std::size_t atOnce = std::min(mLauncher.Slots(), std::max<std::size_t>(queue.size(), 1));
   SayLine(mProgress, mNoun + ": " + std::to_string(plan.size()) + " " + Plural(plan.size(), "case", "cases") + " (" +
                          what + ") in " + mOutDir.string() + ": " + std::to_string(done) + " " +
                          Plural(done, "case", "cases") + " done, " + std::to_string(queue.size()) + " to run, " +
                          std::to_string(atOnce) + " at once");
+  if (reused > 0) {
+    SayLine(mProgress, mNoun + ": " + std::to_string(reused) + " " + Plural(reused, "case", "cases") +
+                           " taken from finished runs of the same scene (the same bits; see their reused_from.txt)");
+  }
 
   BatchOutcome outcome;
   const auto write = [&] {

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "batch/batch_case.h"
+#include "batch/finished_runs.h"
 #include "batch/launcher.h"
 
 namespace repose {
@@ -76,6 +77,10 @@ class BatchRunner {
 
   std::FILE* Progress() const { return mProgress; }
 
+  /// Also take finished runs of the same scenes from under `dirs` (--reuse) instead of running
+  /// them; the batch's own finished cases are always taken. Throws InputError for a missing DIR.
+  void ReuseFrom(const std::vector<std::string>& dirs);
+
  private:
   class Lock;
   std::filesystem::path mOutDir;
@@ -83,6 +88,7 @@ class BatchRunner {
   std::string mNoun;
   std::FILE* mProgress;
   bool mFailedRunsCount;
+  FinishedRuns mFinished;  ///< of --reuse's directories
   std::unique_ptr<Lock> mLock;
 };
 

@@ -269,6 +269,7 @@ int RunCalibrate(const CalibrateOptions& options) {
   const std::unique_ptr<Launcher> launcher =
       MakeLauncher(options.launcher, options.jobs, options.program, options.outDir, "calibration", options.progress);
   BatchRunner runner(options.outDir, *launcher, "calibration", options.progress, /*failedRunsCount=*/true);
+  runner.ReuseFrom(options.reuse);
   CalibrationFiles files(options, cheap, "");
   Calibration calibration(options, cheap, runner, files);
 

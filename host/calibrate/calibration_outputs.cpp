@@ -40,8 +40,10 @@ std::string PhaseOf(const std::vector<CalibrationRunKey>& keys, std::size_t curv
 /// The totals of the runs done, and what a plain grid of full runs at the answer's resolution costs.
 struct Cost {
   std::size_t runs = 0, cheapRuns = 0, fullRuns = 0;
+  std::size_t reusedRuns = 0;  ///< taken from finished runs of the same scene: no cost now, not in the sums
   double wallS = 0.0, cpuS = 0.0, sphereSteps = 0.0;
-  double fullWallS = 0.0, fullSphereSteps = 0.0;  ///< sums over the full runs
+  double fullWallS = 0.0, fullSphereSteps = 0.0;  ///< sums over the full runs made
+  std::size_t fullMade = 0;                       ///< full runs made (not reused)
   std::size_t gridValues = 0;                     ///< a plain grid's values at the answer's resolution (0: no answer)
 };
 
@@ -53,10 +55,17 @@ Cost CostOf(const std::vector<CalibrationRunKey>& keys, const BatchState& state,
     const CaseResult& r = *state.results[i];
     ++c.runs;
     (keys[i].fidelity == EFidelity::Cheap ? c.cheapRuns : c.fullRuns)++;
+    if (r.reusedFrom) {
+      ++c.reusedRuns;
+      continue;
+    }
     c.wallS += r.wallSeconds.value_or(0.0);
     c.cpuS += r.cpuSeconds.value_or(0.0);
     c.sphereSteps += r.sphereSteps;
-    if (keys[i].fidelity == EFidelity::Full) c.fullWallS += r.wallSeconds.value_or(0.0), c.fullSphereSteps += r.sphereSteps;
+    if (keys[i].fidelity == EFidelity::Full) {
+      c.fullWallS += r.wallSeconds.value_or(0.0), c.fullSphereSteps += r.sphereSteps;
+      ++c.fullMade;
+    }
   }
   // The grid a user would run without the search: spaced at the width of the answer's interval
   // (in the search's coordinate), every value at every seed, at the scene's own settings.
@@ -138,6 +147,7 @@ std::string JsonText(const CalibrateOptions& o, const std::optional<CheapFidelit
       run["wall_s"] = r->wallSeconds ? nlohmann::json(*r->wallSeconds) : nlohmann::json(nullptr);
       run["cpu_s"] = r->cpuSeconds ? nlohmann::json(*r->cpuSeconds) : nlohmann::json(nullptr);
       run["sphere_steps"] = r->sphereSteps;
+      run["reused_from"] = r->reusedFrom ? nlohmann::json(*r->reusedFrom) : nlohmann::json(nullptr);
     } else {
       run["alpha_deg"] = nullptr;
       run["not_done"] = true;
@@ -149,6 +159,7 @@ std::string JsonText(const CalibrateOptions& o, const std::optional<CheapFidelit
   j["cost"] = {{"runs", cost.runs},
                {"cheap_runs", cost.cheapRuns},
                {"full_runs", cost.fullRuns},
+               {"reused_runs", cost.reusedRuns},
                {"wall_s", cost.wallS},
                {"cpu_s", cost.cpuS},
                {"sphere_steps", cost.sphereSteps},
@@ -301,11 +312,13 @@ std::string ReportText(const CalibrateOptions& o, const std::optional<CheapFidel
   }
   const Cost cost = CostOf(keys, state, o, curves);
   md += "## Cost\n\n" + std::to_string(cost.runs) + " runs (" + std::to_string(cost.cheapRuns) + " cheap, " +
-        std::to_string(cost.fullRuns) + " at the scene's own settings), " + FormatDuration(cost.wallS) + " of run time (" +
-        FormatDuration(cost.cpuS) + " CPU), " + FormatG(cost.sphereSteps, 3) + " sphere-steps.";
-  if (cost.gridValues > 0 && cost.fullRuns > 0) {
-    const double perRunSteps = cost.fullSphereSteps / static_cast<double>(cost.fullRuns);
-    const double perRunWall = cost.fullWallS / static_cast<double>(cost.fullRuns);
+        std::to_string(cost.fullRuns) + " at the scene's own settings" +
+        (cost.reusedRuns > 0 ? "; " + std::to_string(cost.reusedRuns) + " of them taken from finished runs of the same scene, at no cost" : "") +
+        "), " + FormatDuration(cost.wallS) + " of run time (" + FormatDuration(cost.cpuS) + " CPU), " +
+        FormatG(cost.sphereSteps, 3) + " sphere-steps.";
+  if (cost.gridValues > 0 && cost.fullMade > 0) {
+    const double perRunSteps = cost.fullSphereSteps / static_cast<double>(cost.fullMade);
+    const double perRunWall = cost.fullWallS / static_cast<double>(cost.fullMade);
     const double gridRuns = static_cast<double>(cost.gridValues * o.seeds.size());
     md += " A plain grid of full runs at the answer's resolution (the width of its interval) would need " +
           std::to_string(cost.gridValues) + " values x " + std::to_string(o.seeds.size()) + " seeds = " +

@@ -329,6 +329,13 @@ void FidelityFiles::Write(const BatchState& state) {
         (mOptions.scenePath.empty() ? std::string("the paper's scene") : mOptions.scenePath) +
         (mOptions.overrides.empty() ? std::string() : " with `" + SetsText(mOptions.overrides) + "`") + ", d = " +
         JoinNumbers(mOptions.dMm) + " mm, seeds " + JoinSeeds(mOptions.seeds) + ".\n\n";
+  std::size_t reused = 0;
+  for (const std::optional<CaseResult>& r : state.results) reused += r && r->reusedFrom ? 1 : 0;
+  if (reused > 0) {
+    md += std::to_string(reused) + " of the runs were taken from finished runs of the same scene (`--reuse`, their "
+          "`reused_from.txt`): the same bits, but their wall seconds were timed where they ran, not beside this "
+          "map's.\n\n";
+  }
   md += "Error = the variant's seed-mean angle (alpha_deg) less the reference's at that d, ± the standard error of "
         "that difference; *within seed scatter* when |error| <= 2 standard errors. Cost per evaluation = the runs one "
         "angle at every d takes (all seeds; `x1` = one seed per d, judged by its worst seed), in wall seconds of "

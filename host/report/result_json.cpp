@@ -16,6 +16,7 @@
 
 #include "common/input_error.h"
 #include "common/version.h"
+#include "dem/physics_version.h"
 
 namespace repose {
 
@@ -120,6 +121,7 @@ std::string ResultJsonText(const RunReport& report, const SceneFile& file) {
   result["checkpoint_bytes"] = report.checkpointBytes;
   result["stop_signal"] = report.stopSignal == 0 ? nlohmann::json(nullptr) : nlohmann::json(report.stopSignal);
   result["build"] = dem::BuildConfigString();
+  result["physics_version"] = dem::cPhysicsVersion;
   result["version"] = std::string(ReposeVersion());
   result["seed"] = file.run.seed;
   result["files"] = report.files;

@@ -5,6 +5,7 @@
 
 #include <catch2/catch.hpp>
 
+#include "dem/physics_version.h"
 #include "support/scenes.h"
 
 using namespace dem;
@@ -34,6 +35,12 @@ TEST_CASE("golden state hash: clumps", "[determinism]") {
   // to a series of + and * (step/small_angle.h): the same rotation to well below an ulp, but
   // other roundings, and no longer dependent on the machine's libm.
   CHECK(hash == 0x734d8047f27b5f60ull);
+}
+
+TEST_CASE("the golden hashes belong to physics version 1", "[determinism]") {
+  // Re-blessing a hash above is a new physics version: bump dem::cPhysicsVersion with it, so that
+  // no batch reuses a finished run of the old physics (batch/finished_runs.h), and this number.
+  CHECK(cPhysicsVersion == 1);
 }
 
 TEST_CASE("one thread and two threads give the same bits", "[determinism]") {
