@@ -5,6 +5,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "batch/case_lists.h"
 #include "common/text_format.h"
 #include "dem/world.h"
 #include "report/machine.h"
@@ -277,7 +278,7 @@ std::string ReportText(const CalibrateOptions& o, const std::optional<CheapFidel
   std::string md = "# Calibration of `" + p.key + "` to " + Format("%.2f", o.targetDeg) + " deg\n\n";
   md += "Scene: " + (o.scenePath.empty() ? std::string("the paper's scene") : "`" + o.scenePath + "`");
   for (const std::string& s : o.overrides) md += ", `--set " + s + "`";
-  md += "; seeds " + std::to_string(o.seeds.size()) + ", tolerance " + Format("%.2f", o.toleranceDeg) + " deg, range " +
+  md += "; seeds " + JoinSeeds(o.seeds) + ", tolerance " + Format("%.2f", o.toleranceDeg) + " deg, range " +
         FormatG(p.lo, 6) + " to " + FormatG(p.hi, 6) + (LogScale(SettingsOf(p)) ? " (searched in log10)" : "") + ".\n";
   md += cheap ? "Early runs at **" + cheap->name + "** (" + cheap->source + ", " + std::to_string(cheap->seeds.size()) +
                     " seed(s)); the answer is confirmed with runs at the scene's own settings.\n\n"
