@@ -29,7 +29,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-/// Wall-time speed-up a knob needs to join the combinations when it saves no sphere-steps.
+/// Run-time speed-up a knob needs to join the combinations when it saves no sphere-steps.
 constexpr double cClearWallSaving = 1.2;
 
 /// Expected cost of a variant against the reference (1), for the order of the plan only.
@@ -101,23 +101,23 @@ std::vector<FidelityVariant> Combinations(const std::vector<FidelityVariant>& va
   for (const VariantStats& s : stats) {
     const FidelityVariant& v = variants[s.variant];
     if (s.variant == 0 || v.combination || s.oneSeedForm || !s.complete || s.broke) continue;
-    // A knob that saves steps saves time anywhere; one that saves only wall time (float lanes)
-    // must save clearly, since wall times scatter.
-    const bool saves = s.speedupSphereSteps > 1.0 || s.speedupWall > cClearWallSaving;
+    // A knob that saves steps saves time anywhere; one that saves only run time (float lanes)
+    // must save clearly, since run times scatter.
+    const bool saves = s.speedupSphereSteps > 1.0 || s.speedupRun > cClearWallSaving;
     if (s.maxAbsErrorDeg > toleranceDeg || !saves) continue;
     const VariantStats*& slot = best[v.knobs.front()];
     if (slot == nullptr || s.sphereStepsPerEval < slot->sphereStepsPerEval ||
-        (s.sphereStepsPerEval == slot->sphereStepsPerEval && s.wallPerEval < slot->wallPerEval)) {
+        (s.sphereStepsPerEval == slot->sphereStepsPerEval && s.RunSeconds() < slot->RunSeconds())) {
       slot = &s;
     }
   }
   std::vector<const VariantStats*> kept;
   for (const auto& [knob, s] : best) kept.push_back(s);
   // By the saving in sphere-steps, which does not depend on the machine or its load, so that a
-  // rerun plans the same combinations; wall time only breaks ties (float lanes save no steps).
+  // rerun plans the same combinations; run time only breaks ties (float lanes save no steps).
   std::sort(kept.begin(), kept.end(), [](const VariantStats* a, const VariantStats* b) {
     return a->speedupSphereSteps != b->speedupSphereSteps ? a->speedupSphereSteps > b->speedupSphereSteps
-                                                          : a->speedupWall > b->speedupWall;
+                                                          : a->speedupRun > b->speedupRun;
   });
   std::vector<FidelityVariant> combos;
   std::vector<const FidelityVariant*> parts;

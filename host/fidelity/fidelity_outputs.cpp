@@ -77,6 +77,7 @@ json StatJson(const std::vector<FidelityVariant>& variants, const FidelityOption
   out["cpu_s_per_evaluation"] = s.cpuPerEval;
   out["sphere_steps_per_evaluation"] = s.sphereStepsPerEval;
   out["speedup_wall"] = s.speedupWall;
+  out["speedup_run"] = s.speedupRun;  // by CPU seconds of the one-thread runs: what the pick goes by
   out["speedup_sphere_steps"] = s.speedupSphereSteps;
   json perD = json::array();
   for (const FidelityPoint& p : s.points) {
@@ -111,9 +112,10 @@ std::string ParetoSvg(const std::vector<FidelityVariant>& variants, const std::v
   SvgCanvas canvas(900.0, 620.0, 80.0, 200.0, 62.0, 70.0);
   double tMin = INFINITY, tMax = 0.0, eMax = tolerance * 2.0;
   for (const VariantStats& s : stats) {
-    if (s.wallPerEval <= 0.0) continue;
-    tMin = std::min(tMin, s.wallPerEval);
-    tMax = std::max(tMax, s.wallPerEval);
+    if (s.RunSeconds() <= 0.0) continue;
+    tMin = std::min(tMin, s.RunSeconds());
+    tMax = std::max(tMax, s.RunSeconds());
+    if (s.broke) continue;  // drawn at the top edge: its error would squash every other
     double bar = 0.0;
     for (const FidelityPoint& p : s.points) bar = std::max(bar, p.seErrorDeg);
     eMax = std::max(eMax, s.maxAbsErrorDeg + bar);
@@ -123,7 +125,7 @@ std::string ParetoSvg(const std::vector<FidelityVariant>& variants, const std::v
     tMax = 10.0;
   }
   SvgCanvas::Axis x{std::pow(10.0, std::floor(std::log10(tMin))), std::pow(10.0, std::ceil(std::log10(tMax * 1.0001))),
-                    true, "wall seconds of one angle at every d (one thread each, log scale)"};
+                    true, "run time of one angle at every d: CPU s of one-thread runs (log scale)"};
   if (x.max <= x.min) x.max = x.min * 10.0;
   const double eStep = NiceStep(eMax, 6.0);
   SvgCanvas::Axis y{0.0, std::ceil(eMax * 1.1 / eStep) * eStep, false, "largest |angle error| over d [deg]"};
@@ -138,30 +140,33 @@ std::string ParetoSvg(const std::vector<FidelityVariant>& variants, const std::v
   std::vector<std::pair<double, double>> stairs;
   for (std::size_t k = 0; k < front.size(); ++k) {
     const VariantStats& s = stats[front[k]];
-    if (k > 0) stairs.push_back({canvas.X(s.wallPerEval), stairs.back().second});
-    stairs.push_back({canvas.X(s.wallPerEval), canvas.Y(s.maxAbsErrorDeg)});
+    if (k > 0) stairs.push_back({canvas.X(s.RunSeconds()), stairs.back().second});
+    stairs.push_back({canvas.X(s.RunSeconds()), canvas.Y(s.maxAbsErrorDeg)});
   }
   if (stairs.size() > 1) canvas.Polyline(stairs, "stroke=\"#7b3294\" stroke-width=\"1.5\" stroke-opacity=\"0.6\"");
 
-  double legendY = 80.0;
   for (const VariantStats& s : stats) {
-    if (s.wallPerEval <= 0.0) continue;
+    if (s.RunSeconds() <= 0.0) continue;
     const FidelityVariant& v = variants[s.variant];
-    const double cx = canvas.X(s.wallPerEval), cy = canvas.Y(s.maxAbsErrorDeg);
+    const double cx = canvas.X(s.RunSeconds());
+    const double cy = canvas.Y(s.broke ? y.max : s.maxAbsErrorDeg);
     double bar = 0.0;  // the seed spread at the d of the largest error
     for (const FidelityPoint& p : s.points) {
       const double e = s.oneSeedForm ? p.worstSingleDeg : std::fabs(p.errorDeg);
       if (e == s.maxAbsErrorDeg) bar = p.seErrorDeg;
     }
-    canvas.Line(cx, canvas.Y(std::max(0.0, s.maxAbsErrorDeg - bar)), cx, canvas.Y(s.maxAbsErrorDeg + bar),
-                std::string("stroke=\"") + Colour(v) + "\"");
+    if (!s.broke) {
+      canvas.Line(cx, canvas.Y(std::max(0.0, s.maxAbsErrorDeg - bar)), cx, canvas.Y(std::min(y.max, s.maxAbsErrorDeg + bar)),
+                  std::string("stroke=\"") + Colour(v) + "\"");
+    }
     const bool onFront = std::find_if(front.begin(), front.end(), [&](std::size_t i) { return &stats[i] == &s; }) != front.end();
     const std::string fill = s.oneSeedForm ? "fill=\"white\"" : std::string("fill=\"") + Colour(v) + "\"";
     canvas.Circle(cx, cy, onFront ? 5.5 : 4.0,
                   fill + " stroke=\"" + Colour(v) + "\" stroke-width=\"" + (onFront ? "2" : "1") + "\"" +
                       (s.complete && !s.broke ? "" : " stroke-dasharray=\"2,2\""));
-    canvas.Text(cx + 7, cy - 6, s.Name(variants), "start", " font-size=\"10\" fill=\"#333\"");
-    (void)legendY;
+    // Names for the front and the broken only: the rest crowd each other (report.md lists all).
+    if (onFront) canvas.Text(cx + 7, cy - 6, s.Name(variants), "start", " font-size=\"10\" fill=\"#333\"");
+    if (s.broke) canvas.Text(cx + 7, cy + 14, s.Name(variants) + ": broke", "start", " font-size=\"10\" fill=\"#c00\"");
   }
   const double lx = 900.0 - 190.0;
   const char* entries[][2] = {{"#000000", "reference"}, {"#1f5fa8", "step (dt)"},   {"#666666", "float law"},
@@ -178,6 +183,8 @@ std::string ParetoSvg(const std::vector<FidelityVariant>& variants, const std::v
   ly += 20.0;
   canvas.Text(lx, ly + 6, "bars: standard error", "start", " font-size=\"11\" fill=\"#555\"");
   canvas.Text(lx, ly + 22, "dashed: incomplete or broke", "start", " font-size=\"11\" fill=\"#555\"");
+  canvas.Text(lx, ly + 38, "broke: on the top edge", "start", " font-size=\"11\" fill=\"#555\"");
+  canvas.Text(lx, ly + 54, "named: the Pareto front", "start", " font-size=\"11\" fill=\"#555\"");
   return canvas.Finish();
 }
 
@@ -201,13 +208,13 @@ std::string KnobByKnob(const std::vector<FidelityVariant>& variants, const std::
     }
     std::sort(levels.begin(), levels.end(), [](const VariantStats* a, const VariantStats* b) {
       return a->sphereStepsPerEval != b->sphereStepsPerEval ? a->sphereStepsPerEval > b->sphereStepsPerEval
-                                                            : a->wallPerEval > b->wallPerEval;
+                                                            : a->RunSeconds() > b->RunSeconds();
     });
     md += "- **" + knob + "**: ";
     for (std::size_t k = 0; k < levels.size(); ++k) {
       const VariantStats& s = *levels[k];
       md += (k > 0 ? "; " : "") + variants[s.variant].name + " " +
-            (s.broke ? std::string("broke") : F("%.2f", s.maxAbsErrorDeg) + " deg") + " at " + F("%.2f", s.speedupWall) +
+            (s.broke ? std::string("broke") : F("%.2f", s.maxAbsErrorDeg) + " deg") + " at " + F("%.2f", s.speedupRun) +
             "x" + (s.complete ? "" : " (incomplete)") + (s.complete && !s.broke && s.maxAbsErrorDeg <= tolerance ? " *within*" : "");
     }
     md += "\n";
@@ -265,7 +272,7 @@ std::string FidelityFiles::Headline(const BatchState& state) const {
   }
   return "pick:  " + s.Name(mVariants) + " (" + (mVariants[s.variant].sets.empty() ? "the scene as given" : SetsText(mVariants[s.variant].sets)) +
          "): within " + F("%.2g", mOptions.toleranceDeg) + " deg at every d (largest " + F("%.2f", s.maxAbsErrorDeg) +
-         " deg), " + F("%.1f", s.speedupWall) + "x cheaper in wall time, " + F("%.1f", s.speedupSphereSteps) +
+         " deg), " + F("%.1f", s.speedupRun) + "x cheaper in run time (CPU s), " + F("%.1f", s.speedupSphereSteps) +
          "x in sphere-steps";
 }
 
@@ -317,9 +324,10 @@ void FidelityFiles::Write(const BatchState& state) {
     const VariantStats& s = stats[*pick];
     md += "**The cheapest setting within " + F("%.2g", mOptions.toleranceDeg) + " deg of the reference at every d: `" +
           s.Name(mVariants) + "`** (" + (mVariants[s.variant].sets.empty() ? std::string("the scene as given") : "`" + SetsText(mVariants[s.variant].sets) + "`") +
-          "), **" + F("%.1f", s.speedupWall) + "x cheaper in wall time** and " + F("%.1f", s.speedupSphereSteps) +
+          "), **" + F("%.1f", s.speedupRun) + "x cheaper in run time** (CPU seconds of one-thread runs; " +
+          F("%.1f", s.speedupWall) + "x in wall time) and " + F("%.1f", s.speedupSphereSteps) +
           "x in sphere-steps than the reference; largest error " + F("%.2f", s.maxAbsErrorDeg) + " deg.\n\n";
-    if (s.speedupWall < 10.0) md += "That is below a 10x saving; the knobs below show where each one breaks.\n\n";
+    if (s.speedupRun < 10.0) md += "That is below a 10x saving; the knobs below show where each one breaks.\n\n";
   } else {
     md += "**No cheaper variant stays within " + F("%.2g", mOptions.toleranceDeg) +
           " deg of the reference at every d**: run the scene as given.\n\n";
@@ -339,11 +347,14 @@ void FidelityFiles::Write(const BatchState& state) {
   md += "Error = the variant's seed-mean angle (alpha_deg) less the reference's at that d, ± the standard error of "
         "that difference; *within seed scatter* when |error| <= 2 standard errors. Cost per evaluation = the runs one "
         "angle at every d takes (all seeds; `x1` = one seed per d, judged by its worst seed), in wall seconds of "
-        "one-thread runs made side by side in this map, CPU seconds, and sphere-steps (machine-independent).\n\n";
+        "one-thread runs made side by side in this map, CPU seconds, and sphere-steps (machine-independent). The "
+        "front and the pick go by **run time = the CPU seconds**: on an idle core they are a one-thread run's wall "
+        "time, while wall seconds on a shared machine also count the waits, which depend on what ran beside each "
+        "run.\n\n";
 
   std::vector<std::string> header{"variant", "knobs"};
   for (const double d : mOptions.dMm) header.push_back("error at d = " + FormatG(d, 6) + " mm [deg]");
-  header.insert(header.end(), {"max |error|", "wall s", "CPU s", "sphere-steps", "speed-up wall", "speed-up sphere-steps",
+  header.insert(header.end(), {"max |error|", "wall s", "CPU s", "sphere-steps", "speed-up wall", "speed-up run (CPU)", "speed-up sphere-steps",
                                "status"});
   std::vector<std::vector<std::string>> rows;
   for (const VariantStats& s : stats) {
@@ -359,6 +370,7 @@ void FidelityFiles::Write(const BatchState& state) {
     row.push_back(F("%.4g", s.cpuPerEval));
     row.push_back(F("%.3g", s.sphereStepsPerEval));
     row.push_back(F("%.2f", s.speedupWall));
+    row.push_back(F("%.2f", s.speedupRun));
     row.push_back(F("%.2f", s.speedupSphereSteps));
     const bool front1 = std::find_if(front.begin(), front.end(), [&](std::size_t i) { return &stats[i] == &s; }) != front.end();
     row.push_back(std::string(s.broke ? "broke" : s.complete ? "complete" : "incomplete") + (front1 ? ", front" : "") +
@@ -370,7 +382,7 @@ void FidelityFiles::Write(const BatchState& state) {
   md += "\n## The Pareto front\n\nCheapest first: no other variant is both cheaper and closer.\n\n";
   for (const std::size_t i : front) {
     md += "- `" + stats[i].Name(mVariants) + "`: " + F("%.2f", stats[i].maxAbsErrorDeg) + " deg, " +
-          F("%.2f", stats[i].speedupWall) + "x wall, `" + RunCommand(mOptions, mVariants[stats[i].variant]) + "`\n";
+          F("%.2f", stats[i].speedupRun) + "x run time, `" + RunCommand(mOptions, mVariants[stats[i].variant]) + "`\n";
   }
   // Why each broken variant broke: its first failed run.
   std::string broke;

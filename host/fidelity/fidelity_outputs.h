@@ -3,7 +3,8 @@
 ///   fidelity.csv   one row per finished run (variant, knobs, d, seed, angle, wall s, CPU s, sphere-steps, steps)
 ///   fidelity.json  the pick (the cheapest variant within the tolerance at every d) as --set
 ///                  overrides, its speed-ups and its error at each d; the front; every variant
-///   pareto.svg     error against wall time (log axis), a marker per variant, the front drawn
+///   pareto.svg     error against run time (CPU s of one-thread runs, log axis), a marker per
+///                  variant, the front drawn
 ///   report.md      the answer first, then the table, the front and what is still missing
 
 #include <string>

@@ -115,6 +115,7 @@ std::vector<VariantStats> SummariseFidelity(const std::vector<FidelityVariant>& 
     const VariantStats ref = out[0];
     for (VariantStats& s : out) {
       s.speedupWall = s.wallPerEval > 0.0 ? ref.wallPerEval / s.wallPerEval : 0.0;
+      s.speedupRun = s.RunSeconds() > 0.0 ? ref.RunSeconds() / s.RunSeconds() : 0.0;
       s.speedupSphereSteps = s.sphereStepsPerEval > 0.0 ? ref.sphereStepsPerEval / s.sphereStepsPerEval : 0.0;
     }
   }
@@ -129,8 +130,8 @@ std::vector<std::size_t> ParetoFront(const std::vector<VariantStats>& stats) {
   // Cheapest first (ties: smaller error first); a point joins the front when its error is below
   // every cheaper one's.
   std::sort(usable.begin(), usable.end(), [&](std::size_t a, std::size_t b) {
-    return stats[a].wallPerEval != stats[b].wallPerEval ? stats[a].wallPerEval < stats[b].wallPerEval
-                                                        : stats[a].maxAbsErrorDeg < stats[b].maxAbsErrorDeg;
+    return stats[a].RunSeconds() != stats[b].RunSeconds() ? stats[a].RunSeconds() < stats[b].RunSeconds()
+                                                          : stats[a].maxAbsErrorDeg < stats[b].maxAbsErrorDeg;
   });
   std::vector<std::size_t> front;
   double best = INFINITY;
@@ -147,7 +148,7 @@ std::optional<std::size_t> CheapestWithin(const std::vector<VariantStats>& stats
   std::optional<std::size_t> pick;
   for (std::size_t i = 0; i < stats.size(); ++i) {
     if (!Usable(stats[i]) || stats[i].maxAbsErrorDeg > toleranceDeg) continue;
-    if (!pick || stats[i].wallPerEval < stats[*pick].wallPerEval) pick = i;
+    if (!pick || stats[i].RunSeconds() < stats[*pick].RunSeconds()) pick = i;
   }
   return pick;
 }

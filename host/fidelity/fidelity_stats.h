@@ -53,7 +53,12 @@ struct VariantStats {
   double cpuPerEval = 0.0;            ///< (unit: s)
   double sphereStepsPerEval = 0.0;
   double speedupWall = 0.0;           ///< the reference's wallPerEval / this one's
+  double speedupRun = 0.0;            ///< the reference's RunSeconds() / this one's
   double speedupSphereSteps = 0.0;
+  /// The cost the front and the pick go by: CPU seconds of the one-thread runs (wall seconds when
+  /// none are known). On an idle core that is their wall time; on a shared machine wall time also
+  /// counts the waits, which depend on what else ran beside each run, CPU time much less.
+  double RunSeconds() const { return cpuPerEval > 0.0 ? cpuPerEval : wallPerEval; }
   std::string Name(const std::vector<FidelityVariant>& variants) const;
 };
 
@@ -64,7 +69,7 @@ std::vector<VariantStats> SummariseFidelity(const std::vector<FidelityVariant>& 
                                             const std::vector<FidelityRun>& runs, const std::vector<double>& dMm,
                                             const std::vector<std::uint64_t>& seeds);
 
-/// Indices into `stats` of the complete, unbroken ones that no other beats in both cost (wall time
+/// Indices into `stats` of the complete, unbroken ones that no other beats in both cost (RunSeconds
 /// per evaluation) and error, cheapest first.
 std::vector<std::size_t> ParetoFront(const std::vector<VariantStats>& stats);
 

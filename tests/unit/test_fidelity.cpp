@@ -155,3 +155,17 @@ TEST_CASE("the pick: the cheapest within the tolerance at every d, else none", "
   CHECK(CheapestWithin(stats, 1.0) == std::optional<std::size_t>(1));
   CHECK_FALSE(CheapestWithin({}, 0.5).has_value());
 }
+
+TEST_CASE("the front and the pick go by CPU seconds, wall seconds only where no CPU time is known", "[host][fidelity]") {
+  // Variant 1 ran beside more work than variant 2: more wall time, less CPU time.
+  std::vector<VariantStats> stats{Stat(0, 100.0, 0.0), Stat(1, 40.0, 0.3), Stat(2, 30.0, 0.3)};
+  stats[0].cpuPerEval = 90.0;
+  stats[1].cpuPerEval = 12.0;
+  stats[2].cpuPerEval = 25.0;
+  CHECK(stats[1].RunSeconds() == 12.0);
+  CHECK(CheapestWithin(stats, 0.5) == std::optional<std::size_t>(1));
+  CHECK(ParetoFront(stats) == std::vector<std::size_t>{1, 0});
+  stats[1].cpuPerEval = 0.0;  // not known: its wall time stands in
+  CHECK(stats[1].RunSeconds() == 40.0);
+  CHECK(CheapestWithin(stats, 0.5) == std::optional<std::size_t>(2));
+}
