@@ -162,9 +162,10 @@ BatchRunner::BatchRunner(fs::path outDir, Launcher& launcher, std::string noun, 
 BatchRunner::~BatchRunner() = default;
 
 void BatchRunner::ReuseFrom(const std::vector<std::string>& dirs) {
-  mFinished = FinishedRuns(std::vector<fs::path>(dirs.begin(), dirs.end()));
+  mReuseDirs.assign(dirs.begin(), dirs.end());
+  const FinishedRuns finished(mReuseDirs);
   if (!dirs.empty()) {
-    SayLine(mProgress, mNoun + ": " + std::to_string(mFinished.Size()) + " finished " + Plural(mFinished.Size(), "run", "runs") +
+    SayLine(mProgress, mNoun + ": " + std::to_string(finished.Size()) + " finished " + Plural(finished.Size(), "run", "runs") +
                            " to reuse under --reuse");
   }
 }
@@ -187,7 +188,7 @@ BatchOutcome BatchRunner::Run(const std::vector<BatchCase>& plan, const std::str
   }
   // A queued case whose scene a finished run has (its own batch's included) takes that run: the
   // same scene and seed give the same bits (finished_runs.h).
-  FinishedRuns own = mFinished;
+  FinishedRuns own(mReuseDirs);
   own.Add(mOutDir / "cases");
   std::size_t reused = 0;
   std::vector<std::size_t> toRun;

@@ -78,7 +78,9 @@ class BatchRunner {
   std::FILE* Progress() const { return mProgress; }
 
   /// Also take finished runs of the same scenes from under `dirs` (--reuse) instead of running
-  /// them; the batch's own finished cases are always taken. Throws InputError for a missing DIR.
+  /// them; the batch's own finished cases are always taken. The directories are read again at
+  /// every Run, so runs another batch finishes meanwhile count too. Throws InputError for a
+  /// missing DIR.
   void ReuseFrom(const std::vector<std::string>& dirs);
 
  private:
@@ -88,7 +90,7 @@ class BatchRunner {
   std::string mNoun;
   std::FILE* mProgress;
   bool mFailedRunsCount;
-  FinishedRuns mFinished;  ///< of --reuse's directories
+  std::vector<std::filesystem::path> mReuseDirs;  ///< --reuse
   std::unique_ptr<Lock> mLock;
 };
 
