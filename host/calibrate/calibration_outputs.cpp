@@ -289,8 +289,9 @@ std::string ReportText(const CalibrateOptions& o, const std::optional<CheapFidel
     if (curve.answer) {
       const CalibrationAnswer& a = *curve.answer;
       md += "**" + p.key + " = " + FormatG(a.value, 4) + "**; values from " + FormatG(a.intervalLo, 3) + " to " +
-            FormatG(a.intervalHi, 3) + " are consistent with the target given the seed scatter (+-2 SE of a seed mean, " +
-            Format("%.2f", a.seDeg) + " deg, over the slope " + FormatG(a.slopeDegPerUnit, 3) + " deg per unit), and " +
+            FormatG(a.intervalHi, 3) + " are consistent with the target given the seed scatter (+-2 SE of the root of a line fitted to the runs "
+            "near it: slope " + FormatG(a.slopeDegPerUnit, 3) + " deg per unit, SE of one seed mean " + Format("%.2f", a.seDeg) +
+            " deg), and " +
             FormatG(a.toleranceLo, 3) + " to " + FormatG(a.toleranceHi, 3) + " give it within the tolerance. " +
             (a.confirmed ? "Confirmed at the scene's own settings. " : "**Not confirmed** within the band at the scene's own settings. ") +
             "Stopped: " + a.stopReason + ".\n\n";

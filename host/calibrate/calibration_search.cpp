@@ -12,6 +12,12 @@
 // The stop rule: the bracket spans at most the band in angle (|g_below| + |g_above| <= 2 band),
 // with band = max(tolerance, 2 SE of one seed mean): then every value in the bracket gives the target
 // within the tolerance, or the seed scatter cannot tell them apart any more.
+//
+// The answer is not the last value run but the root of a line fitted to every point near it
+// (Estimate): the last bracket's two ends can lie closer together than the seed scatter resolves,
+// and then their slope is noise (the first full-scale round trip took its slope from two single
+// runs 0.16 deg apart and reported an interval that missed the true value); and a confirmation
+// that lands within the tolerance but off the target moves the root by its miss over the slope.
 
 #include "calibrate/calibration_search.h"
 
@@ -55,18 +61,23 @@ SearchStep CalibrationSearch::Start() {
   return step;
 }
 
-double CalibrationSearch::SeDeg(EFidelity fidelity) const {
+double CalibrationSearch::SdRun(EFidelity fidelity) const {
   double squares = 0.0, dof = 0.0;
-  std::size_t seeds = 1;
   for (const CalibrationPoint& p : mHistory) {
     if (p.fidelity != fidelity || p.anglesDeg.empty()) continue;
-    seeds = std::max(seeds, p.anglesDeg.size());
     const double n = static_cast<double>(p.anglesDeg.size());
     squares += (n - 1.0) * p.SdDeg() * p.SdDeg();
     dof += n - 1.0;
   }
-  const double sd = dof > 0.0 ? std::sqrt(squares / dof) : mSettings.knownSdDeg;
-  return sd / std::sqrt(static_cast<double>(seeds));
+  return dof > 0.0 ? std::sqrt(squares / dof) : mSettings.knownSdDeg;
+}
+
+double CalibrationSearch::SeDeg(EFidelity fidelity) const {
+  std::size_t seeds = 1;
+  for (const CalibrationPoint& p : mHistory) {
+    if (p.fidelity == fidelity) seeds = std::max(seeds, p.anglesDeg.size());
+  }
+  return SdRun(fidelity) / std::sqrt(static_cast<double>(seeds));
 }
 
 double CalibrationSearch::Band(EFidelity fidelity) const { return std::max(mSettings.toleranceDeg, 2.0 * SeDeg(fidelity)); }
@@ -133,6 +144,10 @@ SearchStep CalibrationSearch::Next(const std::vector<CalibrationPoint>& evaluate
         b.above = ga <= 0.0 && gb >= 0.0 ? *usable[i + 1] : *usable[i];
         if (b.below.MeanDeg() > target) std::swap(b.below, b.above);
         mBracket = b;
+        mGridCount = mHistory.size();
+        mGridLoU = std::min(U(b.below.value), U(b.above.value));
+        mGridHiU = std::max(U(b.below.value), U(b.above.value));
+        mGridSlope = Slope(b);
         mPhase = EPhase::Refine;
         mLevel = level;
         return Refine(level, "refine");
@@ -177,18 +192,12 @@ SearchStep CalibrationSearch::Next(const std::vector<CalibrationPoint>& evaluate
       }
       if (std::fabs(g) <= Band(EFidelity::Full)) {
         CalibrationAnswer a;
-        a.value = p.value;
-        a.slopeDegPerUnit = PerUnit(mCheapSlope, p.value);  // the cheap runs' slope: the full ones did not need to bracket
-        a.seDeg = SeDeg(EFidelity::Full);
         a.fidelity = EFidelity::Full;
         a.confirmed = true;
         a.converged = true;
         a.stopReason = "the cheap answer, run at the scene's own settings, gives the target within " +
                        Format("%.2f", Band(EFidelity::Full)) + " deg";
-        const double u = U(p.value), slope = mCheapSlope;
-        a.intervalLo = FromU(u - 2.0 * a.seDeg / std::fabs(slope)), a.intervalHi = FromU(u + 2.0 * a.seDeg / std::fabs(slope));
-        a.toleranceLo = FromU(u - mSettings.toleranceDeg / std::fabs(slope));
-        a.toleranceHi = FromU(u + mSettings.toleranceDeg / std::fabs(slope));
+        Estimate(a);
         mAnswer = a;
         mPhase = EPhase::Done;
         SearchStep done;
@@ -271,23 +280,71 @@ SearchStep CalibrationSearch::Finish(const Bracket& b, EFidelity fidelity, bool 
     return step;
   }
   CalibrationAnswer a;
-  a.value = Snap(FromU(u));
-  a.slopeDegPerUnit = PerUnit(slope, a.value);
-  a.seDeg = SeDeg(EFidelity::Full);
   a.fidelity = EFidelity::Full;
   a.confirmed = std::min(std::fabs(ga), std::fabs(gb)) <= Band(EFidelity::Full);
   a.converged = converged;
   a.stopReason = std::move(reason);
-  a.intervalLo = FromU(u - 2.0 * a.seDeg / std::fabs(slope)), a.intervalHi = FromU(u + 2.0 * a.seDeg / std::fabs(slope));
-  a.toleranceLo = FromU(u - mSettings.toleranceDeg / std::fabs(slope));
-  a.toleranceHi = FromU(u + mSettings.toleranceDeg / std::fabs(slope));
-  if (a.intervalLo > a.intervalHi) std::swap(a.intervalLo, a.intervalHi);
-  if (a.toleranceLo > a.toleranceHi) std::swap(a.toleranceLo, a.toleranceHi);
+  Estimate(a);
   mAnswer = a;
   mPhase = EPhase::Done;
   SearchStep done;
   done.kind = SearchStep::EKind::Done;
   return done;
+}
+
+// The line: one slope common to both fidelities, each with its own offset (a cheap setting may
+// read high or low), fitted by least squares to the seed means, each weighted by its seeds, of
+// the points in the grid's bracket of the target and of every point run after the grid (the
+// refinements, the confirmation and its secant steps). The root: where the line through the full
+// points' weighted mean crosses the target. Its standard error by the delta method, from the SE
+// of that mean and of the slope; the interval is +-2 of them. A slope of the wrong sign or none
+// (too few or too close points) falls back to the grid bracket's own secant.
+void CalibrationSearch::Estimate(CalibrationAnswer& a) const {
+  struct Sums {
+    double w = 0.0, wu = 0.0, wy = 0.0;
+  };
+  Sums sums[2];
+  std::vector<std::size_t> used;
+  const double eps = 1e-12 * std::max(1.0, std::fabs(mGridHiU - mGridLoU));
+  for (std::size_t i = 0; i < mHistory.size(); ++i) {
+    const CalibrationPoint& p = mHistory[i];
+    if (p.anglesDeg.empty()) continue;
+    const double u = U(p.value);
+    if (i < mGridCount && (u < mGridLoU - eps || u > mGridHiU + eps)) continue;
+    Sums& s = sums[p.fidelity == EFidelity::Full ? 1 : 0];
+    const double w = static_cast<double>(p.anglesDeg.size());
+    s.w += w, s.wu += w * u, s.wy += w * p.MeanDeg();
+    used.push_back(i);
+  }
+  double sxx = 0.0, sxy = 0.0;
+  for (const std::size_t i : used) {
+    const CalibrationPoint& p = mHistory[i];
+    const Sums& s = sums[p.fidelity == EFidelity::Full ? 1 : 0];
+    const double w = static_cast<double>(p.anglesDeg.size());
+    const double du = U(p.value) - s.wu / s.w, dy = p.MeanDeg() - s.wy / s.w;
+    sxx += w * du * du, sxy += w * du * dy;
+  }
+  double slope = sxx > 0.0 ? sxy / sxx : 0.0;
+  const bool fitted = slope != 0.0 && slope * mGridSlope > 0.0;
+  if (!fitted) slope = mGridSlope;
+  const Sums& full = sums[1];
+  const double u0 = full.wu / full.w, y0 = full.wy / full.w;
+  const double u = std::clamp(u0 + (mSettings.targetDeg - y0) / slope, U(mSettings.lo), U(mSettings.hi));
+  // One run's scatter: the full runs' pooled sd, or what the caller knows when that is larger
+  // (single cheap runs carry the slope and scatter at least as much).
+  const double sdRun = SdRun(EFidelity::Full);
+  const double sdSlope = std::max(sdRun, mSettings.knownSdDeg);
+  const double seMean = sdRun / std::sqrt(full.w);
+  const double seSlope = fitted && sxx > 0.0 ? sdSlope / std::sqrt(sxx) : 0.0;
+  const double miss = mSettings.targetDeg - y0;
+  const double seU = std::sqrt(seMean * seMean / (slope * slope) + miss * miss * seSlope * seSlope / std::pow(slope, 4.0));
+  a.value = Snap(FromU(u));
+  a.slopeDegPerUnit = PerUnit(slope, a.value);
+  a.seDeg = SeDeg(EFidelity::Full);
+  a.intervalLo = FromU(u - 2.0 * seU), a.intervalHi = FromU(u + 2.0 * seU);
+  a.toleranceLo = FromU(u - mSettings.toleranceDeg / std::fabs(slope));
+  a.toleranceHi = FromU(u + mSettings.toleranceDeg / std::fabs(slope));
+  if (a.toleranceLo > a.toleranceHi) std::swap(a.toleranceLo, a.toleranceHi);
 }
 
 }  // namespace repose

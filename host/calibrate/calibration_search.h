@@ -56,13 +56,15 @@ struct SearchStep {
 
 /// The answer once the search is Done.
 struct CalibrationAnswer {
-  double value = 0.0;            ///< the root of the linear model in the last bracket
+  double value = 0.0;            ///< the root of the line fitted to the runs near it
   double intervalLo = 0.0;       ///< values consistent with the target given the seed scatter
   double intervalHi = 0.0;
   double toleranceLo = 0.0;      ///< values whose angle is within the tolerance of the target
   double toleranceHi = 0.0;
   double slopeDegPerUnit = 0.0;  ///< d alpha / d value at the answer (unit: deg per unit of the value)
-  double seDeg = 0.0;            ///< standard error of one value's seed mean (unit: deg)
+  double seDeg = 0.0;            ///< standard error of one value's seed mean (unit: deg); the
+                                 ///< interval is narrower when several values near the root pool
+                                 ///< their seeds, wider for the slope's own uncertainty
   EFidelity fidelity = EFidelity::Full;  ///< of the runs that fixed it
   bool confirmed = false;        ///< a full-fidelity value within the band of the target
   bool converged = false;        ///< false: stopped at maxRefinements
@@ -95,12 +97,15 @@ class CalibrationSearch {
 
   double U(double value) const;  ///< the search coordinate: the value or its log10
   double FromU(double u) const;
+  double SdRun(EFidelity fidelity) const;  ///< pooled sd of one run at this fidelity (or knownSdDeg)
   double SeDeg(EFidelity fidelity) const;  ///< pooled SE of one seed mean at this fidelity
   double Band(EFidelity fidelity) const;   ///< max(tolerance, 2 SE)
   double Slope(const Bracket& b) const;    ///< deg per unit of U
   double PerUnit(double slopeU, double value) const;  ///< a slope in U to deg per unit of the value
   SearchStep Refine(EFidelity fidelity, const std::string& phase);
   SearchStep Finish(const Bracket& b, EFidelity fidelity, bool converged, std::string reason);
+  /// The answer's value, slope and intervals from every point near the root (Estimate in the .cpp).
+  void Estimate(CalibrationAnswer& a) const;
   SearchStep Fail(std::string error) const;
   std::string Curve() const;
 
@@ -109,6 +114,9 @@ class CalibrationSearch {
   enum class EPhase { Grid, Refine, Confirm, Secant, Done } mPhase = EPhase::Grid;
   EFidelity mLevel = EFidelity::Full;  ///< of the refinement under way
   std::optional<Bracket> mBracket;
+  std::size_t mGridCount = 0;             ///< the first points of mHistory are the grid's
+  double mGridLoU = 0.0, mGridHiU = 0.0;  ///< the grid's bracket of the target, in U
+  double mGridSlope = 0.0;                ///< its secant slope (deg per unit of U)
   int mRefinements = 0;
   double mCheapSlope = 0.0;
   std::optional<CalibrationPoint> mConfirm;  ///< the first full point (Confirm)

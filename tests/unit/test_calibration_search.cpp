@@ -77,10 +77,15 @@ TEST_CASE("a log-scale calibration recovers the value within its interval and st
   CHECK(a.intervalLo < 0.013);
   CHECK(a.intervalHi > 0.013);
   CHECK(a.value == Approx(0.013).epsilon(0.03));
-  // 2 SE of a seed mean (0.15 / sqrt 3) over the slope, 6 deg a decade at 0.013.
+  // One seed mean's SE (0.15 / sqrt 3) and the slope, 6 deg a decade at 0.013.
   CHECK(a.seDeg == Approx(0.15 / std::sqrt(3.0)).epsilon(1e-9));
   CHECK(a.slopeDegPerUnit == Approx(6.0 / (0.013 * std::log(10.0))).epsilon(0.05));
-  CHECK(a.intervalHi - a.intervalLo == Approx(4.0 * a.seDeg / a.slopeDegPerUnit).epsilon(0.1));
+  // Every value near the root pools its seeds into the line, so the interval is narrower than one
+  // value's +-2 SE over the slope, but not narrower than all of them pooled.
+  const double oneValue = 4.0 * a.seDeg / a.slopeDegPerUnit;
+  const double nearRoot = static_cast<double>(out.values.size() - 5 + 2);  // the grid bracket's ends and the refinements
+  CHECK(a.intervalHi - a.intervalLo < oneValue);
+  CHECK(a.intervalHi - a.intervalLo > oneValue / std::sqrt(nearRoot) * 0.99);
   // The grid (5) and a few Illinois steps, not a fine grid.
   CHECK(out.values.size() <= 9);
   CHECK(out.cheapValues == 0);
@@ -176,4 +181,53 @@ TEST_CASE("an angle that is not monotonic in the parameter is an error", "[calib
 TEST_CASE("values are snapped to 6 significant digits, the digits the runs are given", "[calibrate]") {
   CHECK(CalibrationSearch::Snap(0.0044721359549995) == 0.00447214);
   CHECK(CalibrationSearch::Snap(0.1) == 0.1);
+}
+
+TEST_CASE("the full-scale rolling-friction round trip, replayed: the answer's interval holds the true value", "[calibrate]") {
+  // The angles session 8's round trip measured (docs/results/calibration/rolling_friction_d3.8):
+  // the paper's d = 3.8 mm scene, target 15.8132 deg = its own 3-seed mean at rolling friction
+  // 0.01; cheap = one seed at the scene's own settings. The cheap bracket ended between two single
+  // runs 0.16 deg apart and the confirmation came 0.19 deg low, within the 0.25 deg tolerance. The
+  // first estimator answered the confirmation's value with that bracket's slope: 0.00658, interval
+  // 0.0057 to 0.0076, without 0.01.
+  const auto angle = [](double v, EFidelity fidelity, int seed) {
+    if (fidelity == EFidelity::Cheap) {
+      if (v == 0.002) return 14.983529778580072;
+      if (v == 0.00584804) return 15.705890673088504;
+      if (v == 0.0170998) return 16.334159130400693;
+      if (v == 0.05) return 19.27444735216175;
+      if (v == 0.00702444) return 15.873030222442054;
+    } else if (v == 0.00657846) {
+      const double seeds[] = {15.627777114825541, 15.496265602100621, 15.722277700668123};
+      return seeds[seed - 1];
+    }
+    FAIL("the replay asks for a value the round trip did not run: " << v << (fidelity == EFidelity::Cheap ? " cheap" : " full"));
+    return 0.0;
+  };
+  SearchSettings s;
+  s.lo = 0.002, s.hi = 0.05;
+  s.targetDeg = 15.813215;
+  s.toleranceDeg = 0.25;
+  s.gridPoints = 4;
+  s.cheap = true;
+  CalibrationSearch search(s);
+  SearchStep step = search.Start();
+  while (step.kind == SearchStep::EKind::Evaluate) {
+    std::vector<CalibrationPoint> points;
+    for (const double v : step.values) {
+      CalibrationPoint p;
+      p.value = v;
+      p.fidelity = step.fidelity;
+      for (int seed = 1; seed <= (step.fidelity == EFidelity::Cheap ? 1 : 3); ++seed) p.anglesDeg.push_back(angle(v, step.fidelity, seed));
+      points.push_back(p);
+    }
+    step = search.Next(points);
+  }
+  REQUIRE(step.kind == SearchStep::EKind::Done);
+  const repose::CalibrationAnswer& a = *search.Answer();
+  CHECK(a.confirmed);
+  CHECK(a.intervalLo < 0.01);
+  CHECK(a.intervalHi > 0.01);
+  // The confirmation read low, so the root lies above it.
+  CHECK(a.value > 0.00657846);
 }
