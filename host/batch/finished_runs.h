@@ -15,7 +15,6 @@ namespace repose {
 
 class FinishedRuns {
  public:
-  FinishedRuns() = default;
   /// Indexes every scene.toml under each of `dirs` with a result.json beside it that counts
   /// (ReusableRun). Throws InputError naming a directory that does not exist.
   explicit FinishedRuns(const std::vector<std::filesystem::path>& dirs);

@@ -30,7 +30,7 @@ namespace {
 namespace fs = std::filesystem;
 
 /// Run-time speed-up a knob needs to join the combinations when it saves no sphere-steps.
-constexpr double cClearWallSaving = 1.2;
+constexpr double cClearRunSaving = 1.2;
 
 /// Expected cost of a variant against the reference (1), for the order of the plan only.
 double CostGuess(const FidelityVariant& v, const SceneFile& reference) {
@@ -103,7 +103,7 @@ std::vector<FidelityVariant> Combinations(const std::vector<FidelityVariant>& va
     if (s.variant == 0 || v.combination || s.oneSeedForm || !s.complete || s.broke) continue;
     // A knob that saves steps saves time anywhere; one that saves only run time (float lanes)
     // must save clearly, since run times scatter.
-    const bool saves = s.speedupSphereSteps > 1.0 || s.speedupRun > cClearWallSaving;
+    const bool saves = s.speedupSphereSteps > 1.0 || s.speedupRun > cClearRunSaving;
     if (s.maxAbsErrorDeg > toleranceDeg || !saves) continue;
     const VariantStats*& slot = best[v.knobs.front()];
     if (slot == nullptr || s.sphereStepsPerEval < slot->sphereStepsPerEval ||

@@ -8,9 +8,9 @@
 #include <string>
 #include <vector>
 
+#include "batch/batch_options.h"
 #include "batch/batch_runner.h"
 #include "batch/case_lists.h"
-#include "batch/batch_options.h"
 
 namespace repose {
 
