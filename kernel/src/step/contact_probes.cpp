@@ -32,7 +32,7 @@ DeepestContact World::DeepestOverlap() const {
   const ParticleStore& s = w.store;
   DeepestContact deepest;
   double deepestRatio = 0.0;
-  const auto bodyOf = [&](std::int32_t slot) -> std::int64_t { return s.owner ? s.owner[slot] : s.id[slot]; };
+  const auto bodyOf = [&](std::int32_t slot) { return w.BodyIdOfSlot(slot); };
   const auto offer = [&](std::int64_t a, std::int64_t b, double overlap, double radius) {
     // A NaN overlap never wins here; the watchdog finds non-finite positions on its own.
     if (radius > 0.0 && overlap / radius > deepestRatio) {

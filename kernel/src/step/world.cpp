@@ -65,6 +65,7 @@ void WorldImpl::Layout(Arena& arena, const SceneDesc& scene, const Capacity& cap
   stateEnd = arena.Used();
   if (scene.threads > 1 && !features.floatPairs) LayoutPairRows(arena, cap.maxPairs, features.rolling, crossingRows);
   permuteScratch = arena.Allocate<std::uint64_t>(store.capacity * cWorkBlocks);
+  if (hasClumps) bodyOrder = arena.Allocate<std::int32_t>(PadToLanes(cap.maxBodies));
 }
 
 StepStatus WorldImpl::Initialise(const SceneDesc& scene) {
@@ -180,6 +181,8 @@ void WorldImpl::InitialiseClumps(const SceneDesc& scene, double& minRadius, doub
     clumps.momZ[b] = props.inertia[2] * wBody.z;
     clumps.angX[b] = desc.angularVelocity.x, clumps.angY[b] = desc.angularVelocity.y;
     clumps.angZ[b] = desc.angularVelocity.z;
+    clumps.id[b] = static_cast<std::int32_t>(b);
+    clumps.slotOf[b] = static_cast<std::int32_t>(b);
     clumps.firstSphere[b] = sphere;
     clumps.sphereCount[b] = static_cast<std::int32_t>(shape.size());
     const Quat toPrincipal{props.principalToInput.w, -props.principalToInput.x, -props.principalToInput.y,
@@ -217,6 +220,7 @@ void PermuteBlock(void* context, int block) {
   WorldImpl& w = *static_cast<WorldImpl*>(context);
   auto* scratch = static_cast<std::uint64_t*>(w.permuteScratch) + block * w.store.capacity;
   PermuteParticleArrays(w.store, w.cells.order, scratch, block, cWorkBlocks);
+  if (w.hasClumps) PermuteClumpArrays(w.clumps, w.bodyOrder, scratch, block, cWorkBlocks);
 }
 
 /// Pairs of scratch for each block k > 0 of a parallel pair search.
@@ -278,8 +282,19 @@ StepStatus WorldImpl::RebuildNeighbours() {
   if (!status.Ok()) return status;
   peak.cells = std::max(peak.cells, cells.cellCount);
   if (rebuilds % resortEvery == 0) {
+    // The bodies follow their first spheres: a block's bodies are then the ones whose spheres it
+    // holds, and each thread's clump phases touch little of what the other one has just written.
+    // Per-body arithmetic does not depend on the slots, so the bits do not either.
+    if (hasClumps) {
+      OrderBodiesBySpheres(clumps, store, cells.order, sphereBlock, cWorkBlocks, bodyOrder, bodyBlock);
+      RelabelOwners(store, clumps.id);
+    }
     pool.Run(PermuteBlock, this);
     IndexSlotsById(store);
+    if (hasClumps) {
+      IndexBodySlotsById(clumps);
+      RelabelOwners(store, clumps.slotOf);
+    }
     for (std::int64_t k = 0; k < store.count; ++k) cells.order[k] = static_cast<std::int32_t>(k);
   }
   ++rebuilds;
@@ -455,7 +470,7 @@ std::int64_t World::BodyCount() const { return mImpl->bodyCount; }
 std::int64_t World::SphereCount() const { return mImpl->store.count; }
 
 std::int64_t World::SphereOwner(std::int64_t sphere) const {
-  return mImpl->hasClumps ? mImpl->store.owner[mImpl->store.slotOf[sphere]] : sphere;
+  return mImpl->BodyIdOfSlot(mImpl->store.slotOf[sphere]);
 }
 
 SphereState World::Sphere(std::int64_t sphere) const {
@@ -471,15 +486,16 @@ int World::Threads() const { return mImpl->pool.Threads(); }
 BodyState World::Body(std::int64_t id) const {
   if (mImpl->hasClumps) {
     const ClumpStore& c = mImpl->clumps;
+    const std::int32_t k = c.slotOf[id];
     BodyState b;
-    b.position = {c.posX[id], c.posY[id], c.posZ[id]};
-    b.velocity = {c.velX[id], c.velY[id], c.velZ[id]};
-    b.angularVelocity = ClumpAngularVelocity(c, id);
+    b.position = {c.posX[k], c.posY[k], c.posZ[k]};
+    b.velocity = {c.velX[k], c.velY[k], c.velZ[k]};
+    b.angularVelocity = ClumpAngularVelocity(c, k);
     // Report the scene's body frame: q_scene = q_principal_to_world * conj(q_principal_to_scene).
-    b.orientation = Normalised(Multiply({c.qW[id], c.qX[id], c.qY[id], c.qZ[id]},
-                                        {c.frameW[id], -c.frameX[id], -c.frameY[id], -c.frameZ[id]}));
-    b.radius = c.boundRadius[id];
-    b.mass = c.mass[id];
+    b.orientation = Normalised(Multiply({c.qW[k], c.qX[k], c.qY[k], c.qZ[k]},
+                                        {c.frameW[k], -c.frameX[k], -c.frameY[k], -c.frameZ[k]}));
+    b.radius = c.boundRadius[k];
+    b.mass = c.mass[k];
     return b;
   }
   const ParticleStore& s = mImpl->store;
@@ -502,7 +518,9 @@ double World::KineticEnergy() const {
   if (mImpl->hasClumps) {
     const ClumpStore& c = mImpl->clumps;
     double energy = 0.0;
-    for (std::int64_t b = 0; b < c.count; ++b) {
+    // In id order: the sum does not depend on the bodies' slots (the rest rule reads it).
+    for (std::int64_t id = 0; id < c.count; ++id) {
+      const std::int32_t b = c.slotOf[id];
       const double v2 = c.velX[b] * c.velX[b] + c.velY[b] * c.velY[b] + c.velZ[b] * c.velZ[b];
       energy += 0.5 * c.mass[b] * v2 + 0.5 * (c.momX[b] * c.momX[b] * c.invIx[b] + c.momY[b] * c.momY[b] * c.invIy[b] +
                                               c.momZ[b] * c.momZ[b] * c.invIz[b]);
@@ -531,13 +549,13 @@ std::int64_t World::Contacts(ContactRecord* out, std::int64_t max) const {
   for (std::int64_t p = 0; p < w.pairs.count; ++p) {
     if (!(w.pairs.overlap[p] > 0.0)) continue;
     const std::int32_t i = w.pairs.a[p], j = w.pairs.b[p];
-    emit(s.owner ? s.owner[i] : s.id[i], s.owner ? s.owner[j] : s.id[j], w.pairs.overlap[p], w.pairs.normalForce[p], w.pairs.tangentialForce[p],
+    emit(w.BodyIdOfSlot(i), w.BodyIdOfSlot(j), w.pairs.overlap[p], w.pairs.normalForce[p], w.pairs.tangentialForce[p],
          w.materials.Pair(s.material[i], s.material[j]).muS);
   }
   for (int k = 0; k < w.walls.count; ++k)
     for (std::int64_t i = 0; i < s.count; ++i) {
       if (!(s.wallOverlap[k][i] > 0.0)) continue;
-      emit(s.owner ? s.owner[i] : s.id[i], -1 - k, s.wallOverlap[k][i], s.wallNormalForce[k][i], s.wallTangentialForce[k][i],
+      emit(w.BodyIdOfSlot(static_cast<std::int32_t>(i)), -1 - k, s.wallOverlap[k][i], s.wallNormalForce[k][i], s.wallTangentialForce[k][i],
            w.materials.Pair(s.material[i], w.walls.walls[k].material).muS);
     }
   return n;

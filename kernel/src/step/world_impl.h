@@ -29,6 +29,7 @@ class WorldImpl {
   CellList cells;
   PairList pairs;
   void* permuteScratch = nullptr;  ///< store capacity x 8 bytes per work block
+  std::int32_t* bodyOrder = nullptr;  ///< clump scenes: the bodies' order of the next re-sort
 
   /// Threads and the fixed partition of the work (see worker_pool.h): slots and bodies in
   /// cWorkBlocks contiguous blocks, the pair list in one segment per block plus the pairs across.
@@ -69,6 +70,10 @@ class WorldImpl {
   PairList PairSegmentOf(int segment) const;
   /// Whether the pairs across blocks run on every thread (through crossingRows).
   bool CrossingInParallel() const { return crossingRows.capacity > 0 && pool.Threads() > 1; }
+  /// Stable id of the body that owns the sphere in `slot`.
+  std::int64_t BodyIdOfSlot(std::int32_t slot) const {
+    return hasClumps ? clumps.id[store.owner[slot]] : store.id[slot];
+  }
 
  private:
   StepStatus RebuildNeighbours();

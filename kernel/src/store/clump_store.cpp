@@ -1,23 +1,69 @@
 #include "store/clump_store.h"
 
+#include <cstring>
 #include <initializer_list>
 
 namespace dem {
 
-void LayoutClumpStore(Arena& arena, std::int64_t bodies, ClumpStore& outStore) {
-  ClumpStore& c = outStore;
-  c = ClumpStore{};
-  c.count = bodies;
+namespace {
+
+/// Calls f(array) for every per-body array that the bodies' order permutes (all but slotOf), in
+/// one fixed order, so layout and permutation list the same arrays.
+template <class F>
+void ForEachBodyArray(ClumpStore& c, F&& f) {
   for (double** field :
        {&c.posX, &c.posY, &c.posZ, &c.velX, &c.velY, &c.velZ, &c.qW, &c.qX, &c.qY, &c.qZ, &c.momX, &c.momY,
         &c.momZ, &c.angX, &c.angY, &c.angZ, &c.forceX, &c.forceY, &c.forceZ, &c.torqueX, &c.torqueY,
         &c.torqueZ, &c.rollSum, &c.mass, &c.invMass, &c.invIx, &c.invIy, &c.invIz, &c.frameW, &c.frameX,
         &c.frameY, &c.frameZ, &c.boundRadius}) {
-    *field = arena.Allocate<double>(PadToLanes(bodies));
+    f(*field);
   }
-  for (double*& entry : c.rot) entry = arena.Allocate<double>(PadToLanes(bodies));
-  c.firstSphere = arena.Allocate<std::int32_t>(PadToLanes(bodies));
-  c.sphereCount = arena.Allocate<std::int32_t>(PadToLanes(bodies));
+  for (double*& entry : c.rot) f(entry);
+  f(c.firstSphere), f(c.sphereCount), f(c.id);
+}
+
+}  // namespace
+
+void LayoutClumpStore(Arena& arena, std::int64_t bodies, ClumpStore& outStore) {
+  ClumpStore& c = outStore;
+  c = ClumpStore{};
+  c.count = bodies;
+  ForEachBodyArray(c, [&]<class T>(T*& array) { array = arena.Allocate<T>(PadToLanes(bodies)); });
+  c.slotOf = arena.Allocate<std::int32_t>(PadToLanes(bodies));
+}
+
+void OrderBodiesBySpheres(const ClumpStore& bodies, const ParticleStore& spheres, const std::int32_t* sphereOrder,
+                          const std::int64_t* sphereBlock, int blocks, std::int32_t* outOrder,
+                          std::int64_t* outBodyBlock) {
+  std::int64_t placed = 0;
+  int block = 1;
+  outBodyBlock[0] = 0;
+  for (std::int64_t k = 0; k < spheres.count; ++k) {
+    while (block < blocks && sphereBlock[block] <= k) outBodyBlock[block++] = placed;
+    const std::int32_t old = sphereOrder[k], body = spheres.owner[old];
+    if (spheres.id[old] == bodies.firstSphere[body]) outOrder[placed++] = body;
+  }
+  while (block <= blocks) outBodyBlock[block++] = placed;
+  DEM_ASSERT(placed == bodies.count);
+}
+
+void PermuteClumpArrays(ClumpStore& ioBodies, const std::int32_t* order, void* scratch, int part, int parts) {
+  const std::int64_t n = ioBodies.count;
+  int index = 0;
+  ForEachBodyArray(ioBodies, [&]<class T>(T*& array) {
+    if (index++ % parts != part) return;
+    T* tmp = static_cast<T*>(scratch);
+    for (std::int64_t k = 0; k < n; ++k) tmp[k] = array[order[k]];
+    std::memcpy(array, tmp, static_cast<std::size_t>(n) * sizeof(T));
+  });
+}
+
+void IndexBodySlotsById(ClumpStore& ioBodies) {
+  for (std::int64_t k = 0; k < ioBodies.count; ++k) ioBodies.slotOf[ioBodies.id[k]] = static_cast<std::int32_t>(k);
+}
+
+void RelabelOwners(ParticleStore& ioSpheres, const std::int32_t* map) {
+  for (std::int64_t i = 0; i < ioSpheres.count; ++i) ioSpheres.owner[i] = map[ioSpheres.owner[i]];
 }
 
 }  // namespace dem

@@ -2,14 +2,17 @@
 /// Rigid bodies of a scene with clumps (design.md section 3). Exists only when a scene has a body
 /// given by `spheres`; a sphere-only scene has no ClumpStore and runs no clump code.
 ///
-/// A body is indexed by its stable id and never re-sorted. Its frame is the principal frame of
-/// its union of spheres with the origin at the centre of mass; its component spheres have the
-/// consecutive stable sphere ids [firstSphere, firstSphere + sphereCount), and the particle
-/// store holds each one's owner and body-frame offset.
+/// A body has a stable id (its place in the scene) and a slot: the store's arrays are indexed by
+/// slot and, at every re-sort of the spheres, put in the order of each body's first sphere
+/// (OrderBodiesBySpheres), so the bodies a work block moves are the ones whose spheres it holds.
+/// Its frame is the principal frame of its union of spheres with the origin at the centre of
+/// mass; its component spheres have the consecutive stable sphere ids [firstSphere, firstSphere +
+/// sphereCount), and the particle store holds each one's owner (body slot) and body-frame offset.
 
 #include <cstdint>
 
 #include "memory/arena.h"
+#include "store/particle_store.h"
 
 namespace dem {
 
@@ -53,8 +56,29 @@ struct ClumpStore {
   double* rot[9] = {};
   std::int32_t* firstSphere = nullptr;
   std::int32_t* sphereCount = nullptr;
+  std::int32_t* id = nullptr;      ///< stable id of the body in each slot
+  std::int32_t* slotOf = nullptr;  ///< slot of each stable id (not permuted: rebuilt by IndexBodySlotsById)
 };
 
 void LayoutClumpStore(Arena& arena, std::int64_t bodies, ClumpStore& outStore);
+
+/// The order of the bodies after the spheres' permutation `sphereOrder` (new sphere slot k holds
+/// old slot sphereOrder[k]): outOrder[new body slot] = old body slot, the bodies by the new slot
+/// of their first sphere. outBodyBlock[0 .. blocks] splits the new body slots as sphereBlock splits
+/// the sphere slots: block k gets the bodies whose first sphere it holds. Reads the owners as body
+/// slots, before either store is permuted.
+void OrderBodiesBySpheres(const ClumpStore& bodies, const ParticleStore& spheres, const std::int32_t* sphereOrder,
+                          const std::int64_t* sphereBlock, int blocks, std::int32_t* outOrder,
+                          std::int64_t* outBodyBlock);
+
+/// Reorders the body arrays p = part, part + parts, ... of every one the order permutes (new slot
+/// k takes old slot order[k]), through `scratch` (8 bytes per body); then IndexBodySlotsById once.
+void PermuteClumpArrays(ClumpStore& ioBodies, const std::int32_t* order, void* scratch, int part, int parts);
+
+void IndexBodySlotsById(ClumpStore& ioBodies);
+
+/// owner[i] = map[owner[i]] for every sphere: body slots to stable ids (map = id) before the
+/// bodies move, stable ids to the new slots (map = slotOf) after.
+void RelabelOwners(ParticleStore& ioSpheres, const std::int32_t* map);
 
 }  // namespace dem
