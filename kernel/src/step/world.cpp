@@ -10,10 +10,10 @@
 // Threads: every phase runs over cWorkBlocks fixed blocks (sphere slots, bodies, pair segments),
 // whatever the thread count. Pairs inside one block touch only that block's spheres, so blocks run
 // at the same time; the pairs across blocks then run on one thread, in list order, or (more than
-// one thread, double law) in parts on every thread into per-pair rows that each block adds onto
-// its own spheres in list order (pair_results.h). Each sphere's sums are therefore taken in one
-// fixed order (its block's pairs, the crossing pairs, the walls), and one thread gives the same
-// bits as two. The walls go one at a time, each wall's candidate spheres split in equal parts
+// one thread, double law) into per-pair rows that each block adds onto its own spheres in list
+// order (pair_results.h), computed in equal shares together with the tails of the larger blocks'
+// pairs (pair_work.h). Each sphere's sums are therefore taken in one fixed order (its block's
+// pairs, the crossing pairs, the walls), and one thread gives the same bits as two. The walls go one at a time, each wall's candidate spheres split in equal parts
 // (a sphere is listed once per wall, so the parts touch different spheres). A rebuild permutes
 // the store's arrays, searches cell ranges for pairs and restores history in parallel too; the
 // cell list, the history table and the partition of the pairs are built on one thread.
@@ -332,24 +332,25 @@ void ResetAndPairBlock(void* context, int block) {
   // A sphere scene's forces were reset by the kick and drift (or Initialise). In a clump scene a
   // sphere's mass is its body's, so gravity goes onto the bodies instead.
   if (w.hasClumps) ResetForces(w.store, Vec3{0.0, 0.0, 0.0}, w.sphereBlock[block], w.sphereBlock[block + 1]);
-  PairList segment = w.PairSegmentOf(block);
-  ComputePairForces(w.store, segment, w.materials, w.dt, w.features);
+  const PairWorkPlan<cWorkBlocks>& plan = w.pairWork;
+  PairList head = PairSegment(w.pairs, plan.SegmentBegin(block), plan.headEnd[block]);
+  ComputePairForces(w.store, head, w.materials, w.dt, w.features);
+  plan.ForRowPieces(plan.rowShare[block], plan.rowShare[block + 1], [&](std::int64_t begin, std::int64_t end) {
+    PairList part = PairSegment(w.pairs, begin, end);
+    PairRows rows = PairRowsSegment(w.crossingRows, begin);
+    ComputePairResultsWide(w.store, part, w.materials, w.dt, w.features, rows);
+  });
 }
 
-void CrossingLawBlock(void* context, int block) {
+/// Block k's rows onto its spheres, in list order: its own segment's tail, then the pairs across.
+void RowScatterBlock(void* context, int block) {
   WorldImpl& w = *static_cast<WorldImpl*>(context);
-  const std::int64_t first = w.pairSegmentEnd[cWorkBlocks - 1], count = w.pairSegmentEnd[cWorkBlocks] - first;
-  const std::int64_t begin = count * block / cWorkBlocks, end = count * (block + 1) / cWorkBlocks;
-  PairList part = PairSegment(w.pairs, first + begin, first + end);
-  PairRows rows = PairRowsSegment(w.crossingRows, begin);
-  ComputePairResultsWide(w.store, part, w.materials, w.dt, w.features, rows);
-}
-
-void CrossingScatterBlock(void* context, int block) {
-  WorldImpl& w = *static_cast<WorldImpl*>(context);
-  const PairList crossing = w.PairSegmentOf(cWorkBlocks);
-  ScatterPairRows(w.store, crossing.a, crossing.b, crossing.count, w.crossingRows, w.sphereBlock[block],
-                  w.sphereBlock[block + 1]);
+  const PairWorkPlan<cWorkBlocks>& plan = w.pairWork;
+  const std::int64_t ranges[2][2] = {{plan.headEnd[block], plan.segmentEnd[block]},
+                                     {plan.segmentEnd[cWorkBlocks - 1], plan.segmentEnd[cWorkBlocks]}};
+  for (const auto& [begin, end] : ranges)
+    ScatterPairRows(w.store, w.pairs.a + begin, w.pairs.b + begin, end - begin, PairRowsSegment(w.crossingRows, begin),
+                    w.sphereBlock[block], w.sphereBlock[block + 1]);
 }
 
 void WallBlock(void* context, int block) {
@@ -393,10 +394,11 @@ void ClumpPlaceBlock(void* context, int block) {
 }  // namespace
 
 void WorldImpl::ComputeForces() {
+  const bool rows = CrossingInParallel();
+  pairWork = rows ? PairWorkPlan<cWorkBlocks>::Balanced(pairSegmentEnd) : PairWorkPlan<cWorkBlocks>::Direct(pairSegmentEnd);
   pool.Run(ResetAndPairBlock, this);
-  if (CrossingInParallel()) {
-    pool.Run(CrossingLawBlock, this);
-    pool.Run(CrossingScatterBlock, this);
+  if (rows) {
+    pool.Run(RowScatterBlock, this);
   } else {
     PairList crossing = PairSegmentOf(cWorkBlocks);
     ComputePairForces(store, crossing, materials, dt, features);

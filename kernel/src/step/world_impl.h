@@ -14,6 +14,7 @@
 #include "store/clump_store.h"
 #include "store/particle_store.h"
 #include "store/wall_store.h"
+#include "step/pair_work.h"
 #include "step/worker_pool.h"
 
 namespace dem {
@@ -37,9 +38,10 @@ class WorldImpl {
   std::int64_t sphereBlock[cWorkBlocks + 1] = {};
   std::int64_t bodyBlock[cWorkBlocks + 1] = {};
   std::int64_t pairSegmentEnd[cWorkBlocks + 1] = {};
-  /// Scenes of more than one thread with the double law: the results of the pairs across blocks,
-  /// which every thread then computes a part of (pair_results.h); empty otherwise.
+  /// Scenes of more than one thread with the double law: the rows of the pairs each step's plan
+  /// does not add directly (pair_work.h), indexed by pair; empty otherwise.
   PairRows crossingRows;
+  PairWorkPlan<cWorkBlocks> pairWork;  ///< this step's, from pairSegmentEnd (not state: any thread count)
   int wallInPass = 0;  ///< the wall whose contacts the running parallel phase computes
   double blockMoved2[cWorkBlocks] = {};
   /// A rebuild on more than one thread: each block's range of cells and the pairs it found.
@@ -68,7 +70,8 @@ class WorldImpl {
   StepStatus StepOnce();
   /// Pair segment k < cWorkBlocks (pairs inside block k) or cWorkBlocks (pairs across blocks).
   PairList PairSegmentOf(int segment) const;
-  /// Whether the pairs across blocks run on every thread (through crossingRows).
+  /// Whether pairs run on every thread through rows (crossingRows): the pairs across blocks, and
+  /// the balance of the blocks' own pairs.
   bool CrossingInParallel() const { return crossingRows.capacity > 0 && pool.Threads() > 1; }
   /// Stable id of the body that owns the sphere in `slot`.
   std::int64_t BodyIdOfSlot(std::int32_t slot) const {
