@@ -7,6 +7,9 @@
 //   BM_Step_MovingTube  the tube lifting at 0.11 m/s from t = 0 (the paper's lift)
 //   BM_Step_Float       simulation.precision = "float" (the contact law in float lanes)
 //   BM_Step_TwoThreads  the plain bed on two worker threads (same bits as one)
+//   BM_Step_TwoSphere   a bed of the paper's longest grain instead (two spheres d = 2R apart, the
+//                       Table 3 cases' clumps), as many spheres; _TwoThreads: on two threads.
+//                       Its sphere-steps/s against BM_Step's is the cost of a clump sphere
 //   BM_Step_Watchdog    the plain bed with the host's watchdog checked every cWatchdogEvery
 //                       steps, as `repose run` does; `watchdog_%` is the checks' time over the
 //                       steps' time, both timed inside each iteration (one iteration: 200 steps
@@ -39,6 +42,7 @@
 #include <numbers>
 #include <random>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "dem/world.h"
@@ -152,29 +156,66 @@ SceneDesc TiledBed(int count, int tiles) {
   return scene;
 }
 
+/// ColumnInCylinder's lattice and tube with every two neighbouring sites along z holding one
+/// grain of two spheres d = 2R apart (about count / 2 grains), each turned a little about the
+/// vertical (seeded), so that the settled bed is not a crystal of parallel grains.
+SceneDesc TwoSphereColumn(int count, double tubeRadius, std::uint32_t seed) {
+  SceneDesc scene = dem::test::ColumnInCylinder(count, tubeRadius, seed);
+  std::vector<BodyDesc> sites;
+  sites.swap(scene.bodies);
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> turn(-0.15, 0.15);
+  for (std::size_t k = 0; k + 1 < sites.size(); k += 2) {
+    const BodyDesc& a = sites[k];
+    const BodyDesc& b = sites[k + 1];
+    // Sites of one row share a layer and x and lie a z pitch apart; a pair across rows would overlap others.
+    if (std::abs(a.position.y - b.position.y) > 0.5 * cPitch || std::abs(a.position.x - b.position.x) > 0.5 * cPitch ||
+        std::abs(b.position.z - a.position.z) > 1.5 * cPitch)
+      continue;
+    BodyDesc grain;
+    grain.material = 0;
+    grain.radius = 0.0;
+    grain.position = {0.5 * (a.position.x + b.position.x), a.position.y, 0.5 * (a.position.z + b.position.z)};
+    grain.spheres = {{{0.0, 0.0, -cRadius}, cRadius}, {{0.0, 0.0, cRadius}, cRadius}};
+    const double half = 0.5 * turn(rng);
+    grain.orientation = {std::cos(half), 0.0, std::sin(half), 0.0};
+    scene.bodies.push_back(grain);
+  }
+  return scene;
+}
+
+enum class EBed { Spheres, TwoSphere };
+
 /// The settled bed of about `count` spheres, built and settled on first use.
-const SceneDesc& SettledBed(int count) {
-  static std::map<int, SceneDesc> cache;
-  const auto found = cache.find(count);
+const SceneDesc& SettledBed(int count, EBed kind = EBed::Spheres) {
+  static std::map<std::pair<int, EBed>, SceneDesc> cache;
+  const auto found = cache.find({count, kind});
   if (found != cache.end()) return found->second;
   SceneDesc settled;
-  const std::string what = "bed " + std::to_string(count);
-  if (count >= 100000) {
+  const std::string what = (kind == EBed::TwoSphere ? "two-sphere bed " : "bed ") + std::to_string(count);
+  if (kind == EBed::TwoSphere) {
+    settled = Settle(TwoSphereColumn(count, TubeRadiusFor(count), 7), 0.15, count <= 5000 ? 0.5 : 0.3, what.c_str());
+  } else if (count >= 100000) {
     settled = Settle(TiledBed(count, 10), 0.01, 0.05, what.c_str());
   } else {
     const double maxTime = count <= 5000 ? 0.5 : 0.3;
     settled = Settle(dem::test::ColumnInCylinder(count, TubeRadiusFor(count), 7), 0.15, maxTime, what.c_str());
   }
-  return cache.emplace(count, std::move(settled)).first->second;
+  return cache.emplace(std::pair{count, kind}, std::move(settled)).first->second;
 }
 
-enum class EVariant { Plain, NoRolling, Clumps, MovingTube, Float, TwoThreads };
+enum class EVariant { Plain, NoRolling, Clumps, MovingTube, Float, TwoThreads, TwoSphere, TwoSphereTwoThreads };
+
+EBed BedOf(EVariant variant) {
+  return variant == EVariant::TwoSphere || variant == EVariant::TwoSphereTwoThreads ? EBed::TwoSphere : EBed::Spheres;
+}
 
 SceneDesc Variant(const SceneDesc& bed, EVariant variant) {
   SceneDesc scene = bed;
   scene.threads = 1;
   switch (variant) {
     case EVariant::Plain:
+    case EVariant::TwoSphere:
       break;
     case EVariant::NoRolling:
       for (InteractionDesc& it : scene.interactions) it.rollingFriction = 0.0;
@@ -189,6 +230,7 @@ SceneDesc Variant(const SceneDesc& bed, EVariant variant) {
       scene.precision = EPrecision::Float;
       break;
     case EVariant::TwoThreads:
+    case EVariant::TwoSphereTwoThreads:
       scene.threads = 2;
       break;
     case EVariant::MovingTube:
@@ -204,7 +246,7 @@ SceneDesc Variant(const SceneDesc& bed, EVariant variant) {
 }
 
 void BM_StepVariant(benchmark::State& state, EVariant variant) {
-  const SceneDesc scene = Variant(SettledBed(static_cast<int>(state.range(0))), variant);
+  const SceneDesc scene = Variant(SettledBed(static_cast<int>(state.range(0)), BedOf(variant)), variant);
   dem::test::OwnedWorld world(scene);
   if (const StepStatus s = world->Step(cWarmupSteps); !s.Ok()) {
     state.SkipWithError(Describe(s).c_str());
@@ -294,6 +336,8 @@ int main(int argc, char** argv) {
   Register("BM_Step_MovingTube", EVariant::MovingTube, sizes);
   Register("BM_Step_Float", EVariant::Float, sizes);
   Register("BM_Step_TwoThreads", EVariant::TwoThreads, plainSizes);
+  Register("BM_Step_TwoSphere", EVariant::TwoSphere, sizes);
+  Register("BM_Step_TwoSphereTwoThreads", EVariant::TwoSphereTwoThreads, sizes);
 #if defined(DEM_BENCH_HOST)
   for (const int n : sizes) benchmark::RegisterBenchmark("BM_Step_Watchdog", BM_StepWatchdog)->Arg(n)->Unit(benchmark::kMillisecond)->UseRealTime();
 #endif
