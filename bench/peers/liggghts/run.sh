@@ -5,15 +5,17 @@
 #
 #   bench/peers/liggghts/run.sh                 # S = 0.4 (1312 spheres), the full 2.5 s
 #   S=0.3 DURATION=1.2 bench/peers/liggghts/run.sh
+#   D=0.0076 bench/peers/liggghts/run.sh        # grains of two spheres 7.6 mm apart (LIGGGHTS multisphere)
 #   REPOSE=build/bench/host/repose bench/peers/liggghts/run.sh   # use an existing repose build
 #
-# Settings (environment): S (repose.scale), DURATION (s, > 0.6), SEED (repose's fill seed),
+# Settings (environment): S (repose.scale), D (repose.d, m; 0 = spheres), DURATION (s, > 0.6), SEED (repose's fill seed),
 # LIGGGHTS_SEED (its insertion seed), WORK (scratch directory), OUT (the report file).
 set -euo pipefail
 
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 root=$(cd "$here/../../.." && pwd)
 S=${S:-0.4}
+D=${D:-0}
 DURATION=${DURATION:-2.5}
 SEED=${SEED:-1}
 LIGGGHTS_SEED=${LIGGGHTS_SEED:-15485863}
@@ -54,23 +56,27 @@ if [ ! -x "$REPOSE" ]; then
 fi
 
 # --- the scene ------------------------------------------------------------------------------
-# Same counts as repose: spheres round(5.56 S^3 / m_sphere); steps ceil(duration / dt) (with
-# repose's 1e-9 relative slack); the lift starts after ceil(0.6 / dt) steps.
-read -r N STEPS NSETTLE < <(awk -v S="$S" -v T="$DURATION" -v dt="$DT" -v t0="$SETTLE" -v r="$RADIUS" 'BEGIN {
-  pi = atan2(0, -1); m = 1180 * 4 / 3 * pi * r ^ 3
-  n = int(5.56 * S ^ 3 / m + 0.5); if (n < 1) n = 1
+# Same counts as repose: grains round(5.56 S^3 / m_grain) (m_grain: the union of the two spheres,
+# design.md section 3); steps ceil(duration / dt) (with repose's 1e-9 relative slack); the lift
+# starts after ceil(0.6 / dt) steps.
+read -r N STEPS NSETTLE < <(awk -v S="$S" -v D="$D" -v T="$DURATION" -v dt="$DT" -v t0="$SETTLE" -v r="$RADIUS" 'BEGIN {
+  pi = atan2(0, -1); v = 4 / 3 * pi * r ^ 3
+  if (D > 0) v = 2 * v - pi * (4 * r + D) * (2 * r - D) ^ 2 / 12
+  n = int(5.56 * S ^ 3 / (1180 * v) + 0.5); if (n < 1) n = 1
   e = T / dt * (1 - 1e-9); steps = int(e); if (steps < e) steps++
   e = t0 / dt * (1 - 1e-9); settle = int(e); if (settle < e) settle++
   print n, steps, settle }')
 [ "$STEPS" -gt "$NSETTLE" ] || fail "DURATION ($DURATION s) must be longer than the settle time ($SETTLE s)"
 NLIFT=$((STEPS - NSETTLE))
+SPHERES=$N; what="spheres"
+if awk -v D="$D" 'BEGIN { exit !(D > 0) }'; then SPHERES=$((2 * N)); what="grains of two spheres $D m apart"; fi
 
 rm -rf "$WORK" && mkdir -p "$WORK/repose" "$WORK/liggghts" "$(dirname "$OUT")"
 cpu=$(awk -F': ' '/^model name/ { print $2; exit }' /proc/cpuinfo)
 
-echo "run.sh: repose, S = $S, $N spheres, $STEPS steps of $DT s ($DURATION s), 1 thread" >&2
+echo "run.sh: repose, S = $S, $N $what, $STEPS steps of $DT s ($DURATION s), 1 thread" >&2
 t0=$(date +%s.%N)
-"$REPOSE" run --set repose.scale="$S" --set simulation.duration="$DURATION" --set simulation.dt="$DT" \
+"$REPOSE" run --set repose.scale="$S" --set repose.d="$D" --set simulation.duration="$DURATION" --set simulation.dt="$DT" \
   --set simulation.seed="$SEED" --set simulation.threads=1 --set output.trace_interval="$DURATION" \
   --out "$WORK/repose" > "$WORK/repose/stdout.txt" 2>&1 || { cat "$WORK/repose/stdout.txt" >&2; fail "repose run failed"; }
 t1=$(date +%s.%N)
@@ -78,7 +84,7 @@ json=$WORK/repose/result.json
 field() { jq -r ".$1" "$json"; }
 r_spheres=$(field spheres) r_steps=$(field steps) r_wall=$(field wall_s) r_rate=$(field sphere_steps_per_s)
 r_height=$(field pile_height_m) r_alpha=$(field alpha_deg) r_excluded=$(field excluded_grains)
-[ "$r_spheres" = "$N" ] || fail "repose made $r_spheres spheres, this script expected $N"
+[ "$r_spheres" = "$SPHERES" ] || fail "repose made $r_spheres spheres, this script expected $SPHERES"
 [ "$r_steps" = "$STEPS" ] || fail "repose ran $r_steps steps, this script expected $STEPS"
 
 echo "run.sh: LIGGGHTS ($LIGGGHTS), the same scene, 1 MPI process" >&2
@@ -86,7 +92,7 @@ echo "run.sh: LIGGGHTS ($LIGGGHTS), the same scene, 1 MPI process" >&2
 cp "$here/in.repose" "$WORK/liggghts/"
 t2=$(date +%s.%N)
 (cd "$WORK/liggghts" && "$LIGGGHTS" -in in.repose -log log.liggghts -var S "$S" -var N "$N" -var dt "$DT" \
-  -var nsettle "$NSETTLE" -var nlift "$NLIFT" -var seed "$LIGGGHTS_SEED" -var mesh tube.stl > screen.txt 2>&1) \
+  -var D "$D" -var nsettle "$NSETTLE" -var nlift "$NLIFT" -var seed "$LIGGGHTS_SEED" -var mesh tube.stl > screen.txt 2>&1) \
   || { tail -20 "$WORK/liggghts/screen.txt" >&2; fail "LIGGGHTS failed (see $WORK/liggghts/screen.txt)"; }
 t3=$(date +%s.%N)
 log=$WORK/liggghts/log.liggghts
@@ -94,7 +100,7 @@ grep -q "^ERROR" "$log" && { grep "^ERROR" "$log" >&2; fail "LIGGGHTS reported a
 # "Loop time of T on 1 procs for K steps with N atoms": the stepping time of each run command.
 read -r l_loop l_steps l_atoms < <(awk '/^Loop time of/ { t += $4; k += $9; n = $12 } END { print t, k, n }' "$log")
 [ "$l_steps" = "$STEPS" ] || fail "LIGGGHTS ran $l_steps steps, expected $STEPS"
-[ "$l_atoms" = "$N" ] || fail "LIGGGHTS ended with $l_atoms spheres, expected $N (insertion fell short?)"
+[ "$l_atoms" = "$SPHERES" ] || fail "LIGGGHTS ended with $l_atoms spheres, expected $SPHERES (insertion fell short?)"
 
 # Crude pile statistics from the end positions, the same for both codes (no stray exclusion):
 # the highest centre and the 95th percentile of the distance from the tube axis.
@@ -105,13 +111,13 @@ pile_stats() {  # reads "x y z" lines, prints "ymax r95"
 read -r r_ymax r_r95 < <(awk -F, 'NR > 1 && $1 > 0 { print $3, $4, $5 }' "$WORK/repose/trace.csv" | pile_stats)
 read -r l_ymax l_r95 < <(awk '/^ITEM: ATOMS/ { on = 1; next } on { print $2, $3, $4 }' "$WORK/liggghts/final.dump" | pile_stats)
 
-awk -v cpu="$cpu" -v S="$S" -v N="$N" -v steps="$STEPS" -v dt="$DT" -v T="$DURATION" \
+awk -v cpu="$cpu" -v S="$S" -v N="$SPHERES" -v what="$N $what" -v steps="$STEPS" -v dt="$DT" -v T="$DURATION" \
     -v rw="$r_wall" -v rr="$r_rate" -v rp="$(awk -v a="$t0" -v b="$t1" 'BEGIN { print b - a }')" -v ra="$r_alpha" -v rh="$r_height" -v rx="$r_excluded" \
     -v lw="$l_loop" -v lp="$(awk -v a="$t2" -v b="$t3" 'BEGIN { print b - a }')" \
     -v rym="$r_ymax" -v rr95="$r_r95" -v lym="$l_ymax" -v lr95="$l_r95" \
     -v rbuild="$(field build)" -v lver="$(head -1 "$log")" 'BEGIN {
   lr = N * steps / lw
-  printf "Peer run: repose vs LIGGGHTS, the repose scene at scale S = %s, %d spheres, %d steps of %s s (%s s)\n", S, N, steps, dt, T
+  printf "Peer run: repose vs LIGGGHTS, the repose scene at scale S = %s, %s (%d spheres), %d steps of %s s (%s s)\n", S, what, N, steps, dt, T
   printf "machine: %s, one core each, run one after the other (other jobs share the machine)\n", cpu
   printf "repose:   %s; threads 1\n", rbuild
   printf "LIGGGHTS: %s; 1 MPI process\n\n", lver
