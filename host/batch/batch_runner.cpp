@@ -11,6 +11,7 @@
 #include <functional>
 #include <sstream>
 
+#include "batch/launcher_choice.h"
 #include "common/input_error.h"
 #include "common/text_format.h"
 
@@ -153,6 +154,18 @@ std::string BatchReport::Describe(const CaseResult& r) const {
 BatchRunner::BatchRunner(fs::path outDir, Launcher& launcher, std::string noun, std::FILE* progress, bool failedRunsCount)
     : mOutDir(std::move(outDir)), mLauncher(launcher), mNoun(std::move(noun)), mProgress(progress),
       mFailedRunsCount(failedRunsCount) {
+  OpenOutDir();
+}
+
+BatchRunner::BatchRunner(const BatchOptions& options, std::string noun, bool failedRunsCount)
+    : mOutDir(options.outDir),
+      mOwnedLauncher(MakeLauncher(options.launcher, options.jobs, options.program, options.outDir, noun, options.progress)),
+      mLauncher(*mOwnedLauncher), mNoun(std::move(noun)), mProgress(options.progress), mFailedRunsCount(failedRunsCount) {
+  OpenOutDir();
+  ReuseFrom(options.reuse);
+}
+
+void BatchRunner::OpenOutDir() {
   std::error_code error;
   fs::create_directories(mOutDir / "cases", error);
   if (error) throw InputError((mOutDir / "cases").string() + ": cannot create (" + error.message() + ")");

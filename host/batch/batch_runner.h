@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "batch/batch_case.h"
+#include "batch/batch_options.h"
 #include "batch/finished_runs.h"
 #include "batch/launcher.h"
 
@@ -60,6 +61,9 @@ class BatchRunner {
   /// DIR/cases and locks DIR for the runner's lifetime. Throws InputError.
   BatchRunner(std::filesystem::path outDir, Launcher& launcher, std::string noun, std::FILE* progress,
               bool failedRunsCount = false);
+  /// The runner of a batch command: in options.outDir, on the launcher its options choose (owned),
+  /// taking the finished runs under options.reuse.
+  BatchRunner(const BatchOptions& options, std::string noun, bool failedRunsCount = false);
   ~BatchRunner();
   BatchRunner(const BatchRunner&) = delete;
   BatchRunner& operator=(const BatchRunner&) = delete;
@@ -85,7 +89,10 @@ class BatchRunner {
 
  private:
   class Lock;
+  /// Creates DIR/cases and takes DIR's lock.
+  void OpenOutDir();
   std::filesystem::path mOutDir;
+  std::unique_ptr<Launcher> mOwnedLauncher;  ///< the launcher of the BatchOptions constructor
   Launcher& mLauncher;
   std::string mNoun;
   std::FILE* mProgress;

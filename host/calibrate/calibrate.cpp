@@ -266,10 +266,7 @@ int RunCalibrate(const CalibrateOptions& options) {
                                   std::to_string(cheap->seeds.size()) + " seed(s); the answer confirmed at the scene's own settings");
   }
 
-  const std::unique_ptr<Launcher> launcher =
-      MakeLauncher(options.launcher, options.jobs, options.program, options.outDir, "calibration", options.progress);
-  BatchRunner runner(options.outDir, *launcher, "calibration", options.progress, /*failedRunsCount=*/true);
-  runner.ReuseFrom(options.reuse);
+  BatchRunner runner(options, "calibration", /*failedRunsCount=*/true);
   CalibrationFiles files(options, cheap, "");
   Calibration calibration(options, cheap, runner, files);
 

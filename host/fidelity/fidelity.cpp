@@ -146,10 +146,7 @@ int RunFidelity(const FidelityOptions& options) {
   Planned plan;
   PlanVariants(options, variants, singles, reference, plan);  // every case's scene parsed: bad input fails here
 
-  const std::unique_ptr<Launcher> launcher =
-      MakeLauncher(options.launcher, options.jobs, options.program, options.outDir, "fidelity", options.progress);
-  BatchRunner runner(options.outDir, *launcher, "fidelity", options.progress, /*failedRunsCount=*/true);
-  runner.ReuseFrom(options.reuse);
+  BatchRunner runner(options, "fidelity", /*failedRunsCount=*/true);
   FidelityFiles files(options, variants, plan.keys);
   BatchState state;
   const std::string what = std::to_string(variants.size()) + " variants x " + std::to_string(options.dMm.size()) +

@@ -127,10 +127,7 @@ int RunSweep(const SweepOptions& options) {
     }
   }
 
-  const std::unique_ptr<Launcher> launcher =
-      MakeLauncher(options.launcher, options.jobs, options.program, outDir, "sweep", options.progress);
-  BatchRunner runner(outDir, *launcher, "sweep", options.progress);
-  runner.ReuseFrom(options.reuse);
+  BatchRunner runner(options, "sweep");
   SweepFiles files(options, points, outDir);
   BatchState state;
   const std::string what = std::to_string(options.dMm.size()) + " d x " + std::to_string(options.seeds.size()) + " " +
