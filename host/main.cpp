@@ -14,6 +14,7 @@
 #include "common/input_error.h"
 #include "common/interrupt.h"
 #include "run/run_scene.h"
+#include "scene/model_presets.h"
 #include "scene/scene_file.h"
 #include "report/summary.h"
 #include "batch/launcher_choice.h"
@@ -73,6 +74,8 @@ int main(int argc, char** argv) {
                   "repose.d=0.0038, simulation.threads=1, bodies[0].radius=0.002; repeatable")
       ->type_name("KEY=VALUE")
       ->allow_extra_args(false);
+  std::string model;
+  repose::AddModelOption(*run, model, overrides);
   run->add_option("--out", options.outDir, "Output directory")->capture_default_str();
   run->add_flag("--no-progress", noProgress, "Never show the progress line (it shows only on a terminal anyway)");
   std::string resumeDir;

@@ -5,6 +5,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include "scene/model_presets.h"
+
 namespace repose {
 
 void AddBatchOptions(CLI::App& command, BatchOptions& options, const std::string& setHelp) {
@@ -12,6 +14,7 @@ void AddBatchOptions(CLI::App& command, BatchOptions& options, const std::string
   command.add_option("scene", options.scenePath, "Scene file (TOML) with a [repose] table; default: the paper's scene");
   command.add_option("--jobs", options.jobs, "Cases run at once (each with simulation.threads=1)")->capture_default_str();
   command.add_option("--set", options.overrides, setHelp)->type_name("KEY=VALUE")->allow_extra_args(false);
+  AddModelOption(command, options.model, options.overrides);
   command.add_option("--out", options.outDir, "Output directory")->capture_default_str();
   command
       .add_option("--reuse", options.reuse,

@@ -17,7 +17,8 @@ namespace repose {
 
 struct BatchOptions {
   std::string scenePath;                   ///< scene file; empty: the paper's scene
-  std::vector<std::string> overrides;      ///< --set KEY=VALUE for every case
+  std::vector<std::string> overrides;      ///< --set KEY=VALUE for every case (after --model's)
+  std::string model;                       ///< --model NAME (scene/model_presets.h), already in overrides
   int jobs = 1;                            ///< cases at once (each on one thread)
   std::string outDir;                      ///< the batch's directory
   std::string program = "/proc/self/exe";  ///< the repose binary the cases run
@@ -27,7 +28,8 @@ struct BatchOptions {
 };
 
 /// Adds the scene positional, --jobs (default: one per core), --set (`setHelp` says what it
-/// overrides for this command), --out (default: options.outDir), --reuse and the launcher's options.
+/// overrides for this command), --model, --out (default: options.outDir), --reuse and the
+/// launcher's options.
 void AddBatchOptions(CLI::App& command, BatchOptions& options, const std::string& setHelp);
 
 }  // namespace repose

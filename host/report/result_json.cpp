@@ -94,6 +94,7 @@ std::string ResultJsonText(const RunReport& report, const SceneFile& file) {
   result["threads"] = report.threads;
   result["precision"] = file.scene.precision == dem::EPrecision::Float ? "float" : "double";
   result["rolling_lever"] = file.scene.rollingLever == dem::ERollingLever::Body ? "body" : "sphere";
+  result["rolling_model"] = file.scene.rollingModel == dem::ERollingModel::RelativeSpin ? "liggghts_cdt" : "edem_cdt";
   result["arena_bytes"] = report.arenaBytes;
   result["capacity"] = {{"max_spheres", report.capacity.maxSpheres}, {"max_bodies", report.capacity.maxBodies},
                         {"max_walls", report.capacity.maxWalls},     {"max_pairs", report.capacity.maxPairs},

@@ -17,13 +17,14 @@ void PrintSummary(std::FILE* out, const RunReport& report, const SceneFile& file
   const double rate = report.wallSeconds > 0.0 ? static_cast<double>(report.steps) / report.wallSeconds : 0.0;
   std::fprintf(out, "repose %.*s | %s\n", static_cast<int>(ReposeVersion().size()), ReposeVersion().data(),
                dem::BuildConfigString());
-  std::fprintf(out, "scene   %lld %s (%lld sphere%s), %lld wall%s, dt %.4g s, %lld steps to %.4g s, %d thread%s%s%s\n",
+  std::fprintf(out, "scene   %lld %s (%lld sphere%s), %lld wall%s, dt %.4g s, %lld steps to %.4g s, %d thread%s%s%s%s\n",
                static_cast<long long>(report.grains), report.grains == 1 ? "body" : "bodies",
                static_cast<long long>(report.spheres), Plural(report.spheres), static_cast<long long>(report.walls),
                Plural(report.walls), report.dt, static_cast<long long>(report.plannedSteps), file.run.duration,
                report.threads, Plural(report.threads),
                file.scene.precision == dem::EPrecision::Float ? ", contact law in float" : "",
-               file.scene.rollingLever == dem::ERollingLever::Body ? ", rolling lever from the centre of mass" : "");
+               file.scene.rollingLever == dem::ERollingLever::Body ? ", rolling lever from the centre of mass" : "",
+               file.scene.rollingModel == dem::ERollingModel::RelativeSpin ? ", rolling model liggghts_cdt" : "");
   const char* end = report.end == ERunEnd::Completed     ? "completed"
                     : report.end == ERunEnd::Interrupted ? "INTERRUPTED"
                                                          : "FAILED";

@@ -27,7 +27,7 @@ using detail::FormatNumber;
 using detail::TableReader;
 
 /// Top-level sections, in the order the converters read them.
-constexpr std::string_view cSections[] = {"materials", "interactions", "simulation", "bodies",
+constexpr std::string_view cSections[] = {"materials", "interactions", "simulation", "model", "bodies",
                                           "walls",     "repose",       "output"};
 
 /// Largest thread count accepted; more is a typo, not a machine.
@@ -91,6 +91,24 @@ void ReadSimulation(const toml::table& table, SceneFile& file) {
   if (lever == "body") scene.rollingLever = dem::ERollingLever::Body;
   else if (lever != "sphere")
     Fail(reader.KeyPath("rolling_lever"), "must be \"sphere\" or \"body\", got \"" + detail::EscapeControl(lever) + "\"");
+  reader.RejectUnknown();
+}
+
+/// [model]: the choices in which DEM codes differ (defaults: design.md). rolling_lever was read
+/// from [simulation] before [model] existed, and still is there (not both).
+void ReadModel(const toml::table& table, const toml::table& simulation, dem::SceneDesc& scene) {
+  TableReader reader(table, "model");
+  const std::string rolling = reader.String("rolling").value_or("edem_cdt");
+  if (rolling == "liggghts_cdt") scene.rollingModel = dem::ERollingModel::RelativeSpin;
+  else if (rolling != "edem_cdt")
+    Fail(reader.KeyPath("rolling"), "must be \"edem_cdt\" or \"liggghts_cdt\", got \"" + detail::EscapeControl(rolling) + "\"");
+  if (const std::optional<std::string> lever = reader.String("rolling_lever")) {
+    if (simulation.contains("rolling_lever"))
+      Fail(reader.KeyPath("rolling_lever"), "given twice: also as simulation.rolling_lever, its old key; keep one");
+    if (*lever == "body") scene.rollingLever = dem::ERollingLever::Body;
+    else if (*lever == "sphere") scene.rollingLever = dem::ERollingLever::Sphere;
+    else Fail(reader.KeyPath("rolling_lever"), "must be \"sphere\" or \"body\", got \"" + detail::EscapeControl(*lever) + "\"");
+  }
   reader.RejectUnknown();
 }
 
@@ -169,6 +187,8 @@ SceneFile ParseSceneText(std::string_view text, std::string_view sourceName, con
   detail::ReadInteractions(top.Array("interactions"), file.scene);
   const toml::table* simulation = top.Table("simulation");
   ReadSimulation(simulation != nullptr ? *simulation : cEmpty, file);
+  const toml::table* model = top.Table("model");
+  ReadModel(model != nullptr ? *model : cEmpty, simulation != nullptr ? *simulation : cEmpty, file.scene);
   detail::ReadBodies(top.Array("bodies"), file.scene);
   detail::ReadWalls(top.Array("walls"), file.scene);
   if (const toml::table* repose = top.Table("repose")) file.repose = detail::ReadRepose(*repose, file.scene);

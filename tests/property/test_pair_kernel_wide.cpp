@@ -273,11 +273,14 @@ TEST_CASE("wide pair pass equals the scalar pass bitwise on 1e5 random pairs", "
   const bool floatPairs = GENERATE(false, true);
   const bool rolling = GENERATE(false, true);
   const bool record = GENERATE(false, true);
-  const bool bodyLever = GENERATE(false, true);
+  // Rolling: 0 EDEM's model with the sphere lever, 1 with the body lever, 2 LIGGGHTS's relative spin.
+  const int model = GENERATE(0, 1, 2);
   const bool alike = GENERATE(false, true);
   const std::uint64_t seed = GENERATE(20240611u, 7u);
-  CAPTURE(cSimdName, cLanes, floatPairs, rolling, record, bodyLever, alike, seed);
-  if (bodyLever && (floatPairs || !rolling)) return;  // a double rolling-scene variant only
+  const bool bodyLever = model == 1, relativeSpin = model == 2;
+  CAPTURE(cSimdName, cLanes, floatPairs, rolling, record, model, alike, seed);
+  if (model != 0 && (floatPairs || !rolling)) return;  // a double rolling-scene variant only
+  if (relativeSpin && seed != 20240611u) return;      // one seed is enough for the third model
   // 14^3 lattice spheres give 30628 pairs; 69375 isolated pairs make 100003 (not a multiple of
   // the lane count, so there is a tail batch).
   Fixture ref, wide;
@@ -285,7 +288,7 @@ TEST_CASE("wide pair pass equals the scalar pass bitwise on 1e5 random pairs", "
   Build(seed, 14, 69375, alike, wide);
   REQUIRE(ref.pairs.count == 100003);
   REQUIRE(SpheresAlike(ref.store) == alike);
-  const ContactFeatures features{rolling, record, floatPairs, bodyLever, alike};
+  const ContactFeatures features{rolling, record, floatPairs, bodyLever, alike, relativeSpin};
 
   // The scene covers what it should: both sides of the range test, and the rounding case where
   // a pair is in range (dist2 < sumR^2) with dn == 0, which the scalar pass still scatters.
@@ -334,10 +337,11 @@ TEST_CASE("wide pair pass equals the scalar pass bitwise for every tail length",
   const bool floatPairs = GENERATE(false, true);
   const bool rolling = GENERATE(false, true);
   const bool record = GENERATE(false, true);
-  const bool bodyLever = GENERATE(false, true);
+  const int model = GENERATE(0, 1, 2);  // as above
+  const bool bodyLever = model == 1, relativeSpin = model == 2;
   const bool alike = GENERATE(false, true);
-  CAPTURE(cSimdName, cLanes, floatPairs, rolling, record, bodyLever, alike);
-  if (bodyLever && (floatPairs || !rolling)) return;  // a double rolling-scene variant only
+  CAPTURE(cSimdName, cLanes, floatPairs, rolling, record, model, alike);
+  if (model != 0 && (floatPairs || !rolling)) return;  // a double rolling-scene variant only
   // 27 lattice spheres (158 pairs) and 40 isolated pairs.
   for (std::int64_t count = 0; count <= 3 * simd::cFloatWidth + 1; ++count) {
     CAPTURE(count);
@@ -345,7 +349,7 @@ TEST_CASE("wide pair pass equals the scalar pass bitwise for every tail length",
     Build(99u + static_cast<std::uint64_t>(count), 3, 40, alike, ref);
     Build(99u + static_cast<std::uint64_t>(count), 3, 40, alike, wide);
     ref.pairs.count = wide.pairs.count = count;
-    const ContactFeatures features{rolling, record, floatPairs, bodyLever, alike};
+    const ContactFeatures features{rolling, record, floatPairs, bodyLever, alike, relativeSpin};
     ComputePairForcesScalar(ref.store, ref.pairs, ref.materials, cDt, features);
     ComputeWide(wide, features);
     RequireSameResults(ref, wide, record);

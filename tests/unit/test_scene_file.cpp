@@ -12,6 +12,7 @@
 
 #include "common/input_error.h"
 #include "run/run_scene.h"
+#include "scene/model_presets.h"
 #include "scene/scene_file.h"
 
 namespace {
@@ -363,4 +364,31 @@ TEST_CASE("steps to reach a duration forgive rounding", "[host]") {
   // design.md section 2: 2.5 s at 0.25 T_R for the paper's grain is 123,835 steps.
   const double rayleigh = M_PI * 0.0038 * std::sqrt(1180.0 / 3.0e7) / (0.1631 * 0.31 + 0.8766);
   CHECK(repose::StepsForDuration(2.5, 0.25 * rayleigh) == 123835);
+}
+
+TEST_CASE("the [model] table picks the rolling model and lever, and --model sets it whole", "[host]") {
+  const SceneFile plain = ParseSceneText(cGoodScene, "scene.toml", {});
+  CHECK(plain.scene.rollingModel == dem::ERollingModel::OwnSpin);
+  const SceneFile liggghts = ParseSceneText(cGoodScene, "scene.toml", repose::ModelPresetOverrides("liggghts"));
+  CHECK(liggghts.scene.rollingModel == dem::ERollingModel::RelativeSpin);
+  CHECK(liggghts.scene.rollingLever == dem::ERollingLever::Sphere);
+  std::vector<std::string> edem = repose::ModelPresetOverrides("edem");
+  CHECK(ParseSceneText(cGoodScene, "scene.toml", edem).scene.rollingLever == dem::ERollingLever::Body);
+  edem.push_back("model.rolling_lever=sphere");  // a --set after the preset wins
+  CHECK(ParseSceneText(cGoodScene, "scene.toml", edem).scene.rollingLever == dem::ERollingLever::Sphere);
+  CHECK_THROWS_WITH(repose::ModelPresetOverrides("yade"), Catch::Contains("--model: must be edem or liggghts"));
+
+  const auto withModel = [](const std::string& lines) {
+    return GoodSceneWith("[materials.grain]", "[model]\n" + lines + "\n\n[materials.grain]");
+  };
+  CheckOneLineNaming(ErrorOf(withModel("rolling = \"epsd\"")),
+                     "model.rolling: must be \"edem_cdt\" or \"liggghts_cdt\", got \"epsd\"");
+  CheckOneLineNaming(ErrorOf(withModel("rolling_lever = \"tip\"")),
+                     "model.rolling_lever: must be \"sphere\" or \"body\", got \"tip\"");
+  CheckOneLineNaming(ErrorOf(withModel("damping = 1")), "model.damping: unknown key");
+  const std::string twice = GoodSceneWith("threads = 1", "threads = 1\nrolling_lever = \"body\"");
+  const std::string model = "[model]\nrolling_lever = \"body\"\n\n[materials.grain]";
+  CheckOneLineNaming(ErrorOf(twice.substr(0, twice.find("[materials.grain]")) + model +
+                             twice.substr(twice.find("[materials.grain]") + std::string("[materials.grain]").size())),
+                     "model.rolling_lever: given twice: also as simulation.rolling_lever, its old key; keep one");
 }

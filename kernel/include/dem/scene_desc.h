@@ -77,6 +77,15 @@ enum class ERollingLever {
            ///< sphere the same, for a sphere of a clump longer
 };
 
+/// How the rolling-friction torque is formed (design.md section 1; [model] rolling of a scene file).
+enum class ERollingModel {
+  OwnSpin,       ///< EDEM's standard model: M_r = -mu_r |F_n| R_i omega_hat_i, capped so that it never
+                 ///< reverses a body's spin in one step (the default; the lever: ERollingLever)
+  RelativeSpin,  ///< LIGGGHTS 3.8's `rolling_friction cdt`: M_r = -mu_r |F_n| R* w_hat with w the spin
+                 ///< of i relative to j, less its part along the normal (the lever R_i - dn/2 at a
+                 ///< wall), added to the torques in the contact pass; uncapped, as LIGGGHTS applies it
+};
+
 /// Everything the kernel needs to build a world.
 struct SceneDesc {
   std::vector<MaterialDesc> materials;
@@ -90,6 +99,7 @@ struct SceneDesc {
   int threads = 1;                ///< worker threads for the step
   EPrecision precision = EPrecision::Double;  ///< of the sphere-sphere contact law
   ERollingLever rollingLever = ERollingLever::Sphere;  ///< Body needs precision Double
+  ERollingModel rollingModel = ERollingModel::OwnSpin;  ///< RelativeSpin needs precision Double
   /// Re-sort the particle store by cell every this many neighbour-list rebuilds (locality only).
   int resortEvery = 1;
   /// Keep each contact's force magnitudes for World::Contacts (diagnostics and tests only).

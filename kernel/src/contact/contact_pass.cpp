@@ -51,9 +51,14 @@ void PairPass(ParticleStore& s, PairList& pairs, const MaterialTable& materials,
                                                 V3<double>{pairs.histX[p], pairs.histY[p], pairs.histZ[p]}, dt);
     pairs.histX[p] = c.history.x, pairs.histY[p] = c.history.y, pairs.histZ[p] = c.history.z;
     const V3<double> nCrossFt = Cross(n, c.tangential);
-    ApplyToSphere(s, i, 1.0, c.force, armI * nCrossFt);
-    ApplyToSphere(s, j, -1.0, c.force, armJ * nCrossFt);
-    if constexpr (kLever != RollingLever::kNone) {
+    V3<double> torqueI = armI * nCrossFt, torqueJ = armJ * nCrossFt;
+    if constexpr (kLever == RollingLever::kRelative) {
+      const V3<double> rolling = RelativeSpinTorque(wi, wj, n, law.muR * c.normalElastic * rStar);
+      torqueI = torqueI - rolling, torqueJ = torqueJ + rolling;
+    }
+    ApplyToSphere(s, i, 1.0, c.force, torqueI);
+    ApplyToSphere(s, j, -1.0, c.force, torqueJ);
+    if constexpr (SumsRolling(kLever)) {
       const double rolling = law.muR * c.normalElastic;
       double leverI = armI, leverJ = armJ;
       if constexpr (kLever == RollingLever::kBody) {

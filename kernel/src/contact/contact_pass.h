@@ -14,12 +14,18 @@
 
 namespace dem {
 
-/// The lever R_i of a contact's rolling-friction torque mu_r |F_n| R_i, as the passes compile it.
+/// The rolling-friction torque as the passes compile it: EDEM's own-spin model with its lever R_i
+/// (the passes sum mu_r |F_n| R_i into rollSum and the integrator applies it), or LIGGGHTS's
+/// relative-spin model (the passes add the torque itself; rolling_lever.h).
 enum class RollingLever {
-  kNone,    ///< no pair has mu_r > 0: no rolling code
-  kSphere,  ///< contact point to the sphere's centre, R_i - dn/2 (design.md section 1)
-  kBody,    ///< contact point to the body's centre of mass (EDEM's R_i; reads ParticleStore::comOff*)
+  kNone,      ///< no pair has mu_r > 0: no rolling code
+  kSphere,    ///< own spin; contact point to the sphere's centre, R_i - dn/2 (design.md section 1)
+  kBody,      ///< own spin; contact point to the body's centre of mass (EDEM's R_i; reads ParticleStore::comOff*)
+  kRelative,  ///< relative spin, R* (LIGGGHTS 3.8 `rolling_friction cdt`; ERollingModel::RelativeSpin)
 };
+
+/// Whether the passes sum rolling sizes into rollSum for the integrator (the own-spin model).
+constexpr bool SumsRolling(RollingLever lever) { return lever == RollingLever::kSphere || lever == RollingLever::kBody; }
 
 struct ContactFeatures {
   bool rolling = false;         ///< some pair has mu_r > 0
@@ -29,10 +35,14 @@ struct ContactFeatures {
   /// Every sphere has the same radius, mass and material (SpheresAlike), so the double passes
   /// take R*, m* and the material-pair constants once per pass instead of per contact.
   bool alikeSpheres = false;
+  bool relativeSpin = false;  ///< LIGGGHTS's relative-spin rolling model (double; ERollingModel::RelativeSpin)
 
   RollingLever Lever() const {
-    return !rolling ? RollingLever::kNone : bodyLever ? RollingLever::kBody : RollingLever::kSphere;
+    if (!rolling) return RollingLever::kNone;
+    return relativeSpin ? RollingLever::kRelative : bodyLever ? RollingLever::kBody : RollingLever::kSphere;
   }
+  /// Whether the passes sum into ParticleStore::rollSum (so the store has it).
+  bool SumsRolling() const { return dem::SumsRolling(Lever()); }
 };
 
 /// Calls run(lever, record, alike) with the features' rolling lever, recordContacts and
@@ -53,6 +63,7 @@ void WithFeatures(ContactFeatures features, Run&& run) {
     case L::kNone: return withRecord(std::integral_constant<L, L::kNone>{});
     case L::kSphere: return withRecord(std::integral_constant<L, L::kSphere>{});
     case L::kBody: return withRecord(std::integral_constant<L, L::kBody>{});
+    case L::kRelative: return withRecord(std::integral_constant<L, L::kRelative>{});
   }
 }
 

@@ -225,7 +225,8 @@ void PairPassFloatWide(ParticleStore& s, PairList& pairs, const MaterialTable& m
 template <bool kWide>
 void Dispatch(ParticleStore& s, PairList& pairs, const MaterialTable& materials, double dt, ContactFeatures f) {
   WithFeatures(f, [&](auto lever, auto record, auto /*alike: the float law gathers per contact*/) {
-    constexpr bool kRolling = decltype(lever)::value != RollingLever::kNone;
+    // The relative-spin model is refused with the float law (scene_check.cpp): it compiles as none.
+    constexpr bool kRolling = SumsRolling(decltype(lever)::value);
     if constexpr (kWide) PairPassFloatWide<kRolling, decltype(record)::value>(s, pairs, materials, dt);
     else PairPassFloatScalar<kRolling, decltype(record)::value>(s, pairs, materials, dt);
   });

@@ -87,7 +87,8 @@ struct IntoRows {
 template <RollingLever kLever, bool kRecord, bool kAlike, class Sink>
 inline void Batch(ParticleStore& s, PairList& pairs, const MaterialTable& materials, const AlikePair& alike,
                   DoubleW dt, const std::int32_t* live, int lanes, Sink& sink) {
-  constexpr bool kRolling = kLever != RollingLever::kNone;
+  constexpr bool kRolling = SumsRolling(kLever);
+  constexpr bool kRelative = kLever == RollingLever::kRelative;
   const IntW pair = LoadIntW(live);
   const IntW ia = GatherIntW(pairs.a, pair), ib = GatherIntW(pairs.b, pair);
   const V3W xi = GatherV3W(s.posX, s.posY, s.posZ, ia), xj = GatherV3W(s.posX, s.posY, s.posZ, ib);
@@ -127,7 +128,7 @@ inline void Batch(ParticleStore& s, PairList& pairs, const MaterialTable& materi
     mStar = one / (GatherW(s.invMass, ia) + GatherW(s.invMass, ib));
     const IntW param = ParamRowW(materials, GatherIntW(s.material, ia), GatherIntW(s.material, ib));
     law = GatherLawW(materials, param);
-    if constexpr (kRolling) muR = GatherParamW(materials, offsetof(PairParams, muR), param);
+    if constexpr (kLever != RollingLever::kNone) muR = GatherParamW(materials, offsetof(PairParams, muR), param);
   }
   const V3W history = GatherV3W(pairs.histX, pairs.histY, pairs.histZ, pair);
   const ContactForce<DoubleW> c = HertzMindlin(n, dn, vRel, rStar, mStar, law, history, dt);
@@ -136,7 +137,11 @@ inline void Batch(ParticleStore& s, PairList& pairs, const MaterialTable& materi
   alignas(64) double force[3][cLanes], torqueI[3][cLanes], torqueJ[3][cLanes], newHistory[3][cLanes];
   StoreW(newHistory[0], c.history.x), StoreW(newHistory[1], c.history.y), StoreW(newHistory[2], c.history.z);
   const V3W nCrossFt = Cross(n, c.tangential);
-  const V3W tI = armI * nCrossFt, tJ = armJ * nCrossFt;
+  V3W tI = armI * nCrossFt, tJ = armJ * nCrossFt;
+  if constexpr (kRelative) {
+    const V3W rolling = RelativeSpinTorque(wi, wj, n, muR * c.normalElastic * rStar);
+    tI = tI - rolling, tJ = tJ + rolling;
+  }
   StoreW(force[0], c.force.x), StoreW(force[1], c.force.y), StoreW(force[2], c.force.z);
   StoreW(torqueI[0], tI.x), StoreW(torqueI[1], tI.y), StoreW(torqueI[2], tI.z);
   StoreW(torqueJ[0], tJ.x), StoreW(torqueJ[1], tJ.y), StoreW(torqueJ[2], tJ.z);
@@ -201,7 +206,7 @@ void ComputePairForcesWide(ParticleStore& ioStore, PairList& ioPairs, const Mate
                            double dt, ContactFeatures features) {
   WithFeatures(features, [&](auto lever, auto record, auto alike) {
     // Its RunScatter writes the last run's sums when the sink goes out of scope.
-    OntoSpheres<decltype(lever)::value != RollingLever::kNone> sink(ioStore);
+    OntoSpheres<SumsRolling(decltype(lever)::value)> sink(ioStore);
     PairPassWide<decltype(lever)::value, decltype(record)::value, decltype(alike)::value>(ioStore, ioPairs,
                                                                                           materials, dt, sink);
   });
@@ -210,10 +215,10 @@ void ComputePairForcesWide(ParticleStore& ioStore, PairList& ioPairs, const Mate
 void ComputePairResultsWide(ParticleStore& ioStore, PairList& ioPairs, const MaterialTable& materials, double dt,
                             ContactFeatures features, PairRows& outRows) {
   DEM_ASSERT(!features.floatPairs && outRows.capacity >= ioPairs.count);
-  DEM_ASSERT((outRows.rollA != nullptr) == features.rolling);
+  DEM_ASSERT((outRows.rollA != nullptr) == features.SumsRolling());
   for (std::int64_t p = 0; p < ioPairs.count; ++p) outRows.touching[p] = 0;
   WithFeatures(features, [&](auto lever, auto record, auto alike) {
-    IntoRows<decltype(lever)::value != RollingLever::kNone> sink{outRows};
+    IntoRows<SumsRolling(decltype(lever)::value)> sink{outRows};
     PairPassWide<decltype(lever)::value, decltype(record)::value, decltype(alike)::value>(ioStore, ioPairs,
                                                                                           materials, dt, sink);
   });

@@ -1,7 +1,8 @@
 #pragma once
-/// The lever R_i of the rolling-friction torque mu_r |F_n| R_i measured from the body's centre of
-/// mass (RollingLever::kBody), for any lane type T: the scalar and wide passes call this one
-/// expression, so they keep the same bits.
+/// The pieces of the rolling-friction torque that the scalar and wide passes share, for any lane
+/// type T (one expression each, so they keep the same bits): the lever of EDEM's model from the
+/// body's centre of mass (RollingLever::kBody), and the torque of LIGGGHTS's relative-spin model
+/// (RollingLever::kRelative).
 ///
 /// design.md section 1 takes R_i from the contact point to the sphere's centre, R_i - dn/2
 /// (RollingLever::kSphere, the default). EDEM's documentation of its standard rolling model takes
@@ -17,6 +18,20 @@ template <class T>
 inline T LeverFromCentreOfMass(const V3<T>& centreOffset, const V3<T>& toContact) {
   const V3<T> r = centreOffset + toContact;
   return Sqrt(Dot(r, r));
+}
+
+/// LIGGGHTS 3.8's `rolling_friction cdt` (src/rolling_model_cdt.h there): the torque
+/// size w_hat with w = wi - wj (a wall: wj = 0), less its part along the normal n; body i takes
+/// minus it, j plus it. `size` = mu_r |F_n| R with F_n the Hertz (elastic) part and R = R* between
+/// two spheres, R_i - dn/2 at a wall. Zero where w = 0; no cap: a spin it reverses, it reverses.
+template <class T>
+inline V3<T> RelativeSpinTorque(const V3<T>& wi, const V3<T>& wj, const V3<T>& n, const T& size) {
+  const V3<T> w = wi - wj;
+  const T spin = Sqrt(Dot(w, w));
+  const auto spinning = spin > T(0.0);
+  const T scale = Select(spinning, size / Select(spinning, spin, T(1.0)), T(0.0));
+  const V3<T> m = scale * w;
+  return m - Dot(m, n) * n;
 }
 
 }  // namespace dem

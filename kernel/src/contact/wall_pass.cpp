@@ -70,8 +70,9 @@ void WallBatch(ParticleStore& s, const Wall& wall, int w, const MaterialTable& m
   const DoubleW dn = radius - touch.dist;
   const DoubleW arm = radius - DoubleW(0.5) * dn;
   const V3W wallVel{DoubleW(wall.vx), DoubleW(wall.vy), DoubleW(wall.vz)};
-  const V3W vRel = wallVel - (gather3(s.velX, s.velY, s.velZ) + arm * Cross(gather3(s.angX, s.angY, s.angZ), n));
-  constexpr bool kRolling = kLever != RollingLever::kNone;
+  const V3W spin = gather3(s.angX, s.angY, s.angZ);
+  const V3W vRel = wallVel - (gather3(s.velX, s.velY, s.velZ) + arm * Cross(spin, n));
+  constexpr bool kRolling = SumsRolling(kLever);
   DoubleW mass, muR;
   ContactLaw<DoubleW> law;
   if constexpr (kAlike) {
@@ -80,11 +81,16 @@ void WallBatch(ParticleStore& s, const Wall& wall, int w, const MaterialTable& m
     mass = gather(s.mass);
     const IntW param = ParamRowW(materials, GatherIntW(s.material, index), IntW(wall.material));
     law = GatherLawW(materials, param);
-    if constexpr (kRolling) muR = GatherParamW(materials, offsetof(PairParams, muR), param);
+    if constexpr (kLever != RollingLever::kNone) muR = GatherParamW(materials, offsetof(PairParams, muR), param);
   }
   // A wall has infinite radius and mass: R* = R_i, m* = m_i.
   const ContactForce<DoubleW> c = HertzMindlin(n, dn, vRel, radius, mass, law, gather3(hx, hy, hz), dt);
-  const V3W torque = arm * Cross(n, c.tangential);
+  V3W torque = arm * Cross(n, c.tangential);
+  if constexpr (kLever == RollingLever::kRelative) {
+    // A wall does not spin; LIGGGHTS's lever there is the contact radius R_i - dn/2.
+    const DoubleW zero(0.0);
+    torque = torque - RelativeSpinTorque(spin, V3W{zero, zero, zero}, n, muR * c.normalElastic * arm);
+  }
 
   alignas(64) double out[12][cLanes];
   DoubleW lever = arm;

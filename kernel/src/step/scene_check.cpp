@@ -89,7 +89,11 @@ void CheckScene(const SceneDesc& scene, const Capacity& cap) {
   if (!(scene.skin >= 0.0)) Fail("simulation.skin", "must be >= 0");
   if (!Finite(scene.gravity)) Fail("simulation.gravity", "must be finite");
   if (scene.rollingLever == ERollingLever::Body && scene.precision == EPrecision::Float)
-    Fail("simulation.rolling_lever", "\"body\" is implemented for simulation.precision = \"double\" only");
+    Fail("model.rolling_lever", "\"body\" is implemented for simulation.precision = \"double\" only");
+  if (scene.rollingModel == ERollingModel::RelativeSpin && scene.precision == EPrecision::Float)
+    Fail("model.rolling", "\"liggghts_cdt\" is implemented for simulation.precision = \"double\" only");
+  if (scene.rollingModel == ERollingModel::RelativeSpin && scene.rollingLever == ERollingLever::Body)
+    Fail("model.rolling_lever", "\"body\" belongs to model.rolling = \"edem_cdt\" (\"liggghts_cdt\" takes R*)");
 
   std::int64_t spheres = 0;
   for (const BodyDesc& b : scene.bodies) spheres += b.spheres.empty() ? 1 : static_cast<std::int64_t>(b.spheres.size());

@@ -50,8 +50,9 @@ void WorldImpl::Layout(Arena& arena, const SceneDesc& scene, const Capacity& cap
     spheres += b.spheres.empty() ? 1 : static_cast<std::int64_t>(b.spheres.size());
   }
   features.bodyLever = features.rolling && hasClumps && scene.rollingLever == ERollingLever::Body;
-  LayoutParticleStore(arena, cap.maxSpheres, wallCount, features.rolling, features.recordContacts, hasClumps, store,
-                      features.bodyLever);
+  features.relativeSpin = scene.rollingModel == ERollingModel::RelativeSpin;
+  LayoutParticleStore(arena, cap.maxSpheres, wallCount, features.SumsRolling(), features.recordContacts, hasClumps,
+                      store, features.bodyLever);
   store.count = spheres;
   if (hasClumps) LayoutClumpStore(arena, cap.maxBodies, clumps);
   clumps.count = hasClumps ? static_cast<std::int64_t>(scene.bodies.size()) : 0;
@@ -63,7 +64,7 @@ void WorldImpl::Layout(Arena& arena, const SceneDesc& scene, const Capacity& cap
   // Everything above is the state a checkpoint holds (world_state.cpp); what follows is scratch
   // of a step, and the crossing rows exist only on more than one thread.
   stateEnd = arena.Used();
-  if (scene.threads > 1 && !features.floatPairs) LayoutPairRows(arena, cap.maxPairs, features.rolling, crossingRows);
+  if (scene.threads > 1 && !features.floatPairs) LayoutPairRows(arena, cap.maxPairs, features.SumsRolling(), crossingRows);
   permuteScratch = arena.Allocate<std::uint64_t>(store.capacity * cWorkBlocks);
   if (hasClumps) bodyOrder = arena.Allocate<std::int32_t>(PadToLanes(cap.maxBodies));
 }
