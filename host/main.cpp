@@ -14,6 +14,7 @@
 #include "common/input_error.h"
 #include "common/interrupt.h"
 #include "run/run_scene.h"
+#include "pile/dump_pile.h"
 #include "scene/model_presets.h"
 #include "scene/scene_file.h"
 #include "report/summary.h"
@@ -85,6 +86,17 @@ int main(int argc, char** argv) {
       ->type_name("DIR");
 
   CLI::App* scene = app.add_subcommand("scene", "Print the default (paper) scene as TOML");
+  std::string dumpPath, pileScene;
+  std::vector<std::string> pileOverrides;
+  CLI::App* pile = app.add_subcommand("pile",
+                                      "Measure the angle of repose of another code's final state by this program's pile "
+                                      "rule: a LIGGGHTS text dump with x, y, z and radius columns (and mol for "
+                                      "multisphere bodies); prints the angles as JSON");
+  pile->add_option("dump", dumpPath, "The dump file (its last snapshot is measured)")->required();
+  pile->add_option("--scene", pileScene, "Scene whose [repose] pile_gap_ratio applies (default: the paper's)");
+  pile->add_option("--set", pileOverrides, "Override a key of that scene (KEY=VALUE), as for run")
+      ->type_name("KEY=VALUE")
+      ->allow_extra_args(false);
   repose::SweepCommandLine sweepLine;
   CLI::App* sweep = repose::AddSweepCommand(app, sweepLine);
   repose::FidelityCommandLine fidelityLine;
@@ -106,6 +118,7 @@ int main(int argc, char** argv) {
       std::fwrite(text.data(), 1, text.size(), stdout);
       return cExitOk;
     }
+    if (pile->parsed()) return repose::RunPileCommand(dumpPath, pileScene, pileOverrides);
     if (sweep->parsed()) return repose::RunSweep(repose::SweepOptionsOf(sweepLine));
     if (fidelity->parsed()) return repose::RunFidelity(repose::FidelityOptionsOf(fidelityLine));
     if (calibrate->parsed()) return repose::RunCalibrate(repose::CalibrateOptionsOf(calibrateLine));

@@ -8,7 +8,8 @@
 #   D=0.0076 bench/peers/liggghts/run.sh        # grains of two spheres 7.6 mm apart (LIGGGHTS multisphere)
 #   REPOSE=build/bench/host/repose bench/peers/liggghts/run.sh   # use an existing repose build
 #
-# Settings (environment): S (repose.scale), D (repose.d, m; 0 = spheres), DURATION (s, > 0.6), SEED (repose's fill seed),
+# Settings (environment): S (repose.scale), D (repose.d, m; 0 = spheres), MODEL (repose's --model,
+# e.g. liggghts for the cross-code check; default: the scene's own), DURATION (s, > 0.6), SEED (repose's fill seed),
 # LIGGGHTS_SEED (its insertion seed), WORK (scratch directory), OUT (the report file).
 set -euo pipefail
 
@@ -16,6 +17,7 @@ here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 root=$(cd "$here/../../.." && pwd)
 S=${S:-0.4}
 D=${D:-0}
+MODEL=${MODEL:-}
 DURATION=${DURATION:-2.5}
 SEED=${SEED:-1}
 LIGGGHTS_SEED=${LIGGGHTS_SEED:-15485863}
@@ -76,7 +78,7 @@ cpu=$(awk -F': ' '/^model name/ { print $2; exit }' /proc/cpuinfo)
 
 echo "run.sh: repose, S = $S, $N $what, $STEPS steps of $DT s ($DURATION s), 1 thread" >&2
 t0=$(date +%s.%N)
-"$REPOSE" run --set repose.scale="$S" --set repose.d="$D" --set simulation.duration="$DURATION" --set simulation.dt="$DT" \
+"$REPOSE" run ${MODEL:+--model "$MODEL"} --set repose.scale="$S" --set repose.d="$D" --set simulation.duration="$DURATION" --set simulation.dt="$DT" \
   --set simulation.seed="$SEED" --set simulation.threads=1 --set output.trace_interval="$DURATION" \
   --out "$WORK/repose" > "$WORK/repose/stdout.txt" 2>&1 || { cat "$WORK/repose/stdout.txt" >&2; fail "repose run failed"; }
 t1=$(date +%s.%N)
@@ -110,11 +112,17 @@ pile_stats() {  # reads "x y z" lines, prints "ymax r95"
 }
 read -r r_ymax r_r95 < <(awk -F, 'NR > 1 && $1 > 0 { print $3, $4, $5 }' "$WORK/repose/trace.csv" | pile_stats)
 read -r l_ymax l_r95 < <(awk '/^ITEM: ATOMS/ { on = 1; next } on { print $2, $3, $4 }' "$WORK/liggghts/final.dump" | pile_stats)
+# LIGGGHTS's final state by repose's own pile rule (the paper's pile_gap_ratio); in a two-sphere
+# run each sphere counts as a grain (the dump has no body ids), which moves the stray rule only.
+"$REPOSE" pile "$WORK/liggghts/final.dump" > "$WORK/liggghts/pile.json" || fail "repose pile could not measure LIGGGHTS's dump"
+l_alpha=$(jq -r .alpha_deg "$WORK/liggghts/pile.json") l_height=$(jq -r .pile_height_m "$WORK/liggghts/pile.json")
+l_excluded=$(jq -r .excluded_grains "$WORK/liggghts/pile.json")
 
 awk -v cpu="$cpu" -v S="$S" -v N="$SPHERES" -v what="$N $what" -v steps="$STEPS" -v dt="$DT" -v T="$DURATION" \
     -v rw="$r_wall" -v rr="$r_rate" -v rp="$(awk -v a="$t0" -v b="$t1" 'BEGIN { print b - a }')" -v ra="$r_alpha" -v rh="$r_height" -v rx="$r_excluded" \
     -v lw="$l_loop" -v lp="$(awk -v a="$t2" -v b="$t3" 'BEGIN { print b - a }')" \
     -v rym="$r_ymax" -v rr95="$r_r95" -v lym="$l_ymax" -v lr95="$l_r95" \
+    -v la="$l_alpha" -v lh="$l_height" -v lx="$l_excluded" -v model="${MODEL:-as the scene}" \
     -v rbuild="$(field build)" -v lver="$(head -1 "$log")" 'BEGIN {
   lr = N * steps / lw
   printf "Peer run: repose vs LIGGGHTS, the repose scene at scale S = %s, %s (%d spheres), %d steps of %s s (%s s)\n", S, what, N, steps, dt, T
@@ -130,5 +138,7 @@ awk -v cpu="$cpu" -v S="$S" -v N="$SPHERES" -v what="$N $what" -v steps="$STEPS"
   printf "end state (centres, no stray exclusion): highest centre, 95th-percentile distance from axis\n"
   printf "%-10s ymax %.4f m  r95 %.4f m\n", "repose", rym, rr95
   printf "%-10s ymax %.4f m  r95 %.4f m\n", "LIGGGHTS", lym, lr95
-  printf "repose pile measure (result.json): alpha %.2f deg, pile height %.4f m, %d grains excluded\n", ra, rh, rx
+  printf "pile measure, by the repose rule, both codes (model: %s):\n", model
+  printf "%-10s alpha %.2f deg, pile height %.4f m, %d grains excluded (result.json)\n", "repose", ra, rh, rx
+  printf "%-10s alpha %.2f deg, pile height %.4f m, %d grains excluded (repose pile final.dump)\n", "LIGGGHTS", la, lh, lx
 }' | tee "$OUT"
