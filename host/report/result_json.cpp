@@ -95,6 +95,9 @@ std::string ResultJsonText(const RunReport& report, const SceneFile& file) {
   result["precision"] = file.scene.precision == dem::EPrecision::Float ? "float" : "double";
   result["rolling_lever"] = file.scene.rollingLever == dem::ERollingLever::Body ? "body" : "sphere";
   result["rolling_model"] = file.scene.rollingModel == dem::ERollingModel::RelativeSpin ? "liggghts_cdt" : "edem_cdt";
+  const auto normal = [](dem::ENormalForce f) { return f == dem::ENormalForce::Total ? "total" : "elastic"; };
+  result["rolling_normal_force"] = normal(file.scene.rollingNormalForce);
+  result["coulomb_normal_force"] = normal(file.scene.coulombNormalForce);
   result["arena_bytes"] = report.arenaBytes;
   result["capacity"] = {{"max_spheres", report.capacity.maxSpheres}, {"max_bodies", report.capacity.maxBodies},
                         {"max_walls", report.capacity.maxWalls},     {"max_pairs", report.capacity.maxPairs},

@@ -9,8 +9,16 @@ namespace repose {
 std::vector<std::string> ModelPresetNames() { return {"edem", "liggghts"}; }
 
 std::vector<std::string> ModelPresetOverrides(const std::string& name) {
-  if (name == "edem") return {"model.rolling=edem_cdt", "model.rolling_lever=body"};
-  if (name == "liggghts") return {"model.rolling=liggghts_cdt", "model.rolling_lever=sphere"};
+  // EDEM's documentation (Hertz-Mindlin (no slip) and Standard Rolling Friction, help.altair.com)
+  // writes both the Coulomb limit and the rolling torque with F_n, the Hertz part it defines
+  // beside the damping force F_nd, and R_i from the contact point to the centre of mass.
+  // LIGGGHTS 3.8: rolling from kn dn (the Hertz part), Coulomb from the total normal force.
+  if (name == "edem")
+    return {"model.rolling=edem_cdt", "model.rolling_lever=body", "model.rolling_normal_force=elastic",
+            "model.coulomb_normal_force=elastic"};
+  if (name == "liggghts")
+    return {"model.rolling=liggghts_cdt", "model.rolling_lever=sphere", "model.rolling_normal_force=elastic",
+            "model.coulomb_normal_force=total"};
   throw InputError("--model: must be edem or liggghts, got \"" + name + "\"");
 }
 

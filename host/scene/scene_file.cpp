@@ -102,6 +102,16 @@ void ReadModel(const toml::table& table, const toml::table& simulation, dem::Sce
   if (rolling == "liggghts_cdt") scene.rollingModel = dem::ERollingModel::RelativeSpin;
   else if (rolling != "edem_cdt")
     Fail(reader.KeyPath("rolling"), "must be \"edem_cdt\" or \"liggghts_cdt\", got \"" + detail::EscapeControl(rolling) + "\"");
+  const auto normalForce = [&](const char* key, dem::ENormalForce fallback) {
+    const std::optional<std::string> value = reader.String(key);
+    if (!value) return fallback;
+    if (*value == "elastic") return dem::ENormalForce::Elastic;
+    if (*value == "total") return dem::ENormalForce::Total;
+    Fail(reader.KeyPath(key), "must be \"elastic\" (the Hertz part) or \"total\" (with the damping), got \"" +
+                                  detail::EscapeControl(*value) + "\"");
+  };
+  scene.rollingNormalForce = normalForce("rolling_normal_force", dem::ENormalForce::Elastic);
+  scene.coulombNormalForce = normalForce("coulomb_normal_force", dem::ENormalForce::Total);
   if (const std::optional<std::string> lever = reader.String("rolling_lever")) {
     if (simulation.contains("rolling_lever"))
       Fail(reader.KeyPath("rolling_lever"), "given twice: also as simulation.rolling_lever, its old key; keep one");

@@ -44,14 +44,18 @@ TEST_CASE("the golden hashes belong to physics version 1", "[determinism]") {
 }
 
 TEST_CASE("one thread and two threads give the same bits", "[determinism]") {
-  // Alike spheres; clumps (not alike); clumps with the body lever and recorded contacts; the
-  // float law (whose crossing pairs stay on one thread); clumps under LIGGGHTS's rolling model.
+  // Alike spheres; clumps (not alike); clumps with the body lever, the other normal forces and
+  // recorded contacts; the float law (whose crossing pairs stay on one thread); clumps under
+  // LIGGGHTS's rolling model.
   enum Variant { kSpheres, kClumps, kBodyLeverRecorded, kFloat, kRelativeSpin };
   for (Variant variant : {kSpheres, kClumps, kBodyLeverRecorded, kFloat, kRelativeSpin}) {
     INFO("variant " << variant);
     const bool clumps = variant == kClumps || variant == kBodyLeverRecorded || variant == kRelativeSpin;
     SceneDesc one = test::MiniRepose(clumps);
-    if (variant == kBodyLeverRecorded) one.rollingLever = ERollingLever::Body, one.recordContacts = true;
+    if (variant == kBodyLeverRecorded) {
+      one.rollingLever = ERollingLever::Body, one.recordContacts = true;
+      one.rollingNormalForce = ENormalForce::Total, one.coulombNormalForce = ENormalForce::Elastic;
+    }
     if (variant == kFloat) one.precision = EPrecision::Float;
     if (variant == kRelativeSpin) one.rollingModel = ERollingModel::RelativeSpin;
     SceneDesc two = one;

@@ -273,14 +273,16 @@ TEST_CASE("wide pair pass equals the scalar pass bitwise on 1e5 random pairs", "
   const bool floatPairs = GENERATE(false, true);
   const bool rolling = GENERATE(false, true);
   const bool record = GENERATE(false, true);
-  // Rolling: 0 EDEM's model with the sphere lever, 1 with the body lever, 2 LIGGGHTS's relative spin.
-  const int model = GENERATE(0, 1, 2);
+  // Rolling: 0 EDEM's model with the sphere lever, 1 with the body lever, 2 LIGGGHTS's relative
+  // spin; 3 the sphere lever with the other normal forces (rolling from the total, Coulomb from the
+  // elastic part).
+  const int model = GENERATE(0, 1, 2, 3);
   const bool alike = GENERATE(false, true);
   const std::uint64_t seed = GENERATE(20240611u, 7u);
-  const bool bodyLever = model == 1, relativeSpin = model == 2;
+  const bool bodyLever = model == 1, relativeSpin = model == 2, otherNormals = model == 3;
   CAPTURE(cSimdName, cLanes, floatPairs, rolling, record, model, alike, seed);
   if (model != 0 && (floatPairs || !rolling)) return;  // a double rolling-scene variant only
-  if (relativeSpin && seed != 20240611u) return;      // one seed is enough for the third model
+  if (model >= 2 && seed != 20240611u) return;       // one seed is enough for the later models
   // 14^3 lattice spheres give 30628 pairs; 69375 isolated pairs make 100003 (not a multiple of
   // the lane count, so there is a tail batch).
   Fixture ref, wide;
@@ -288,7 +290,7 @@ TEST_CASE("wide pair pass equals the scalar pass bitwise on 1e5 random pairs", "
   Build(seed, 14, 69375, alike, wide);
   REQUIRE(ref.pairs.count == 100003);
   REQUIRE(SpheresAlike(ref.store) == alike);
-  const ContactFeatures features{rolling, record, floatPairs, bodyLever, alike, relativeSpin};
+  const ContactFeatures features{rolling, record, floatPairs, bodyLever, alike, relativeSpin, otherNormals, otherNormals};
 
   // The scene covers what it should: both sides of the range test, and the rounding case where
   // a pair is in range (dist2 < sumR^2) with dn == 0, which the scalar pass still scatters.
@@ -316,12 +318,16 @@ TEST_CASE("wide pair pass equals the scalar pass bitwise on 1e5 random pairs", "
   }
 
   if (record) {
-    // Both Coulomb branches were taken: sliding contacts sit on |Ft| = mu |Fn|, sticking ones below.
+    // Both Coulomb branches were taken: sliding contacts sit on |Ft| = mu |Fn|, sticking ones below
+    // (|Fn| the Hertz part alone where the Coulomb limit takes it).
     std::int64_t sliding = 0, sticking = 0;
     for (std::int64_t p = 0; p < ref.pairs.count; ++p) {
-      const double fn = ref.pairs.normalForce[p], ft = ref.pairs.tangentialForce[p];
-      if (!(ref.pairs.overlap[p] > 0.0) || !(fn > 0.0)) continue;
-      const PairParams& law = ref.materials.Pair(ref.store.material[ref.pairs.a[p]], ref.store.material[ref.pairs.b[p]]);
+      const std::int32_t i = ref.pairs.a[p], j = ref.pairs.b[p];
+      const PairParams& law = ref.materials.Pair(ref.store.material[i], ref.store.material[j]);
+      const double ri = ref.store.radius[i], rj = ref.store.radius[j], dn = ref.pairs.overlap[p];
+      const double elastic = 4.0 / 3.0 * law.eStar * std::sqrt(ri * rj / (ri + rj) * dn) * dn;
+      const double fn = otherNormals ? elastic : ref.pairs.normalForce[p], ft = ref.pairs.tangentialForce[p];
+      if (!(dn > 0.0) || !(fn > 0.0)) continue;
       // float results carry a few float roundings of |Ft| = mu |Fn|
       const double tolerance = floatPairs ? 1e-5 : 1e-9;
       if (std::fabs(ft - law.muS * fn) <= tolerance * law.muS * fn) ++sliding;
@@ -337,8 +343,8 @@ TEST_CASE("wide pair pass equals the scalar pass bitwise for every tail length",
   const bool floatPairs = GENERATE(false, true);
   const bool rolling = GENERATE(false, true);
   const bool record = GENERATE(false, true);
-  const int model = GENERATE(0, 1, 2);  // as above
-  const bool bodyLever = model == 1, relativeSpin = model == 2;
+  const int model = GENERATE(0, 1, 2, 3);  // as above
+  const bool bodyLever = model == 1, relativeSpin = model == 2, otherNormals = model == 3;
   const bool alike = GENERATE(false, true);
   CAPTURE(cSimdName, cLanes, floatPairs, rolling, record, model, alike);
   if (model != 0 && (floatPairs || !rolling)) return;  // a double rolling-scene variant only
@@ -349,7 +355,7 @@ TEST_CASE("wide pair pass equals the scalar pass bitwise for every tail length",
     Build(99u + static_cast<std::uint64_t>(count), 3, 40, alike, ref);
     Build(99u + static_cast<std::uint64_t>(count), 3, 40, alike, wide);
     ref.pairs.count = wide.pairs.count = count;
-    const ContactFeatures features{rolling, record, floatPairs, bodyLever, alike, relativeSpin};
+    const ContactFeatures features{rolling, record, floatPairs, bodyLever, alike, relativeSpin, otherNormals, otherNormals};
     ComputePairForcesScalar(ref.store, ref.pairs, ref.materials, cDt, features);
     ComputeWide(wide, features);
     RequireSameResults(ref, wide, record);

@@ -386,6 +386,12 @@ TEST_CASE("the [model] table picks the rolling model and lever, and --model sets
   CheckOneLineNaming(ErrorOf(withModel("rolling_lever = \"tip\"")),
                      "model.rolling_lever: must be \"sphere\" or \"body\", got \"tip\"");
   CheckOneLineNaming(ErrorOf(withModel("damping = 1")), "model.damping: unknown key");
+  CheckOneLineNaming(ErrorOf(withModel("coulomb_normal_force = \"hertz\"")),
+                     "model.coulomb_normal_force: must be \"elastic\" (the Hertz part) or \"total\" (with the damping), got \"hertz\"");
+  const SceneFile edemFile = ParseSceneText(cGoodScene, "scene.toml", repose::ModelPresetOverrides("edem"));
+  CHECK(edemFile.scene.coulombNormalForce == dem::ENormalForce::Elastic);
+  CHECK(edemFile.scene.rollingNormalForce == dem::ENormalForce::Elastic);
+  CHECK(plain.scene.coulombNormalForce == dem::ENormalForce::Total);
   const std::string twice = GoodSceneWith("threads = 1", "threads = 1\nrolling_lever = \"body\"");
   const std::string model = "[model]\nrolling_lever = \"body\"\n\n[materials.grain]";
   CheckOneLineNaming(ErrorOf(twice.substr(0, twice.find("[materials.grain]")) + model +

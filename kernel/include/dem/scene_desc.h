@@ -86,6 +86,13 @@ enum class ERollingModel {
                  ///< wall), added to the torques in the contact pass; uncapped, as LIGGGHTS applies it
 };
 
+/// Which normal force a term of the contact law takes ([model] rolling_normal_force and
+/// coulomb_normal_force of a scene file).
+enum class ENormalForce {
+  Elastic,  ///< the Hertz part F_n = (4/3) E* sqrt(R*) dn^(3/2) (EDEM's documented F_n)
+  Total,    ///< |F_n + F_nd|, with the normal damping
+};
+
 /// Everything the kernel needs to build a world.
 struct SceneDesc {
   std::vector<MaterialDesc> materials;
@@ -100,6 +107,10 @@ struct SceneDesc {
   EPrecision precision = EPrecision::Double;  ///< of the sphere-sphere contact law
   ERollingLever rollingLever = ERollingLever::Sphere;  ///< Body needs precision Double
   ERollingModel rollingModel = ERollingModel::OwnSpin;  ///< RelativeSpin needs precision Double
+  /// The normal force of the rolling size mu_r |F| R_i (design.md: Elastic) and of the Coulomb
+  /// limit mu_s |F| (design.md: Total); other choices need precision Double.
+  ENormalForce rollingNormalForce = ENormalForce::Elastic;
+  ENormalForce coulombNormalForce = ENormalForce::Total;
   /// Re-sort the particle store by cell every this many neighbour-list rebuilds (locality only).
   int resortEvery = 1;
   /// Keep each contact's force magnitudes for World::Contacts (diagnostics and tests only).

@@ -24,7 +24,7 @@ namespace dem {
 
 namespace {
 
-template <RollingLever kLever, bool kRecord>
+template <RollingLever kLever, bool kRecord, class Normal>
 void PairPass(ParticleStore& s, PairList& pairs, const MaterialTable& materials, double dt) {
   for (std::int64_t p = 0; p < pairs.count; ++p) {
     const std::int32_t i = pairs.a[p], j = pairs.b[p];
@@ -47,19 +47,20 @@ void PairPass(ParticleStore& s, PairList& pairs, const MaterialTable& materials,
     const double rStar = s.radius[i] * s.radius[j] / sumR;
     const double mStar = 1.0 / (s.invMass[i] + s.invMass[j]);
     const PairParams& law = materials.Pair(s.material[i], s.material[j]);
-    const ContactForce<double> c = HertzMindlin(n, dn, vRel, rStar, mStar, LawOf<double>(law),
+    const ContactForce<double> c = HertzMindlin<Normal::coulombElastic>(n, dn, vRel, rStar, mStar, LawOf<double>(law),
                                                 V3<double>{pairs.histX[p], pairs.histY[p], pairs.histZ[p]}, dt);
     pairs.histX[p] = c.history.x, pairs.histY[p] = c.history.y, pairs.histZ[p] = c.history.z;
     const V3<double> nCrossFt = Cross(n, c.tangential);
     V3<double> torqueI = armI * nCrossFt, torqueJ = armJ * nCrossFt;
+    const double rollingNormal = Normal::rollingTotal ? c.normalTotal : c.normalElastic;
     if constexpr (kLever == RollingLever::kRelative) {
-      const V3<double> rolling = RelativeSpinTorque(wi, wj, n, law.muR * c.normalElastic * rStar);
+      const V3<double> rolling = RelativeSpinTorque(wi, wj, n, law.muR * rollingNormal * rStar);
       torqueI = torqueI - rolling, torqueJ = torqueJ + rolling;
     }
     ApplyToSphere(s, i, 1.0, c.force, torqueI);
     ApplyToSphere(s, j, -1.0, c.force, torqueJ);
     if constexpr (SumsRolling(kLever)) {
-      const double rolling = law.muR * c.normalElastic;
+      const double rolling = law.muR * rollingNormal;
       double leverI = armI, leverJ = armJ;
       if constexpr (kLever == RollingLever::kBody) {
         const V3<double> zero{0.0, 0.0, 0.0};
@@ -82,8 +83,9 @@ void PairPass(ParticleStore& s, PairList& pairs, const MaterialTable& materials,
 void ComputePairForcesScalar(ParticleStore& ioStore, PairList& ioPairs, const MaterialTable& materials,
                              double dt, ContactFeatures features) {
   if (features.floatPairs) return ComputePairForcesFloatScalar(ioStore, ioPairs, materials, dt, features);
-  WithFeatures(features, [&](auto lever, auto record, auto /*alike: the reference reads each contact's own values*/) {
-    PairPass<decltype(lever)::value, decltype(record)::value>(ioStore, ioPairs, materials, dt);
+  WithFeatures(features, [&](auto lever, auto record, auto /*alike: the reference reads each contact's own values*/,
+                             auto normal) {
+    PairPass<decltype(lever)::value, decltype(record)::value, decltype(normal)>(ioStore, ioPairs, materials, dt);
   });
 }
 

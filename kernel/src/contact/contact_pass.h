@@ -24,6 +24,16 @@ enum class RollingLever {
   kRelative,  ///< relative spin, R* (LIGGGHTS 3.8 `rolling_friction cdt`; ERollingModel::RelativeSpin)
 };
 
+/// Which normal force two terms of the law take ([model] rolling_normal_force and
+/// coulomb_normal_force; design.md's choices are the defaults): the rolling size mu_r |F| R takes
+/// the Hertz part F_n (default) or kRollingTotal |F_n + F_nd|; the Coulomb limit mu_s |F| takes
+/// |F_n + F_nd| (default) or kCoulombElastic F_n.
+template <bool kRollingTotal, bool kCoulombElastic>
+struct NormalForceChoice {
+  static constexpr bool rollingTotal = kRollingTotal;
+  static constexpr bool coulombElastic = kCoulombElastic;
+};
+
 /// Whether the passes sum rolling sizes into rollSum for the integrator (the own-spin model).
 constexpr bool SumsRolling(RollingLever lever) { return lever == RollingLever::kSphere || lever == RollingLever::kBody; }
 
@@ -36,6 +46,8 @@ struct ContactFeatures {
   /// take R*, m* and the material-pair constants once per pass instead of per contact.
   bool alikeSpheres = false;
   bool relativeSpin = false;  ///< LIGGGHTS's relative-spin rolling model (double; ERollingModel::RelativeSpin)
+  bool rollingTotalNormal = false;    ///< rolling size from |F_n + F_nd| (double; NormalForceChoice)
+  bool coulombElasticNormal = false;  ///< Coulomb limit from F_n only (double; NormalForceChoice)
 
   RollingLever Lever() const {
     if (!rolling) return RollingLever::kNone;
@@ -45,14 +57,24 @@ struct ContactFeatures {
   bool SumsRolling() const { return dem::SumsRolling(Lever()); }
 };
 
-/// Calls run(lever, record, alike) with the features' rolling lever, recordContacts and
-/// alikeSpheres as std::integral_constant arguments, so each pass picks its compiled variant in
-/// one place (a pass that has no use for one of them ignores it and compiles one variant less).
+/// Calls run(lever, record, alike, normal) with the features' rolling lever, recordContacts and
+/// alikeSpheres as std::integral_constant arguments and their NormalForceChoice, so each pass
+/// picks its compiled variant in one place (a pass that has no use for one of them ignores it and
+/// compiles one variant less).
 template <class Run>
 void WithFeatures(ContactFeatures features, Run&& run) {
+  const auto withNormal = [&](auto lever, auto record, auto alike) {
+    if (features.rollingTotalNormal) {
+      if (features.coulombElasticNormal) run(lever, record, alike, NormalForceChoice<true, true>{});
+      else run(lever, record, alike, NormalForceChoice<true, false>{});
+    } else {
+      if (features.coulombElasticNormal) run(lever, record, alike, NormalForceChoice<false, true>{});
+      else run(lever, record, alike, NormalForceChoice<false, false>{});
+    }
+  };
   const auto withAlike = [&](auto lever, auto record) {
-    if (features.alikeSpheres) run(lever, record, std::true_type{});
-    else run(lever, record, std::false_type{});
+    if (features.alikeSpheres) withNormal(lever, record, std::true_type{});
+    else withNormal(lever, record, std::false_type{});
   };
   const auto withRecord = [&](auto lever) {
     if (features.recordContacts) withAlike(lever, std::true_type{});

@@ -224,7 +224,8 @@ void PairPassFloatWide(ParticleStore& s, PairList& pairs, const MaterialTable& m
 /// check refuses it), so any rolling lever compiles the sphere's.
 template <bool kWide>
 void Dispatch(ParticleStore& s, PairList& pairs, const MaterialTable& materials, double dt, ContactFeatures f) {
-  WithFeatures(f, [&](auto lever, auto record, auto /*alike: the float law gathers per contact*/) {
+  // The normal-force choices are refused with the float law (scene_check.cpp): it compiles the defaults.
+  WithFeatures(f, [&](auto lever, auto record, auto /*alike: the float law gathers per contact*/, auto /*normal*/) {
     // The relative-spin model is refused with the float law (scene_check.cpp): it compiles as none.
     constexpr bool kRolling = SumsRolling(decltype(lever)::value);
     if constexpr (kWide) PairPassFloatWide<kRolling, decltype(record)::value>(s, pairs, materials, dt);

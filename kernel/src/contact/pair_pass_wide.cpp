@@ -84,7 +84,7 @@ struct IntoRows {
 /// The pairs live[0 .. lanes) (cLanes entries readable; the padding lanes repeat real pairs and
 /// TailMaskW drops them). Every per-pair value is gathered by pair index rather than copied
 /// through local slots, whose scalar stores a vector load cannot take forwarded.
-template <RollingLever kLever, bool kRecord, bool kAlike, class Sink>
+template <RollingLever kLever, bool kRecord, bool kAlike, class Normal, class Sink>
 inline void Batch(ParticleStore& s, PairList& pairs, const MaterialTable& materials, const AlikePair& alike,
                   DoubleW dt, const std::int32_t* live, int lanes, Sink& sink) {
   constexpr bool kRolling = SumsRolling(kLever);
@@ -131,7 +131,8 @@ inline void Batch(ParticleStore& s, PairList& pairs, const MaterialTable& materi
     if constexpr (kLever != RollingLever::kNone) muR = GatherParamW(materials, offsetof(PairParams, muR), param);
   }
   const V3W history = GatherV3W(pairs.histX, pairs.histY, pairs.histZ, pair);
-  const ContactForce<DoubleW> c = HertzMindlin(n, dn, vRel, rStar, mStar, law, history, dt);
+  const ContactForce<DoubleW> c = HertzMindlin<Normal::coulombElastic>(n, dn, vRel, rStar, mStar, law, history, dt);
+  const DoubleW rollingNormal = Normal::rollingTotal ? c.normalTotal : c.normalElastic;
 
   // Per-lane results for the scatter.
   alignas(64) double force[3][cLanes], torqueI[3][cLanes], torqueJ[3][cLanes], newHistory[3][cLanes];
@@ -139,7 +140,7 @@ inline void Batch(ParticleStore& s, PairList& pairs, const MaterialTable& materi
   const V3W nCrossFt = Cross(n, c.tangential);
   V3W tI = armI * nCrossFt, tJ = armJ * nCrossFt;
   if constexpr (kRelative) {
-    const V3W rolling = RelativeSpinTorque(wi, wj, n, muR * c.normalElastic * rStar);
+    const V3W rolling = RelativeSpinTorque(wi, wj, n, muR * rollingNormal * rStar);
     tI = tI - rolling, tJ = tJ + rolling;
   }
   StoreW(force[0], c.force.x), StoreW(force[1], c.force.y), StoreW(force[2], c.force.z);
@@ -147,7 +148,7 @@ inline void Batch(ParticleStore& s, PairList& pairs, const MaterialTable& materi
   StoreW(torqueJ[0], tJ.x), StoreW(torqueJ[1], tJ.y), StoreW(torqueJ[2], tJ.z);
   [[maybe_unused]] alignas(64) double rollI[cLanes], rollJ[cLanes];
   if constexpr (kRolling) {
-    const DoubleW rolling = muR * c.normalElastic;
+    const DoubleW rolling = muR * rollingNormal;
     DoubleW leverI = armI, leverJ = armJ;
     if constexpr (kLever == RollingLever::kBody) {
       const V3W zero3{zero, zero, zero};
@@ -188,7 +189,7 @@ inline void Batch(ParticleStore& s, PairList& pairs, const MaterialTable& materi
   }
 }
 
-template <RollingLever kLever, bool kRecord, bool kAlike, class Sink>
+template <RollingLever kLever, bool kRecord, bool kAlike, class Normal, class Sink>
 void PairPassWide(ParticleStore& ioStore, PairList& ioPairs, const MaterialTable& materials, double dt, Sink& sink) {
   ParticleStore& s = ioStore;
   PairList& pairs = ioPairs;
@@ -196,7 +197,7 @@ void PairPassWide(ParticleStore& ioStore, PairList& ioPairs, const MaterialTable
   AlikePair alike;
   if constexpr (kAlike) alike = AlikePair(s, materials);
   ForEachLiveBatch<cLanes, kRecord, kAlike>(s, pairs, [&](const std::int32_t* live, int lanes) {
-    Batch<kLever, kRecord, kAlike>(s, pairs, materials, alike, dtW, live, lanes, sink);
+    Batch<kLever, kRecord, kAlike, Normal>(s, pairs, materials, alike, dtW, live, lanes, sink);
   });
 }
 
@@ -204,11 +205,11 @@ void PairPassWide(ParticleStore& ioStore, PairList& ioPairs, const MaterialTable
 
 void ComputePairForcesWide(ParticleStore& ioStore, PairList& ioPairs, const MaterialTable& materials,
                            double dt, ContactFeatures features) {
-  WithFeatures(features, [&](auto lever, auto record, auto alike) {
+  WithFeatures(features, [&](auto lever, auto record, auto alike, auto normal) {
     // Its RunScatter writes the last run's sums when the sink goes out of scope.
     OntoSpheres<SumsRolling(decltype(lever)::value)> sink(ioStore);
-    PairPassWide<decltype(lever)::value, decltype(record)::value, decltype(alike)::value>(ioStore, ioPairs,
-                                                                                          materials, dt, sink);
+    PairPassWide<decltype(lever)::value, decltype(record)::value, decltype(alike)::value, decltype(normal)>(
+        ioStore, ioPairs, materials, dt, sink);
   });
 }
 
@@ -217,10 +218,10 @@ void ComputePairResultsWide(ParticleStore& ioStore, PairList& ioPairs, const Mat
   DEM_ASSERT(!features.floatPairs && outRows.capacity >= ioPairs.count);
   DEM_ASSERT((outRows.rollA != nullptr) == features.SumsRolling());
   for (std::int64_t p = 0; p < ioPairs.count; ++p) outRows.touching[p] = 0;
-  WithFeatures(features, [&](auto lever, auto record, auto alike) {
+  WithFeatures(features, [&](auto lever, auto record, auto alike, auto normal) {
     IntoRows<SumsRolling(decltype(lever)::value)> sink{outRows};
-    PairPassWide<decltype(lever)::value, decltype(record)::value, decltype(alike)::value>(ioStore, ioPairs,
-                                                                                          materials, dt, sink);
+    PairPassWide<decltype(lever)::value, decltype(record)::value, decltype(alike)::value, decltype(normal)>(
+        ioStore, ioPairs, materials, dt, sink);
   });
 }
 

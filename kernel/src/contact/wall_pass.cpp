@@ -39,7 +39,7 @@ struct AlikeWall {
 /// kDense: the batch's cLanes slots are consecutive (a bed's floor layer, which the cell order
 /// stores first), so every per-sphere value is one plain load and the results go back with
 /// plain loads and stores, lane by lane the same additions as the one-lane loop.
-template <RollingLever kLever, bool kRecord, bool kAlike, bool kDense>
+template <RollingLever kLever, bool kRecord, bool kAlike, bool kDense, class Normal>
 void WallBatch(ParticleStore& s, const Wall& wall, int w, const MaterialTable& materials, const AlikeWall& alike,
                DoubleW dt, const std::int32_t* listed, int lanes) {
   static_assert(!(kDense && kRecord), "recording scenes take the lane loop");
@@ -84,19 +84,21 @@ void WallBatch(ParticleStore& s, const Wall& wall, int w, const MaterialTable& m
     if constexpr (kLever != RollingLever::kNone) muR = GatherParamW(materials, offsetof(PairParams, muR), param);
   }
   // A wall has infinite radius and mass: R* = R_i, m* = m_i.
-  const ContactForce<DoubleW> c = HertzMindlin(n, dn, vRel, radius, mass, law, gather3(hx, hy, hz), dt);
+  const ContactForce<DoubleW> c =
+      HertzMindlin<Normal::coulombElastic>(n, dn, vRel, radius, mass, law, gather3(hx, hy, hz), dt);
+  const DoubleW rollingNormal = Normal::rollingTotal ? c.normalTotal : c.normalElastic;
   V3W torque = arm * Cross(n, c.tangential);
   if constexpr (kLever == RollingLever::kRelative) {
     // A wall does not spin; LIGGGHTS's lever there is the contact radius R_i - dn/2.
     const DoubleW zero(0.0);
-    torque = torque - RelativeSpinTorque(spin, V3W{zero, zero, zero}, n, muR * c.normalElastic * arm);
+    torque = torque - RelativeSpinTorque(spin, V3W{zero, zero, zero}, n, muR * rollingNormal * arm);
   }
 
   alignas(64) double out[12][cLanes];
   DoubleW lever = arm;
   if constexpr (kLever == RollingLever::kBody)
     lever = LeverFromCentreOfMass(gather3(s.comOffX, s.comOffY, s.comOffZ), arm * n);
-  const DoubleW rolling = kRolling ? muR * c.normalElastic * lever : DoubleW(0.0);
+  const DoubleW rolling = kRolling ? muR * rollingNormal * lever : DoubleW(0.0);
   if constexpr (kDense) {
     // Lane k is slot[0] + k: a lane that does not touch keeps its sums and gets zero history.
     const MaskW m = touch.touching;
@@ -138,7 +140,7 @@ void WallBatch(ParticleStore& s, const Wall& wall, int w, const MaterialTable& m
   }
 }
 
-template <RollingLever kLever, bool kRecord, bool kAlike>
+template <RollingLever kLever, bool kRecord, bool kAlike, class Normal>
 void WallPass(ParticleStore& s, const WallStore& walls, const WallCandidates& candidates,
               const MaterialTable& materials, double dt, int w, int part, int parts) {
   const DoubleW dtW(dt);
@@ -151,8 +153,8 @@ void WallPass(ParticleStore& s, const WallStore& walls, const WallCandidates& ca
     const int lanes = static_cast<int>(last - k < cLanes ? last - k : cLanes);
     // Ascending distinct slots: cLanes of them span cLanes - 1 only when consecutive.
     const bool dense = !kRecord && lanes == cLanes && listed[k + cLanes - 1] - listed[k] == cLanes - 1;
-    if (dense) WallBatch<kLever, false, kAlike, true>(s, walls.walls[w], w, materials, alike, dtW, listed + k, lanes);
-    else WallBatch<kLever, kRecord, kAlike, false>(s, walls.walls[w], w, materials, alike, dtW, listed + k, lanes);
+    if (dense) WallBatch<kLever, false, kAlike, true, Normal>(s, walls.walls[w], w, materials, alike, dtW, listed + k, lanes);
+    else WallBatch<kLever, kRecord, kAlike, false, Normal>(s, walls.walls[w], w, materials, alike, dtW, listed + k, lanes);
   }
 }
 
@@ -161,9 +163,9 @@ void WallPass(ParticleStore& s, const WallStore& walls, const WallCandidates& ca
 void ComputeWallForces(ParticleStore& ioStore, const WallStore& walls, const WallCandidates& candidates,
                        const MaterialTable& materials, double dt, ContactFeatures features, int wall, int part,
                        int parts) {
-  WithFeatures(features, [&](auto lever, auto record, auto alike) {
-    WallPass<decltype(lever)::value, decltype(record)::value, decltype(alike)::value>(ioStore, walls, candidates,
-                                                                                      materials, dt, wall, part, parts);
+  WithFeatures(features, [&](auto lever, auto record, auto alike, auto normal) {
+    WallPass<decltype(lever)::value, decltype(record)::value, decltype(alike)::value, decltype(normal)>(
+        ioStore, walls, candidates, materials, dt, wall, part, parts);
   });
 }
 

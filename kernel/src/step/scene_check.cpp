@@ -92,6 +92,10 @@ void CheckScene(const SceneDesc& scene, const Capacity& cap) {
     Fail("model.rolling_lever", "\"body\" is implemented for simulation.precision = \"double\" only");
   if (scene.rollingModel == ERollingModel::RelativeSpin && scene.precision == EPrecision::Float)
     Fail("model.rolling", "\"liggghts_cdt\" is implemented for simulation.precision = \"double\" only");
+  if (scene.precision == EPrecision::Float && scene.rollingNormalForce != ENormalForce::Elastic)
+    Fail("model.rolling_normal_force", "\"total\" is implemented for simulation.precision = \"double\" only");
+  if (scene.precision == EPrecision::Float && scene.coulombNormalForce != ENormalForce::Total)
+    Fail("model.coulomb_normal_force", "\"elastic\" is implemented for simulation.precision = \"double\" only");
   if (scene.rollingModel == ERollingModel::RelativeSpin && scene.rollingLever == ERollingLever::Body)
     Fail("model.rolling_lever", "\"body\" belongs to model.rolling = \"edem_cdt\" (\"liggghts_cdt\" takes R*)");
 
