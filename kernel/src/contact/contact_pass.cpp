@@ -24,8 +24,8 @@ namespace dem {
 
 namespace {
 
-template <RollingLever kLever, bool kRecord, class Normal>
-void PairPass(ParticleStore& s, PairList& pairs, const MaterialTable& materials, double dt) {
+template <RollingLever kLever, bool kRecord>
+void PairPass(ParticleStore& s, PairList& pairs, const MaterialTable& materials, double dt, NormalForceChoice normal) {
   for (std::int64_t p = 0; p < pairs.count; ++p) {
     const std::int32_t i = pairs.a[p], j = pairs.b[p];
     const V3<double> d{s.posX[j] - s.posX[i], s.posY[j] - s.posY[i], s.posZ[j] - s.posZ[i]};
@@ -47,12 +47,13 @@ void PairPass(ParticleStore& s, PairList& pairs, const MaterialTable& materials,
     const double rStar = s.radius[i] * s.radius[j] / sumR;
     const double mStar = 1.0 / (s.invMass[i] + s.invMass[j]);
     const PairParams& law = materials.Pair(s.material[i], s.material[j]);
-    const ContactForce<double> c = HertzMindlin<Normal::coulombElastic>(n, dn, vRel, rStar, mStar, LawOf<double>(law),
-                                                V3<double>{pairs.histX[p], pairs.histY[p], pairs.histZ[p]}, dt);
+    const ContactForce<double> c = HertzMindlin(n, dn, vRel, rStar, mStar, LawOf<double>(law),
+                                                V3<double>{pairs.histX[p], pairs.histY[p], pairs.histZ[p]}, dt,
+                                                normal.coulombElastic);
     pairs.histX[p] = c.history.x, pairs.histY[p] = c.history.y, pairs.histZ[p] = c.history.z;
     const V3<double> nCrossFt = Cross(n, c.tangential);
     V3<double> torqueI = armI * nCrossFt, torqueJ = armJ * nCrossFt;
-    const double rollingNormal = Normal::rollingTotal ? c.normalTotal : c.normalElastic;
+    const double rollingNormal = normal.rollingTotal ? c.normalTotal : c.normalElastic;
     if constexpr (kLever == RollingLever::kRelative) {
       const V3<double> rolling = RelativeSpinTorque(wi, wj, n, law.muR * rollingNormal * rStar);
       torqueI = torqueI - rolling, torqueJ = torqueJ + rolling;
@@ -85,7 +86,7 @@ void ComputePairForcesScalar(ParticleStore& ioStore, PairList& ioPairs, const Ma
   if (features.floatPairs) return ComputePairForcesFloatScalar(ioStore, ioPairs, materials, dt, features);
   WithFeatures(features, [&](auto lever, auto record, auto /*alike: the reference reads each contact's own values*/,
                              auto normal) {
-    PairPass<decltype(lever)::value, decltype(record)::value, decltype(normal)>(ioStore, ioPairs, materials, dt);
+    PairPass<decltype(lever)::value, decltype(record)::value>(ioStore, ioPairs, materials, dt, normal);
   });
 }
 

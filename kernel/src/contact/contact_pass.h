@@ -26,12 +26,14 @@ enum class RollingLever {
 
 /// Which normal force two terms of the law take ([model] rolling_normal_force and
 /// coulomb_normal_force; design.md's choices are the defaults): the rolling size mu_r |F| R takes
-/// the Hertz part F_n (default) or kRollingTotal |F_n + F_nd|; the Coulomb limit mu_s |F| takes
-/// |F_n + F_nd| (default) or kCoulombElastic F_n.
-template <bool kRollingTotal, bool kCoulombElastic>
+/// the Hertz part F_n (default) or, rollingTotal, |F_n + F_nd|; the Coulomb limit mu_s |F| takes
+/// |F_n + F_nd| (default) or, coulombElastic, F_n. Unlike the other features these are read at run
+/// time: each picks one of two values the law computes anyway, the same for every contact of a
+/// pass (a branch that never mispredicts), and as template flags they made four times as many
+/// variants of every pass, which the sanitizer build took minutes to compile.
 struct NormalForceChoice {
-  static constexpr bool rollingTotal = kRollingTotal;
-  static constexpr bool coulombElastic = kCoulombElastic;
+  bool rollingTotal = false;
+  bool coulombElastic = false;
 };
 
 /// Whether the passes sum rolling sizes into rollSum for the integrator (the own-spin model).
@@ -58,23 +60,15 @@ struct ContactFeatures {
 };
 
 /// Calls run(lever, record, alike, normal) with the features' rolling lever, recordContacts and
-/// alikeSpheres as std::integral_constant arguments and their NormalForceChoice, so each pass
-/// picks its compiled variant in one place (a pass that has no use for one of them ignores it and
-/// compiles one variant less).
+/// alikeSpheres as std::integral_constant arguments, so each pass picks its compiled variant in
+/// one place (a pass that has no use for one of them ignores it and compiles one variant less),
+/// and their NormalForceChoice.
 template <class Run>
 void WithFeatures(ContactFeatures features, Run&& run) {
-  const auto withNormal = [&](auto lever, auto record, auto alike) {
-    if (features.rollingTotalNormal) {
-      if (features.coulombElasticNormal) run(lever, record, alike, NormalForceChoice<true, true>{});
-      else run(lever, record, alike, NormalForceChoice<true, false>{});
-    } else {
-      if (features.coulombElasticNormal) run(lever, record, alike, NormalForceChoice<false, true>{});
-      else run(lever, record, alike, NormalForceChoice<false, false>{});
-    }
-  };
+  const NormalForceChoice normal{features.rollingTotalNormal, features.coulombElasticNormal};
   const auto withAlike = [&](auto lever, auto record) {
-    if (features.alikeSpheres) withNormal(lever, record, std::true_type{});
-    else withNormal(lever, record, std::false_type{});
+    if (features.alikeSpheres) run(lever, record, std::true_type{}, normal);
+    else run(lever, record, std::false_type{}, normal);
   };
   const auto withRecord = [&](auto lever) {
     if (features.recordContacts) withAlike(lever, std::true_type{});

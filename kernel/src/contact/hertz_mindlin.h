@@ -30,12 +30,12 @@ struct ContactForce {
 };
 
 /// One contact: overlap dn (no force unless dn > 0), equivalent radius and mass, the old
-/// tangential displacement and the step dt. kCoulombElastic: the Coulomb limit from the Hertz part
+/// tangential displacement and the step dt. coulombElastic: the Coulomb limit from the Hertz part
 /// F_n alone instead of |F_n + F_nd| ([model] coulomb_normal_force = "elastic").
-template <bool kCoulombElastic = false, class T>
+template <class T>
 inline ContactForce<T> HertzMindlin(const V3<T>& n, const T& dn, const V3<T>& vRel, const T& rStar,
                                     const T& mStar, const ContactLaw<T>& law, const V3<T>& history,
-                                    const T& dt) {
+                                    const T& dt, bool coulombElastic = false) {
   const T zero = T(0.0);
   const T tiny = TinyOf<T>();
   const auto touching = dn > zero;
@@ -73,7 +73,7 @@ inline ContactForce<T> HertzMindlin(const V3<T>& n, const T& dn, const V3<T>& vR
   // leaves the spring pointing against the force whenever c_t |v_t| > F_lim, and as S_t grows
   // with the overlap the friction then pushes the grain along its slip: it adds energy.
   const T normalMagnitude = Max(normalAlongN, -normalAlongN);
-  const T limit = law.muS * (kCoulombElastic ? elastic : normalMagnitude);
+  const T limit = law.muS * (coulombElastic ? elastic : normalMagnitude);
   const T tangential2 = Dot(tangential, tangential);
   const auto sliding = tangential2 > limit * limit;
   // Where no lane slides the scale is 1 and the spring stays: the same bits without the square

@@ -84,9 +84,9 @@ struct IntoRows {
 /// The pairs live[0 .. lanes) (cLanes entries readable; the padding lanes repeat real pairs and
 /// TailMaskW drops them). Every per-pair value is gathered by pair index rather than copied
 /// through local slots, whose scalar stores a vector load cannot take forwarded.
-template <RollingLever kLever, bool kRecord, bool kAlike, class Normal, class Sink>
+template <RollingLever kLever, bool kRecord, bool kAlike, class Sink>
 inline void Batch(ParticleStore& s, PairList& pairs, const MaterialTable& materials, const AlikePair& alike,
-                  DoubleW dt, const std::int32_t* live, int lanes, Sink& sink) {
+                  DoubleW dt, NormalForceChoice normal, const std::int32_t* live, int lanes, Sink& sink) {
   constexpr bool kRolling = SumsRolling(kLever);
   constexpr bool kRelative = kLever == RollingLever::kRelative;
   const IntW pair = LoadIntW(live);
@@ -131,8 +131,8 @@ inline void Batch(ParticleStore& s, PairList& pairs, const MaterialTable& materi
     if constexpr (kLever != RollingLever::kNone) muR = GatherParamW(materials, offsetof(PairParams, muR), param);
   }
   const V3W history = GatherV3W(pairs.histX, pairs.histY, pairs.histZ, pair);
-  const ContactForce<DoubleW> c = HertzMindlin<Normal::coulombElastic>(n, dn, vRel, rStar, mStar, law, history, dt);
-  const DoubleW rollingNormal = Normal::rollingTotal ? c.normalTotal : c.normalElastic;
+  const ContactForce<DoubleW> c = HertzMindlin(n, dn, vRel, rStar, mStar, law, history, dt, normal.coulombElastic);
+  const DoubleW rollingNormal = normal.rollingTotal ? c.normalTotal : c.normalElastic;
 
   // Per-lane results for the scatter.
   alignas(64) double force[3][cLanes], torqueI[3][cLanes], torqueJ[3][cLanes], newHistory[3][cLanes];
@@ -189,15 +189,16 @@ inline void Batch(ParticleStore& s, PairList& pairs, const MaterialTable& materi
   }
 }
 
-template <RollingLever kLever, bool kRecord, bool kAlike, class Normal, class Sink>
-void PairPassWide(ParticleStore& ioStore, PairList& ioPairs, const MaterialTable& materials, double dt, Sink& sink) {
+template <RollingLever kLever, bool kRecord, bool kAlike, class Sink>
+void PairPassWide(ParticleStore& ioStore, PairList& ioPairs, const MaterialTable& materials, double dt,
+                  NormalForceChoice normal, Sink& sink) {
   ParticleStore& s = ioStore;
   PairList& pairs = ioPairs;
   const DoubleW dtW(dt);
   AlikePair alike;
   if constexpr (kAlike) alike = AlikePair(s, materials);
   ForEachLiveBatch<cLanes, kRecord, kAlike>(s, pairs, [&](const std::int32_t* live, int lanes) {
-    Batch<kLever, kRecord, kAlike, Normal>(s, pairs, materials, alike, dtW, live, lanes, sink);
+    Batch<kLever, kRecord, kAlike>(s, pairs, materials, alike, dtW, normal, live, lanes, sink);
   });
 }
 
@@ -208,8 +209,8 @@ void ComputePairForcesWide(ParticleStore& ioStore, PairList& ioPairs, const Mate
   WithFeatures(features, [&](auto lever, auto record, auto alike, auto normal) {
     // Its RunScatter writes the last run's sums when the sink goes out of scope.
     OntoSpheres<SumsRolling(decltype(lever)::value)> sink(ioStore);
-    PairPassWide<decltype(lever)::value, decltype(record)::value, decltype(alike)::value, decltype(normal)>(
-        ioStore, ioPairs, materials, dt, sink);
+    PairPassWide<decltype(lever)::value, decltype(record)::value, decltype(alike)::value>(ioStore, ioPairs, materials,
+                                                                                          dt, normal, sink);
   });
 }
 
@@ -220,8 +221,8 @@ void ComputePairResultsWide(ParticleStore& ioStore, PairList& ioPairs, const Mat
   for (std::int64_t p = 0; p < ioPairs.count; ++p) outRows.touching[p] = 0;
   WithFeatures(features, [&](auto lever, auto record, auto alike, auto normal) {
     IntoRows<SumsRolling(decltype(lever)::value)> sink{outRows};
-    PairPassWide<decltype(lever)::value, decltype(record)::value, decltype(alike)::value, decltype(normal)>(
-        ioStore, ioPairs, materials, dt, sink);
+    PairPassWide<decltype(lever)::value, decltype(record)::value, decltype(alike)::value>(ioStore, ioPairs, materials,
+                                                                                          dt, normal, sink);
   });
 }
 

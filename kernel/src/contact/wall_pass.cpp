@@ -39,9 +39,9 @@ struct AlikeWall {
 /// kDense: the batch's cLanes slots are consecutive (a bed's floor layer, which the cell order
 /// stores first), so every per-sphere value is one plain load and the results go back with
 /// plain loads and stores, lane by lane the same additions as the one-lane loop.
-template <RollingLever kLever, bool kRecord, bool kAlike, bool kDense, class Normal>
+template <RollingLever kLever, bool kRecord, bool kAlike, bool kDense>
 void WallBatch(ParticleStore& s, const Wall& wall, int w, const MaterialTable& materials, const AlikeWall& alike,
-               DoubleW dt, const std::int32_t* listed, int lanes) {
+               DoubleW dt, NormalForceChoice normal, const std::int32_t* listed, int lanes) {
   static_assert(!(kDense && kRecord), "recording scenes take the lane loop");
   alignas(64) std::int32_t slot[cLanes];
   for (int k = 0; k < cLanes; ++k) slot[k] = listed[k < lanes ? k : 0];
@@ -85,8 +85,8 @@ void WallBatch(ParticleStore& s, const Wall& wall, int w, const MaterialTable& m
   }
   // A wall has infinite radius and mass: R* = R_i, m* = m_i.
   const ContactForce<DoubleW> c =
-      HertzMindlin<Normal::coulombElastic>(n, dn, vRel, radius, mass, law, gather3(hx, hy, hz), dt);
-  const DoubleW rollingNormal = Normal::rollingTotal ? c.normalTotal : c.normalElastic;
+      HertzMindlin(n, dn, vRel, radius, mass, law, gather3(hx, hy, hz), dt, normal.coulombElastic);
+  const DoubleW rollingNormal = normal.rollingTotal ? c.normalTotal : c.normalElastic;
   V3W torque = arm * Cross(n, c.tangential);
   if constexpr (kLever == RollingLever::kRelative) {
     // A wall does not spin; LIGGGHTS's lever there is the contact radius R_i - dn/2.
@@ -140,9 +140,9 @@ void WallBatch(ParticleStore& s, const Wall& wall, int w, const MaterialTable& m
   }
 }
 
-template <RollingLever kLever, bool kRecord, bool kAlike, class Normal>
+template <RollingLever kLever, bool kRecord, bool kAlike>
 void WallPass(ParticleStore& s, const WallStore& walls, const WallCandidates& candidates,
-              const MaterialTable& materials, double dt, int w, int part, int parts) {
+              const MaterialTable& materials, double dt, NormalForceChoice normal, int w, int part, int parts) {
   const DoubleW dtW(dt);
   const std::int32_t* listed = candidates.slots + static_cast<std::int64_t>(w) * candidates.stride;
   const std::int64_t count = candidates.count[w];
@@ -153,8 +153,8 @@ void WallPass(ParticleStore& s, const WallStore& walls, const WallCandidates& ca
     const int lanes = static_cast<int>(last - k < cLanes ? last - k : cLanes);
     // Ascending distinct slots: cLanes of them span cLanes - 1 only when consecutive.
     const bool dense = !kRecord && lanes == cLanes && listed[k + cLanes - 1] - listed[k] == cLanes - 1;
-    if (dense) WallBatch<kLever, false, kAlike, true, Normal>(s, walls.walls[w], w, materials, alike, dtW, listed + k, lanes);
-    else WallBatch<kLever, kRecord, kAlike, false, Normal>(s, walls.walls[w], w, materials, alike, dtW, listed + k, lanes);
+    if (dense) WallBatch<kLever, false, kAlike, true>(s, walls.walls[w], w, materials, alike, dtW, normal, listed + k, lanes);
+    else WallBatch<kLever, kRecord, kAlike, false>(s, walls.walls[w], w, materials, alike, dtW, normal, listed + k, lanes);
   }
 }
 
@@ -164,8 +164,9 @@ void ComputeWallForces(ParticleStore& ioStore, const WallStore& walls, const Wal
                        const MaterialTable& materials, double dt, ContactFeatures features, int wall, int part,
                        int parts) {
   WithFeatures(features, [&](auto lever, auto record, auto alike, auto normal) {
-    WallPass<decltype(lever)::value, decltype(record)::value, decltype(alike)::value, decltype(normal)>(
-        ioStore, walls, candidates, materials, dt, wall, part, parts);
+    WallPass<decltype(lever)::value, decltype(record)::value, decltype(alike)::value>(ioStore, walls, candidates,
+                                                                                      materials, dt, normal, wall, part,
+                                                                                      parts);
   });
 }
 
