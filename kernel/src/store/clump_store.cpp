@@ -7,19 +7,25 @@ namespace dem {
 
 namespace {
 
-/// Calls f(array) for every per-body array that the bodies' order permutes (all but slotOf), in
-/// one fixed order, so layout and permutation list the same arrays.
+/// Calls f(array) for every per-body array that the bodies' order permutes (all but slotOf and
+/// the sums of ForEachBodySum), in one fixed order, so layout and permutation list the same arrays.
 template <class F>
 void ForEachBodyArray(ClumpStore& c, F&& f) {
   for (double** field :
        {&c.posX, &c.posY, &c.posZ, &c.velX, &c.velY, &c.velZ, &c.qW, &c.qX, &c.qY, &c.qZ, &c.momX, &c.momY,
-        &c.momZ, &c.angX, &c.angY, &c.angZ, &c.forceX, &c.forceY, &c.forceZ, &c.torqueX, &c.torqueY,
-        &c.torqueZ, &c.rollSum, &c.mass, &c.invMass, &c.invIx, &c.invIy, &c.invIz, &c.frameW, &c.frameX,
+        &c.momZ, &c.angX, &c.angY, &c.angZ, &c.mass, &c.invMass, &c.invIx, &c.invIy, &c.invIz, &c.frameW, &c.frameX,
         &c.frameY, &c.frameZ, &c.boundRadius}) {
     f(*field);
   }
   for (double*& entry : c.rot) f(entry);
   f(c.firstSphere), f(c.sphereCount), f(c.id);
+}
+
+/// The step's sums, which GatherClumpForces rewrites for every body after each re-sort and before
+/// anything reads them: laid out, never permuted.
+template <class F>
+void ForEachBodySum(ClumpStore& c, F&& f) {
+  for (double** field : {&c.forceX, &c.forceY, &c.forceZ, &c.torqueX, &c.torqueY, &c.torqueZ, &c.rollSum}) f(*field);
 }
 
 }  // namespace
@@ -28,7 +34,9 @@ void LayoutClumpStore(Arena& arena, std::int64_t bodies, ClumpStore& outStore) {
   ClumpStore& c = outStore;
   c = ClumpStore{};
   c.count = bodies;
-  ForEachBodyArray(c, [&]<class T>(T*& array) { array = arena.Allocate<T>(PadToLanes(bodies)); });
+  const auto carve = [&]<class T>(T*& array) { array = arena.Allocate<T>(PadToLanes(bodies)); };
+  ForEachBodyArray(c, carve);
+  ForEachBodySum(c, carve);
   c.slotOf = arena.Allocate<std::int32_t>(PadToLanes(bodies));
 }
 
