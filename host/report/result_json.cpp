@@ -98,6 +98,7 @@ std::string ResultJsonText(const RunReport& report, const SceneFile& file) {
   const auto normal = [](dem::ENormalForce f) { return f == dem::ENormalForce::Total ? "total" : "elastic"; };
   result["rolling_normal_force"] = normal(file.scene.rollingNormalForce);
   result["coulomb_normal_force"] = normal(file.scene.coulombNormalForce);
+  result["damping_step"] = file.scene.dampingStep == dem::EDampingStep::EndOfStep ? "end_of_step" : "half_step";
   result["arena_bytes"] = report.arenaBytes;
   result["capacity"] = {{"max_spheres", report.capacity.maxSpheres}, {"max_bodies", report.capacity.maxBodies},
                         {"max_walls", report.capacity.maxWalls},     {"max_pairs", report.capacity.maxPairs},

@@ -13,6 +13,9 @@ std::vector<std::string> ModelPresetOverrides(const std::string& name) {
   // writes both the Coulomb limit and the rolling torque with F_n, the Hertz part it defines
   // beside the damping force F_nd, and R_i from the contact point to the centre of mass.
   // LIGGGHTS 3.8: rolling from kn dn (the Hertz part), Coulomb from the total normal force.
+  // Neither preset names model.damping_step: LIGGGHTS's velocity Verlet (fix nve) hands its pair
+  // styles the half-step velocity, as ours does, and EDEM's documentation does not state its
+  // integrator, so both keep the default (and the scenes of finished preset runs keep their bytes).
   if (name == "edem")
     return {"model.rolling=edem_cdt", "model.rolling_lever=body", "model.rolling_normal_force=elastic",
             "model.coulomb_normal_force=elastic"};

@@ -112,6 +112,11 @@ void ReadModel(const toml::table& table, const toml::table& simulation, dem::Sce
   };
   scene.rollingNormalForce = normalForce("rolling_normal_force", dem::ENormalForce::Elastic);
   scene.coulombNormalForce = normalForce("coulomb_normal_force", dem::ENormalForce::Total);
+  const std::string damping = reader.String("damping_step").value_or("half_step");
+  if (damping == "end_of_step") scene.dampingStep = dem::EDampingStep::EndOfStep;
+  else if (damping != "half_step")
+    Fail(reader.KeyPath("damping_step"),
+         "must be \"half_step\" or \"end_of_step\", got \"" + detail::EscapeControl(damping) + "\"");
   if (const std::optional<std::string> lever = reader.String("rolling_lever")) {
     if (simulation.contains("rolling_lever"))
       Fail(reader.KeyPath("rolling_lever"), "given twice: also as simulation.rolling_lever, its old key; keep one");

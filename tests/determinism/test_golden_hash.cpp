@@ -44,8 +44,8 @@ TEST_CASE("the golden hashes belong to physics version 1", "[determinism]") {
 }
 
 TEST_CASE("one thread and two threads give the same bits", "[determinism]") {
-  // Alike spheres; clumps (not alike); clumps with the body lever, the other normal forces and
-  // recorded contacts; the float law (whose crossing pairs stay on one thread); clumps under
+  // Alike spheres; clumps (not alike); clumps with the body lever, the other normal forces, the
+  // end-of-step damper and recorded contacts; the float law (whose crossing pairs stay on one thread); clumps under
   // LIGGGHTS's rolling model.
   enum Variant { kSpheres, kClumps, kBodyLeverRecorded, kFloat, kRelativeSpin };
   for (Variant variant : {kSpheres, kClumps, kBodyLeverRecorded, kFloat, kRelativeSpin}) {
@@ -55,6 +55,7 @@ TEST_CASE("one thread and two threads give the same bits", "[determinism]") {
     if (variant == kBodyLeverRecorded) {
       one.rollingLever = ERollingLever::Body, one.recordContacts = true;
       one.rollingNormalForce = ENormalForce::Total, one.coulombNormalForce = ENormalForce::Elastic;
+      one.dampingStep = EDampingStep::EndOfStep;
     }
     if (variant == kFloat) one.precision = EPrecision::Float;
     if (variant == kRelativeSpin) one.rollingModel = ERollingModel::RelativeSpin;

@@ -392,6 +392,11 @@ TEST_CASE("the [model] table picks the rolling model and lever, and --model sets
   CHECK(edemFile.scene.coulombNormalForce == dem::ENormalForce::Elastic);
   CHECK(edemFile.scene.rollingNormalForce == dem::ENormalForce::Elastic);
   CHECK(plain.scene.coulombNormalForce == dem::ENormalForce::Total);
+  CHECK(plain.scene.dampingStep == dem::EDampingStep::HalfStep);
+  CHECK(ParseSceneText(withModel("damping_step = \"end_of_step\""), "scene.toml", {}).scene.dampingStep ==
+        dem::EDampingStep::EndOfStep);
+  CheckOneLineNaming(ErrorOf(withModel("damping_step = \"full\"")),
+                     "model.damping_step: must be \"half_step\" or \"end_of_step\", got \"full\"");
   const std::string twice = GoodSceneWith("threads = 1", "threads = 1\nrolling_lever = \"body\"");
   const std::string model = "[model]\nrolling_lever = \"body\"\n\n[materials.grain]";
   CheckOneLineNaming(ErrorOf(twice.substr(0, twice.find("[materials.grain]")) + model +

@@ -93,6 +93,17 @@ enum class ENormalForce {
   Total,    ///< |F_n + F_nd|, with the normal damping
 };
 
+/// Which normal velocity the normal damper F_nd = c v_n takes ([model] damping_step of a scene file).
+enum class EDampingStep {
+  HalfStep,   ///< the velocity the contact pass sees, half a step old under velocity Verlet (design.md);
+              ///< the restitution falls short of e by a term first order in dt (15-20% at e = 0.1
+              ///< and the paper's step)
+  EndOfStep,  ///< the pair's normal velocity at the step's end, solved with the pair's own force:
+              ///< v_end = (v_n + dt F_n / (2 m*)) / (1 + c dt / (2 m*)); a binary impact rebounds at
+              ///< e to a term second order in dt (1.3% at 10 steps per contact), averaged over
+              ///< where in a step the contact begins
+};
+
 /// Everything the kernel needs to build a world.
 struct SceneDesc {
   std::vector<MaterialDesc> materials;
@@ -111,6 +122,7 @@ struct SceneDesc {
   /// limit mu_s |F| (design.md: Total); other choices need precision Double.
   ENormalForce rollingNormalForce = ENormalForce::Elastic;
   ENormalForce coulombNormalForce = ENormalForce::Total;
+  EDampingStep dampingStep = EDampingStep::HalfStep;  ///< EndOfStep needs precision Double
   /// Re-sort the particle store by cell every this many neighbour-list rebuilds (locality only).
   int resortEvery = 1;
   /// Keep each contact's force magnitudes for World::Contacts (diagnostics and tests only).

@@ -48,8 +48,7 @@ void PairPass(ParticleStore& s, PairList& pairs, const MaterialTable& materials,
     const double mStar = 1.0 / (s.invMass[i] + s.invMass[j]);
     const PairParams& law = materials.Pair(s.material[i], s.material[j]);
     const ContactForce<double> c = HertzMindlin(n, dn, vRel, rStar, mStar, LawOf<double>(law),
-                                                V3<double>{pairs.histX[p], pairs.histY[p], pairs.histZ[p]}, dt,
-                                                normal.coulombElastic);
+                                                V3<double>{pairs.histX[p], pairs.histY[p], pairs.histZ[p]}, dt, normal);
     pairs.histX[p] = c.history.x, pairs.histY[p] = c.history.y, pairs.histZ[p] = c.history.z;
     const V3<double> nCrossFt = Cross(n, c.tangential);
     V3<double> torqueI = armI * nCrossFt, torqueJ = armJ * nCrossFt;

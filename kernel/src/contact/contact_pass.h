@@ -7,6 +7,7 @@
 #include <type_traits>
 
 #include "contact/material_table.h"
+#include "contact/normal_force_choice.h"
 #include "contact/pair_list.h"
 #include "contact/wall_candidates.h"
 #include "store/particle_store.h"
@@ -24,18 +25,6 @@ enum class RollingLever {
   kRelative,  ///< relative spin, R* (LIGGGHTS 3.8 `rolling_friction cdt`; ERollingModel::RelativeSpin)
 };
 
-/// Which normal force two terms of the law take ([model] rolling_normal_force and
-/// coulomb_normal_force; design.md's choices are the defaults): the rolling size mu_r |F| R takes
-/// the Hertz part F_n (default) or, rollingTotal, |F_n + F_nd|; the Coulomb limit mu_s |F| takes
-/// |F_n + F_nd| (default) or, coulombElastic, F_n. Unlike the other features these are read at run
-/// time: each picks one of two values the law computes anyway, the same for every contact of a
-/// pass (a branch that never mispredicts), and as template flags they made four times as many
-/// variants of every pass, which the sanitizer build took minutes to compile.
-struct NormalForceChoice {
-  bool rollingTotal = false;
-  bool coulombElastic = false;
-};
-
 /// Whether the passes sum rolling sizes into rollSum for the integrator (the own-spin model).
 constexpr bool SumsRolling(RollingLever lever) { return lever == RollingLever::kSphere || lever == RollingLever::kBody; }
 
@@ -50,6 +39,7 @@ struct ContactFeatures {
   bool relativeSpin = false;  ///< LIGGGHTS's relative-spin rolling model (double; ERollingModel::RelativeSpin)
   bool rollingTotalNormal = false;    ///< rolling size from |F_n + F_nd| (double; NormalForceChoice)
   bool coulombElasticNormal = false;  ///< Coulomb limit from F_n only (double; NormalForceChoice)
+  bool dampEndOfStep = false;         ///< normal damper on the end-of-step velocity (double; NormalForceChoice)
 
   RollingLever Lever() const {
     if (!rolling) return RollingLever::kNone;
@@ -65,7 +55,7 @@ struct ContactFeatures {
 /// and their NormalForceChoice.
 template <class Run>
 void WithFeatures(ContactFeatures features, Run&& run) {
-  const NormalForceChoice normal{features.rollingTotalNormal, features.coulombElasticNormal};
+  const NormalForceChoice normal{features.rollingTotalNormal, features.coulombElasticNormal, features.dampEndOfStep};
   const auto withAlike = [&](auto lever, auto record) {
     if (features.alikeSpheres) run(lever, record, std::true_type{}, normal);
     else run(lever, record, std::false_type{}, normal);

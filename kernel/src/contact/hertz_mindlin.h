@@ -6,6 +6,7 @@
 /// Conventions: n is the unit normal from body i towards body j (or the wall); vRel is the
 /// velocity of j's contact point minus i's; every force returned acts on i (j gets its negative).
 
+#include "contact/normal_force_choice.h"
 #include "simd/lane_math.h"
 
 namespace dem {
@@ -30,12 +31,11 @@ struct ContactForce {
 };
 
 /// One contact: overlap dn (no force unless dn > 0), equivalent radius and mass, the old
-/// tangential displacement and the step dt. coulombElastic: the Coulomb limit from the Hertz part
-/// F_n alone instead of |F_n + F_nd| ([model] coulomb_normal_force = "elastic").
+/// tangential displacement, the step dt and the run-time choices (NormalForceChoice).
 template <class T>
 inline ContactForce<T> HertzMindlin(const V3<T>& n, const T& dn, const V3<T>& vRel, const T& rStar,
                                     const T& mStar, const ContactLaw<T>& law, const V3<T>& history,
-                                    const T& dt, bool coulombElastic = false) {
+                                    const T& dt, const NormalForceChoice& choice = {}) {
   const T zero = T(0.0);
   const T tiny = TinyOf<T>();
   const auto touching = dn > zero;
@@ -49,7 +49,18 @@ inline ContactForce<T> HertzMindlin(const V3<T>& n, const T& dn, const V3<T>& vR
   const T elastic = T(4.0 / 3.0) * law.eStar * sqrtRd * overlap;
   const T vn = Dot(vRel, n);
   const T normalDamping = law.dampFactor * Sqrt(normalStiffness * mStar);
-  const T normalAlongN = normalDamping * vn - elastic;  // on i, along n: repulsion is negative
+  // Velocity Verlet hands the pass the half-step velocity, half a step behind the force, which
+  // makes a damped impact lose more than e says (docs/physics-verification.md). The end-of-step
+  // form damps the normal velocity the pair will have after this step's second half-kick, v_end =
+  // v_n - dt F / (2 m*) with F = c v_end - F_n its own force, solved for v_end. Exact for a binary
+  // impact; in a packing it ignores the other contacts' pushes, so a resting contact carries
+  // F_n / (1 + c dt / (2 m*)) (docs/results/models.md).
+  T dampedVn = vn;
+  if (choice.dampEndOfStep) {
+    const T halfStepPerMass = T(0.5) * dt / mStar;
+    dampedVn = (vn + halfStepPerMass * elastic) / (T(1.0) + halfStepPerMass * normalDamping);
+  }
+  const T normalAlongN = normalDamping * dampedVn - elastic;  // on i, along n: repulsion is negative
   const V3<T> vt = vRel - vn * n;
 
   // Mindlin tangential spring: rotate the old displacement into the current tangent plane keeping
@@ -73,7 +84,7 @@ inline ContactForce<T> HertzMindlin(const V3<T>& n, const T& dn, const V3<T>& vR
   // leaves the spring pointing against the force whenever c_t |v_t| > F_lim, and as S_t grows
   // with the overlap the friction then pushes the grain along its slip: it adds energy.
   const T normalMagnitude = Max(normalAlongN, -normalAlongN);
-  const T limit = law.muS * (coulombElastic ? elastic : normalMagnitude);
+  const T limit = law.muS * (choice.coulombElastic ? elastic : normalMagnitude);
   const T tangential2 = Dot(tangential, tangential);
   const auto sliding = tangential2 > limit * limit;
   // Where no lane slides the scale is 1 and the spring stays: the same bits without the square

@@ -131,7 +131,7 @@ inline void Batch(ParticleStore& s, PairList& pairs, const MaterialTable& materi
     if constexpr (kLever != RollingLever::kNone) muR = GatherParamW(materials, offsetof(PairParams, muR), param);
   }
   const V3W history = GatherV3W(pairs.histX, pairs.histY, pairs.histZ, pair);
-  const ContactForce<DoubleW> c = HertzMindlin(n, dn, vRel, rStar, mStar, law, history, dt, normal.coulombElastic);
+  const ContactForce<DoubleW> c = HertzMindlin(n, dn, vRel, rStar, mStar, law, history, dt, normal);
   const DoubleW rollingNormal = normal.rollingTotal ? c.normalTotal : c.normalElastic;
 
   // Per-lane results for the scatter.

@@ -85,7 +85,7 @@ void WallBatch(ParticleStore& s, const Wall& wall, int w, const MaterialTable& m
   }
   // A wall has infinite radius and mass: R* = R_i, m* = m_i.
   const ContactForce<DoubleW> c =
-      HertzMindlin(n, dn, vRel, radius, mass, law, gather3(hx, hy, hz), dt, normal.coulombElastic);
+      HertzMindlin(n, dn, vRel, radius, mass, law, gather3(hx, hy, hz), dt, normal);
   const DoubleW rollingNormal = normal.rollingTotal ? c.normalTotal : c.normalElastic;
   V3W torque = arm * Cross(n, c.tangential);
   if constexpr (kLever == RollingLever::kRelative) {

@@ -96,6 +96,8 @@ void CheckScene(const SceneDesc& scene, const Capacity& cap) {
     Fail("model.rolling_normal_force", "\"total\" is implemented for simulation.precision = \"double\" only");
   if (scene.precision == EPrecision::Float && scene.coulombNormalForce != ENormalForce::Total)
     Fail("model.coulomb_normal_force", "\"elastic\" is implemented for simulation.precision = \"double\" only");
+  if (scene.precision == EPrecision::Float && scene.dampingStep != EDampingStep::HalfStep)
+    Fail("model.damping_step", "\"end_of_step\" is implemented for simulation.precision = \"double\" only");
   if (scene.rollingModel == ERollingModel::RelativeSpin && scene.rollingLever == ERollingLever::Body)
     Fail("model.rolling_lever", "\"body\" belongs to model.rolling = \"edem_cdt\" (\"liggghts_cdt\" takes R*)");
 
