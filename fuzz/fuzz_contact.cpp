@@ -14,7 +14,8 @@
 //    (the dispatching entry) and the scalar reference ComputePairForcesScalar give the same bits
 //    (DEM_DETERMINISTIC builds), over two passes, with either rolling lever (feature bit 8: the
 //    body lever, over offsets from a centre of mass that the sphere's index picks) and with the
-//    alike-sphere passes (feature bit 16: every sphere given sphere 0's radius and material);
+//    alike-sphere passes (feature bit 16: every sphere given sphere 0's radius and material) and
+//    with the end-of-step damper (feature bit 32, double cases: model.damping_step);
 //  - every output is finite;
 //  - the store's forces sum to zero (Newton's third law) and so does the angular momentum balance
 //    sum of x_i x F_i + tau_i (each pair's force acts at one contact point);
@@ -153,6 +154,8 @@ Case Decode(fuzz::ByteReader& in) {
   c.features.alikeSpheres = (features & 16u) != 0;
   if (c.features.alikeSpheres)
     for (SphereSpec& s : c.spheres) s.radius = c.spheres[0].radius, s.material = c.spheres[0].material;
+  // The end-of-step damper exists for the double law only (the scene check refuses the rest).
+  c.features.dampEndOfStep = (features & 32u) != 0 && !c.features.floatPairs;
   // The stability map's corners (docs/stability.md), from one more byte, 0 (the cases above) when
   // an input ends before it: bit 1 takes every speed and spin to 5 x (impacts up to 50 m/s); bit 2
   // replaces dt by 0.05-1.5 Rayleigh steps of the smallest sphere of the stiffest material.
@@ -458,9 +461,9 @@ void CheckPass(const Fixture& before, const Fixture& after, const ContactFeature
 }
 
 void Print(const Case& c) {
-  std::fprintf(stderr, "case: dt %.17g s, rolling %d, record %d, float %d, body lever %d, alike %d\n", c.dt,
-               c.features.rolling, c.features.recordContacts, c.features.floatPairs, c.features.bodyLever,
-               c.features.alikeSpheres);
+  std::fprintf(stderr, "case: dt %.17g s, rolling %d, record %d, float %d, body lever %d, alike %d, end-of-step damper %d\n",
+               c.dt, c.features.rolling, c.features.recordContacts, c.features.floatPairs, c.features.bodyLever,
+               c.features.alikeSpheres, c.features.dampEndOfStep);
   for (std::size_t m = 0; m < c.scene.materials.size(); ++m) {
     const MaterialDesc& d = c.scene.materials[m];
     std::fprintf(stderr, "  material %zu: G %.17g Pa, nu %.17g, rho %.17g kg/m^3\n", m, d.shearModulus, d.poisson, d.density);
