@@ -52,9 +52,9 @@ inline ContactForce<T> HertzMindlin(const V3<T>& n, const T& dn, const V3<T>& vR
   // Velocity Verlet hands the pass the half-step velocity, half a step behind the force, which
   // makes a damped impact lose more than e says (docs/physics-verification.md). The end-of-step
   // form damps the normal velocity the pair will have after this step's second half-kick, v_end =
-  // v_n - dt F / (2 m*) with F = c v_end - F_n its own force, solved for v_end. Exact for a binary
-  // impact; in a packing it ignores the other contacts' pushes, so a resting contact carries
-  // F_n / (1 + c dt / (2 m*)) (docs/results/models.md).
+  // v_n - dt F / (2 m*) with F = c v_end - F_n its own force, solved for v_end. For a binary
+  // impact that leaves an error second order in dt; in a packing it ignores the other contacts'
+  // pushes, so a resting contact carries F_n / (1 + c dt / (2 m*)) (docs/physics-verification.md).
   T dampedVn = vn;
   if (choice.dampEndOfStep) {
     const T halfStepPerMass = T(0.5) * dt / mStar;
