@@ -17,10 +17,8 @@ VARIANTS = [
     ("coulomb_normal_force = elastic", "0.25 T_R",
      # d = 0: one sphere, so the edem preset's body lever is the sphere lever (the same bits).
      ["models/coulomb_elastic_full/cases/d{d}_s{s}", ("models/edem_full/cases/d0_s{s}", "0")]),
-    ("rolling_lever = body", "0.4 T_R",
-     # d = 0: the body lever is the sphere lever: the defaults' runs.
-     ["models/lever_body_dt0.4/cases/d{d}_s{s}", ("fidelity/cases/dt0.4_d0_s{s}", "0")]),
     ("rolling_lever = body", "0.25 T_R",
+     # d = 0: the body lever is the sphere lever: the defaults' runs.
      ["models/lever_body_full/cases/d{d}_s{s}", ("fidelity/cases/reference_d0_s{s}", "0")]),
     ("damping_step = end_of_step", "0.25 T_R", ["models/damping_end_of_step/cases/d{d}_s{s}"]),
     ("`--model edem`", "0.4 T_R", ["models/edem_dt0.4/cases/d{d}_s{s}"]),
