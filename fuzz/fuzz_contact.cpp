@@ -155,7 +155,7 @@ Case Decode(fuzz::ByteReader& in) {
   if (c.features.alikeSpheres)
     for (SphereSpec& s : c.spheres) s.radius = c.spheres[0].radius, s.material = c.spheres[0].material;
   // The end-of-step damper exists for the double law only (the scene check refuses the rest).
-  c.features.dampEndOfStep = (features & 32u) != 0 && !c.features.floatPairs;
+  c.features.normal.dampEndOfStep = (features & 32u) != 0 && !c.features.floatPairs;
   // The stability map's corners (docs/stability.md), from one more byte, 0 (the cases above) when
   // an input ends before it: bit 1 takes every speed and spin to 5 x (impacts up to 50 m/s); bit 2
   // replaces dt by 0.05-1.5 Rayleigh steps of the smallest sphere of the stiffest material.
@@ -463,7 +463,7 @@ void CheckPass(const Fixture& before, const Fixture& after, const ContactFeature
 void Print(const Case& c) {
   std::fprintf(stderr, "case: dt %.17g s, rolling %d, record %d, float %d, body lever %d, alike %d, end-of-step damper %d\n",
                c.dt, c.features.rolling, c.features.recordContacts, c.features.floatPairs, c.features.bodyLever,
-               c.features.alikeSpheres, c.features.dampEndOfStep);
+               c.features.alikeSpheres, c.features.normal.dampEndOfStep);
   for (std::size_t m = 0; m < c.scene.materials.size(); ++m) {
     const MaterialDesc& d = c.scene.materials[m];
     std::fprintf(stderr, "  material %zu: G %.17g Pa, nu %.17g, rho %.17g kg/m^3\n", m, d.shearModulus, d.poisson, d.density);

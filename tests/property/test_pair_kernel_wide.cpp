@@ -290,7 +290,7 @@ TEST_CASE("wide pair pass equals the scalar pass bitwise on 1e5 random pairs", "
   Build(seed, 14, 69375, alike, wide);
   REQUIRE(ref.pairs.count == 100003);
   REQUIRE(SpheresAlike(ref.store) == alike);
-  const ContactFeatures features{rolling, record, floatPairs, bodyLever, alike, relativeSpin, otherNormals, otherNormals, otherNormals};
+  const ContactFeatures features{rolling, record, floatPairs, bodyLever, alike, relativeSpin, {otherNormals, otherNormals, otherNormals}};
 
   // The scene covers what it should: both sides of the range test, and the rounding case where
   // a pair is in range (dist2 < sumR^2) with dn == 0, which the scalar pass still scatters.
@@ -355,7 +355,7 @@ TEST_CASE("wide pair pass equals the scalar pass bitwise for every tail length",
     Build(99u + static_cast<std::uint64_t>(count), 3, 40, alike, ref);
     Build(99u + static_cast<std::uint64_t>(count), 3, 40, alike, wide);
     ref.pairs.count = wide.pairs.count = count;
-    const ContactFeatures features{rolling, record, floatPairs, bodyLever, alike, relativeSpin, otherNormals, otherNormals, otherNormals};
+    const ContactFeatures features{rolling, record, floatPairs, bodyLever, alike, relativeSpin, {otherNormals, otherNormals, otherNormals}};
     ComputePairForcesScalar(ref.store, ref.pairs, ref.materials, cDt, features);
     ComputeWide(wide, features);
     RequireSameResults(ref, wide, record);

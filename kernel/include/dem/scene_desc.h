@@ -96,8 +96,8 @@ enum class ENormalForce {
 /// Which normal velocity the normal damper F_nd = c v_n takes ([model] damping_step of a scene file).
 enum class EDampingStep {
   HalfStep,   ///< the velocity the contact pass sees, half a step old under velocity Verlet (design.md);
-              ///< the restitution falls short of e by a term first order in dt (15-20% at e = 0.1
-              ///< and the paper's step)
+              ///< the restitution falls short of e by a term first order in dt (12-23% at e = 0.1,
+              ///< 0.1-3 m/s and the paper's step)
   EndOfStep,  ///< the pair's normal velocity at the step's end, solved with the pair's own force:
               ///< v_end = (v_n + dt F_n / (2 m*)) / (1 + c dt / (2 m*)); a binary impact rebounds at
               ///< e to a term second order in dt (1.3% at 10 steps per contact), averaged over

@@ -37,9 +37,7 @@ struct ContactFeatures {
   /// take R*, m* and the material-pair constants once per pass instead of per contact.
   bool alikeSpheres = false;
   bool relativeSpin = false;  ///< LIGGGHTS's relative-spin rolling model (double; ERollingModel::RelativeSpin)
-  bool rollingTotalNormal = false;    ///< rolling size from |F_n + F_nd| (double; NormalForceChoice)
-  bool coulombElasticNormal = false;  ///< Coulomb limit from F_n only (double; NormalForceChoice)
-  bool dampEndOfStep = false;         ///< normal damper on the end-of-step velocity (double; NormalForceChoice)
+  NormalForceChoice normal = {};  ///< the law's run-time choices (double only)
 
   RollingLever Lever() const {
     if (!rolling) return RollingLever::kNone;
@@ -52,10 +50,10 @@ struct ContactFeatures {
 /// Calls run(lever, record, alike, normal) with the features' rolling lever, recordContacts and
 /// alikeSpheres as std::integral_constant arguments, so each pass picks its compiled variant in
 /// one place (a pass that has no use for one of them ignores it and compiles one variant less),
-/// and their NormalForceChoice.
+/// and features.normal as it is.
 template <class Run>
 void WithFeatures(ContactFeatures features, Run&& run) {
-  const NormalForceChoice normal{features.rollingTotalNormal, features.coulombElasticNormal, features.dampEndOfStep};
+  const NormalForceChoice normal = features.normal;
   const auto withAlike = [&](auto lever, auto record) {
     if (features.alikeSpheres) run(lever, record, std::true_type{}, normal);
     else run(lever, record, std::false_type{}, normal);

@@ -51,9 +51,8 @@ void WorldImpl::Layout(Arena& arena, const SceneDesc& scene, const Capacity& cap
   }
   features.bodyLever = features.rolling && hasClumps && scene.rollingLever == ERollingLever::Body;
   features.relativeSpin = scene.rollingModel == ERollingModel::RelativeSpin;
-  features.rollingTotalNormal = scene.rollingNormalForce == ENormalForce::Total;
-  features.coulombElasticNormal = scene.coulombNormalForce == ENormalForce::Elastic;
-  features.dampEndOfStep = scene.dampingStep == EDampingStep::EndOfStep;
+  features.normal = {scene.rollingNormalForce == ENormalForce::Total, scene.coulombNormalForce == ENormalForce::Elastic,
+                     scene.dampingStep == EDampingStep::EndOfStep};
   LayoutParticleStore(arena, cap.maxSpheres, wallCount, features.SumsRolling(), features.recordContacts, hasClumps,
                       store, features.bodyLever);
   store.count = spheres;
