@@ -46,6 +46,7 @@ struct Fixture {
   ParticleStore store;
   PairList pairs;
   MaterialTable materials;
+  SphereSums sums;  ///< for the pass that sums in rows (ComputePairForcesInRows)
 };
 
 struct PairSpec {
@@ -84,6 +85,7 @@ void Build(std::uint64_t seed, int lattice, std::int64_t isolated, bool alike, F
     LayoutParticleStore(arena, spheres, 0, true, true, false, f.store, true);
     LayoutPairList(arena, pairCount, true, f.pairs);
     LayoutMaterialTable(arena, scene, f.materials);
+    LayoutSphereSums(arena, spheres, f.sums);
   };
   Arena measure;
   layout(measure);
@@ -259,9 +261,11 @@ void RequireSameResults(const Fixture& ref, const Fixture& wide, bool record) {
 
 constexpr double cDt = 2.0e-5;
 
-/// The wide pass of the features' precision (ComputePairForcesScalar picks its reference alike).
-void ComputeWide(Fixture& f, ContactFeatures features) {
+/// The wide pass of the features' precision (ComputePairForcesScalar picks its reference alike);
+/// inRows: the double pass summing in rows (sphere_sums.h) over all of the fixture's spheres.
+void ComputeWide(Fixture& f, ContactFeatures features, bool inRows) {
   if (features.floatPairs) ComputePairForcesFloatWide(f.store, f.pairs, f.materials, cDt, features);
+  else if (inRows) ComputePairForcesInRows(f.store, f.pairs, f.materials, cDt, features, f.sums, 0, f.store.count);
   else ComputePairForcesWide(f.store, f.pairs, f.materials, cDt, features);
 }
 
@@ -310,10 +314,12 @@ TEST_CASE("wide pair pass equals the scalar pass bitwise on 1e5 random pairs", "
   REQUIRE(ref.pairs.count - inRange > 20000);
   REQUIRE(zeroOverlapInRange > 0);
 
+  // The second pass sums in rows, from the sums the first left (the lattice's shared spheres
+  // take many pairs each, in a shuffled order: runs of one first sphere come and go).
   for (int pass = 0; pass < 2; ++pass) {
     CAPTURE(pass);
     ComputePairForcesScalar(ref.store, ref.pairs, ref.materials, cDt, features);
-    ComputeWide(wide, features);
+    ComputeWide(wide, features, pass == 1);
     RequireSameResults(ref, wide, record);
   }
 
@@ -346,8 +352,10 @@ TEST_CASE("wide pair pass equals the scalar pass bitwise for every tail length",
   const int model = GENERATE(0, 1, 2, 3);  // as above
   const bool bodyLever = model == 1, relativeSpin = model == 2, otherNormals = model == 3;
   const bool alike = GENERATE(false, true);
-  CAPTURE(cSimdName, cLanes, floatPairs, rolling, record, model, alike);
+  const bool inRows = GENERATE(false, true);
+  CAPTURE(cSimdName, cLanes, floatPairs, rolling, record, model, alike, inRows);
   if (model != 0 && (floatPairs || !rolling)) return;  // a double rolling-scene variant only
+  if (inRows && floatPairs) return;                     // the float law has no rows
   // 27 lattice spheres (158 pairs) and 40 isolated pairs.
   for (std::int64_t count = 0; count <= 3 * simd::cFloatWidth + 1; ++count) {
     CAPTURE(count);
@@ -357,7 +365,7 @@ TEST_CASE("wide pair pass equals the scalar pass bitwise for every tail length",
     ref.pairs.count = wide.pairs.count = count;
     const ContactFeatures features{rolling, record, floatPairs, bodyLever, alike, relativeSpin, {otherNormals, otherNormals, otherNormals}};
     ComputePairForcesScalar(ref.store, ref.pairs, ref.materials, cDt, features);
-    ComputeWide(wide, features);
+    ComputeWide(wide, features, inRows);
     RequireSameResults(ref, wide, record);
     // Pairs past the count are untouched.
     const std::int64_t all = 158 + 40;
@@ -505,5 +513,28 @@ TEST_CASE("GatherW and GatherIntW read base[index] per lane", "[simd]") {
   for (int k = 0; k < cLanes; ++k) {
     CHECK(out[k] == data[static_cast<std::size_t>(index[k])]);
     CHECK(fromInts[k] == 2.0 * ints[static_cast<std::size_t>(index[k])] + 1.0);
+  }
+}
+
+TEST_CASE("ColumnsToRows8 and RowsToColumns8 transpose eight columns of cLanes lanes", "[simd]") {
+  alignas(64) double values[8][cLanes];
+  for (int c = 0; c < 8; ++c)
+    for (int k = 0; k < cLanes; ++k) values[c][k] = 100.0 * c + k + 0.25;
+  DoubleW columns[8];
+  for (int c = 0; c < 8; ++c) columns[c] = LoadW(values[c]);
+  Row8 rows[cLanes];
+  ColumnsToRows8(columns, rows);
+  alignas(64) double row[8], one[8];
+  for (int c = 0; c < 8; ++c) one[c] = 1.0;
+  for (int k = 0; k < cLanes; ++k) {
+    StoreRow8(row, rows[k] + LoadRow8(one));
+    for (int c = 0; c < 8; ++c) CHECK(row[c] == values[c][k] + 1.0);
+  }
+  DoubleW back[8];
+  RowsToColumns8(rows, back);
+  for (int c = 0; c < 8; ++c) {
+    alignas(64) double lanes[cLanes];
+    StoreW(lanes, back[c]);
+    for (int k = 0; k < cLanes; ++k) CHECK(lanes[k] == values[c][k]);
   }
 }

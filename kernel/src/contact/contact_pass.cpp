@@ -100,4 +100,13 @@ void ComputePairForces(ParticleStore& ioStore, PairList& ioPairs, const Material
   ComputePairForcesWide(ioStore, ioPairs, materials, dt, features);
 }
 
+void ComputePairForcesInRows(ParticleStore& ioStore, PairList& ioPairs, const MaterialTable& materials, double dt,
+                             ContactFeatures features, SphereSums& scratch, std::int64_t slotBegin,
+                             std::int64_t slotEnd) {
+  if (features.floatPairs) return ComputePairForcesFloatWide(ioStore, ioPairs, materials, dt, features);
+  LoadSphereSums(ioStore, features.SumsRolling(), slotBegin, slotEnd, scratch);
+  ComputePairForcesWideInRows(ioStore, ioPairs, materials, dt, features, scratch);
+  StoreSphereSums(scratch, features.SumsRolling(), slotBegin, slotEnd, ioStore);
+}
+
 }  // namespace dem

@@ -9,6 +9,7 @@
 #include "contact/material_table.h"
 #include "contact/normal_force_choice.h"
 #include "contact/pair_list.h"
+#include "contact/sphere_sums.h"
 #include "contact/wall_candidates.h"
 #include "store/particle_store.h"
 #include "store/wall_store.h"
@@ -76,6 +77,14 @@ void WithFeatures(ContactFeatures features, Run&& run) {
 /// with the bits of the scalar reference.
 void ComputePairForces(ParticleStore& ioStore, PairList& ioPairs, const MaterialTable& materials,
                        double dt, ContactFeatures features);
+
+/// ComputePairForces with the sums of spheres [slotBegin, slotEnd), which must hold every sphere
+/// the pairs touch, kept in `scratch`'s 64-byte rows during the pass (sphere_sums.h): the same
+/// bits, a cheaper scatter, and two passes over those spheres' sums to pay for it, so it suits a
+/// list with about as many pairs as the range has spheres or more. The float law ignores scratch.
+void ComputePairForcesInRows(ParticleStore& ioStore, PairList& ioPairs, const MaterialTable& materials, double dt,
+                             ContactFeatures features, SphereSums& scratch, std::int64_t slotBegin,
+                             std::int64_t slotEnd);
 
 /// The scalar reference pass (one pair at a time, in float for floatPairs), whatever the build;
 /// tests and benchmarks compare the wide pass against it.

@@ -32,6 +32,7 @@
 #include "contact/pair_results.h"
 #include "contact/rolling_lever.h"
 #include "contact/sphere_scatter.h"
+#include "contact/sphere_sums.h"
 #include "simd/simd.h"
 
 namespace dem {
@@ -72,6 +73,62 @@ struct OntoSpheres {
     scatter.Add(i, j, f, tI, tJ, rI, rJ);
   }
 };
+/// Adds a batch's touching lanes onto the spheres' rows (sphere_sums.h) in pair order, the
+/// current first sphere's row held in a register as RunScatter holds its sums: the same additions
+/// in the same order (within a run no pair adds onto i from its j side), one row per sphere.
+template <bool kRolling>
+class OntoSumRows {
+ public:
+  static constexpr bool cTakesBatches = true;
+  explicit OntoSumRows(SphereSums& ioSums) : mRows(ioSums.rows) {}
+  OntoSumRows(const OntoSumRows&) = delete;
+  OntoSumRows& operator=(const OntoSumRows&) = delete;
+  ~OntoSumRows() { Flush(); }
+
+  /// The lanes of `touching` (bit k: lane k) of a batch whose pairs are live[0 .. lanes).
+  DEM_ALWAYS_INLINE void AddBatch(const PairList& pairs, const std::int32_t* live, int lanes, unsigned touching,
+                                  const V3W& force, const V3W& torqueI, const V3W& torqueJ, DoubleW rollI,
+                                  DoubleW rollJ) {
+    const DoubleW zero(0.0);
+    if constexpr (!kRolling) rollI = zero, rollJ = zero;
+    // On j: ApplyToSphere's -1.0 * force, which is the negation.
+    const DoubleW onI[8] = {force.x, force.y, force.z, torqueI.x, torqueI.y, torqueI.z, rollI, zero};
+    const DoubleW onJ[8] = {-force.x, -force.y, -force.z, torqueJ.x, torqueJ.y, torqueJ.z, rollJ, zero};
+    Row8 rowI[cLanes], rowJ[cLanes];
+    ColumnsToRows8(onI, rowI);
+    ColumnsToRows8(onJ, rowJ);
+    for (int k = 0; k < lanes; ++k) {
+      if (!(touching >> k & 1u)) continue;
+      const std::int32_t p = live[k], i = pairs.a[p], j = pairs.b[p];
+      if (i != mRun) {
+        Flush();
+        mRun = i;
+        mHeld = LoadRow8(mRows + cSumsRow * i);
+      }
+      mHeld = mHeld + rowI[k];
+      double* onto = mRows + cSumsRow * j;
+      StoreRow8(onto, LoadRow8(onto) + rowJ[k]);
+    }
+  }
+
+ private:
+  DEM_ALWAYS_INLINE void Flush() {
+    if (mRun >= 0) StoreRow8(mRows + cSumsRow * mRun, mHeld);
+    mRun = -1;
+  }
+
+  double* mRows;
+  std::int32_t mRun = -1;  ///< the sphere whose row is held, or -1
+  Row8 mHeld{};
+};
+
+/// Whether a sink takes whole batches (AddBatch) rather than one touching lane at a time (Add).
+template <class Sink>
+constexpr bool TakesBatches() {
+  if constexpr (requires { Sink::cTakesBatches; }) return Sink::cTakesBatches;
+  else return false;
+}
+
 template <bool kRolling>
 struct IntoRows {
   PairRows& rows;
@@ -135,7 +192,8 @@ inline void Batch(ParticleStore& s, PairList& pairs, const MaterialTable& materi
   const DoubleW rollingNormal = normal.rollingTotal ? c.normalTotal : c.normalElastic;
 
   // Per-lane results for the scatter.
-  alignas(64) double force[3][cLanes], torqueI[3][cLanes], torqueJ[3][cLanes], newHistory[3][cLanes];
+  alignas(64) double newHistory[3][cLanes];
+  [[maybe_unused]] alignas(64) double force[3][cLanes], torqueI[3][cLanes], torqueJ[3][cLanes];
   StoreW(newHistory[0], c.history.x), StoreW(newHistory[1], c.history.y), StoreW(newHistory[2], c.history.z);
   const V3W nCrossFt = Cross(n, c.tangential);
   V3W tI = armI * nCrossFt, tJ = armJ * nCrossFt;
@@ -143,10 +201,7 @@ inline void Batch(ParticleStore& s, PairList& pairs, const MaterialTable& materi
     const V3W rolling = RelativeSpinTorque(wi, wj, n, muR * rollingNormal * rStar);
     tI = tI - rolling, tJ = tJ + rolling;
   }
-  StoreW(force[0], c.force.x), StoreW(force[1], c.force.y), StoreW(force[2], c.force.z);
-  StoreW(torqueI[0], tI.x), StoreW(torqueI[1], tI.y), StoreW(torqueI[2], tI.z);
-  StoreW(torqueJ[0], tJ.x), StoreW(torqueJ[1], tJ.y), StoreW(torqueJ[2], tJ.z);
-  [[maybe_unused]] alignas(64) double rollI[cLanes], rollJ[cLanes];
+  DoubleW rollingI = zero, rollingJ = zero;
   if constexpr (kRolling) {
     const DoubleW rolling = muR * rollingNormal;
     DoubleW leverI = armI, leverJ = armJ;
@@ -155,8 +210,17 @@ inline void Batch(ParticleStore& s, PairList& pairs, const MaterialTable& materi
       leverI = LeverFromCentreOfMass(GatherV3W(s.comOffX, s.comOffY, s.comOffZ, ia), armI * n);
       leverJ = LeverFromCentreOfMass(GatherV3W(s.comOffX, s.comOffY, s.comOffZ, ib), zero3 - armJ * n);
     }
-    StoreW(rollI, rolling * leverI);
-    StoreW(rollJ, rolling * leverJ);
+    rollingI = rolling * leverI, rollingJ = rolling * leverJ;
+  }
+  constexpr bool kBatches = TakesBatches<Sink>();
+  const unsigned touching = MaskBitsW(inRange);
+  if constexpr (kBatches) sink.AddBatch(pairs, live, lanes, touching, c.force, tI, tJ, rollingI, rollingJ);
+  [[maybe_unused]] alignas(64) double rollI[cLanes], rollJ[cLanes];
+  if constexpr (!kBatches) {
+    StoreW(force[0], c.force.x), StoreW(force[1], c.force.y), StoreW(force[2], c.force.z);
+    StoreW(torqueI[0], tI.x), StoreW(torqueI[1], tI.y), StoreW(torqueI[2], tI.z);
+    StoreW(torqueJ[0], tJ.x), StoreW(torqueJ[1], tJ.y), StoreW(torqueJ[2], tJ.z);
+    if constexpr (kRolling) StoreW(rollI, rollingI), StoreW(rollJ, rollingJ);
   }
   [[maybe_unused]] alignas(64) double overlap[cLanes], normalTotal[cLanes], tangential[3][cLanes];
   if constexpr (kRecord) {
@@ -166,8 +230,8 @@ inline void Batch(ParticleStore& s, PairList& pairs, const MaterialTable& materi
     StoreW(tangential[2], c.tangential.z);
   }
 
-  // Scatter in pair order, skipping the lanes the scalar pass skips.
-  const unsigned touching = MaskBitsW(inRange);
+  // Histories (and, for a lane-by-lane sink, the scatter) in pair order, skipping the lanes the
+  // scalar pass skips.
   for (int k = 0; k < lanes; ++k) {
     const std::int32_t p = live[k];
     if (!(touching >> k & 1u)) {
@@ -175,11 +239,13 @@ inline void Batch(ParticleStore& s, PairList& pairs, const MaterialTable& materi
       continue;
     }
     pairs.histX[p] = newHistory[0][k], pairs.histY[p] = newHistory[1][k], pairs.histZ[p] = newHistory[2][k];
-    const V3<double> f{force[0][k], force[1][k], force[2][k]};
-    double ri = 0.0, rj = 0.0;
-    if constexpr (kRolling) ri = rollI[k], rj = rollJ[k];
-    sink.Add(p, pairs.a[p], pairs.b[p], f, V3<double>{torqueI[0][k], torqueI[1][k], torqueI[2][k]},
-             V3<double>{torqueJ[0][k], torqueJ[1][k], torqueJ[2][k]}, ri, rj);
+    if constexpr (!kBatches) {
+      const V3<double> f{force[0][k], force[1][k], force[2][k]};
+      double ri = 0.0, rj = 0.0;
+      if constexpr (kRolling) ri = rollI[k], rj = rollJ[k];
+      sink.Add(p, pairs.a[p], pairs.b[p], f, V3<double>{torqueI[0][k], torqueI[1][k], torqueI[2][k]},
+               V3<double>{torqueJ[0][k], torqueJ[1][k], torqueJ[2][k]}, ri, rj);
+    }
     if constexpr (kRecord) {
       const V3<double> ft{tangential[0][k], tangential[1][k], tangential[2][k]};
       pairs.overlap[p] = overlap[k];
@@ -209,6 +275,16 @@ void ComputePairForcesWide(ParticleStore& ioStore, PairList& ioPairs, const Mate
   WithFeatures(features, [&](auto lever, auto record, auto alike, auto normal) {
     // Its RunScatter writes the last run's sums when the sink goes out of scope.
     OntoSpheres<SumsRolling(decltype(lever)::value)> sink(ioStore);
+    PairPassWide<decltype(lever)::value, decltype(record)::value, decltype(alike)::value>(ioStore, ioPairs, materials,
+                                                                                          dt, normal, sink);
+  });
+}
+
+void ComputePairForcesWideInRows(ParticleStore& ioStore, PairList& ioPairs, const MaterialTable& materials, double dt,
+                                 ContactFeatures features, SphereSums& ioSums) {
+  WithFeatures(features, [&](auto lever, auto record, auto alike, auto normal) {
+    // Its held row is written back when the sink goes out of scope.
+    OntoSumRows<SumsRolling(decltype(lever)::value)> sink(ioSums);
     PairPassWide<decltype(lever)::value, decltype(record)::value, decltype(alike)::value>(ioStore, ioPairs, materials,
                                                                                           dt, normal, sink);
   });

@@ -5,6 +5,7 @@
 
 #include "contact/contact_pass.h"
 #include "contact/pair_results.h"
+#include "contact/sphere_sums.h"
 
 namespace dem {
 
@@ -13,6 +14,12 @@ namespace dem {
 /// counterpart of ComputePairForcesScalar). dt (unit: s).
 void ComputePairForcesWide(ParticleStore& ioStore, PairList& ioPairs, const MaterialTable& materials,
                            double dt, ContactFeatures features);
+
+/// The same pass adding onto the spheres' rows of ioSums (sphere_sums.h) instead of the store's
+/// arrays: the rows of every sphere the pairs touch must hold its sums (LoadSphereSums) and go
+/// back to the store after (StoreSphereSums). The same bits as ComputePairForcesWide.
+void ComputePairForcesWideInRows(ParticleStore& ioStore, PairList& ioPairs, const MaterialTable& materials, double dt,
+                                 ContactFeatures features, SphereSums& ioSums);
 
 /// The same pass with each in-range pair's results written into row p of outRows instead of
 /// added onto its spheres (rows of pairs out of range get touching = 0); histories and recorded

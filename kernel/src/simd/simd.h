@@ -6,7 +6,9 @@
 ///
 /// Every backend offers the names of lane_math.h (Sqrt, Max, Min, Select, the arithmetic and
 /// comparison operators) so hertz_mindlin.h instantiates for DoubleW unchanged, plus LoadW,
-/// StoreW, LoadIntW, GatherW, GatherIntW, TailMaskW, MaskBitsW, AnyW, AllZeroW and MulAddW.
+/// StoreW, LoadIntW, GatherW, GatherIntW, TailMaskW, MaskBitsW, AnyW, AllZeroW and MulAddW,
+/// and Row8 (eight doubles, one cache line) with LoadRow8, StoreRow8, + and the transposes
+/// ColumnsToRows8 and RowsToColumns8 between eight DoubleW columns and cLanes rows.
 
 #include <cstdint>
 #include <type_traits>
@@ -48,6 +50,11 @@ static_assert(cLanes <= cLanePadding, "store arrays are padded to cLanePadding")
 
 // The operators and the functions taking a wide type are found by argument-dependent lookup;
 // these take only pointers or ints, so they are named here.
+using Row8 = simd::Row8;
+using simd::ColumnsToRows8;
+using simd::LoadRow8;
+using simd::RowsToColumns8;
+using simd::StoreRow8;
 using simd::GatherIntW;
 using simd::GatherW;
 using simd::LoadIntW;

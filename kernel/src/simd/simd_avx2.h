@@ -115,6 +115,39 @@ inline IntW GatherIntW(const std::int32_t* base, IntW index) {
 inline IntW operator+(IntW a, IntW b) { return IntW(_mm_add_epi32(a.v, b.v)); }
 inline IntW operator*(IntW a, IntW b) { return IntW(_mm_mullo_epi32(a.v, b.v)); }
 
+// ---- rows of eight doubles (one 64-byte line): a sphere's sums in the pair pass (sphere_sums.h).
+
+/// Eight doubles, one cache line, as two halves.
+struct Row8 {
+  __m256d lo, hi;
+};
+/// p must be 64-byte aligned.
+inline Row8 LoadRow8(const double* p) { return {_mm256_load_pd(p), _mm256_load_pd(p + 4)}; }
+inline void StoreRow8(double* p, Row8 r) { _mm256_store_pd(p, r.lo), _mm256_store_pd(p + 4, r.hi); }
+inline Row8 operator+(Row8 a, Row8 b) { return {_mm256_add_pd(a.lo, b.lo), _mm256_add_pd(a.hi, b.hi)}; }
+
+/// out[k] = lane k of in[0], ..., in[3]: the 4 x 4 transpose (its own inverse). Bit moves only.
+inline void Transpose4(const __m256d (&in)[4], __m256d (&out)[4]) {
+  const __m256d t0 = _mm256_unpacklo_pd(in[0], in[1]), t1 = _mm256_unpackhi_pd(in[0], in[1]);
+  const __m256d t2 = _mm256_unpacklo_pd(in[2], in[3]), t3 = _mm256_unpackhi_pd(in[2], in[3]);
+  out[0] = _mm256_permute2f128_pd(t0, t2, 0x20), out[1] = _mm256_permute2f128_pd(t1, t3, 0x20);
+  out[2] = _mm256_permute2f128_pd(t0, t2, 0x31), out[3] = _mm256_permute2f128_pd(t1, t3, 0x31);
+}
+/// rows[k] = lane k of columns[0..8).
+inline void ColumnsToRows8(const DoubleW (&columns)[8], Row8 (&rows)[cWidth]) {
+  __m256d lo[4], hi[4];
+  Transpose4({columns[0].v, columns[1].v, columns[2].v, columns[3].v}, lo);
+  Transpose4({columns[4].v, columns[5].v, columns[6].v, columns[7].v}, hi);
+  for (int k = 0; k < 4; ++k) rows[k] = {lo[k], hi[k]};
+}
+/// Lane k of columns[c] = element c of rows[k].
+inline void RowsToColumns8(const Row8 (&rows)[cWidth], DoubleW (&columns)[8]) {
+  __m256d lo[4], hi[4];
+  Transpose4({rows[0].lo, rows[1].lo, rows[2].lo, rows[3].lo}, lo);
+  Transpose4({rows[0].hi, rows[1].hi, rows[2].hi, rows[3].hi}, hi);
+  for (int k = 0; k < 4; ++k) columns[k] = DoubleW(lo[k]), columns[k + 4] = DoubleW(hi[k]);
+}
+
 // ---- float lanes (precision = "float"): 8 per __m256, the same exact-IEEE rules as DoubleW.
 
 /// Lanes per float register of this backend: two DoubleW halves.

@@ -114,6 +114,49 @@ inline IntW GatherIntW(const std::int32_t* base, IntW index) {
 inline IntW operator+(IntW a, IntW b) { return IntW(_mm256_add_epi32(a.v, b.v)); }
 inline IntW operator*(IntW a, IntW b) { return IntW(_mm256_mullo_epi32(a.v, b.v)); }
 
+// ---- rows of eight doubles (one 64-byte line): a sphere's sums in the pair pass (sphere_sums.h).
+
+/// Eight doubles, one cache line.
+struct Row8 {
+  __m512d v;
+};
+/// p must be 64-byte aligned.
+inline Row8 LoadRow8(const double* p) { return {_mm512_load_pd(p)}; }
+inline void StoreRow8(double* p, Row8 r) { _mm512_store_pd(p, r.v); }
+inline Row8 operator+(Row8 a, Row8 b) { return {_mm512_add_pd(a.v, b.v)}; }
+
+/// out[k] = lane k of in[0], ..., in[7]: the 8 x 8 transpose (its own inverse). Bit moves only;
+/// the zero-masked forms with full masks are the plain instructions (GCC 12's false warning, as Sqrt).
+inline void Transpose8(const __m512d (&in)[8], __m512d (&out)[8]) {
+  __m512d t[8], u[8];
+  for (int k = 0; k < 8; k += 2) t[k] = _mm512_maskz_unpacklo_pd(0xFF, in[k], in[k + 1]), t[k + 1] = _mm512_maskz_unpackhi_pd(0xFF, in[k], in[k + 1]);
+  // u: 128-bit blocks 0 and 2 (0x88) or 1 and 3 (0xDD) of two t's.
+  for (int k = 0; k < 2; ++k) {
+    u[k] = _mm512_maskz_shuffle_f64x2(0xFF, t[k], t[k + 2], 0x88), u[k + 2] = _mm512_maskz_shuffle_f64x2(0xFF, t[k], t[k + 2], 0xDD);
+    u[k + 4] = _mm512_maskz_shuffle_f64x2(0xFF, t[k + 4], t[k + 6], 0x88), u[k + 6] = _mm512_maskz_shuffle_f64x2(0xFF, t[k + 4], t[k + 6], 0xDD);
+  }
+  for (int k = 0; k < 2; ++k) {
+    out[k] = _mm512_maskz_shuffle_f64x2(0xFF, u[k], u[k + 4], 0x88), out[k + 4] = _mm512_maskz_shuffle_f64x2(0xFF, u[k], u[k + 4], 0xDD);
+    out[k + 2] = _mm512_maskz_shuffle_f64x2(0xFF, u[k + 2], u[k + 6], 0x88);
+    out[k + 6] = _mm512_maskz_shuffle_f64x2(0xFF, u[k + 2], u[k + 6], 0xDD);
+  }
+}
+/// rows[k] = lane k of columns[0..8).
+inline void ColumnsToRows8(const DoubleW (&columns)[8], Row8 (&rows)[cWidth]) {
+  const __m512d in[8] = {columns[0].v, columns[1].v, columns[2].v, columns[3].v,
+                         columns[4].v, columns[5].v, columns[6].v, columns[7].v};
+  __m512d out[8];
+  Transpose8(in, out);
+  for (int k = 0; k < 8; ++k) rows[k].v = out[k];
+}
+/// Lane k of columns[c] = element c of rows[k].
+inline void RowsToColumns8(const Row8 (&rows)[cWidth], DoubleW (&columns)[8]) {
+  const __m512d in[8] = {rows[0].v, rows[1].v, rows[2].v, rows[3].v, rows[4].v, rows[5].v, rows[6].v, rows[7].v};
+  __m512d out[8];
+  Transpose8(in, out);
+  for (int k = 0; k < 8; ++k) columns[k].v = out[k];
+}
+
 // ---- float lanes (precision = "float"): 16 per __m512, the same exact-IEEE rules as DoubleW.
 
 /// Lanes per float register of this backend: two DoubleW halves.

@@ -176,6 +176,36 @@ inline IntW operator*(const IntW& a, const IntW& b) {
   return r;
 }
 
+// ---- rows of eight doubles (one 64-byte line): a sphere's sums in the pair pass (sphere_sums.h).
+
+/// Eight doubles, one cache line.
+struct Row8 {
+  double v[8];
+};
+inline Row8 LoadRow8(const double* p) {
+  Row8 r;
+  for (int k = 0; k < 8; ++k) r.v[k] = p[k];
+  return r;
+}
+inline void StoreRow8(double* p, const Row8& r) {
+  for (int k = 0; k < 8; ++k) p[k] = r.v[k];
+}
+inline Row8 operator+(const Row8& a, const Row8& b) {
+  Row8 r;
+  for (int k = 0; k < 8; ++k) r.v[k] = a.v[k] + b.v[k];
+  return r;
+}
+/// rows[k] = lane k of columns[0..8).
+inline void ColumnsToRows8(const DoubleW (&columns)[8], Row8 (&rows)[cWidth]) {
+  for (int k = 0; k < cWidth; ++k)
+    for (int c = 0; c < 8; ++c) rows[k].v[c] = columns[c].v[k];
+}
+/// Lane k of columns[c] = element c of rows[k].
+inline void RowsToColumns8(const Row8 (&rows)[cWidth], DoubleW (&columns)[8]) {
+  for (int k = 0; k < cWidth; ++k)
+    for (int c = 0; c < 8; ++c) columns[c].v[k] = rows[k].v[c];
+}
+
 // ---- float lanes (precision = "float"): 16 floats, each lane the plain float expression.
 
 /// Lanes per float register of this backend: two DoubleW halves, as in the AVX backends.

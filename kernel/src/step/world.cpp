@@ -66,6 +66,7 @@ void WorldImpl::Layout(Arena& arena, const SceneDesc& scene, const Capacity& cap
   // Everything above is the state a checkpoint holds (world_state.cpp); what follows is scratch
   // of a step, and the crossing rows exist only on more than one thread.
   stateEnd = arena.Used();
+  if (!features.floatPairs) LayoutSphereSums(arena, cap.maxSpheres, sphereSums);
   if (scene.threads > 1 && !features.floatPairs) LayoutPairRows(arena, cap.maxPairs, features.SumsRolling(), crossingRows);
   permuteScratch = arena.Allocate<std::uint64_t>(store.capacity * cWorkBlocks);
   if (hasClumps) bodyOrder = arena.Allocate<std::int32_t>(PadToLanes(cap.maxBodies));
@@ -337,7 +338,8 @@ void ResetAndPairBlock(void* context, int block) {
   if (w.hasClumps) ResetForces(w.store, Vec3{0.0, 0.0, 0.0}, w.sphereBlock[block], w.sphereBlock[block + 1]);
   const PairWorkPlan<cWorkBlocks>& plan = w.pairWork;
   PairList head = PairSegment(w.pairs, plan.SegmentBegin(block), plan.headEnd[block]);
-  ComputePairForces(w.store, head, w.materials, w.dt, w.features);
+  ComputePairForcesInRows(w.store, head, w.materials, w.dt, w.features, w.sphereSums, w.sphereBlock[block],
+                          w.sphereBlock[block + 1]);
   plan.ForRowPieces(plan.rowShare[block], plan.rowShare[block + 1], [&](std::int64_t begin, std::int64_t end) {
     PairList part = PairSegment(w.pairs, begin, end);
     PairRows rows = PairRowsSegment(w.crossingRows, begin);
@@ -397,14 +399,22 @@ void ClumpPlaceBlock(void* context, int block) {
 }  // namespace
 
 void WorldImpl::ComputeForces() {
-  const bool rows = CrossingInParallel();
-  pairWork = rows ? PairWorkPlan<cWorkBlocks>::Balanced(pairSegmentEnd) : PairWorkPlan<cWorkBlocks>::Direct(pairSegmentEnd);
-  pool.Run(ResetAndPairBlock, this);
-  if (rows) {
-    pool.Run(RowScatterBlock, this);
+  if (pool.Threads() == 1) {
+    // The segments and then the pairs across are the whole list in its order: one pass, and the
+    // sums go through their rows once.
+    if (hasClumps) ResetForces(store, Vec3{0.0, 0.0, 0.0}, 0, store.count);
+    ComputePairForcesInRows(store, pairs, materials, dt, features, sphereSums, 0, store.count);
   } else {
-    PairList crossing = PairSegmentOf(cWorkBlocks);
-    ComputePairForces(store, crossing, materials, dt, features);
+    const bool rows = CrossingInParallel();
+    pairWork =
+        rows ? PairWorkPlan<cWorkBlocks>::Balanced(pairSegmentEnd) : PairWorkPlan<cWorkBlocks>::Direct(pairSegmentEnd);
+    pool.Run(ResetAndPairBlock, this);
+    if (rows) {
+      pool.Run(RowScatterBlock, this);
+    } else {
+      PairList crossing = PairSegmentOf(cWorkBlocks);
+      ComputePairForces(store, crossing, materials, dt, features);
+    }
   }
   for (wallInPass = 0; wallInPass < walls.count; ++wallInPass) pool.Run(WallBlock, this);
   if (hasClumps) pool.Run(ClumpGatherBlock, this);

@@ -41,6 +41,7 @@ class WorldImpl {
   /// Scenes of more than one thread with the double law: the rows of the pairs each step's plan
   /// does not add directly (pair_work.h), indexed by pair; empty otherwise.
   PairRows crossingRows;
+  SphereSums sphereSums;  ///< the pair pass's sums in rows (double law)
   PairWorkPlan<cWorkBlocks> pairWork;  ///< this step's, from pairSegmentEnd (not state: any thread count)
   int wallInPass = 0;  ///< the wall whose contacts the running parallel phase computes
   double blockMoved2[cWorkBlocks] = {};
