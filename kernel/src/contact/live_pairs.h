@@ -4,6 +4,7 @@
 /// dist^2 < (R_i + R_j)^2, evaluated in double with the scalar reference's expressions.
 
 #include <algorithm>
+#include <bit>
 #include <cstdint>
 
 #include "contact/pair_list.h"
@@ -13,12 +14,24 @@
 
 namespace dem {
 
+/// The pairs in range of a stretch of the list, in list order, with what the range test found
+/// for each, so that a pass loads them instead of gathering them again.
+struct LiveRun {
+  const std::int32_t* pair;  ///< index in the list
+  const std::int32_t* a;     ///< its slots
+  const std::int32_t* b;
+  const double* dx;          ///< x_b - x_a, the range test's own values (unit: m)
+  const double* dy;
+  const double* dz;
+  const double* dist2;       ///< dx^2 + dy^2 + dz^2 as the range test summed it (unit: m^2)
+};
+
 /// Walks the pair list in chunks: a pair out of range gets zero history (and overlap, when
-/// kRecord), the pairs in range go to `batch(const std::int32_t* pairIndex, int lanes)` in list
-/// order, at most kLanes at a time; kLanes entries are always readable, the ones past `lanes`
-/// repeating a listed pair (padding for gathers, never to be written). Listing them first spares
-/// a wide law the lanes a scalar pass would skip (about 40% of a settled bed's list, which
-/// includes the skin). kAlike (SpheresAlike) takes R_i + R_j once, with the same expression.
+/// kRecord), the pairs in range go to `batch(const LiveRun& live, int lanes)` in list order, at
+/// most kLanes at a time; kLanes entries of each are always readable, the ones past `lanes`
+/// repeating a listed pair (padding for the loads, never to be written). Listing them first
+/// spares a wide law the lanes a scalar pass would skip (about 40% of a settled bed's list,
+/// which includes the skin). kAlike (SpheresAlike) takes R_i + R_j once, with the same expression.
 ///
 /// The test runs cLanes pairs at a time in DoubleW (the same expressions in every lane, so the
 /// same set as the scalar test of the remainder) and the listing is branch-free; the one branch
@@ -27,9 +40,13 @@ namespace dem {
 /// cost no stores.
 template <int kLanes, bool kRecord, bool kAlike = false, class Batch>
 inline void ForEachLiveBatch(const ParticleStore& s, PairList& pairs, Batch&& batch) {
-  constexpr int cChunk = 1024;
-  static_assert(cChunk % kLanes == 0, "a chunk holds whole batches");
-  alignas(64) std::int32_t live[cChunk + kLanes];
+  constexpr int cChunk = 512;
+  static_assert(cChunk % kLanes == 0 && cChunk % cLanes == 0, "a chunk holds whole batches");
+  // Each array has room for a chunk, a compressed store's full width past its last entry and
+  // the padding batch.
+  constexpr int cRoom = cChunk + 2 * (kLanes > cLanes ? kLanes : cLanes);
+  alignas(64) std::int32_t pair[cRoom], a[cRoom], b[cRoom];
+  alignas(64) double dx[cRoom], dy[cRoom], dz[cRoom], dist2[cRoom];
   const double alikeSumR = kAlike ? s.radius[0] + s.radius[0] : 0.0;
   const auto drop = [&](std::int64_t p) {
     pairs.histX[p] = pairs.histY[p] = pairs.histZ[p] = 0.0;
@@ -44,29 +61,38 @@ inline void ForEachLiveBatch(const ParticleStore& s, PairList& pairs, Batch&& ba
       const V3<DoubleW> d{GatherW(s.posX, ib) - GatherW(s.posX, ia), GatherW(s.posY, ib) - GatherW(s.posY, ia),
                           GatherW(s.posZ, ib) - GatherW(s.posZ, ia)};
       const DoubleW sumR = kAlike ? DoubleW(alikeSumR) : GatherW(s.radius, ia) + GatherW(s.radius, ib);
-      const unsigned inRange = MaskBitsW(Dot(d, d) < sumR * sumR);
-      for (int k = 0; k < cLanes; ++k) {
-        live[liveCount] = static_cast<std::int32_t>(p + k);
-        liveCount += static_cast<int>(inRange >> k & 1u);
-      }
+      const DoubleW d2 = Dot(d, d);
+      const unsigned inRange = MaskBitsW(d2 < sumR * sumR);
+      CompressStoreIntW(pair + liveCount, LaneIndexW(static_cast<std::int32_t>(p)), inRange);
+      CompressStoreIntW(a + liveCount, ia, inRange), CompressStoreIntW(b + liveCount, ib, inRange);
+      CompressStoreW(dx + liveCount, d.x, inRange), CompressStoreW(dy + liveCount, d.y, inRange);
+      CompressStoreW(dz + liveCount, d.z, inRange), CompressStoreW(dist2 + liveCount, d2, inRange);
+      liveCount += std::popcount(inRange);
       DoubleW held = BitOrW(BitOrW(LoadW(pairs.histX + p), LoadW(pairs.histY + p)), LoadW(pairs.histZ + p));
       if constexpr (kRecord) held = BitOrW(held, LoadW(pairs.overlap + p));
       if (const unsigned stale = NonZeroBitsW(held) & ~inRange; stale != 0)
         for (int k = 0; k < cLanes; ++k)
           if (stale >> k & 1u) drop(p + k);
     }
+    const auto list = [&](int at, std::int64_t q) {
+      const std::int32_t i = pairs.a[q], j = pairs.b[q];
+      const V3<double> d{s.posX[j] - s.posX[i], s.posY[j] - s.posY[i], s.posZ[j] - s.posZ[i]};
+      pair[at] = static_cast<std::int32_t>(q), a[at] = i, b[at] = j;
+      dx[at] = d.x, dy[at] = d.y, dz[at] = d.z, dist2[at] = Dot(d, d);
+    };
     for (; p < end; ++p) {
       const std::int32_t i = pairs.a[p], j = pairs.b[p];
-      const V3<double> d{s.posX[j] - s.posX[i], s.posY[j] - s.posY[i], s.posZ[j] - s.posZ[i]};
       const double sumR = kAlike ? alikeSumR : s.radius[i] + s.radius[j];
-      const bool inRange = Dot(d, d) < sumR * sumR;
-      live[liveCount] = static_cast<std::int32_t>(p);
+      list(liveCount, p);
+      const bool inRange = dist2[liveCount] < sumR * sumR;
       liveCount += inRange;
       if (!inRange) drop(p);  // at most cLanes - 1 pairs a chunk: no test for held history
     }
-    for (int k = 0; k < kLanes; ++k) live[liveCount + k] = live[0];
+    if (liveCount == 0) continue;
+    for (int k = 0; k < kLanes; ++k) list(liveCount + k, pair[0]);
     for (int first = 0; first < liveCount; first += kLanes)
-      batch(live + first, std::min(kLanes, liveCount - first));
+      batch(LiveRun{pair + first, a + first, b + first, dx + first, dy + first, dz + first, dist2 + first},
+            std::min(kLanes, liveCount - first));
   }
 }
 

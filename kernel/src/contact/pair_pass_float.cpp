@@ -108,8 +108,8 @@ void PairPassFloatScalar(ParticleStore& s, PairList& pairs, const MaterialTable&
   const float dtF = static_cast<float>(dt);
   const auto f = [](double x) { return static_cast<float>(x); };
   const auto f3 = [&](double x, double y, double z) { return V3<float>{f(x), f(y), f(z)}; };
-  ForEachLiveBatch<1, kRecord>(s, pairs, [&](const std::int32_t* live, int) {
-    const std::int64_t p = live[0];
+  ForEachLiveBatch<1, kRecord>(s, pairs, [&](const LiveRun& live, int) {
+    const std::int64_t p = live.pair[0];
     const std::int32_t i = pairs.a[p], j = pairs.b[p];
     const V3<double> d{s.posX[j] - s.posX[i], s.posY[j] - s.posY[i], s.posZ[j] - s.posZ[i]};
     const double sumR = s.radius[i] + s.radius[j];
@@ -161,12 +161,12 @@ template <bool kRolling, bool kRecord>
 void PairPassFloatWide(ParticleStore& s, PairList& pairs, const MaterialTable& materials, double dt) {
   const FloatW dtF(static_cast<float>(dt));
   RunScatter<kRolling> scatter(s);
-  ForEachLiveBatch<cFloatLanes, kRecord>(s, pairs, [&](const std::int32_t* live, int lanes) {
+  ForEachLiveBatch<cFloatLanes, kRecord>(s, pairs, [&](const LiveRun& live, int lanes) {
     // Padding lanes repeat the batch's first pair, so they compute finite values nobody reads.
     alignas(64) std::int32_t a[cFloatLanes], b[cFloatLanes];
     alignas(64) double hist[3][cFloatLanes];
     for (int k = 0; k < cFloatLanes; ++k) {
-      const std::int64_t p = live[k < lanes ? k : 0];
+      const std::int64_t p = live.pair[k < lanes ? k : 0];
       a[k] = pairs.a[p], b[k] = pairs.b[p];
       hist[0][k] = pairs.histX[p], hist[1][k] = pairs.histY[p], hist[2][k] = pairs.histZ[p];
     }
@@ -207,7 +207,7 @@ void PairPassFloatWide(ParticleStore& s, PairList& pairs, const MaterialTable& m
     const WideRow3 tangential(r.tangential);
     const WideRow rollI(r.rollI), rollJ(r.rollJ), overlap(r.overlap), normalTotal(r.normalTotal);
     for (int k = 0; k < lanes; ++k) {
-      const std::int64_t p = live[k];
+      const std::int64_t p = live.pair[k];
       pairs.histX[p] = history.x.v[k], pairs.histY[p] = history.y.v[k], pairs.histZ[p] = history.z.v[k];
       scatter.Add(pairs.a[p], pairs.b[p], force.At(k), torqueI.At(k), torqueJ.At(k), rollI.v[k], rollJ.v[k]);
       if constexpr (kRecord) {

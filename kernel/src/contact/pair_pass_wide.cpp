@@ -85,8 +85,8 @@ class OntoSumRows {
   OntoSumRows& operator=(const OntoSumRows&) = delete;
   ~OntoSumRows() { Flush(); }
 
-  /// The lanes of `touching` (bit k: lane k) of a batch whose pairs are live[0 .. lanes).
-  DEM_ALWAYS_INLINE void AddBatch(const PairList& pairs, const std::int32_t* live, int lanes, unsigned touching,
+  /// The lanes of `touching` (bit k: lane k) of a batch of the pairs of live[0 .. lanes).
+  DEM_ALWAYS_INLINE void AddBatch(const LiveRun& live, int lanes, unsigned touching,
                                   const V3W& force, const V3W& torqueI, const V3W& torqueJ, DoubleW rollI,
                                   DoubleW rollJ) {
     const DoubleW zero(0.0);
@@ -99,7 +99,7 @@ class OntoSumRows {
     ColumnsToRows8(onJ, rowJ);
     for (int k = 0; k < lanes; ++k) {
       if (!(touching >> k & 1u)) continue;
-      const std::int32_t p = live[k], i = pairs.a[p], j = pairs.b[p];
+      const std::int32_t i = live.a[k], j = live.b[k];
       if (i != mRun) {
         Flush();
         mRun = i;
@@ -138,22 +138,22 @@ struct IntoRows {
   }
 };
 
-/// The pairs live[0 .. lanes) (cLanes entries readable; the padding lanes repeat real pairs and
-/// TailMaskW drops them). Every per-pair value is gathered by pair index rather than copied
-/// through local slots, whose scalar stores a vector load cannot take forwarded.
+/// The pairs of live[0 .. lanes) (cLanes entries readable; the padding lanes repeat real pairs and
+/// TailMaskW drops them), their slots and distances as the range test left them. The per-pair
+/// values of the list (the history) are gathered by pair index rather than copied through local
+/// slots, whose scalar stores a vector load cannot take forwarded.
 template <RollingLever kLever, bool kRecord, bool kAlike, class Sink>
 inline void Batch(ParticleStore& s, PairList& pairs, const MaterialTable& materials, const AlikePair& alike,
-                  DoubleW dt, NormalForceChoice normal, const std::int32_t* live, int lanes, Sink& sink) {
+                  DoubleW dt, NormalForceChoice normal, const LiveRun& live, int lanes, Sink& sink) {
   constexpr bool kRolling = SumsRolling(kLever);
   constexpr bool kRelative = kLever == RollingLever::kRelative;
-  const IntW pair = LoadIntW(live);
-  const IntW ia = GatherIntW(pairs.a, pair), ib = GatherIntW(pairs.b, pair);
-  const V3W xi = GatherV3W(s.posX, s.posY, s.posZ, ia), xj = GatherV3W(s.posX, s.posY, s.posZ, ib);
-  const V3W d = xj - xi;
+  const IntW pair = LoadIntW(live.pair);
+  const IntW ia = LoadIntW(live.a), ib = LoadIntW(live.b);
+  const V3W d{LoadW(live.dx), LoadW(live.dy), LoadW(live.dz)};
   const DoubleW ri = kAlike ? alike.radius : GatherW(s.radius, ia);
   const DoubleW rj = kAlike ? alike.radius : GatherW(s.radius, ib);
   const DoubleW sumR = kAlike ? alike.sumR : ri + rj;
-  const DoubleW dist2 = Dot(d, d);
+  const DoubleW dist2 = LoadW(live.dist2);
   const MaskW inRange = (dist2 < sumR * sumR) & TailMaskW(lanes);
   const DoubleW zero(0.0);
   const auto drop = [&](std::int32_t p) {
@@ -161,7 +161,7 @@ inline void Batch(ParticleStore& s, PairList& pairs, const MaterialTable& materi
     if constexpr (kRecord) pairs.overlap[p] = 0.0;
   };
   if (AllZeroW(inRange)) {
-    for (int k = 0; k < lanes; ++k) drop(live[k]);
+    for (int k = 0; k < lanes; ++k) drop(live.pair[k]);
     return;
   }
 
@@ -214,7 +214,7 @@ inline void Batch(ParticleStore& s, PairList& pairs, const MaterialTable& materi
   }
   constexpr bool kBatches = TakesBatches<Sink>();
   const unsigned touching = MaskBitsW(inRange);
-  if constexpr (kBatches) sink.AddBatch(pairs, live, lanes, touching, c.force, tI, tJ, rollingI, rollingJ);
+  if constexpr (kBatches) sink.AddBatch(live, lanes, touching, c.force, tI, tJ, rollingI, rollingJ);
   [[maybe_unused]] alignas(64) double rollI[cLanes], rollJ[cLanes];
   if constexpr (!kBatches) {
     StoreW(force[0], c.force.x), StoreW(force[1], c.force.y), StoreW(force[2], c.force.z);
@@ -233,7 +233,7 @@ inline void Batch(ParticleStore& s, PairList& pairs, const MaterialTable& materi
   // Histories (and, for a lane-by-lane sink, the scatter) in pair order, skipping the lanes the
   // scalar pass skips.
   for (int k = 0; k < lanes; ++k) {
-    const std::int32_t p = live[k];
+    const std::int32_t p = live.pair[k];
     if (!(touching >> k & 1u)) {
       drop(p);
       continue;
@@ -243,7 +243,7 @@ inline void Batch(ParticleStore& s, PairList& pairs, const MaterialTable& materi
       const V3<double> f{force[0][k], force[1][k], force[2][k]};
       double ri = 0.0, rj = 0.0;
       if constexpr (kRolling) ri = rollI[k], rj = rollJ[k];
-      sink.Add(p, pairs.a[p], pairs.b[p], f, V3<double>{torqueI[0][k], torqueI[1][k], torqueI[2][k]},
+      sink.Add(p, live.a[k], live.b[k], f, V3<double>{torqueI[0][k], torqueI[1][k], torqueI[2][k]},
                V3<double>{torqueJ[0][k], torqueJ[1][k], torqueJ[2][k]}, ri, rj);
     }
     if constexpr (kRecord) {
@@ -263,7 +263,7 @@ void PairPassWide(ParticleStore& ioStore, PairList& ioPairs, const MaterialTable
   const DoubleW dtW(dt);
   AlikePair alike;
   if constexpr (kAlike) alike = AlikePair(s, materials);
-  ForEachLiveBatch<cLanes, kRecord, kAlike>(s, pairs, [&](const std::int32_t* live, int lanes) {
+  ForEachLiveBatch<cLanes, kRecord, kAlike>(s, pairs, [&](const LiveRun& live, int lanes) {
     Batch<kLever, kRecord, kAlike>(s, pairs, materials, alike, dtW, normal, live, lanes, sink);
   });
 }

@@ -7,6 +7,7 @@
 /// Every backend offers the names of lane_math.h (Sqrt, Max, Min, Select, the arithmetic and
 /// comparison operators) so hertz_mindlin.h instantiates for DoubleW unchanged, plus LoadW,
 /// StoreW, LoadIntW, GatherW, GatherIntW, TailMaskW, MaskBitsW, AnyW, AllZeroW and MulAddW,
+/// CompressStoreW, CompressStoreIntW and LaneIndexW,
 /// and Row8 (eight doubles, one cache line) with LoadRow8, StoreRow8, + and the transposes
 /// ColumnsToRows8 and RowsToColumns8 between eight DoubleW columns and cLanes rows.
 
@@ -55,9 +56,12 @@ using simd::ColumnsToRows8;
 using simd::LoadRow8;
 using simd::RowsToColumns8;
 using simd::StoreRow8;
+using simd::CompressStoreIntW;
+using simd::CompressStoreW;
 using simd::GatherIntW;
 using simd::GatherW;
 using simd::LoadIntW;
+using simd::LaneIndexW;
 using simd::LoadW;
 using simd::StoreW;
 using simd::TailMaskW;

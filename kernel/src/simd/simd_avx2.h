@@ -115,6 +115,35 @@ inline IntW GatherIntW(const std::int32_t* base, IntW index) {
 inline IntW operator+(IntW a, IntW b) { return IntW(_mm_add_epi32(a.v, b.v)); }
 inline IntW operator*(IntW a, IntW b) { return IntW(_mm_mullo_epi32(a.v, b.v)); }
 
+/// For each 4-bit lane set, the int32 permutation that moves its lanes to the front in order
+/// (doubles: two int32 halves per lane).
+struct CompressTables {
+  alignas(32) std::int32_t doubles[16][8];
+  alignas(16) std::int32_t ints[16][4];
+  constexpr CompressTables() : doubles{}, ints{} {
+    for (int bits = 0; bits < 16; ++bits) {
+      int to = 0;
+      for (int k = 0; k < 4; ++k)
+        if (bits >> k & 1) doubles[bits][2 * to] = 2 * k, doubles[bits][2 * to + 1] = 2 * k + 1, ints[bits][to++] = k;
+    }
+  }
+};
+inline constexpr CompressTables cCompress{};
+
+/// The lanes of `bits` (bit k: lane k) stored at out[0], out[1], ... in lane order (a table
+/// permutation, then one store of all cWidth lanes: out must have room for them).
+inline void CompressStoreW(double* out, DoubleW a, unsigned bits) {
+  const __m256i order = _mm256_load_si256(reinterpret_cast<const __m256i*>(cCompress.doubles[bits]));
+  _mm256_storeu_pd(out, _mm256_castps_pd(_mm256_permutevar8x32_ps(_mm256_castpd_ps(a.v), order)));
+}
+inline void CompressStoreIntW(std::int32_t* out, IntW a, unsigned bits) {
+  const __m128i order = _mm_load_si128(reinterpret_cast<const __m128i*>(cCompress.ints[bits]));
+  _mm_storeu_si128(reinterpret_cast<__m128i*>(out),
+                   _mm_castps_si128(_mm_permutevar_ps(_mm_castsi128_ps(a.v), order)));
+}
+/// Lanes k = 0 .. cWidth-1 hold first + k.
+inline IntW LaneIndexW(std::int32_t first) { return IntW(_mm_add_epi32(_mm_set1_epi32(first), _mm_setr_epi32(0, 1, 2, 3))); }
+
 // ---- rows of eight doubles (one 64-byte line): a sphere's sums in the pair pass (sphere_sums.h).
 
 /// Eight doubles, one cache line, as two halves.

@@ -114,6 +114,19 @@ inline IntW GatherIntW(const std::int32_t* base, IntW index) {
 inline IntW operator+(IntW a, IntW b) { return IntW(_mm256_add_epi32(a.v, b.v)); }
 inline IntW operator*(IntW a, IntW b) { return IntW(_mm256_mullo_epi32(a.v, b.v)); }
 
+/// The lanes of `bits` (bit k: lane k) stored at out[0], out[1], ... in lane order (register
+/// compress, then one store of all cWidth lanes: out must have room for them).
+inline void CompressStoreW(double* out, DoubleW a, unsigned bits) {
+  _mm512_storeu_pd(out, _mm512_maskz_compress_pd(static_cast<__mmask8>(bits), a.v));
+}
+inline void CompressStoreIntW(std::int32_t* out, IntW a, unsigned bits) {
+  _mm256_storeu_si256(reinterpret_cast<__m256i*>(out), _mm256_maskz_compress_epi32(static_cast<__mmask8>(bits), a.v));
+}
+/// Lanes k = 0 .. cWidth-1 hold first + k.
+inline IntW LaneIndexW(std::int32_t first) {
+  return IntW(_mm256_add_epi32(_mm256_set1_epi32(first), _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7)));
+}
+
 // ---- rows of eight doubles (one 64-byte line): a sphere's sums in the pair pass (sphere_sums.h).
 
 /// Eight doubles, one cache line.

@@ -176,6 +176,25 @@ inline IntW operator*(const IntW& a, const IntW& b) {
   return r;
 }
 
+/// The lanes of `bits` (bit k: lane k) stored at out[0], out[1], ... in lane order (out has room
+/// for cWidth lanes, as the AVX backends need).
+inline void CompressStoreW(double* out, const DoubleW& a, unsigned bits) {
+  int to = 0;
+  for (int k = 0; k < cWidth; ++k)
+    if (bits >> k & 1u) out[to++] = a.v[k];
+}
+inline void CompressStoreIntW(std::int32_t* out, const IntW& a, unsigned bits) {
+  int to = 0;
+  for (int k = 0; k < cWidth; ++k)
+    if (bits >> k & 1u) out[to++] = a.v[k];
+}
+/// Lanes k = 0 .. cWidth-1 hold first + k.
+inline IntW LaneIndexW(std::int32_t first) {
+  IntW r;
+  for (int k = 0; k < cWidth; ++k) r.v[k] = first + k;
+  return r;
+}
+
 // ---- rows of eight doubles (one 64-byte line): a sphere's sums in the pair pass (sphere_sums.h).
 
 /// Eight doubles, one cache line.
