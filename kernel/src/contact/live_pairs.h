@@ -24,6 +24,9 @@ struct LiveRun {
   const double* dy;
   const double* dz;
   const double* dist2;       ///< dx^2 + dy^2 + dz^2 as the range test summed it (unit: m^2)
+  const double* histX;       ///< the pair's tangential history as the list holds it (unit: m)
+  const double* histY;
+  const double* histZ;
 };
 
 /// Walks the pair list in chunks: a pair out of range gets zero history (and overlap, when
@@ -46,7 +49,7 @@ inline void ForEachLiveBatch(const ParticleStore& s, PairList& pairs, Batch&& ba
   // the padding batch.
   constexpr int cRoom = cChunk + 2 * (kLanes > cLanes ? kLanes : cLanes);
   alignas(64) std::int32_t pair[cRoom], a[cRoom], b[cRoom];
-  alignas(64) double dx[cRoom], dy[cRoom], dz[cRoom], dist2[cRoom];
+  alignas(64) double dx[cRoom], dy[cRoom], dz[cRoom], dist2[cRoom], hx[cRoom], hy[cRoom], hz[cRoom];
   const double alikeSumR = kAlike ? s.radius[0] + s.radius[0] : 0.0;
   const auto drop = [&](std::int64_t p) {
     pairs.histX[p] = pairs.histY[p] = pairs.histZ[p] = 0.0;
@@ -67,8 +70,11 @@ inline void ForEachLiveBatch(const ParticleStore& s, PairList& pairs, Batch&& ba
       CompressStoreIntW(a + liveCount, ia, inRange), CompressStoreIntW(b + liveCount, ib, inRange);
       CompressStoreW(dx + liveCount, d.x, inRange), CompressStoreW(dy + liveCount, d.y, inRange);
       CompressStoreW(dz + liveCount, d.z, inRange), CompressStoreW(dist2 + liveCount, d2, inRange);
+      const DoubleW histX = LoadW(pairs.histX + p), histY = LoadW(pairs.histY + p), histZ = LoadW(pairs.histZ + p);
+      CompressStoreW(hx + liveCount, histX, inRange), CompressStoreW(hy + liveCount, histY, inRange);
+      CompressStoreW(hz + liveCount, histZ, inRange);
       liveCount += std::popcount(inRange);
-      DoubleW held = BitOrW(BitOrW(LoadW(pairs.histX + p), LoadW(pairs.histY + p)), LoadW(pairs.histZ + p));
+      DoubleW held = BitOrW(BitOrW(histX, histY), histZ);
       if constexpr (kRecord) held = BitOrW(held, LoadW(pairs.overlap + p));
       if (const unsigned stale = NonZeroBitsW(held) & ~inRange; stale != 0)
         for (int k = 0; k < cLanes; ++k)
@@ -79,6 +85,7 @@ inline void ForEachLiveBatch(const ParticleStore& s, PairList& pairs, Batch&& ba
       const V3<double> d{s.posX[j] - s.posX[i], s.posY[j] - s.posY[i], s.posZ[j] - s.posZ[i]};
       pair[at] = static_cast<std::int32_t>(q), a[at] = i, b[at] = j;
       dx[at] = d.x, dy[at] = d.y, dz[at] = d.z, dist2[at] = Dot(d, d);
+      hx[at] = pairs.histX[q], hy[at] = pairs.histY[q], hz[at] = pairs.histZ[q];
     };
     for (; p < end; ++p) {
       const std::int32_t i = pairs.a[p], j = pairs.b[p];
@@ -91,7 +98,8 @@ inline void ForEachLiveBatch(const ParticleStore& s, PairList& pairs, Batch&& ba
     if (liveCount == 0) continue;
     for (int k = 0; k < kLanes; ++k) list(liveCount + k, pair[0]);
     for (int first = 0; first < liveCount; first += kLanes)
-      batch(LiveRun{pair + first, a + first, b + first, dx + first, dy + first, dz + first, dist2 + first},
+      batch(LiveRun{pair + first, a + first, b + first, dx + first, dy + first, dz + first, dist2 + first, hx + first,
+                    hy + first, hz + first},
             std::min(kLanes, liveCount - first));
   }
 }

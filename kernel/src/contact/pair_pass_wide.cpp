@@ -139,15 +139,12 @@ struct IntoRows {
 };
 
 /// The pairs of live[0 .. lanes) (cLanes entries readable; the padding lanes repeat real pairs and
-/// TailMaskW drops them), their slots and distances as the range test left them. The per-pair
-/// values of the list (the history) are gathered by pair index rather than copied through local
-/// slots, whose scalar stores a vector load cannot take forwarded.
+/// TailMaskW drops them), with their slots, distances and histories as the range test left them.
 template <RollingLever kLever, bool kRecord, bool kAlike, class Sink>
 inline void Batch(ParticleStore& s, PairList& pairs, const MaterialTable& materials, const AlikePair& alike,
                   DoubleW dt, NormalForceChoice normal, const LiveRun& live, int lanes, Sink& sink) {
   constexpr bool kRolling = SumsRolling(kLever);
   constexpr bool kRelative = kLever == RollingLever::kRelative;
-  const IntW pair = LoadIntW(live.pair);
   const IntW ia = LoadIntW(live.a), ib = LoadIntW(live.b);
   const V3W d{LoadW(live.dx), LoadW(live.dy), LoadW(live.dz)};
   const DoubleW ri = kAlike ? alike.radius : GatherW(s.radius, ia);
@@ -187,7 +184,7 @@ inline void Batch(ParticleStore& s, PairList& pairs, const MaterialTable& materi
     law = GatherLawW(materials, param);
     if constexpr (kLever != RollingLever::kNone) muR = GatherParamW(materials, offsetof(PairParams, muR), param);
   }
-  const V3W history = GatherV3W(pairs.histX, pairs.histY, pairs.histZ, pair);
+  const V3W history{LoadW(live.histX), LoadW(live.histY), LoadW(live.histZ)};
   const ContactForce<DoubleW> c = HertzMindlin(n, dn, vRel, rStar, mStar, law, history, dt, normal);
   const DoubleW rollingNormal = normal.rollingTotal ? c.normalTotal : c.normalElastic;
 
