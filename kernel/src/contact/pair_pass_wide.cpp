@@ -1,12 +1,14 @@
 // The wide sphere-sphere pair pass.
 //
 // Data flow: the shared range test (live_pairs.h, the scalar pass's own test) zeroes the
-// history of the pairs out of range and lists the others in order; those go through in batches
-// of cLanes: gather both spheres' kinematics and the material-pair constants
+// history of the pairs out of range and lists the others in order, each with its slots,
+// distance vector and history; those go through in batches of cLanes: load what the test
+// listed, gather both spheres' velocities and spins and the material-pair constants
 // (pair_params_gather.h), build the contact frame with the expressions of the scalar PairPass in
 // contact_pass.cpp (same operations, same order), call HertzMindlin for DoubleW, store the new
-// history, then add force, torque and rollSum onto the spheres with a scalar loop over the lanes
-// in order.
+// history, then add force, torque and rollSum onto the spheres over the lanes in order: onto the
+// store's arrays one lane at a time (OntoSpheres), or onto each sphere's 64-byte row
+// (OntoSumRows, sphere_sums.h), or into per-pair rows for the threads (IntoRows).
 //
 // Why the bits equal the scalar pass:
 // - every lane evaluates the scalar expressions with exact IEEE operations only (simd/*.h has
@@ -73,6 +75,19 @@ struct OntoSpheres {
     scatter.Add(i, j, f, tI, tJ, rI, rJ);
   }
 };
+/// Each lane's results as the rows its two spheres take (sphere_sums.h): force, torque on i,
+/// rolling size, 0 for i; on j ApplyToSphere's -1.0 * force (the negation), its torque and size.
+template <bool kRolling>
+DEM_ALWAYS_INLINE void LaneRows(const V3W& force, const V3W& torqueI, const V3W& torqueJ, DoubleW rollI, DoubleW rollJ,
+                                Row8 (&outI)[cLanes], Row8 (&outJ)[cLanes]) {
+  const DoubleW zero(0.0);
+  if constexpr (!kRolling) rollI = zero, rollJ = zero;
+  const DoubleW onI[8] = {force.x, force.y, force.z, torqueI.x, torqueI.y, torqueI.z, rollI, zero};
+  const DoubleW onJ[8] = {-force.x, -force.y, -force.z, torqueJ.x, torqueJ.y, torqueJ.z, rollJ, zero};
+  ColumnsToRows8(onI, outI);
+  ColumnsToRows8(onJ, outJ);
+}
+
 /// Adds a batch's touching lanes onto the spheres' rows (sphere_sums.h) in pair order, the
 /// current first sphere's row held in a register as RunScatter holds its sums: the same additions
 /// in the same order (within a run no pair adds onto i from its j side), one row per sphere.
@@ -89,14 +104,8 @@ class OntoSumRows {
   DEM_ALWAYS_INLINE void AddBatch(const LiveRun& live, int lanes, unsigned touching,
                                   const V3W& force, const V3W& torqueI, const V3W& torqueJ, DoubleW rollI,
                                   DoubleW rollJ) {
-    const DoubleW zero(0.0);
-    if constexpr (!kRolling) rollI = zero, rollJ = zero;
-    // On j: ApplyToSphere's -1.0 * force, which is the negation.
-    const DoubleW onI[8] = {force.x, force.y, force.z, torqueI.x, torqueI.y, torqueI.z, rollI, zero};
-    const DoubleW onJ[8] = {-force.x, -force.y, -force.z, torqueJ.x, torqueJ.y, torqueJ.z, rollJ, zero};
     Row8 rowI[cLanes], rowJ[cLanes];
-    ColumnsToRows8(onI, rowI);
-    ColumnsToRows8(onJ, rowJ);
+    LaneRows<kRolling>(force, torqueI, torqueJ, rollI, rollJ, rowI, rowJ);
     for (int k = 0; k < lanes; ++k) {
       if (!(touching >> k & 1u)) continue;
       const std::int32_t i = live.a[k], j = live.b[k];
@@ -129,12 +138,22 @@ constexpr bool TakesBatches() {
   else return false;
 }
 
+/// Keeps each touching lane's two rows under its pair index (pair_results.h).
 template <bool kRolling>
 struct IntoRows {
+  static constexpr bool cTakesBatches = true;
   PairRows& rows;
-  void Add(std::int64_t p, std::int32_t, std::int32_t, const V3<double>& f, const V3<double>& tI,
-           const V3<double>& tJ, double rI, double rJ) {
-    rows.Write<kRolling>(p, f, tI, tJ, rI, rJ);
+  DEM_ALWAYS_INLINE void AddBatch(const LiveRun& live, int lanes, unsigned touching, const V3W& force,
+                                  const V3W& torqueI, const V3W& torqueJ, DoubleW rollI, DoubleW rollJ) {
+    Row8 rowI[cLanes], rowJ[cLanes];
+    LaneRows<kRolling>(force, torqueI, torqueJ, rollI, rollJ, rowI, rowJ);
+    for (int k = 0; k < lanes; ++k) {
+      if (!(touching >> k & 1u)) continue;
+      const std::int32_t p = live.pair[k];
+      rows.touching[p] = 1;
+      StoreRow8(rows.onA + cSumsRow * p, rowI[k]);
+      StoreRow8(rows.onB + cSumsRow * p, rowJ[k]);
+    }
   }
 };
 
@@ -290,7 +309,6 @@ void ComputePairForcesWideInRows(ParticleStore& ioStore, PairList& ioPairs, cons
 void ComputePairResultsWide(ParticleStore& ioStore, PairList& ioPairs, const MaterialTable& materials, double dt,
                             ContactFeatures features, PairRows& outRows) {
   DEM_ASSERT(!features.floatPairs && outRows.capacity >= ioPairs.count);
-  DEM_ASSERT((outRows.rollA != nullptr) == features.SumsRolling());
   for (std::int64_t p = 0; p < ioPairs.count; ++p) outRows.touching[p] = 0;
   WithFeatures(features, [&](auto lever, auto record, auto alike, auto normal) {
     IntoRows<SumsRolling(decltype(lever)::value)> sink{outRows};

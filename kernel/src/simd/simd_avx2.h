@@ -124,7 +124,10 @@ struct CompressTables {
     for (int bits = 0; bits < 16; ++bits) {
       int to = 0;
       for (int k = 0; k < 4; ++k)
-        if (bits >> k & 1) doubles[bits][2 * to] = 2 * k, doubles[bits][2 * to + 1] = 2 * k + 1, ints[bits][to++] = k;
+        if (bits >> k & 1) {
+          doubles[bits][2 * to] = 2 * k, doubles[bits][2 * to + 1] = 2 * k + 1;
+          ints[bits][to++] = k;
+        }
     }
   }
 };
@@ -142,7 +145,9 @@ inline void CompressStoreIntW(std::int32_t* out, IntW a, unsigned bits) {
                    _mm_castps_si128(_mm_permutevar_ps(_mm_castsi128_ps(a.v), order)));
 }
 /// Lanes k = 0 .. cWidth-1 hold first + k.
-inline IntW LaneIndexW(std::int32_t first) { return IntW(_mm_add_epi32(_mm_set1_epi32(first), _mm_setr_epi32(0, 1, 2, 3))); }
+inline IntW LaneIndexW(std::int32_t first) {
+  return IntW(_mm_add_epi32(_mm_set1_epi32(first), _mm_setr_epi32(0, 1, 2, 3)));
+}
 
 // ---- rows of eight doubles (one 64-byte line): a sphere's sums in the pair pass (sphere_sums.h).
 

@@ -141,17 +141,20 @@ inline Row8 operator+(Row8 a, Row8 b) { return {_mm512_add_pd(a.v, b.v)}; }
 /// out[k] = lane k of in[0], ..., in[7]: the 8 x 8 transpose (its own inverse). Bit moves only;
 /// the zero-masked forms with full masks are the plain instructions (GCC 12's false warning, as Sqrt).
 inline void Transpose8(const __m512d (&in)[8], __m512d (&out)[8]) {
+  const auto unpackLo = [](__m512d a, __m512d b) { return _mm512_maskz_unpacklo_pd(0xFF, a, b); };
+  const auto unpackHi = [](__m512d a, __m512d b) { return _mm512_maskz_unpackhi_pd(0xFF, a, b); };
+  // 128-bit blocks 0 and 2 of a, then of b (0x88), or blocks 1 and 3 (0xDD).
+  const auto even = [](__m512d a, __m512d b) { return _mm512_maskz_shuffle_f64x2(0xFF, a, b, 0x88); };
+  const auto odd = [](__m512d a, __m512d b) { return _mm512_maskz_shuffle_f64x2(0xFF, a, b, 0xDD); };
   __m512d t[8], u[8];
-  for (int k = 0; k < 8; k += 2) t[k] = _mm512_maskz_unpacklo_pd(0xFF, in[k], in[k + 1]), t[k + 1] = _mm512_maskz_unpackhi_pd(0xFF, in[k], in[k + 1]);
-  // u: 128-bit blocks 0 and 2 (0x88) or 1 and 3 (0xDD) of two t's.
+  for (int k = 0; k < 8; k += 2) t[k] = unpackLo(in[k], in[k + 1]), t[k + 1] = unpackHi(in[k], in[k + 1]);
   for (int k = 0; k < 2; ++k) {
-    u[k] = _mm512_maskz_shuffle_f64x2(0xFF, t[k], t[k + 2], 0x88), u[k + 2] = _mm512_maskz_shuffle_f64x2(0xFF, t[k], t[k + 2], 0xDD);
-    u[k + 4] = _mm512_maskz_shuffle_f64x2(0xFF, t[k + 4], t[k + 6], 0x88), u[k + 6] = _mm512_maskz_shuffle_f64x2(0xFF, t[k + 4], t[k + 6], 0xDD);
+    u[k] = even(t[k], t[k + 2]), u[k + 2] = odd(t[k], t[k + 2]);
+    u[k + 4] = even(t[k + 4], t[k + 6]), u[k + 6] = odd(t[k + 4], t[k + 6]);
   }
   for (int k = 0; k < 2; ++k) {
-    out[k] = _mm512_maskz_shuffle_f64x2(0xFF, u[k], u[k + 4], 0x88), out[k + 4] = _mm512_maskz_shuffle_f64x2(0xFF, u[k], u[k + 4], 0xDD);
-    out[k + 2] = _mm512_maskz_shuffle_f64x2(0xFF, u[k + 2], u[k + 6], 0x88);
-    out[k + 6] = _mm512_maskz_shuffle_f64x2(0xFF, u[k + 2], u[k + 6], 0xDD);
+    out[k] = even(u[k], u[k + 4]), out[k + 4] = odd(u[k], u[k + 4]);
+    out[k + 2] = even(u[k + 2], u[k + 6]), out[k + 6] = odd(u[k + 2], u[k + 6]);
   }
 }
 /// rows[k] = lane k of columns[0..8).

@@ -67,7 +67,7 @@ void WorldImpl::Layout(Arena& arena, const SceneDesc& scene, const Capacity& cap
   // of a step, and the crossing rows exist only on more than one thread.
   stateEnd = arena.Used();
   if (!features.floatPairs) LayoutSphereSums(arena, cap.maxSpheres, sphereSums);
-  if (scene.threads > 1 && !features.floatPairs) LayoutPairRows(arena, cap.maxPairs, features.SumsRolling(), crossingRows);
+  if (scene.threads > 1 && !features.floatPairs) LayoutPairRows(arena, cap.maxPairs, crossingRows);
   permuteScratch = arena.Allocate<std::uint64_t>(store.capacity * cWorkBlocks);
   if (hasClumps) bodyOrder = arena.Allocate<std::int32_t>(PadToLanes(cap.maxBodies));
 }
@@ -333,29 +333,36 @@ namespace {
 
 void ResetAndPairBlock(void* context, int block) {
   WorldImpl& w = *static_cast<WorldImpl*>(context);
+  const std::int64_t begin = w.sphereBlock[block], end = w.sphereBlock[block + 1];
   // A sphere scene's forces were reset by the kick and drift (or Initialise). In a clump scene a
   // sphere's mass is its body's, so gravity goes onto the bodies instead.
-  if (w.hasClumps) ResetForces(w.store, Vec3{0.0, 0.0, 0.0}, w.sphereBlock[block], w.sphereBlock[block + 1]);
+  if (w.hasClumps) ResetForces(w.store, Vec3{0.0, 0.0, 0.0}, begin, end);
   const PairWorkPlan<cWorkBlocks>& plan = w.pairWork;
   PairList head = PairSegment(w.pairs, plan.SegmentBegin(block), plan.headEnd[block]);
-  ComputePairForcesInRows(w.store, head, w.materials, w.dt, w.features, w.sphereSums, w.sphereBlock[block],
-                          w.sphereBlock[block + 1]);
-  plan.ForRowPieces(plan.rowShare[block], plan.rowShare[block + 1], [&](std::int64_t begin, std::int64_t end) {
-    PairList part = PairSegment(w.pairs, begin, end);
-    PairRows rows = PairRowsSegment(w.crossingRows, begin);
+  if (!w.CrossingInParallel()) return ComputePairForces(w.store, head, w.materials, w.dt, w.features);
+  // The block's sums stay in their rows until RowScatterBlock has added the rows of its tail and
+  // of the pairs across.
+  LoadSphereSums(w.store, w.features.SumsRolling(), begin, end, w.sphereSums);
+  ComputePairForcesWideInRows(w.store, head, w.materials, w.dt, w.features, w.sphereSums);
+  plan.ForRowPieces(plan.rowShare[block], plan.rowShare[block + 1], [&](std::int64_t from, std::int64_t to) {
+    PairList part = PairSegment(w.pairs, from, to);
+    PairRows rows = PairRowsSegment(w.crossingRows, from);
     ComputePairResultsWide(w.store, part, w.materials, w.dt, w.features, rows);
   });
 }
 
-/// Block k's rows onto its spheres, in list order: its own segment's tail, then the pairs across.
+/// Block k's rows onto its spheres' sums, in list order: its own segment's tail, then the pairs
+/// across; then the sums back to the store.
 void RowScatterBlock(void* context, int block) {
   WorldImpl& w = *static_cast<WorldImpl*>(context);
   const PairWorkPlan<cWorkBlocks>& plan = w.pairWork;
+  const std::int64_t begin = w.sphereBlock[block], end = w.sphereBlock[block + 1];
   const std::int64_t ranges[2][2] = {{plan.headEnd[block], plan.segmentEnd[block]},
                                      {plan.segmentEnd[cWorkBlocks - 1], plan.segmentEnd[cWorkBlocks]}};
-  for (const auto& [begin, end] : ranges)
-    ScatterPairRows(w.store, w.pairs.a + begin, w.pairs.b + begin, end - begin, PairRowsSegment(w.crossingRows, begin),
-                    w.sphereBlock[block], w.sphereBlock[block + 1]);
+  for (const auto& [from, to] : ranges)
+    ScatterPairRows(w.sphereSums, w.pairs.a + from, w.pairs.b + from, to - from,
+                    PairRowsSegment(w.crossingRows, from), begin, end);
+  StoreSphereSums(w.sphereSums, w.features.SumsRolling(), begin, end, w.store);
 }
 
 void WallBlock(void* context, int block) {
