@@ -75,6 +75,7 @@ struct OntoSpheres {
     scatter.Add(i, j, f, tI, tJ, rI, rJ);
   }
 };
+
 /// Each lane's results as the rows its two spheres take (sphere_sums.h): force, torque on i,
 /// rolling size, 0 for i; on j ApplyToSphere's -1.0 * force (the negation), its torque and size.
 template <bool kRolling>

@@ -64,7 +64,8 @@ void WorldImpl::Layout(Arena& arena, const SceneDesc& scene, const Capacity& cap
   LayoutCellList(arena, cap.maxSpheres, cap.maxCells, cells);
   LayoutPairList(arena, cap.maxPairs, features.recordContacts, pairs);
   // Everything above is the state a checkpoint holds (world_state.cpp); what follows is scratch
-  // of a step, and the crossing rows exist only on more than one thread.
+  // of a step: the pair pass's sums rows (double law), and the crossing rows only on more than
+  // one thread.
   stateEnd = arena.Used();
   if (!features.floatPairs) LayoutSphereSums(arena, cap.maxSpheres, sphereSums);
   if (scene.threads > 1 && !features.floatPairs) LayoutPairRows(arena, cap.maxPairs, crossingRows);
