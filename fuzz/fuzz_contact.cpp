@@ -11,7 +11,8 @@
 //
 // Checked, per input:
 //  - ComputePairForcesWide (or, for a float case, ComputePairForcesFloatWide), ComputePairForces
-//    (the dispatching entry) and the scalar reference ComputePairForcesScalar give the same bits
+//    (the dispatching entry), ComputePairForcesInRows (the world's entry: the sums in 64-byte rows)
+//    and the scalar reference ComputePairForcesScalar give the same bits
 //    (DEM_DETERMINISTIC builds), over two passes, with either rolling lever (feature bit 8: the
 //    body lever, over offsets from a centre of mass that the sphere's index picks) and with the
 //    alike-sphere passes (feature bit 16: every sphere given sphere 0's radius and material) and
@@ -211,6 +212,7 @@ struct Fixture {
     LayoutParticleStore(arena, static_cast<std::int64_t>(c.spheres.size()), 0, true, false, false, store, true);
     LayoutPairList(arena, static_cast<std::int64_t>(c.pairs.size()), true, pairs);
     LayoutMaterialTable(arena, c.scene, materials);
+    LayoutSphereSums(arena, static_cast<std::int64_t>(c.spheres.size()), sums);
   }
   std::size_t Bytes(const Case& c) {
     Arena measure;
@@ -222,6 +224,7 @@ struct Fixture {
   ParticleStore store;
   PairList pairs;
   MaterialTable materials;
+  SphereSums sums;
 };
 
 bool SameBits(double x, double y, bool nanIsNan) {
@@ -497,17 +500,20 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   }
 
   const Fixture before(c);
-  Fixture scalar(c), wide(c), dispatch(c);
+  Fixture scalar(c), wide(c), dispatch(c), rows(c);
   for (int pass = 0; pass < 2; ++pass) {
     ComputePairForcesScalar(scalar.store, scalar.pairs, scalar.materials, c.dt, c.features);
     if (c.features.floatPairs) ComputePairForcesFloatWide(wide.store, wide.pairs, wide.materials, c.dt, c.features);
     else ComputePairForcesWide(wide.store, wide.pairs, wide.materials, c.dt, c.features);
     ComputePairForces(dispatch.store, dispatch.pairs, dispatch.materials, c.dt, c.features);
+    ComputePairForcesInRows(rows.store, rows.pairs, rows.materials, c.dt, c.features, rows.sums, 0, rows.store.count);
     if (pass == 0 && !coincident) CheckPass(before, scalar, c.features, c.dt);
 #if defined(DEM_DETERMINISTIC)
     RequireSameResults(pass == 0 ? "wide, pass 1" : "wide, pass 2", scalar, wide, c.features, coincident);
     RequireSameResults(pass == 0 ? "ComputePairForces, pass 1" : "ComputePairForces, pass 2", scalar, dispatch,
                        c.features, coincident);
+    RequireSameResults(pass == 0 ? "ComputePairForcesInRows, pass 1" : "ComputePairForcesInRows, pass 2", scalar,
+                       rows, c.features, coincident);
 #endif
   }
   if (!coincident) CheckLaw(before, c.dt);

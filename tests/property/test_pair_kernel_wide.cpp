@@ -538,3 +538,25 @@ TEST_CASE("ColumnsToRows8 and RowsToColumns8 transpose eight columns of cLanes l
     for (int k = 0; k < cLanes; ++k) CHECK(lanes[k] == values[c][k]);
   }
 }
+
+TEST_CASE("CompressStoreW and CompressStoreIntW store the chosen lanes in lane order", "[simd]") {
+  alignas(64) double values[cLanes];
+  alignas(64) std::int32_t ints[cLanes];
+  for (int k = 0; k < cLanes; ++k) values[k] = 1.5 * k - 2.0, ints[k] = 10 * k + 3;
+  for (unsigned bits = 0; bits < (1u << cLanes); ++bits) {
+    CAPTURE(bits);
+    alignas(64) double out[cLanes];
+    alignas(64) std::int32_t outInts[cLanes], index[cLanes];
+    CompressStoreW(out, LoadW(values), bits);
+    CompressStoreIntW(outInts, LoadIntW(ints), bits);
+    CompressStoreIntW(index, LaneIndexW(100), bits);
+    int to = 0;
+    for (int k = 0; k < cLanes; ++k) {
+      if (!(bits >> k & 1u)) continue;
+      CHECK(out[to] == values[k]);
+      CHECK(outInts[to] == ints[k]);
+      CHECK(index[to] == 100 + k);
+      ++to;
+    }
+  }
+}

@@ -107,18 +107,24 @@ class OntoSumRows {
                                   DoubleW rollJ) {
     Row8 rowI[cLanes], rowJ[cLanes];
     LaneRows<kRolling>(force, torqueI, torqueJ, rollI, rollJ, rowI, rowJ);
+    // Locals, so that the row stores (doubles, which may alias anything) do not make the
+    // compiler reload them every lane.
+    double* const rows = mRows;
+    std::int32_t run = mRun;
+    Row8 held = mHeld;
     for (int k = 0; k < lanes; ++k) {
       if (!(touching >> k & 1u)) continue;
       const std::int32_t i = live.a[k], j = live.b[k];
-      if (i != mRun) {
-        Flush();
-        mRun = i;
-        mHeld = LoadRow8(mRows + cSumsRow * i);
+      if (i != run) {
+        if (run >= 0) StoreRow8(rows + cSumsRow * run, held);
+        run = i;
+        held = LoadRow8(rows + cSumsRow * i);
       }
-      mHeld = mHeld + rowI[k];
-      double* onto = mRows + cSumsRow * j;
+      held = held + rowI[k];
+      double* onto = rows + cSumsRow * j;
       StoreRow8(onto, LoadRow8(onto) + rowJ[k]);
     }
+    mRun = run, mHeld = held;
   }
 
  private:
@@ -148,12 +154,14 @@ struct IntoRows {
                                   const V3W& torqueI, const V3W& torqueJ, DoubleW rollI, DoubleW rollJ) {
     Row8 rowI[cLanes], rowJ[cLanes];
     LaneRows<kRolling>(force, torqueI, torqueJ, rollI, rollJ, rowI, rowJ);
+    std::uint8_t* const touched = rows.touching;
+    double *const onA = rows.onA, *const onB = rows.onB;
     for (int k = 0; k < lanes; ++k) {
       if (!(touching >> k & 1u)) continue;
       const std::int32_t p = live.pair[k];
-      rows.touching[p] = 1;
-      StoreRow8(rows.onA + cSumsRow * p, rowI[k]);
-      StoreRow8(rows.onB + cSumsRow * p, rowJ[k]);
+      touched[p] = 1;
+      StoreRow8(onA + cSumsRow * p, rowI[k]);
+      StoreRow8(onB + cSumsRow * p, rowJ[k]);
     }
   }
 };
@@ -249,13 +257,14 @@ inline void Batch(ParticleStore& s, PairList& pairs, const MaterialTable& materi
 
   // Histories (and, for a lane-by-lane sink, the scatter) in pair order, skipping the lanes the
   // scalar pass skips.
+  double *const histX = pairs.histX, *const histY = pairs.histY, *const histZ = pairs.histZ;
   for (int k = 0; k < lanes; ++k) {
     const std::int32_t p = live.pair[k];
     if (!(touching >> k & 1u)) {
       drop(p);
       continue;
     }
-    pairs.histX[p] = newHistory[0][k], pairs.histY[p] = newHistory[1][k], pairs.histZ[p] = newHistory[2][k];
+    histX[p] = newHistory[0][k], histY[p] = newHistory[1][k], histZ[p] = newHistory[2][k];
     if constexpr (!kBatches) {
       const V3<double> f{force[0][k], force[1][k], force[2][k]};
       double ri = 0.0, rj = 0.0;
