@@ -4,6 +4,7 @@
 // go in scene order and candidates in slot order, so each sphere's sums are taken in the order
 // of the one-sphere loop this replaced, with the same operations per touching lane (exact IEEE
 // only): the same bits. Padding lanes repeat the batch's first sphere and are dropped.
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -146,7 +147,13 @@ void WallPass(ParticleStore& s, const WallStore& walls, const WallCandidates& ca
   const DoubleW dtW(dt);
   const std::int32_t* listed = candidates.slots + static_cast<std::int64_t>(w) * candidates.stride;
   const std::int64_t count = candidates.count[w];
-  const std::int64_t first = count * part / parts, last = count * (part + 1) / parts;
+  // Part k takes the candidates in sphere block k (the blocks' own split, world.cpp), so each
+  // thread writes the forces of the spheres it kicks.
+  const auto blockStart = [&](int k) {
+    const std::int64_t slot = s.count * k / parts;
+    return static_cast<std::int64_t>(std::lower_bound(listed, listed + count, slot) - listed);
+  };
+  const std::int64_t first = blockStart(part), last = part + 1 == parts ? count : blockStart(part + 1);
   AlikeWall alike;
   if constexpr (kAlike) alike = AlikeWall(s, materials, walls.walls[w]);
   for (std::int64_t k = first; k < last; k += cLanes) {

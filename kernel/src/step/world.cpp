@@ -13,7 +13,7 @@
 // one thread, double law) into per-pair rows that each block adds onto its own spheres in list
 // order (pair_results.h), computed in equal shares together with the tails of the larger blocks'
 // pairs (pair_work.h). Each sphere's sums are therefore taken in one fixed order (its block's
-// pairs, the crossing pairs, the walls), and one thread gives the same bits as two. The walls go one at a time, each wall's candidate spheres split in equal parts
+// pairs, the crossing pairs, the walls), and one thread gives the same bits as two. The walls go one at a time, each wall's candidate spheres split by the blocks
 // (a sphere is listed once per wall, so the parts touch different spheres). A rebuild permutes
 // the store's arrays, searches cell ranges for pairs and restores history in parallel too; the
 // cell list, the history table and the partition of the pairs are built on one thread.
