@@ -91,16 +91,16 @@ void ComputePairForcesInRows(ParticleStore& ioStore, PairList& ioPairs, const Ma
 void ComputePairForcesScalar(ParticleStore& ioStore, PairList& ioPairs, const MaterialTable& materials,
                              double dt, ContactFeatures features);
 
-/// Sphere-wall contact forces of wall `wall` for part `part` of `parts` of its candidate spheres,
-/// in slot order (the others cannot touch; see wall_candidates.h): the candidates in sphere
-/// block `part` (slots [count part / parts, count (part + 1) / parts), the world's blocks). A
-/// sphere is listed once per wall, so the parts of one wall touch different spheres and can run at
+/// Sphere-wall contact forces of wall `wall` on its candidate spheres whose slots lie in
+/// [slotBegin, slotEnd), in slot order (the others cannot touch; see wall_candidates.h). A sphere
+/// is listed once per wall, so disjoint ranges of one wall touch different spheres and can run at
 /// the same time; the walls go one after the other, in scene order, so that every sphere takes its
-/// wall contacts in that order. (Parts by block rather than by equal candidate counts, though a
-/// floor's contacts all lie in the lowest block: each thread then writes the forces of the spheres
-/// it kicks, where equal counts had the other core write them; docs/performance.md, session 11.)
+/// wall contacts in that order. The world gives each thread its sphere block, though a floor's
+/// contacts all lie in the lowest block: a thread then writes the forces of the spheres it kicks,
+/// where equal shares of the candidates had the other core write them (docs/performance.md,
+/// session 11).
 void ComputeWallForces(ParticleStore& ioStore, const WallStore& walls, const WallCandidates& candidates,
-                       const MaterialTable& materials, double dt, ContactFeatures features, int wall, int part,
-                       int parts);
+                       const MaterialTable& materials, double dt, ContactFeatures features, int wall,
+                       std::int64_t slotBegin, std::int64_t slotEnd);
 
 }  // namespace dem

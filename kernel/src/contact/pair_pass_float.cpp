@@ -162,34 +162,22 @@ void PairPassFloatWide(ParticleStore& s, PairList& pairs, const MaterialTable& m
   const FloatW dtF(static_cast<float>(dt));
   RunScatter<kRolling> scatter(s);
   ForEachLiveBatch<cFloatLanes, kRecord>(s, pairs, [&](const LiveRun& live, int lanes) {
-    // Padding lanes repeat the batch's first pair, so they compute finite values nobody reads.
-    alignas(64) std::int32_t a[cFloatLanes], b[cFloatLanes];
-    alignas(64) double hist[3][cFloatLanes];
-    for (int k = 0; k < cFloatLanes; ++k) {
-      const std::int64_t p = live.pair[k < lanes ? k : 0];
-      a[k] = pairs.a[p], b[k] = pairs.b[p];
-      hist[0][k] = pairs.histX[p], hist[1][k] = pairs.histY[p], hist[2][k] = pairs.histZ[p];
-    }
+    // The slots, distances and histories the range test listed (padding lanes repeat a listed
+    // pair, so they compute finite values nobody reads), in two DoubleW halves.
     HalfIndex ix;
     DoubleW dx[2], dy[2], dz[2], gap2[2];
     for (int h = 0; h < 2; ++h) {
-      ix.a[h] = LoadIntW(a + h * cLanes), ix.b[h] = LoadIntW(b + h * cLanes);
+      ix.a[h] = LoadIntW(live.a + h * cLanes), ix.b[h] = LoadIntW(live.b + h * cLanes);
       ix.param[h] = ParamRowW(materials, GatherIntW(s.material, ix.a[h]), GatherIntW(s.material, ix.b[h]));
-      dx[h] = GatherW(s.posX, ix.b[h]) - GatherW(s.posX, ix.a[h]);
-      dy[h] = GatherW(s.posY, ix.b[h]) - GatherW(s.posY, ix.a[h]);
-      dz[h] = GatherW(s.posZ, ix.b[h]) - GatherW(s.posZ, ix.a[h]);
+      dx[h] = LoadW(live.dx + h * cLanes), dy[h] = LoadW(live.dy + h * cLanes), dz[h] = LoadW(live.dz + h * cLanes);
       const DoubleW sumR = GatherW(s.radius, ix.a[h]) + GatherW(s.radius, ix.b[h]);
-      const V3<DoubleW> d{dx[h], dy[h], dz[h]};
-      gap2[h] = sumR * sumR - Dot(d, d);
+      gap2[h] = sumR * sumR - LoadW(live.dist2 + h * cLanes);
     }
     const auto both = [](const DoubleW (&x)[2]) { return simd::ToFloatW(x[0], x[1]); };
     const auto gather3 = [](const double* x, const double* y, const double* z, const IntW (&index)[2]) {
       return V3<FloatW>{GatherF(x, index), GatherF(y, index), GatherF(z, index)};
     };
-    const auto load3 = [](const double (&h)[3][cFloatLanes]) {
-      return V3<FloatW>{simd::ToFloatW(LoadW(h[0]), LoadW(h[0] + cLanes)), simd::ToFloatW(LoadW(h[1]), LoadW(h[1] + cLanes)),
-                        simd::ToFloatW(LoadW(h[2]), LoadW(h[2] + cLanes))};
-    };
+    const auto load = [](const double* x) { return simd::ToFloatW(LoadW(x), LoadW(x + cLanes)); };
     const PairInputs<FloatW> in{
         {both(dx), both(dy), both(dz)}, both(gap2), GatherF(s.radius, ix.a), GatherF(s.radius, ix.b),
         gather3(s.velX, s.velY, s.velZ, ix.a), gather3(s.velX, s.velY, s.velZ, ix.b),
@@ -201,7 +189,7 @@ void PairPassFloatWide(ParticleStore& s, PairList& pairs, const MaterialTable& m
          GatherParamF(materials, offsetof(PairParams, shearRatio), ix.param),
          GatherParamF(materials, offsetof(PairParams, muS), ix.param)},
         kRolling ? GatherParamF(materials, offsetof(PairParams, muR), ix.param) : FloatW(0.0f),
-        load3(hist)};
+        {load(live.histX), load(live.histY), load(live.histZ)}};
     const PairResults<FloatW> r = SpherePairContact<FloatW, kRolling>(in, dtF);
     const WideRow3 force(r.force), torqueI(r.torqueI), torqueJ(r.torqueJ), history(r.history);
     const WideRow3 tangential(r.tangential);
@@ -209,7 +197,7 @@ void PairPassFloatWide(ParticleStore& s, PairList& pairs, const MaterialTable& m
     for (int k = 0; k < lanes; ++k) {
       const std::int64_t p = live.pair[k];
       pairs.histX[p] = history.x.v[k], pairs.histY[p] = history.y.v[k], pairs.histZ[p] = history.z.v[k];
-      scatter.Add(pairs.a[p], pairs.b[p], force.At(k), torqueI.At(k), torqueJ.At(k), rollI.v[k], rollJ.v[k]);
+      scatter.Add(live.a[k], live.b[k], force.At(k), torqueI.At(k), torqueJ.At(k), rollI.v[k], rollJ.v[k]);
       if constexpr (kRecord) {
         const V3<double> ft = tangential.At(k);
         pairs.overlap[p] = overlap.v[k];

@@ -77,12 +77,11 @@ struct OntoSpheres {
 };
 
 /// Each lane's results as the rows its two spheres take (sphere_sums.h): force, torque on i,
-/// rolling size, 0 for i; on j ApplyToSphere's -1.0 * force (the negation), its torque and size.
-template <bool kRolling>
+/// rolling size (zero in a scene without), 0 for i; on j ApplyToSphere's -1.0 * force (the
+/// negation), its torque and size.
 DEM_ALWAYS_INLINE void LaneRows(const V3W& force, const V3W& torqueI, const V3W& torqueJ, DoubleW rollI, DoubleW rollJ,
                                 Row8 (&outI)[cLanes], Row8 (&outJ)[cLanes]) {
   const DoubleW zero(0.0);
-  if constexpr (!kRolling) rollI = zero, rollJ = zero;
   const DoubleW onI[8] = {force.x, force.y, force.z, torqueI.x, torqueI.y, torqueI.z, rollI, zero};
   const DoubleW onJ[8] = {-force.x, -force.y, -force.z, torqueJ.x, torqueJ.y, torqueJ.z, rollJ, zero};
   ColumnsToRows8(onI, outI);
@@ -92,7 +91,6 @@ DEM_ALWAYS_INLINE void LaneRows(const V3W& force, const V3W& torqueI, const V3W&
 /// Adds a batch's touching lanes onto the spheres' rows (sphere_sums.h) in pair order, the
 /// current first sphere's row held in a register as RunScatter holds its sums: the same additions
 /// in the same order (within a run no pair adds onto i from its j side), one row per sphere.
-template <bool kRolling>
 class OntoSumRows {
  public:
   static constexpr bool cTakesBatches = true;
@@ -106,7 +104,7 @@ class OntoSumRows {
                                   const V3W& force, const V3W& torqueI, const V3W& torqueJ, DoubleW rollI,
                                   DoubleW rollJ) {
     Row8 rowI[cLanes], rowJ[cLanes];
-    LaneRows<kRolling>(force, torqueI, torqueJ, rollI, rollJ, rowI, rowJ);
+    LaneRows(force, torqueI, torqueJ, rollI, rollJ, rowI, rowJ);
     // Locals, so that the row stores (doubles, which may alias anything) do not make the
     // compiler reload them every lane.
     double* const rows = mRows;
@@ -146,14 +144,13 @@ constexpr bool TakesBatches() {
 }
 
 /// Keeps each touching lane's two rows under its pair index (pair_results.h).
-template <bool kRolling>
 struct IntoRows {
   static constexpr bool cTakesBatches = true;
   PairRows& rows;
   DEM_ALWAYS_INLINE void AddBatch(const LiveRun& live, int lanes, unsigned touching, const V3W& force,
                                   const V3W& torqueI, const V3W& torqueJ, DoubleW rollI, DoubleW rollJ) {
     Row8 rowI[cLanes], rowJ[cLanes];
-    LaneRows<kRolling>(force, torqueI, torqueJ, rollI, rollJ, rowI, rowJ);
+    LaneRows(force, torqueI, torqueJ, rollI, rollJ, rowI, rowJ);
     std::uint8_t* const touched = rows.touching;
     double *const onA = rows.onA, *const onB = rows.onB;
     for (int k = 0; k < lanes; ++k) {
@@ -310,7 +307,7 @@ void ComputePairForcesWideInRows(ParticleStore& ioStore, PairList& ioPairs, cons
                                  ContactFeatures features, SphereSums& ioSums) {
   WithFeatures(features, [&](auto lever, auto record, auto alike, auto normal) {
     // Its held row is written back when the sink goes out of scope.
-    OntoSumRows<SumsRolling(decltype(lever)::value)> sink(ioSums);
+    OntoSumRows sink(ioSums);
     PairPassWide<decltype(lever)::value, decltype(record)::value, decltype(alike)::value>(ioStore, ioPairs, materials,
                                                                                           dt, normal, sink);
   });
@@ -321,7 +318,7 @@ void ComputePairResultsWide(ParticleStore& ioStore, PairList& ioPairs, const Mat
   DEM_ASSERT(!features.floatPairs && outRows.capacity >= ioPairs.count);
   for (std::int64_t p = 0; p < ioPairs.count; ++p) outRows.touching[p] = 0;
   WithFeatures(features, [&](auto lever, auto record, auto alike, auto normal) {
-    IntoRows<SumsRolling(decltype(lever)::value)> sink{outRows};
+    IntoRows sink{outRows};
     PairPassWide<decltype(lever)::value, decltype(record)::value, decltype(alike)::value>(ioStore, ioPairs, materials,
                                                                                           dt, normal, sink);
   });

@@ -143,17 +143,14 @@ void WallBatch(ParticleStore& s, const Wall& wall, int w, const MaterialTable& m
 
 template <RollingLever kLever, bool kRecord, bool kAlike>
 void WallPass(ParticleStore& s, const WallStore& walls, const WallCandidates& candidates,
-              const MaterialTable& materials, double dt, NormalForceChoice normal, int w, int part, int parts) {
+              const MaterialTable& materials, double dt, NormalForceChoice normal, int w, std::int64_t slotBegin,
+              std::int64_t slotEnd) {
   const DoubleW dtW(dt);
   const std::int32_t* listed = candidates.slots + static_cast<std::int64_t>(w) * candidates.stride;
-  const std::int64_t count = candidates.count[w];
-  // Part k takes the candidates in sphere block k (the blocks' own split, world.cpp), so each
-  // thread writes the forces of the spheres it kicks.
-  const auto blockStart = [&](int k) {
-    const std::int64_t slot = s.count * k / parts;
-    return static_cast<std::int64_t>(std::lower_bound(listed, listed + count, slot) - listed);
-  };
-  const std::int64_t first = blockStart(part), last = part + 1 == parts ? count : blockStart(part + 1);
+  const std::int32_t* listEnd = listed + candidates.count[w];
+  // The candidates are in ascending slot order: those of the range are one stretch of them.
+  const std::int64_t first = std::lower_bound(listed, listEnd, slotBegin) - listed;
+  const std::int64_t last = std::lower_bound(listed, listEnd, slotEnd) - listed;
   AlikeWall alike;
   if constexpr (kAlike) alike = AlikeWall(s, materials, walls.walls[w]);
   for (std::int64_t k = first; k < last; k += cLanes) {
@@ -168,12 +165,11 @@ void WallPass(ParticleStore& s, const WallStore& walls, const WallCandidates& ca
 }  // namespace
 
 void ComputeWallForces(ParticleStore& ioStore, const WallStore& walls, const WallCandidates& candidates,
-                       const MaterialTable& materials, double dt, ContactFeatures features, int wall, int part,
-                       int parts) {
+                       const MaterialTable& materials, double dt, ContactFeatures features, int wall,
+                       std::int64_t slotBegin, std::int64_t slotEnd) {
   WithFeatures(features, [&](auto lever, auto record, auto alike, auto normal) {
-    WallPass<decltype(lever)::value, decltype(record)::value, decltype(alike)::value>(ioStore, walls, candidates,
-                                                                                      materials, dt, normal, wall, part,
-                                                                                      parts);
+    WallPass<decltype(lever)::value, decltype(record)::value, decltype(alike)::value>(
+        ioStore, walls, candidates, materials, dt, normal, wall, slotBegin, slotEnd);
   });
 }
 

@@ -368,8 +368,8 @@ void RowScatterBlock(void* context, int block) {
 
 void WallBlock(void* context, int block) {
   WorldImpl& w = *static_cast<WorldImpl*>(context);
-  ComputeWallForces(w.store, w.walls, w.wallCandidates, w.materials, w.dt, w.features, w.wallInPass, block,
-                    cWorkBlocks);
+  ComputeWallForces(w.store, w.walls, w.wallCandidates, w.materials, w.dt, w.features, w.wallInPass,
+                    w.sphereBlock[block], w.sphereBlock[block + 1]);
 }
 
 void KickBlock(void* context, int block) {
