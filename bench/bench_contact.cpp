@@ -22,6 +22,7 @@
 #include "memory/arena.h"
 #include "simd/simd.h"
 #include "store/particle_store.h"
+#include "store/kinematic_rows.h"
 
 namespace {
 
@@ -111,6 +112,7 @@ void BuildBed(std::int64_t pairCount, bool alike, Bed& bed) {
     (place(mid) > 0.6 ? lo : hi) = mid;
   }
   bed.touching = place(0.5 * (lo + hi));
+  PackKinematicRows(s, 0, s.count);  // the wide passes read the kinematics from the rows
 }
 
 template <bool kWide, bool kFloat, bool kAlike = false>

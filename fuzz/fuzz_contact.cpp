@@ -45,6 +45,7 @@
 #include "fuzz_support.h"
 #include "memory/arena.h"
 #include "store/particle_store.h"
+#include "store/kinematic_rows.h"
 
 using namespace dem;
 
@@ -206,6 +207,7 @@ struct Fixture {
       pairs.a[p] = c.pairs[p].a, pairs.b[p] = c.pairs[p].b;
       pairs.histX[p] = c.pairs[p].hx, pairs.histY[p] = c.pairs[p].hy, pairs.histZ[p] = c.pairs[p].hz;
     }
+    PackKinematicRows(store, 0, store.count);  // the wide passes read the kinematics from the rows
   }
 
   void Layout(Arena& arena, const Case& c) {

@@ -26,6 +26,7 @@
 #include "simd/lane_math.h"
 #include "simd/simd.h"
 #include "store/particle_store.h"
+#include "store/kinematic_rows.h"
 
 using namespace dem;
 
@@ -217,6 +218,7 @@ void Build(std::uint64_t seed, int lattice, std::int64_t isolated, bool alike, F
     }
     l.overlap[p] = l.normalForce[p] = l.tangentialForce[p] = 1234.5;  // stale values
   }
+  PackKinematicRows(s, 0, s.count);  // the wide passes read the kinematics from the rows
 }
 
 std::string Hex(double x) {

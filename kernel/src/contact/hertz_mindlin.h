@@ -33,9 +33,9 @@ struct ContactForce {
 /// One contact: overlap dn (no force unless dn > 0), equivalent radius and mass, the old
 /// tangential displacement, the step dt and the run-time choices (NormalForceChoice).
 template <class T>
-inline ContactForce<T> HertzMindlin(const V3<T>& n, const T& dn, const V3<T>& vRel, const T& rStar,
-                                    const T& mStar, const ContactLaw<T>& law, const V3<T>& history,
-                                    const T& dt, const NormalForceChoice& choice = {}) {
+DEM_ALWAYS_INLINE ContactForce<T> HertzMindlin(const V3<T>& n, const T& dn, const V3<T>& vRel, const T& rStar,
+                                               const T& mStar, const ContactLaw<T>& law, const V3<T>& history,
+                                               const T& dt, const NormalForceChoice& choice = {}) {
   const T zero = T(0.0);
   const T tiny = TinyOf<T>();
   const auto touching = dn > zero;

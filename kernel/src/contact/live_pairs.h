@@ -10,6 +10,7 @@
 #include "contact/pair_list.h"
 #include "simd/lane_math.h"
 #include "simd/simd.h"
+#include "store/kinematic_rows.h"
 #include "store/particle_store.h"
 
 namespace dem {
@@ -36,7 +37,8 @@ struct LiveRun {
 /// spares a wide law the lanes a scalar pass would skip (about 40% of a settled bed's list,
 /// which includes the skin). kAlike (SpheresAlike) takes R_i + R_j once, with the same expression.
 ///
-/// The test runs cLanes pairs at a time in DoubleW (the same expressions in every lane, so the
+/// The store's kinematic rows must be packed (PackKinematicRows): the test loads positions
+/// and radii from them. The test runs cLanes pairs at a time in DoubleW (the same expressions in every lane, so the
 /// same set as the scalar test of the remainder) and the listing is branch-free; the one branch
 /// is on a pair out of range whose history is not all +0 bits, which happens once per broken
 /// contact, so it is predicted and the other pairs out of range (the skin's, never touching)
@@ -61,9 +63,11 @@ inline void ForEachLiveBatch(const ParticleStore& s, PairList& pairs, Batch&& ba
     std::int64_t p = start;
     for (; p + cLanes <= end; p += cLanes) {
       const IntW ia = LoadIntW(pairs.a + p), ib = LoadIntW(pairs.b + p);
-      const V3<DoubleW> d{GatherW(s.posX, ib) - GatherW(s.posX, ia), GatherW(s.posY, ib) - GatherW(s.posY, ia),
-                          GatherW(s.posZ, ib) - GatherW(s.posZ, ia)};
-      const DoubleW sumR = kAlike ? DoubleW(alikeSumR) : GatherW(s.radius, ia) + GatherW(s.radius, ib);
+      DoubleW placeA[4], placeB[4];  // x, y, z, R of each lane's spheres
+      LoadRowColumns4(s.placeRows, cPlaceRow, pairs.a + p, placeA);
+      LoadRowColumns4(s.placeRows, cPlaceRow, pairs.b + p, placeB);
+      const V3<DoubleW> d{placeB[0] - placeA[0], placeB[1] - placeA[1], placeB[2] - placeA[2]};
+      const DoubleW sumR = kAlike ? DoubleW(alikeSumR) : placeA[3] + placeB[3];
       const DoubleW d2 = Dot(d, d);
       const unsigned inRange = MaskBitsW(d2 < sumR * sumR);
       CompressStoreIntW(pair + liveCount, LaneIndexW(static_cast<std::int32_t>(p)), inRange);

@@ -3,7 +3,8 @@
 // Data flow: the shared range test (live_pairs.h, the scalar pass's own test) zeroes the
 // history of the pairs out of range and lists the others in order, each with its slots,
 // distance vector and history; those go through in batches of cLanes: load what the test
-// listed, gather both spheres' velocities and spins and the material-pair constants
+// listed, load both spheres' velocities and spins from the store's motion rows
+// (kinematic_rows.h; so the rows must be packed), gather the material-pair constants
 // (pair_params_gather.h), build the contact frame with the expressions of the scalar PairPass in
 // contact_pass.cpp (same operations, same order), call HertzMindlin for DoubleW, store the new
 // history, then add force, torque and rollSum onto the spheres over the lanes in order: onto the
@@ -36,6 +37,7 @@
 #include "contact/sphere_scatter.h"
 #include "contact/sphere_sums.h"
 #include "simd/simd.h"
+#include "store/kinematic_rows.h"
 
 namespace dem {
 
@@ -45,6 +47,13 @@ using V3W = V3<DoubleW>;
 
 inline V3W GatherV3W(const double* x, const double* y, const double* z, IntW index) {
   return {GatherW(x, index), GatherW(y, index), GatherW(z, index)};
+}
+
+/// The velocities (at = 0) or spins (at = 4) of the lanes' spheres, from the store's motion rows.
+DEM_ALWAYS_INLINE V3W MotionOf(const ParticleStore& s, const std::int32_t* slots, int at) {
+  DoubleW columns[4];
+  LoadRowColumns4(s.motionRows + at, cMotionRow, slots, columns);
+  return {columns[0], columns[1], columns[2]};
 }
 
 /// What an alike-sphere scene (SpheresAlike) shares across its contacts: R_i, R_i + R_j, R*,
@@ -194,8 +203,8 @@ inline void Batch(ParticleStore& s, PairList& pairs, const MaterialTable& materi
   const DoubleW dn = sumR - dist;
   const DoubleW half(0.5);
   const DoubleW armI = ri - half * dn, armJ = rj - half * dn;
-  const V3W vi = GatherV3W(s.velX, s.velY, s.velZ, ia), vj = GatherV3W(s.velX, s.velY, s.velZ, ib);
-  const V3W wi = GatherV3W(s.angX, s.angY, s.angZ, ia), wj = GatherV3W(s.angX, s.angY, s.angZ, ib);
+  const V3W vi = MotionOf(s, live.a, 0), vj = MotionOf(s, live.b, 0);
+  const V3W wi = MotionOf(s, live.a, 4), wj = MotionOf(s, live.b, 4);
   // Contact-point velocities: r_i = armI n from i, r_j = -armJ n from j.
   const V3W vRel = (vj - armJ * Cross(wj, n)) - (vi + armI * Cross(wi, n));
   DoubleW rStar, mStar, muR;

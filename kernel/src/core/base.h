@@ -11,11 +11,14 @@
 #define DEM_LIKELY(x) __builtin_expect(!!(x), 1)
 #define DEM_UNLIKELY(x) __builtin_expect(!!(x), 0)
 #define DEM_ALWAYS_INLINE inline __attribute__((always_inline))
+/// After a lambda's parameter list: a loop body GCC would otherwise call out of line.
+#define DEM_INLINE_LAMBDA __attribute__((always_inline))
 #else
 #define DEM_RESTRICT
 #define DEM_LIKELY(x) (x)
 #define DEM_UNLIKELY(x) (x)
 #define DEM_ALWAYS_INLINE inline
+#define DEM_INLINE_LAMBDA
 #endif
 
 /// A broken kernel invariant: print where and abort (never used for bad input, which throws).

@@ -9,7 +9,8 @@
 /// StoreW, LoadIntW, GatherW, GatherIntW, TailMaskW, MaskBitsW, AnyW, AllZeroW and MulAddW,
 /// CompressStoreW, CompressStoreIntW and LaneIndexW,
 /// and Row8 (eight doubles, one cache line) with LoadRow8, StoreRow8, + and the transposes
-/// ColumnsToRows8 and RowsToColumns8 between eight DoubleW columns and cLanes rows.
+/// ColumnsToRows8 and RowsToColumns8 between eight DoubleW columns and cLanes rows, and
+/// LoadRowColumns4 and StoreRows4 (four-double rows of the lanes' slots as columns and back).
 
 #include <cstdint>
 #include <type_traits>
@@ -54,6 +55,8 @@ static_assert(cLanes <= cLanePadding, "store arrays are padded to cLanePadding")
 using Row8 = simd::Row8;
 using simd::ColumnsToRows8;
 using simd::LoadRow8;
+using simd::LoadRowColumns4;
+using simd::StoreRows4;
 using simd::RowsToColumns8;
 using simd::StoreRow8;
 using simd::CompressStoreIntW;

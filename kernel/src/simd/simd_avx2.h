@@ -6,7 +6,10 @@
 
 #include <immintrin.h>
 
+#include <cstddef>
 #include <cstdint>
+
+#include "core/base.h"
 
 namespace dem::simd_avx2 {
 
@@ -161,25 +164,46 @@ inline void StoreRow8(double* p, Row8 r) { _mm256_store_pd(p, r.lo), _mm256_stor
 inline Row8 operator+(Row8 a, Row8 b) { return {_mm256_add_pd(a.lo, b.lo), _mm256_add_pd(a.hi, b.hi)}; }
 
 /// out[k] = lane k of in[0], ..., in[3]: the 4 x 4 transpose (its own inverse). Bit moves only.
-inline void Transpose4(const __m256d (&in)[4], __m256d (&out)[4]) {
+DEM_ALWAYS_INLINE void Transpose4(const __m256d (&in)[4], __m256d (&out)[4]) {
   const __m256d t0 = _mm256_unpacklo_pd(in[0], in[1]), t1 = _mm256_unpackhi_pd(in[0], in[1]);
   const __m256d t2 = _mm256_unpacklo_pd(in[2], in[3]), t3 = _mm256_unpackhi_pd(in[2], in[3]);
   out[0] = _mm256_permute2f128_pd(t0, t2, 0x20), out[1] = _mm256_permute2f128_pd(t1, t3, 0x20);
   out[2] = _mm256_permute2f128_pd(t0, t2, 0x31), out[3] = _mm256_permute2f128_pd(t1, t3, 0x31);
 }
 /// rows[k] = lane k of columns[0..8).
-inline void ColumnsToRows8(const DoubleW (&columns)[8], Row8 (&rows)[cWidth]) {
+DEM_ALWAYS_INLINE void ColumnsToRows8(const DoubleW (&columns)[8], Row8 (&rows)[cWidth]) {
   __m256d lo[4], hi[4];
   Transpose4({columns[0].v, columns[1].v, columns[2].v, columns[3].v}, lo);
   Transpose4({columns[4].v, columns[5].v, columns[6].v, columns[7].v}, hi);
   for (int k = 0; k < 4; ++k) rows[k] = {lo[k], hi[k]};
 }
 /// Lane k of columns[c] = element c of rows[k].
-inline void RowsToColumns8(const Row8 (&rows)[cWidth], DoubleW (&columns)[8]) {
+DEM_ALWAYS_INLINE void RowsToColumns8(const Row8 (&rows)[cWidth], DoubleW (&columns)[8]) {
   __m256d lo[4], hi[4];
   Transpose4({rows[0].lo, rows[1].lo, rows[2].lo, rows[3].lo}, lo);
   Transpose4({rows[0].hi, rows[1].hi, rows[2].hi, rows[3].hi}, hi);
   for (int k = 0; k < 4; ++k) columns[k] = DoubleW(lo[k]), columns[k + 4] = DoubleW(hi[k]);
+}
+
+// ---- rows of four doubles (32 bytes): a sphere's place or motion as the pair pass loads it
+// (store/kinematic_rows.h).
+
+/// Lane k of columns[c] = rows[stride * slot[k] + c] for c < 4, each row 32-byte aligned: four
+/// loads and the 4 x 4 transpose in place of four gathers. Bit moves only.
+DEM_ALWAYS_INLINE void LoadRowColumns4(const double* rows, int stride, const std::int32_t* slot, DoubleW (&columns)[4]) {
+  const std::ptrdiff_t step = stride;
+  __m256d out[4];
+  Transpose4({_mm256_load_pd(rows + step * slot[0]), _mm256_load_pd(rows + step * slot[1]),
+              _mm256_load_pd(rows + step * slot[2]), _mm256_load_pd(rows + step * slot[3])},
+             out);
+  for (int c = 0; c < 4; ++c) columns[c] = DoubleW(out[c]);
+}
+/// The rows of cWidth consecutive slots from their columns: out[4 * k + c] = lane k of
+/// columns[c], out 32-byte aligned (the inverse of LoadRowColumns4). Bit moves only.
+DEM_ALWAYS_INLINE void StoreRows4(double* out, const DoubleW (&columns)[4]) {
+  __m256d rows[4];
+  Transpose4({columns[0].v, columns[1].v, columns[2].v, columns[3].v}, rows);
+  for (int k = 0; k < 4; ++k) _mm256_store_pd(out + 4 * k, rows[k]);
 }
 
 // ---- float lanes (precision = "float"): 8 per __m256, the same exact-IEEE rules as DoubleW.

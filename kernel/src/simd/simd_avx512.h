@@ -7,7 +7,10 @@
 
 #include <immintrin.h>
 
+#include <cstddef>
 #include <cstdint>
+
+#include "core/base.h"
 
 namespace dem::simd_avx512 {
 
@@ -140,7 +143,7 @@ inline Row8 operator+(Row8 a, Row8 b) { return {_mm512_add_pd(a.v, b.v)}; }
 
 /// out[k] = lane k of in[0], ..., in[7]: the 8 x 8 transpose (its own inverse). Bit moves only;
 /// the zero-masked forms with full masks are the plain instructions (GCC 12's false warning, as Sqrt).
-inline void Transpose8(const __m512d (&in)[8], __m512d (&out)[8]) {
+DEM_ALWAYS_INLINE void Transpose8(const __m512d (&in)[8], __m512d (&out)[8]) {
   const auto unpackLo = [](__m512d a, __m512d b) { return _mm512_maskz_unpacklo_pd(0xFF, a, b); };
   const auto unpackHi = [](__m512d a, __m512d b) { return _mm512_maskz_unpackhi_pd(0xFF, a, b); };
   // 128-bit blocks 0 and 2 of a, then of b (0x88), or blocks 1 and 3 (0xDD).
@@ -158,7 +161,7 @@ inline void Transpose8(const __m512d (&in)[8], __m512d (&out)[8]) {
   }
 }
 /// rows[k] = lane k of columns[0..8).
-inline void ColumnsToRows8(const DoubleW (&columns)[8], Row8 (&rows)[cWidth]) {
+DEM_ALWAYS_INLINE void ColumnsToRows8(const DoubleW (&columns)[8], Row8 (&rows)[cWidth]) {
   const __m512d in[8] = {columns[0].v, columns[1].v, columns[2].v, columns[3].v,
                          columns[4].v, columns[5].v, columns[6].v, columns[7].v};
   __m512d out[8];
@@ -166,11 +169,56 @@ inline void ColumnsToRows8(const DoubleW (&columns)[8], Row8 (&rows)[cWidth]) {
   for (int k = 0; k < 8; ++k) rows[k].v = out[k];
 }
 /// Lane k of columns[c] = element c of rows[k].
-inline void RowsToColumns8(const Row8 (&rows)[cWidth], DoubleW (&columns)[8]) {
+DEM_ALWAYS_INLINE void RowsToColumns8(const Row8 (&rows)[cWidth], DoubleW (&columns)[8]) {
   const __m512d in[8] = {rows[0].v, rows[1].v, rows[2].v, rows[3].v, rows[4].v, rows[5].v, rows[6].v, rows[7].v};
   __m512d out[8];
   Transpose8(in, out);
   for (int k = 0; k < 8; ++k) columns[k].v = out[k];
+}
+
+// ---- rows of four doubles (32 bytes): a sphere's place or motion as the pair pass loads it
+// (store/kinematic_rows.h).
+
+/// Lane k of columns[c] = rows[stride * slot[k] + c] for c < 4, each row 32-byte aligned: eight
+/// 256-bit loads and eight shuffles in place of four gathers (about 2.5x faster here). Bit moves only.
+DEM_ALWAYS_INLINE void LoadRowColumns4(const double* rows, int stride, const std::int32_t* slot, DoubleW (&columns)[4]) {
+  // (No lambdas here: GCC does not inline them into the pass's large loop.)
+  const std::ptrdiff_t step = stride;
+  __m512d half[4];  // rows k and k + 2 (k = 0, 1, 4, 5) in the two halves of one register
+  for (int h = 0; h < 4; ++h) {
+    const int k = h < 2 ? h : h + 2;
+    half[h] = _mm512_maskz_insertf64x4(0xFF, _mm512_castpd256_pd512(_mm256_load_pd(rows + step * slot[k])),
+                                       _mm256_load_pd(rows + step * slot[k + 2]), 1);
+  }
+  // t0 = x0 x1 z0 z1 | x2 x3 z2 z3, t1 the same of y and w; t2, t3 of lanes 4 .. 7. The
+  // zero-masked forms with full masks are the plain instructions (GCC 12's false warning, as Sqrt).
+  const __m512d t0 = _mm512_maskz_unpacklo_pd(0xFF, half[0], half[1]);
+  const __m512d t1 = _mm512_maskz_unpackhi_pd(0xFF, half[0], half[1]);
+  const __m512d t2 = _mm512_maskz_unpacklo_pd(0xFF, half[2], half[3]);
+  const __m512d t3 = _mm512_maskz_unpackhi_pd(0xFF, half[2], half[3]);
+  // 128-bit blocks 0 and 2 of a, then of b (0x88), or blocks 1 and 3 (0xDD).
+  columns[0].v = _mm512_maskz_shuffle_f64x2(0xFF, t0, t2, 0x88);
+  columns[1].v = _mm512_maskz_shuffle_f64x2(0xFF, t1, t3, 0x88);
+  columns[2].v = _mm512_maskz_shuffle_f64x2(0xFF, t0, t2, 0xDD);
+  columns[3].v = _mm512_maskz_shuffle_f64x2(0xFF, t1, t3, 0xDD);
+}
+/// The rows of cWidth consecutive slots from their columns: out[4 * k + c] = lane k of
+/// columns[c] (the inverse of LoadRowColumns4). Bit moves only.
+DEM_ALWAYS_INLINE void StoreRows4(double* out, const DoubleW (&columns)[4]) {
+  // t0 = x0 y0 x2 y2 x4 y4 x6 y6, t1 the odd lanes; t2, t3 the same of z and w.
+  const __m512d t0 = _mm512_maskz_unpacklo_pd(0xFF, columns[0].v, columns[1].v);
+  const __m512d t1 = _mm512_maskz_unpackhi_pd(0xFF, columns[0].v, columns[1].v);
+  const __m512d t2 = _mm512_maskz_unpacklo_pd(0xFF, columns[2].v, columns[3].v);
+  const __m512d t3 = _mm512_maskz_unpackhi_pd(0xFF, columns[2].v, columns[3].v);
+  // Blocks 0, 1 of a then of b (0x44), or blocks 2, 3 (0xEE): lanes 0 .. 3, or 4 .. 7.
+  const __m512d evenLo = _mm512_maskz_shuffle_f64x2(0xFF, t0, t2, 0x44);  // x0y0 x2y2 z0w0 z2w2
+  const __m512d oddLo = _mm512_maskz_shuffle_f64x2(0xFF, t1, t3, 0x44);   // x1y1 x3y3 z1w1 z3w3
+  const __m512d evenHi = _mm512_maskz_shuffle_f64x2(0xFF, t0, t2, 0xEE);
+  const __m512d oddHi = _mm512_maskz_shuffle_f64x2(0xFF, t1, t3, 0xEE);
+  _mm512_storeu_pd(out, _mm512_maskz_shuffle_f64x2(0xFF, evenLo, oddLo, 0x88));       // rows 0, 1
+  _mm512_storeu_pd(out + 8, _mm512_maskz_shuffle_f64x2(0xFF, evenLo, oddLo, 0xDD));   // rows 2, 3
+  _mm512_storeu_pd(out + 16, _mm512_maskz_shuffle_f64x2(0xFF, evenHi, oddHi, 0x88));  // rows 4, 5
+  _mm512_storeu_pd(out + 24, _mm512_maskz_shuffle_f64x2(0xFF, evenHi, oddHi, 0xDD));  // rows 6, 7
 }
 
 // ---- float lanes (precision = "float"): 16 per __m512, the same exact-IEEE rules as DoubleW.

@@ -6,7 +6,10 @@
 
 #include <bit>
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
+
+#include "core/base.h"
 
 namespace dem::simd_scalar {
 
@@ -223,6 +226,20 @@ inline void ColumnsToRows8(const DoubleW (&columns)[8], Row8 (&rows)[cWidth]) {
 inline void RowsToColumns8(const Row8 (&rows)[cWidth], DoubleW (&columns)[8]) {
   for (int k = 0; k < cWidth; ++k)
     for (int c = 0; c < 8; ++c) columns[c].v[k] = rows[k].v[c];
+}
+
+// ---- rows of four doubles (32 bytes): a sphere's place or motion as the pair pass loads it
+// (store/kinematic_rows.h).
+
+/// Lane k of columns[c] = rows[stride * slot[k] + c] for c < 4.
+DEM_ALWAYS_INLINE void LoadRowColumns4(const double* rows, int stride, const std::int32_t* slot, DoubleW (&columns)[4]) {
+  for (int k = 0; k < cWidth; ++k)
+    for (int c = 0; c < 4; ++c) columns[c].v[k] = rows[static_cast<std::ptrdiff_t>(stride) * slot[k] + c];
+}
+/// The rows of cWidth consecutive slots from their columns: out[4 * k + c] = lane k of columns[c].
+DEM_ALWAYS_INLINE void StoreRows4(double* out, const DoubleW (&columns)[4]) {
+  for (int k = 0; k < cWidth; ++k)
+    for (int c = 0; c < 4; ++c) out[4 * k + c] = columns[c].v[k];
 }
 
 // ---- float lanes (precision = "float"): 16 floats, each lane the plain float expression.

@@ -5,6 +5,7 @@
 #include "simd/lane_math.h"
 #include "simd/simd.h"
 #include "step/lane_loop.h"
+#include "store/kinematic_rows.h"
 
 namespace dem {
 
@@ -70,17 +71,18 @@ inline void DriftAt(ParticleStore& s, std::int64_t i, const T& dt, MoveSinceBuil
   ioLargest.Fold(s, i, x, y, z);
 }
 
-/// The first half kick, the drift and the reset of the forces in one sweep (kDrift), or the
-/// second half kick alone.
+/// The first half kick, the drift, the reset of the forces and the kinematic rows in one sweep
+/// (kDrift), or the second half kick alone.
 template <bool kRolling, bool kDrift>
 double KickRange(ParticleStore& s, double h, double dt, const Vec3& gravity, std::int64_t begin, std::int64_t end) {
   MoveSinceBuild largest;
-  ForLaneGroups(begin, end, [&](std::int64_t i, auto lane) {
+  ForLaneGroups(begin, end, [&](std::int64_t i, auto lane) DEM_INLINE_LAMBDA {
     using T = decltype(lane);
     KickAt<T, kRolling>(s, i, T(h));
     if constexpr (kDrift) {
       DriftAt<T>(s, i, T(dt), largest);
       ResetAt<T>(s, i, gravity);
+      PackRowsAt<T>(s, i);  // the pair pass reads the new state from the rows
     }
   });
   return largest.Value();

@@ -33,6 +33,7 @@
 #include "step/integrate.h"
 #include "step/lane_loop.h"
 #include "step/world_impl.h"
+#include "store/kinematic_rows.h"
 
 namespace dem {
 
@@ -98,6 +99,7 @@ StepStatus WorldImpl::Initialise(const SceneDesc& scene) {
     PlaceClumpSpheres(store, clumps, 0, store.count);
   }
   StepStatus status = RebuildNeighbours();
+  PackKinematicRows(store, 0, store.count);
   if (!hasClumps) ResetForces(store, gravity, 0, store.count);
   if (status.Ok()) ComputeForces();
   return status;
@@ -228,6 +230,11 @@ void PermuteBlock(void* context, int block) {
   if (w.hasClumps) PermuteClumpArrays(w.clumps, w.bodyOrder, scratch, block, cWorkBlocks);
 }
 
+void PackBlock(void* context, int block) {
+  WorldImpl& w = *static_cast<WorldImpl*>(context);
+  PackKinematicRows(w.store, w.sphereBlock[block], w.sphereBlock[block + 1]);
+}
+
 /// Pairs of scratch for each block k > 0 of a parallel pair search.
 std::int64_t ScratchShare(const PairList& l) { return l.capacity / std::max(1, cWorkBlocks - 1); }
 
@@ -295,6 +302,7 @@ StepStatus WorldImpl::RebuildNeighbours() {
       RelabelOwners(store, clumps.id);
     }
     pool.Run(PermuteBlock, this);
+    pool.Run(PackBlock, this);  // the rows are not permuted: packed again from the new slots
     IndexSlotsById(store);
     if (hasClumps) {
       IndexBodySlotsById(clumps);
@@ -402,6 +410,7 @@ void ClumpKickDriftBlock(void* context, int block) {
 void ClumpPlaceBlock(void* context, int block) {
   WorldImpl& w = *static_cast<WorldImpl*>(context);
   w.blockMoved2[block] = PlaceClumpSpheres(w.store, w.clumps, w.sphereBlock[block], w.sphereBlock[block + 1]);
+  PackKinematicRows(w.store, w.sphereBlock[block], w.sphereBlock[block + 1]);
 }
 
 }  // namespace

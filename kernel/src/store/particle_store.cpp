@@ -43,6 +43,8 @@ void LayoutParticleStore(Arena& arena, std::int64_t spheres, int walls, bool rol
   s.material = PerSphere<std::int32_t>(arena, s);
   s.id = PerSphere<std::int32_t>(arena, s);
   s.slotOf = arena.Allocate<std::int32_t>(s.capacity);
+  s.placeRows = arena.Allocate<double>(4 * s.capacity);
+  s.motionRows = arena.Allocate<double>(8 * s.capacity);
   if (clumps) {
     s.owner = PerSphere<std::int32_t>(arena, s);
     s.offX = PerSphere<double>(arena, s);

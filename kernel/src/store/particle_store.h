@@ -72,6 +72,13 @@ struct ParticleStore {
   double** wallNormalForce = nullptr;
   double** wallTangentialForce = nullptr;
 
+  /// The pair pass's copies of each sphere's kinematics in rows (kinematic_rows.h), so that it
+  /// loads a lane's values from one or two lines instead of gathering them from three to six
+  /// arrays: placeRows x, y, z, R (four per slot), motionRows v x, y, z, 0, omega x, y, z, 0
+  /// (eight per slot). Derived, not permuted: PackKinematicRows writes them before a pair pass.
+  double* placeRows = nullptr;
+  double* motionRows = nullptr;
+
   PermutedArray* permuted = nullptr;
   int permutedCount = 0;
 };
