@@ -27,6 +27,7 @@ struct Spheres {
   std::vector<std::byte> memory;
   CellList cells;
   std::vector<std::int32_t> pairA, pairB;
+  double* place = nullptr;  ///< x, y, z, R per sphere: the rows FindPairs reads (ParticleStore::placeRows)
 };
 
 void Build(std::int64_t count, Spheres& s) {
@@ -44,10 +45,16 @@ void Build(std::int64_t count, Spheres& s) {
   }
   Arena measure;
   LayoutCellList(measure, count, count, s.cells);
+  measure.Allocate<double>(4 * count);
   s.memory.assign(measure.Used() + 64, std::byte{0});
   const auto misalign = reinterpret_cast<std::uintptr_t>(s.memory.data()) % 64;
   Arena arena(s.memory.data() + (64 - misalign) % 64, measure.Used());
   LayoutCellList(arena, count, count, s.cells);
+  s.place = arena.Allocate<double>(4 * count);
+  for (std::int64_t k = 0; k < count; ++k) {
+    const auto u = static_cast<std::size_t>(k);
+    s.place[4 * k] = s.x[u], s.place[4 * k + 1] = s.y[u], s.place[4 * k + 2] = s.z[u], s.place[4 * k + 3] = s.radius[u];
+  }
   s.cells.cellSize = 2.0 * 1.02 * cRadius + cSkin;
   s.pairA.resize(static_cast<std::size_t>(16 * count));
   s.pairB.resize(s.pairA.size());
@@ -81,8 +88,8 @@ void BM_FindPairs(benchmark::State& state) {
   }
   std::int64_t found = 0;
   for (auto _ : state) {
-    found = FindPairs(s.cells, s.x.data(), s.y.data(), s.z.data(), s.radius.data(), nullptr, cSkin, s.pairA.data(),
-                      s.pairB.data(), static_cast<std::int64_t>(s.pairA.size()));
+    found = FindPairs(s.cells, s.place, nullptr, cSkin, s.pairA.data(), s.pairB.data(),
+                      static_cast<std::int64_t>(s.pairA.size()));
     benchmark::DoNotOptimize(found);
   }
   SetPerSphere(state, state.range(0));

@@ -27,6 +27,7 @@
 #include "grid/cell_list.h"
 #include "memory/arena.h"
 #include "store/particle_store.h"
+#include "store/kinematic_rows.h"
 
 using namespace dem;
 
@@ -129,6 +130,7 @@ struct Fixture {
       store.id[k] = store.slotOf[k] = static_cast<std::int32_t>(k);
       if (!c.owner.empty()) store.owner[k] = c.owner[u];
     }
+    PackKinematicRows(store, 0, n);  // FindPairs reads positions and radii from the place rows
     list.cellSize = c.cellSize;
   }
   void Layout(Arena& arena, const Case& c, std::int64_t cellCapacity) {
@@ -171,7 +173,7 @@ void CheckPairs(const Case& c, const Fixture& f, const PairSet& expected, const 
   const ParticleStore& s = f.store;
   const auto total = static_cast<std::int64_t>(expected.size());
   std::vector<std::int32_t> a(expected.size() + 1), b(expected.size() + 1);
-  const std::int64_t found = FindPairs(f.list, s.posX, s.posY, s.posZ, s.radius, s.owner, c.skin, a.data(), b.data(),
+  const std::int64_t found = FindPairs(f.list, s.placeRows, s.owner, c.skin, a.data(), b.data(),
                                        static_cast<std::int64_t>(a.size()));
   FUZZ_CHECK(cTarget, found == total, "%s: FindPairs counts %lld pairs, brute force %lld", when,
              static_cast<long long>(found), static_cast<long long>(total));
@@ -185,7 +187,7 @@ void CheckPairs(const Case& c, const Fixture& f, const PairSet& expected, const 
   }
   if (c.pairCapacity >= 0 && c.pairCapacity < total) {
     std::vector<std::int32_t> shortA(static_cast<std::size_t>(c.pairCapacity) + 1, -7), shortB(shortA);
-    const std::int64_t counted = FindPairs(f.list, s.posX, s.posY, s.posZ, s.radius, s.owner, c.skin, shortA.data(),
+    const std::int64_t counted = FindPairs(f.list, s.placeRows, s.owner, c.skin, shortA.data(),
                                            shortB.data(), c.pairCapacity);
     FUZZ_CHECK(cTarget, counted == total, "%s: short capacity %lld: counted %lld of %lld", when,
                static_cast<long long>(c.pairCapacity), static_cast<long long>(counted), static_cast<long long>(total));
@@ -296,6 +298,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
 
   // Re-sort the store by cell (what the world does), rebuild, and find the same pairs by id.
   PermuteParticleStore(built->store, built->list.order, built->scratch);
+  PackKinematicRows(built->store, 0, n);  // the rows are not permuted (as the world re-packs them)
   for (std::int64_t k = 0; k < n; ++k)
     FUZZ_CHECK(cTarget, built->store.slotOf[built->store.id[k]] == k, "slotOf wrong after the re-sort at %lld",
                static_cast<long long>(k));

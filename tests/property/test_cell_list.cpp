@@ -11,6 +11,7 @@
 #include "grid/cell_list.h"
 #include "store/particle_store.h"
 #include "support/scenes.h"
+#include "store/kinematic_rows.h"
 
 using namespace dem;
 
@@ -30,10 +31,10 @@ PairSet BruteForce(const ParticleStore& s, double skin) {
   return pairs;
 }
 
-PairSet FromCellList(const ParticleStore& s, const CellList& list, double skin, std::vector<std::int32_t>& a,
+PairSet FromCellList(ParticleStore& s, const CellList& list, double skin, std::vector<std::int32_t>& a,
                      std::vector<std::int32_t>& b) {
-  const std::int64_t n = FindPairs(list, s.posX, s.posY, s.posZ, s.radius, nullptr, skin, a.data(), b.data(),
-                                   static_cast<std::int64_t>(a.size()));
+  PackKinematicRows(s, 0, s.count);  // FindPairs reads positions and radii from the place rows
+  const std::int64_t n = FindPairs(list, s.placeRows, nullptr, skin, a.data(), b.data(), static_cast<std::int64_t>(a.size()));
   REQUIRE(n <= static_cast<std::int64_t>(a.size()));
   PairSet pairs;
   for (std::int64_t p = 0; p < n; ++p) {

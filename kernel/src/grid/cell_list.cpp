@@ -11,9 +11,11 @@
 // order, which depends only on positions and (for ties) the previous order: deterministic.
 #include "grid/cell_list.h"
 
+#include <bit>
 #include <cmath>
 
 #include "grid/radix_sort.h"
+#include "simd/simd.h"
 
 namespace dem {
 
@@ -107,10 +109,13 @@ StepStatus BuildCellList(const double* posX, const double* posY, const double* p
 
 namespace {
 
+/// Doubles per place row: x, y, z, R (ParticleStore::placeRows).
+constexpr int cPlaceRow = 4;
+
 template <bool kClumps>
-std::int64_t FindPairsOf(const CellList& list, const double* posX, const double* posY, const double* posZ,
-                         const double* radius, const std::int32_t* owner, double skin, std::int64_t firstCell,
-                         std::int64_t endCell, std::int32_t* outA, std::int32_t* outB, std::int64_t capacity) {
+std::int64_t FindPairsOf(const CellList& list, const double* placeRows, const std::int32_t* owner, double skin,
+                         std::int64_t firstCell, std::int64_t endCell, std::int32_t* outA, std::int32_t* outB,
+                         std::int64_t capacity) {
   std::int64_t found = 0;
   const auto nx = static_cast<std::uint64_t>(list.nx);
   const auto nz = static_cast<std::uint64_t>(list.nz);
@@ -120,26 +125,44 @@ std::int64_t FindPairsOf(const CellList& list, const double* posX, const double*
   // Every row a cell searches starts past the cell's own key, so no cursor needs a cell before
   // the first one.
   std::int64_t cursor[cRows] = {firstCell, firstCell, firstCell, firstCell};
+  const DoubleW skinW(skin);
 
-  auto testPair = [&](std::int32_t ka, std::int32_t kb) {
+  // The sphere at sorted position ka against those at [otherBegin, otherEnd), in that order,
+  // cLanes at a time: the scalar test's expressions in every lane (so the same pairs), no
+  // branch on its outcome, and the pairs found kept in lane order by compressed stores.
+  auto pairWithOne = [&](std::int32_t ka, std::int32_t otherBegin, std::int32_t otherEnd) {
     const std::int32_t a = list.order[ka];
-    const std::int32_t b = list.order[kb];
-    if constexpr (kClumps) {
-      if (owner[a] == owner[b]) return;  // spheres of one rigid body never touch
-    }
-    const double dx = posX[b] - posX[a], dy = posY[b] - posY[a], dz = posZ[b] - posZ[a];
-    const double reach = radius[a] + radius[b] + skin;
-    // A branch, not a branch-free store at `found`: that chained every test to the last one's
-    // count and ran 20% slower (bench_cell_list, session 5).
-    if (dx * dx + dy * dy + dz * dz < reach * reach) {
-      if (found < capacity) outA[found] = a, outB[found] = b;
-      ++found;
+    const double* const placeA = placeRows + cPlaceRow * a;
+    const DoubleW ax(placeA[0]), ay(placeA[1]), az(placeA[2]), ra(placeA[3]);
+    const IntW slotA(a);
+    for (std::int32_t kb = otherBegin; kb < otherEnd; kb += cLanes) {
+      const int lanes = otherEnd - kb < cLanes ? otherEnd - kb : cLanes;
+      alignas(64) std::int32_t slot[cLanes];  // lanes past the run repeat its first sphere
+      for (int k = 0; k < cLanes; ++k) slot[k] = list.order[kb + (k < lanes ? k : 0)];
+      DoubleW placeB[4];
+      LoadRowColumns4(placeRows, cPlaceRow, slot, placeB);
+      const DoubleW dx = placeB[0] - ax, dy = placeB[1] - ay, dz = placeB[2] - az;
+      const DoubleW reach = ra + placeB[3] + skinW;
+      unsigned within = MaskBitsW((dx * dx + dy * dy + dz * dz < reach * reach) & TailMaskW(lanes));
+      if constexpr (kClumps) {
+        // Spheres of one rigid body never touch.
+        for (unsigned bits = within; bits != 0; bits &= bits - 1)
+          if (const int k = std::countr_zero(bits); owner[slot[k]] == owner[a]) within &= ~(1u << k);
+      }
+      if (found + cLanes <= capacity) {
+        CompressStoreIntW(outA + found, slotA, within);
+        CompressStoreIntW(outB + found, LoadIntW(slot), within);
+      } else {
+        std::int64_t at = found;
+        for (unsigned bits = within; bits != 0; bits &= bits - 1, ++at)
+          if (at < capacity) outA[at] = a, outB[at] = slot[std::countr_zero(bits)];
+      }
+      found += std::popcount(within);
     }
   };
   auto pairWithRun = [&](std::int32_t begin, std::int32_t end, std::int32_t otherBegin,
                          std::int32_t otherEnd) {
-    for (std::int32_t ka = begin; ka < end; ++ka)
-      for (std::int32_t kb = otherBegin; kb < otherEnd; ++kb) testPair(ka, kb);
+    for (std::int32_t ka = begin; ka < end; ++ka) pairWithOne(ka, otherBegin, otherEnd);
   };
 
   for (std::int64_t c = firstCell; c < endCell; ++c) {
@@ -149,8 +172,7 @@ std::int64_t FindPairsOf(const CellList& list, const double* posX, const double*
     const std::uint64_t iy = key / nx / nz;
     const std::int32_t begin = list.cellStart[c], end = list.cellStart[c + 1];
 
-    for (std::int32_t ka = begin; ka < end; ++ka)
-      for (std::int32_t kb = ka + 1; kb < end; ++kb) testPair(ka, kb);
+    for (std::int32_t ka = begin; ka < end; ++ka) pairWithOne(ka, ka + 1, end);
     if (ix + 1 < nx && list.cellKey[c + 1] == key + 1)
       pairWithRun(begin, end, list.cellStart[c + 1], list.cellStart[c + 2]);
 
@@ -173,18 +195,17 @@ std::int64_t FindPairsOf(const CellList& list, const double* posX, const double*
 
 }  // namespace
 
-std::int64_t FindPairs(const CellList& list, const double* posX, const double* posY, const double* posZ,
-                       const double* radius, const std::int32_t* owner, double skin, std::int32_t* outA,
-                       std::int32_t* outB, std::int64_t capacity) {
-  return FindPairsInCells(list, posX, posY, posZ, radius, owner, skin, 0, list.cellCount, outA, outB, capacity);
+std::int64_t FindPairs(const CellList& list, const double* placeRows, const std::int32_t* owner, double skin,
+                       std::int32_t* outA, std::int32_t* outB, std::int64_t capacity) {
+  return FindPairsInCells(list, placeRows, owner, skin, 0, list.cellCount, outA, outB, capacity);
 }
 
-std::int64_t FindPairsInCells(const CellList& list, const double* posX, const double* posY, const double* posZ,
-                              const double* radius, const std::int32_t* owner, double skin, std::int64_t firstCell,
-                              std::int64_t endCell, std::int32_t* outA, std::int32_t* outB, std::int64_t capacity) {
+std::int64_t FindPairsInCells(const CellList& list, const double* placeRows, const std::int32_t* owner, double skin,
+                              std::int64_t firstCell, std::int64_t endCell, std::int32_t* outA, std::int32_t* outB,
+                              std::int64_t capacity) {
   return owner != nullptr
-             ? FindPairsOf<true>(list, posX, posY, posZ, radius, owner, skin, firstCell, endCell, outA, outB, capacity)
-             : FindPairsOf<false>(list, posX, posY, posZ, radius, owner, skin, firstCell, endCell, outA, outB, capacity);
+             ? FindPairsOf<true>(list, placeRows, owner, skin, firstCell, endCell, outA, outB, capacity)
+             : FindPairsOf<false>(list, placeRows, owner, skin, firstCell, endCell, outA, outB, capacity);
 }
 
 }  // namespace dem

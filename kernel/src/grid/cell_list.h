@@ -37,16 +37,16 @@ StepStatus BuildCellList(const double* posX, const double* posY, const double* p
                          const std::int32_t* ids, std::int64_t count, CellList& ioList);
 
 /// Writes every pair (a, b) of store slots with |x_a - x_b| < r_a + r_b + skin into outA/outB
-/// (the first `capacity`), in a fixed order; returns how many there are in all. With `owner`
-/// (clump scenes), spheres of the same body are never paired.
-std::int64_t FindPairs(const CellList& list, const double* posX, const double* posY,
-                       const double* posZ, const double* radius, const std::int32_t* owner, double skin,
+/// (the first `capacity`), in a fixed order; returns how many there are in all. `placeRows` holds
+/// x, y, z, R of each slot, four doubles per slot, 32-byte aligned (ParticleStore::placeRows,
+/// PackKinematicRows). With `owner` (clump scenes), spheres of the same body are never paired.
+std::int64_t FindPairs(const CellList& list, const double* placeRows, const std::int32_t* owner, double skin,
                        std::int32_t* outA, std::int32_t* outB, std::int64_t capacity);
 
 /// The pairs FindPairs finds from the cells [firstCell, endCell), in its order: the lists of
 /// consecutive cell ranges, joined in range order, are FindPairs' list.
-std::int64_t FindPairsInCells(const CellList& list, const double* posX, const double* posY, const double* posZ,
-                              const double* radius, const std::int32_t* owner, double skin, std::int64_t firstCell,
-                              std::int64_t endCell, std::int32_t* outA, std::int32_t* outB, std::int64_t capacity);
+std::int64_t FindPairsInCells(const CellList& list, const double* placeRows, const std::int32_t* owner, double skin,
+                              std::int64_t firstCell, std::int64_t endCell, std::int32_t* outA, std::int32_t* outB,
+                              std::int64_t capacity);
 
 }  // namespace dem

@@ -98,8 +98,8 @@ StepStatus WorldImpl::Initialise(const SceneDesc& scene) {
     RefreshClumpFrames(clumps);
     PlaceClumpSpheres(store, clumps, 0, store.count);
   }
-  StepStatus status = RebuildNeighbours();
   PackKinematicRows(store, 0, store.count);
+  StepStatus status = RebuildNeighbours();
   if (!hasClumps) ResetForces(store, gravity, 0, store.count);
   if (status.Ok()) ComputeForces();
   return status;
@@ -245,7 +245,7 @@ void FindPairsBlock(void* context, int block) {
   const std::int64_t share = ScratchShare(l);
   std::int32_t* a = block == 0 ? l.a : l.scratchA + (block - 1) * share;
   std::int32_t* b = block == 0 ? l.b : l.scratchB + (block - 1) * share;
-  w.blockFound[block] = FindPairsInCells(w.cells, w.store.posX, w.store.posY, w.store.posZ, w.store.radius,
+  w.blockFound[block] = FindPairsInCells(w.cells, w.store.placeRows,
                                          w.store.owner, w.skin, w.cellSplit[block], w.cellSplit[block + 1], a, b,
                                          block == 0 ? l.capacity : share);
 }
@@ -261,7 +261,7 @@ void RestoreHistoryBlock(void* context, int block) {
 
 std::int64_t WorldImpl::FindNeighbourPairs() {
   const auto serial = [&] {
-    return FindPairs(cells, store.posX, store.posY, store.posZ, store.radius, store.owner, skin, pairs.a, pairs.b,
+    return FindPairs(cells, store.placeRows, store.owner, skin, pairs.a, pairs.b,
                      pairs.capacity);
   };
   if (pool.Threads() == 1) return serial();
