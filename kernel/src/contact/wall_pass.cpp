@@ -16,6 +16,7 @@
 #include "contact/sphere_scatter.h"
 #include "contact/wall_geometry.h"
 #include "simd/simd.h"
+#include "store/kinematic_rows.h"
 
 namespace dem {
 
@@ -54,11 +55,19 @@ void WallBatch(ParticleStore& s, const Wall& wall, int w, const MaterialTable& m
   const auto gather3 = [&](const double* x, const double* y, const double* z) {
     return V3W{gather(x), gather(y), gather(z)};
   };
+  // The lanes' rows of the store's kinematics (kinematic_rows.h; packed before the forces): a
+  // load per row and a transpose where scattered slots would take three gathers per vector.
+  const auto fromRows = [&](const double* rows, int stride) {
+    DoubleW columns[4];
+    LoadRowColumns4(rows, stride, slot, columns);
+    return V3W{columns[0], columns[1], columns[2]};
+  };
   double* hx = s.wallHistX[w];
   double* hy = s.wallHistY[w];
   double* hz = s.wallHistZ[w];
   const DoubleW radius = kAlike ? alike.radius : gather(s.radius);
-  const WallTouch<DoubleW> touch = WallContact(wall, gather3(s.posX, s.posY, s.posZ), radius);
+  const V3W position = kDense ? gather3(s.posX, s.posY, s.posZ) : fromRows(s.placeRows, cPlaceRow);
+  const WallTouch<DoubleW> touch = WallContact(wall, position, radius);
   const unsigned touching = MaskBitsW(touch.touching & TailMaskW(lanes));
   if (touching == 0) {
     for (int k = 0; k < lanes; ++k) {
@@ -71,8 +80,9 @@ void WallBatch(ParticleStore& s, const Wall& wall, int w, const MaterialTable& m
   const DoubleW dn = radius - touch.dist;
   const DoubleW arm = radius - DoubleW(0.5) * dn;
   const V3W wallVel{DoubleW(wall.vx), DoubleW(wall.vy), DoubleW(wall.vz)};
-  const V3W spin = gather3(s.angX, s.angY, s.angZ);
-  const V3W vRel = wallVel - (gather3(s.velX, s.velY, s.velZ) + arm * Cross(spin, n));
+  const V3W spin = kDense ? gather3(s.angX, s.angY, s.angZ) : fromRows(s.motionRows + 4, cMotionRow);
+  const V3W velocity = kDense ? gather3(s.velX, s.velY, s.velZ) : fromRows(s.motionRows, cMotionRow);
+  const V3W vRel = wallVel - (velocity + arm * Cross(spin, n));
   constexpr bool kRolling = SumsRolling(kLever);
   DoubleW mass, muR;
   ContactLaw<DoubleW> law;
