@@ -41,6 +41,17 @@ void LoadSphereSums(const ParticleStore& store, bool rolling, std::int64_t begin
     for (int c = 0; c < cSumsRow; ++c) ioSums.rows[cSumsRow * i + c] = c < count ? sums.column[c][i] : 0.0;
 }
 
+void ResetSphereSums(const ParticleStore& store, const Vec3& gravity, std::int64_t begin, std::int64_t end,
+                     SphereSums& outSums) {
+  DEM_ASSERT(end <= outSums.capacity);
+  for (std::int64_t i = begin; i < end; ++i) {
+    const double m = store.mass[i];
+    double* row = outSums.rows + cSumsRow * i;
+    row[0] = m * gravity.x, row[1] = m * gravity.y, row[2] = m * gravity.z;
+    for (int c = 3; c < cSumsRow; ++c) row[c] = 0.0;
+  }
+}
+
 void StoreSphereSums(const SphereSums& sums, bool rolling, std::int64_t begin, std::int64_t end,
                      ParticleStore& ioStore) {
   const SumColumns store(ioStore, rolling);

@@ -10,6 +10,7 @@
 
 #include <cstdint>
 
+#include "dem/vec3.h"
 #include "memory/arena.h"
 #include "store/particle_store.h"
 
@@ -29,6 +30,11 @@ void LayoutSphereSums(Arena& arena, std::int64_t spheres, SphereSums& outSums);
 /// rolling sizes (ContactFeatures::SumsRolling), rollSum (the seventh element; else zero).
 void LoadSphereSums(const ParticleStore& store, bool rolling, std::int64_t begin, std::int64_t end,
                     SphereSums& ioSums);
+
+/// The rows of spheres [begin, end) as each step's sums start: force m g (ResetForces' products),
+/// torque and rollSum zero. Starting the rows afresh spares the store's sums a reset and a copy.
+void ResetSphereSums(const ParticleStore& store, const Vec3& gravity, std::int64_t begin, std::int64_t end,
+                     SphereSums& outSums);
 
 /// The store's force, torque and (rolling) rollSum of spheres [begin, end) from their rows.
 void StoreSphereSums(const SphereSums& sums, bool rolling, std::int64_t begin, std::int64_t end,

@@ -71,17 +71,16 @@ inline void DriftAt(ParticleStore& s, std::int64_t i, const T& dt, MoveSinceBuil
   ioLargest.Fold(s, i, x, y, z);
 }
 
-/// The first half kick, the drift, the reset of the forces and the kinematic rows in one sweep
-/// (kDrift), or the second half kick alone.
+/// The first half kick, the drift and the kinematic rows in one sweep (kDrift), or the second
+/// half kick alone.
 template <bool kRolling, bool kDrift>
-double KickRange(ParticleStore& s, double h, double dt, const Vec3& gravity, std::int64_t begin, std::int64_t end) {
+double KickRange(ParticleStore& s, double h, double dt, std::int64_t begin, std::int64_t end) {
   MoveSinceBuild largest;
   ForLaneGroups(begin, end, [&](std::int64_t i, auto lane) DEM_INLINE_LAMBDA {
     using T = decltype(lane);
     KickAt<T, kRolling>(s, i, T(h));
     if constexpr (kDrift) {
       DriftAt<T>(s, i, T(dt), largest);
-      ResetAt<T>(s, i, gravity);
       PackRowsAt<T>(s, i);  // the pair pass reads the new state from the rows
     }
   });
@@ -91,15 +90,13 @@ double KickRange(ParticleStore& s, double h, double dt, const Vec3& gravity, std
 }  // namespace
 
 void Kick(ParticleStore& ioStore, double h, std::int64_t begin, std::int64_t end) {
-  const Vec3 unused{0.0, 0.0, 0.0};
-  if (ioStore.rollSum != nullptr) KickRange<true, false>(ioStore, h, 0.0, unused, begin, end);
-  else KickRange<false, false>(ioStore, h, 0.0, unused, begin, end);
+  if (ioStore.rollSum != nullptr) KickRange<true, false>(ioStore, h, 0.0, begin, end);
+  else KickRange<false, false>(ioStore, h, 0.0, begin, end);
 }
 
-double KickDrift(ParticleStore& ioStore, double h, double dt, const Vec3& gravity, std::int64_t begin,
-                 std::int64_t end) {
-  if (ioStore.rollSum != nullptr) return KickRange<true, true>(ioStore, h, dt, gravity, begin, end);
-  return KickRange<false, true>(ioStore, h, dt, gravity, begin, end);
+double KickDrift(ParticleStore& ioStore, double h, double dt, std::int64_t begin, std::int64_t end) {
+  if (ioStore.rollSum != nullptr) return KickRange<true, true>(ioStore, h, dt, begin, end);
+  return KickRange<false, true>(ioStore, h, dt, begin, end);
 }
 
 }  // namespace dem

@@ -14,10 +14,10 @@ void ResetForces(ParticleStore& ioStore, const Vec3& gravity, std::int64_t begin
 /// h rollSum / I, stopping at 0.
 void Kick(ParticleStore& ioStore, double h, std::int64_t begin, std::int64_t end);
 
-/// For slots [begin, end): Kick(h), then x += dt v, then ResetForces(gravity), in one sweep (the
-/// forces are not needed again until the next force pass sums onto them); returns the largest
-/// squared distance of one of them from its last-build position (NaN if one is NaN).
-double KickDrift(ParticleStore& ioStore, double h, double dt, const Vec3& gravity, std::int64_t begin,
-                 std::int64_t end);
+/// For slots [begin, end): Kick(h), then x += dt v, then their kinematic rows (kinematic_rows.h),
+/// in one sweep; returns the largest squared distance of one of them from its last-build
+/// position (NaN if one is NaN). The forces are left as they are: the next force pass starts them
+/// afresh (ResetForces, or its sums rows).
+double KickDrift(ParticleStore& ioStore, double h, double dt, std::int64_t begin, std::int64_t end);
 
 }  // namespace dem

@@ -100,7 +100,6 @@ StepStatus WorldImpl::Initialise(const SceneDesc& scene) {
   }
   PackKinematicRows(store, 0, store.count);
   StepStatus status = RebuildNeighbours();
-  if (!hasClumps) ResetForces(store, gravity, 0, store.count);
   if (status.Ok()) ComputeForces();
   return status;
 }
@@ -343,15 +342,15 @@ namespace {
 void ResetAndPairBlock(void* context, int block) {
   WorldImpl& w = *static_cast<WorldImpl*>(context);
   const std::int64_t begin = w.sphereBlock[block], end = w.sphereBlock[block + 1];
-  // A sphere scene's forces were reset by the kick and drift (or Initialise). In a clump scene a
-  // sphere's mass is its body's, so gravity goes onto the bodies instead.
-  if (w.hasClumps) ResetForces(w.store, Vec3{0.0, 0.0, 0.0}, begin, end);
   const PairWorkPlan<cWorkBlocks>& plan = w.pairWork;
   PairList head = PairSegment(w.pairs, plan.SegmentBegin(block), plan.headEnd[block]);
-  if (!w.CrossingInParallel()) return ComputePairForces(w.store, head, w.materials, w.dt, w.features);
-  // The block's sums stay in their rows until RowScatterBlock has added the rows of its tail and
-  // of the pairs across.
-  LoadSphereSums(w.store, w.features.SumsRolling(), begin, end, w.sphereSums);
+  if (!w.CrossingInParallel()) {
+    ResetForces(w.store, w.SumsStart(), begin, end);
+    return ComputePairForces(w.store, head, w.materials, w.dt, w.features);
+  }
+  // The block's sums start in their rows and stay there until RowScatterBlock has added the rows
+  // of its tail and of the pairs across.
+  ResetSphereSums(w.store, w.SumsStart(), begin, end, w.sphereSums);
   ComputePairForcesWideInRows(w.store, head, w.materials, w.dt, w.features, w.sphereSums);
   plan.ForRowPieces(plan.rowShare[block], plan.rowShare[block + 1], [&](std::int64_t from, std::int64_t to) {
     PairList part = PairSegment(w.pairs, from, to);
@@ -388,7 +387,7 @@ void KickBlock(void* context, int block) {
 void KickDriftBlock(void* context, int block) {
   WorldImpl& w = *static_cast<WorldImpl*>(context);
   w.blockMoved2[block] =
-      KickDrift(w.store, 0.5 * w.dt, w.dt, w.gravity, w.sphereBlock[block], w.sphereBlock[block + 1]);
+      KickDrift(w.store, 0.5 * w.dt, w.dt, w.sphereBlock[block], w.sphereBlock[block + 1]);
 }
 
 void ClumpGatherBlock(void* context, int block) {
@@ -417,10 +416,16 @@ void ClumpPlaceBlock(void* context, int block) {
 
 void WorldImpl::ComputeForces() {
   if (pool.Threads() == 1) {
-    // The segments and then the pairs across are the whole list in its order: one pass, and the
-    // sums go through their rows once.
-    if (hasClumps) ResetForces(store, Vec3{0.0, 0.0, 0.0}, 0, store.count);
-    ComputePairForcesInRows(store, pairs, materials, dt, features, sphereSums, 0, store.count);
+    // The segments and then the pairs across are the whole list in its order: one pass, the sums
+    // starting in their rows and copied to the store once.
+    if (features.floatPairs) {
+      ResetForces(store, SumsStart(), 0, store.count);
+      ComputePairForces(store, pairs, materials, dt, features);
+    } else {
+      ResetSphereSums(store, SumsStart(), 0, store.count, sphereSums);
+      ComputePairForcesWideInRows(store, pairs, materials, dt, features, sphereSums);
+      StoreSphereSums(sphereSums, features.SumsRolling(), 0, store.count, store);
+    }
   } else {
     const bool rows = CrossingInParallel();
     pairWork =

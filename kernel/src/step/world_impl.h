@@ -73,6 +73,9 @@ class WorldImpl {
   PairList PairSegmentOf(int segment) const;
   /// Whether pairs run on every thread through rows (crossingRows): the pairs across blocks, and
   /// the balance of the blocks' own pairs.
+  /// Where each step's sums of a sphere start: m g, or zero in a clump scene (a sphere's mass is
+  /// its body's there, so gravity goes onto the bodies).
+  Vec3 SumsStart() const { return hasClumps ? Vec3{0.0, 0.0, 0.0} : gravity; }
   bool CrossingInParallel() const { return crossingRows.capacity > 0 && pool.Threads() > 1; }
   /// Stable id of the body that owns the sphere in `slot`.
   std::int64_t BodyIdOfSlot(std::int32_t slot) const {
