@@ -198,12 +198,13 @@ DEM_ALWAYS_INLINE void LoadRowColumns4(const double* rows, int stride, const std
              out);
   for (int c = 0; c < 4; ++c) columns[c] = DoubleW(out[c]);
 }
-/// The rows of cWidth consecutive slots from their columns: out[4 * k + c] = lane k of
-/// columns[c], out 32-byte aligned (the inverse of LoadRowColumns4). Bit moves only.
+/// Rows from their columns: out[stride * k + c] = lane k of columns[c] for c < 4, each row 32-byte
+/// aligned (the inverse of LoadRowColumns4 for consecutive slots). Bit moves only.
+template <int kStride>
 DEM_ALWAYS_INLINE void StoreRows4(double* out, const DoubleW (&columns)[4]) {
   __m256d rows[4];
   Transpose4({columns[0].v, columns[1].v, columns[2].v, columns[3].v}, rows);
-  for (int k = 0; k < 4; ++k) _mm256_store_pd(out + 4 * k, rows[k]);
+  for (int k = 0; k < 4; ++k) _mm256_store_pd(out + kStride * k, rows[k]);
 }
 
 // ---- float lanes (precision = "float"): 8 per __m256, the same exact-IEEE rules as DoubleW.

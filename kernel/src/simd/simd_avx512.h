@@ -202,8 +202,9 @@ DEM_ALWAYS_INLINE void LoadRowColumns4(const double* rows, int stride, const std
   columns[2].v = _mm512_maskz_shuffle_f64x2(0xFF, t0, t2, 0xDD);
   columns[3].v = _mm512_maskz_shuffle_f64x2(0xFF, t1, t3, 0xDD);
 }
-/// The rows of cWidth consecutive slots from their columns: out[4 * k + c] = lane k of
-/// columns[c] (the inverse of LoadRowColumns4). Bit moves only.
+/// Rows from their columns: out[stride * k + c] = lane k of columns[c] for c < 4, each row 32-byte
+/// aligned (the inverse of LoadRowColumns4 for consecutive slots). Bit moves only.
+template <int kStride>
 DEM_ALWAYS_INLINE void StoreRows4(double* out, const DoubleW (&columns)[4]) {
   // t0 = x0 y0 x2 y2 x4 y4 x6 y6, t1 the odd lanes; t2, t3 the same of z and w.
   const __m512d t0 = _mm512_maskz_unpacklo_pd(0xFF, columns[0].v, columns[1].v);
@@ -215,10 +216,18 @@ DEM_ALWAYS_INLINE void StoreRows4(double* out, const DoubleW (&columns)[4]) {
   const __m512d oddLo = _mm512_maskz_shuffle_f64x2(0xFF, t1, t3, 0x44);   // x1y1 x3y3 z1w1 z3w3
   const __m512d evenHi = _mm512_maskz_shuffle_f64x2(0xFF, t0, t2, 0xEE);
   const __m512d oddHi = _mm512_maskz_shuffle_f64x2(0xFF, t1, t3, 0xEE);
-  _mm512_storeu_pd(out, _mm512_maskz_shuffle_f64x2(0xFF, evenLo, oddLo, 0x88));       // rows 0, 1
-  _mm512_storeu_pd(out + 8, _mm512_maskz_shuffle_f64x2(0xFF, evenLo, oddLo, 0xDD));   // rows 2, 3
-  _mm512_storeu_pd(out + 16, _mm512_maskz_shuffle_f64x2(0xFF, evenHi, oddHi, 0x88));  // rows 4, 5
-  _mm512_storeu_pd(out + 24, _mm512_maskz_shuffle_f64x2(0xFF, evenHi, oddHi, 0xDD));  // rows 6, 7
+  const __m512d pairs[4] = {_mm512_maskz_shuffle_f64x2(0xFF, evenLo, oddLo, 0x88),   // rows 0, 1
+                            _mm512_maskz_shuffle_f64x2(0xFF, evenLo, oddLo, 0xDD),   // rows 2, 3
+                            _mm512_maskz_shuffle_f64x2(0xFF, evenHi, oddHi, 0x88),   // rows 4, 5
+                            _mm512_maskz_shuffle_f64x2(0xFF, evenHi, oddHi, 0xDD)};  // rows 6, 7
+  for (int k = 0; k < 4; ++k) {
+    if constexpr (kStride == 4) {
+      _mm512_storeu_pd(out + 8 * k, pairs[k]);
+    } else {
+      _mm256_store_pd(out + kStride * 2 * k, _mm512_maskz_extractf64x4_pd(0xFF, pairs[k], 0));
+      _mm256_store_pd(out + kStride * (2 * k + 1), _mm512_maskz_extractf64x4_pd(0xFF, pairs[k], 1));
+    }
+  }
 }
 
 // ---- float lanes (precision = "float"): 16 per __m512, the same exact-IEEE rules as DoubleW.

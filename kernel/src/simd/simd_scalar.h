@@ -236,10 +236,11 @@ DEM_ALWAYS_INLINE void LoadRowColumns4(const double* rows, int stride, const std
   for (int k = 0; k < cWidth; ++k)
     for (int c = 0; c < 4; ++c) columns[c].v[k] = rows[static_cast<std::ptrdiff_t>(stride) * slot[k] + c];
 }
-/// The rows of cWidth consecutive slots from their columns: out[4 * k + c] = lane k of columns[c].
+/// Rows from their columns: out[stride * k + c] = lane k of columns[c] for c < 4.
+template <int kStride>
 DEM_ALWAYS_INLINE void StoreRows4(double* out, const DoubleW (&columns)[4]) {
   for (int k = 0; k < cWidth; ++k)
-    for (int c = 0; c < 4; ++c) out[4 * k + c] = columns[c].v[k];
+    for (int c = 0; c < 4; ++c) out[kStride * k + c] = columns[c].v[k];
 }
 
 // ---- float lanes (precision = "float"): 16 floats, each lane the plain float expression.

@@ -1,11 +1,13 @@
 #include "step/clump_motion.h"
 
 #include <cmath>
+#include <type_traits>
 
 #include "simd/lane_math.h"
 #include "simd/simd.h"
 #include "step/lane_loop.h"
 #include "step/small_angle.h"
+#include "store/kinematic_rows.h"
 
 namespace dem {
 
@@ -92,6 +94,26 @@ inline void KickClumpAt(ClumpStore& c, std::int64_t b, const T& h) {
   RefreshAngularVelocity(c, b, r, mom);
 }
 
+/// The pose rows of the bodies at b (cLanes of them for DoubleW, one for double) from their arrays.
+template <class T>
+DEM_ALWAYS_INLINE void PackPoseRowsAt(ClumpStore& c, std::int64_t b) {
+  double* const row = c.poseRows + cPoseRow * b;
+  const double* const columns[cPoseRow - 2] = {c.rot[0], c.rot[1], c.rot[2], c.rot[3], c.rot[4], c.rot[5],
+                                               c.rot[6], c.rot[7], c.rot[8], c.posX,   c.posY,   c.posZ,
+                                               c.velX,   c.velY,   c.velZ,   c.angX,   c.angY,   c.angZ};
+  if constexpr (std::is_same_v<T, double>) {
+    for (int k = 0; k < cPoseRow - 2; ++k) row[k] = columns[k][b];
+    row[cPoseRow - 2] = row[cPoseRow - 1] = 0.0;
+  } else {
+    const DoubleW zero(0.0);
+    for (int g = 0; g < cPoseRow; g += 4) {
+      DoubleW four[4];
+      for (int k = 0; k < 4; ++k) four[k] = g + k < cPoseRow - 2 ? LoadW(columns[g + k] + b) : zero;
+      StoreRows4<cPoseRow>(row + g, four);
+    }
+  }
+}
+
 /// The drift of the bodies at b: translation and the NO_SQUISH free-rotor sequence.
 template <class T>
 inline void DriftClumpAt(ClumpStore& c, std::int64_t b, const T& dt) {
@@ -117,6 +139,7 @@ inline void DriftClumpAt(ClumpStore& c, std::int64_t b, const T& dt) {
   T r[9];
   LoadRotation(c, b, r);
   RefreshAngularVelocity(c, b, r, mom);
+  PackPoseRowsAt<T>(c, b);  // the pose is final for the step: the sphere placement reads it
 }
 
 }  // namespace
@@ -129,7 +152,7 @@ void KickClumps(ClumpStore& ioBodies, double h, std::int64_t begin, std::int64_t
 }
 
 void DriftClumps(ClumpStore& ioBodies, double dt, std::int64_t begin, std::int64_t end) {
-  ForLaneGroups(begin, end, [&](std::int64_t b, auto lane) {
+  ForLaneGroups(begin, end, [&](std::int64_t b, auto lane) DEM_INLINE_LAMBDA {
     using T = decltype(lane);
     DriftClumpAt<T>(ioBodies, b, T(dt));
   });
@@ -144,21 +167,30 @@ template <class T, bool kComOffsets>
 inline void PlaceSpheresAt(ParticleStore& s, const ClumpStore& c, std::int64_t i, MoveSinceBuild& ioLargest) {
   const auto load = [&](const double* p) { return LoadLanes<T>(p + i); };
   const auto store = [&](double* p, const T& v) { StoreLanes<T>(p + i, v); };
-  const IndexLanes<T> b = LoadIndexLanes<T>(s.owner + i);
-  const auto body = [&](const double* p) { return GatherLanes<T>(p, b); };
-  T m[9];
-  for (int k = 0; k < 9; ++k) m[k] = body(c.rot[k]);
+  // The bodies' pose rows, as columns: rot[0 .. 9), pos, vel, ang (ClumpStore::poseRows).
+  T pose[cPoseRow];
+  if constexpr (std::is_same_v<T, double>) {
+    const double* row = c.poseRows + cPoseRow * static_cast<std::int64_t>(s.owner[i]);
+    for (int k = 0; k < cPoseRow; ++k) pose[k] = row[k];
+  } else {
+    for (int g = 0; g < cPoseRow; g += 4) {
+      DoubleW four[4];
+      LoadRowColumns4(c.poseRows + g, cPoseRow, s.owner + i, four);
+      for (int k = 0; k < 4; ++k) pose[g + k] = four[k];
+    }
+  }
+  const T (&m)[cPoseRow] = pose;  // the rotation, row-major
   const T x = load(s.offX), y = load(s.offY), z = load(s.offZ);
   const T rx = m[0] * x + m[1] * y + m[2] * z;
   const T ry = m[3] * x + m[4] * y + m[5] * z;
   const T rz = m[6] * x + m[7] * y + m[8] * z;
-  const T px = body(c.posX) + rx, py = body(c.posY) + ry, pz = body(c.posZ) + rz;
+  const T px = pose[9] + rx, py = pose[10] + ry, pz = pose[11] + rz;
   store(s.posX, px), store(s.posY, py), store(s.posZ, pz);
   if constexpr (kComOffsets) store(s.comOffX, rx), store(s.comOffY, ry), store(s.comOffZ, rz);
-  const T wx = body(c.angX), wy = body(c.angY), wz = body(c.angZ);
-  store(s.velX, body(c.velX) + (wy * rz - wz * ry));
-  store(s.velY, body(c.velY) + (wz * rx - wx * rz));
-  store(s.velZ, body(c.velZ) + (wx * ry - wy * rx));
+  const T wx = pose[15], wy = pose[16], wz = pose[17];
+  store(s.velX, pose[12] + (wy * rz - wz * ry));
+  store(s.velY, pose[13] + (wz * rx - wx * rz));
+  store(s.velZ, pose[14] + (wx * ry - wy * rx));
   store(s.angX, wx), store(s.angY, wy), store(s.angZ, wz);
   ioLargest.Fold(s, i, px, py, pz);
 }
@@ -166,8 +198,9 @@ inline void PlaceSpheresAt(ParticleStore& s, const ClumpStore& c, std::int64_t i
 template <bool kComOffsets>
 double PlaceSpheres(ParticleStore& s, const ClumpStore& bodies, std::int64_t begin, std::int64_t end) {
   MoveSinceBuild largest;
-  ForLaneGroups(begin, end, [&](std::int64_t i, auto lane) {
+  ForLaneGroups(begin, end, [&](std::int64_t i, auto lane) DEM_INLINE_LAMBDA {
     PlaceSpheresAt<decltype(lane), kComOffsets>(s, bodies, i, largest);
+    PackRowsAt<decltype(lane)>(s, i);  // the pair pass reads the new state from the rows
   });
   return largest.Value();
 }
@@ -205,7 +238,10 @@ void GatherClumpForces(ClumpStore& ioBodies, const ParticleStore& spheres, const
 
 void RefreshClumpFrames(ClumpStore& ioBodies) {
   ClumpStore& c = ioBodies;
-  for (std::int64_t b = 0; b < c.count; ++b) StoreRotation(c, b, c.qW[b], c.qX[b], c.qY[b], c.qZ[b]);
+  for (std::int64_t b = 0; b < c.count; ++b) {
+    StoreRotation(c, b, c.qW[b], c.qX[b], c.qY[b], c.qZ[b]);
+    PackPoseRowsAt<double>(c, b);
+  }
 }
 
 Vec3 ClumpAngularVelocity(const ClumpStore& bodies, std::int64_t b) {

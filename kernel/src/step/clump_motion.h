@@ -15,12 +15,14 @@ namespace dem {
 /// without ever reversing the spin's component along itself (see clump_motion.cpp).
 void KickClumps(ClumpStore& ioBodies, double h, std::int64_t begin, std::int64_t end);
 
-/// x += dt v; the NO_SQUISH free-rotor sequence over dt; refreshes the world angular velocity.
+/// x += dt v; the NO_SQUISH free-rotor sequence over dt; refreshes the world angular velocity
+/// and the pose rows.
 void DriftClumps(ClumpStore& ioBodies, double dt, std::int64_t begin, std::int64_t end);
 
-/// Places every component sphere from its body's pose and gives it the body's rigid velocity
-/// (and, in body-lever rolling scenes, keeps its offset from the centre of mass in comOff*);
-/// returns the largest squared distance of a sphere from its last-build position.
+/// Places every component sphere from its body's pose row (written by DriftClumps or
+/// RefreshClumpFrames) and gives it the body's rigid velocity (and, in body-lever rolling scenes,
+/// keeps its offset from the centre of mass in comOff*), then packs its kinematic rows; returns the
+/// largest squared distance of a sphere from its last-build position.
 double PlaceClumpSpheres(ParticleStore& ioSpheres, const ClumpStore& bodies, std::int64_t begin, std::int64_t end);
 
 /// Sums the spheres' contact forces, torques (about the centre of mass) and rolling sizes onto
@@ -28,7 +30,8 @@ double PlaceClumpSpheres(ParticleStore& ioSpheres, const ClumpStore& bodies, std
 void GatherClumpForces(ClumpStore& ioBodies, const ParticleStore& spheres, const Vec3& gravity, std::int64_t begin,
                        std::int64_t end);
 
-/// Stores every body's rotation matrix from its quaternion (after setting orientations directly).
+/// Stores every body's rotation matrix from its quaternion and its pose row (after setting
+/// orientations directly).
 void RefreshClumpFrames(ClumpStore& ioBodies);
 
 /// World angular velocity of a body from its angular momentum. (unit: rad/s)

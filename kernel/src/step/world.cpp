@@ -409,7 +409,6 @@ void ClumpKickDriftBlock(void* context, int block) {
 void ClumpPlaceBlock(void* context, int block) {
   WorldImpl& w = *static_cast<WorldImpl*>(context);
   w.blockMoved2[block] = PlaceClumpSpheres(w.store, w.clumps, w.sphereBlock[block], w.sphereBlock[block + 1]);
-  PackKinematicRows(w.store, w.sphereBlock[block], w.sphereBlock[block + 1]);
 }
 
 }  // namespace

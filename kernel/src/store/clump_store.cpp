@@ -38,6 +38,7 @@ void LayoutClumpStore(Arena& arena, std::int64_t bodies, ClumpStore& outStore) {
   ForEachBodyArray(c, carve);
   ForEachBodySum(c, carve);
   c.slotOf = arena.Allocate<std::int32_t>(PadToLanes(bodies));
+  c.poseRows = arena.Allocate<double>(cPoseRow * PadToLanes(bodies));
 }
 
 void OrderBodiesBySpheres(const ClumpStore& bodies, const ParticleStore& spheres, const std::int32_t* sphereOrder,

@@ -54,11 +54,19 @@ struct ClumpStore {
   /// Rotation matrix of the orientation, row-major (rot[3 * row + col][body]), refreshed whenever
   /// the orientation changes, so the kicks and the sphere placement never rebuild it.
   double* rot[9] = {};
+  /// Each body's pose and motion in one row of cPoseRow doubles for the sphere placement, which
+  /// loads a lane's row and transposes it (LoadRowColumns4) instead of gathering 18 arrays:
+  /// rot[0 .. 9), pos x, y, z, vel x, y, z, ang x, y, z, 0, 0. Derived, not permuted: the drift
+  /// writes it (and the world before the first placement).
+  double* poseRows = nullptr;
   std::int32_t* firstSphere = nullptr;
   std::int32_t* sphereCount = nullptr;
   std::int32_t* id = nullptr;      ///< stable id of the body in each slot
   std::int32_t* slotOf = nullptr;  ///< slot of each stable id (not permuted: rebuilt by IndexBodySlotsById)
 };
+
+/// Doubles per pose row (ClumpStore::poseRows), a multiple of four.
+inline constexpr int cPoseRow = 20;
 
 void LayoutClumpStore(Arena& arena, std::int64_t bodies, ClumpStore& outStore);
 

@@ -38,7 +38,7 @@ DEM_ALWAYS_INLINE void PackRowsAt(ParticleStore& s, std::int64_t i) {
   } else {
     const DoubleW zero(0.0);
     const DoubleW placeColumns[4] = {LoadW(s.posX + i), LoadW(s.posY + i), LoadW(s.posZ + i), LoadW(s.radius + i)};
-    StoreRows4(place, placeColumns);
+    StoreRows4<cPlaceRow>(place, placeColumns);
     const DoubleW motionColumns[8] = {LoadW(s.velX + i), LoadW(s.velY + i), LoadW(s.velZ + i), zero,
                                       LoadW(s.angX + i), LoadW(s.angY + i), LoadW(s.angZ + i), zero};
     Row8 rows[cLanes];
