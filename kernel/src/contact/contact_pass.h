@@ -92,7 +92,9 @@ void ComputePairForcesScalar(ParticleStore& ioStore, PairList& ioPairs, const Ma
                              double dt, ContactFeatures features);
 
 /// Sphere-wall contact forces of wall `wall` on its candidate spheres whose slots lie in
-/// [slotBegin, slotEnd), in slot order (the others cannot touch; see wall_candidates.h). A sphere
+/// [slotBegin, slotEnd), in slot order (the others cannot touch; see wall_candidates.h), added onto
+/// their sums rows in `ioSums` (which hold the pair pass's sums; StoreSphereSums after the last
+/// wall gives the store its forces), and the wall histories into the store. A sphere
 /// is listed once per wall, so disjoint ranges of one wall touch different spheres and can run at
 /// the same time; the walls go one after the other, in scene order, so that every sphere takes its
 /// wall contacts in that order. The world gives each thread its sphere block, though a floor's
@@ -101,6 +103,6 @@ void ComputePairForcesScalar(ParticleStore& ioStore, PairList& ioPairs, const Ma
 /// session 11).
 void ComputeWallForces(ParticleStore& ioStore, const WallStore& walls, const WallCandidates& candidates,
                        const MaterialTable& materials, double dt, ContactFeatures features, int wall,
-                       std::int64_t slotBegin, std::int64_t slotEnd);
+                       std::int64_t slotBegin, std::int64_t slotEnd, SphereSums& ioSums);
 
 }  // namespace dem

@@ -1,6 +1,6 @@
 // The sphere-wall pass: one wall's candidate spheres (wall_candidates.h, or a part of them) cLanes at a time
 // through the contact query of wall_geometry.h and HertzMindlin for DoubleW, then each touching
-// lane's force, torque and rolling size onto its sphere. A sphere appears once per wall, walls
+// lane's force, torque and rolling size onto its sphere's sums row (sphere_sums.h). A sphere appears once per wall, walls
 // go in scene order and candidates in slot order, so each sphere's sums are taken in the order
 // of the one-sphere loop this replaced, with the same operations per touching lane (exact IEEE
 // only): the same bits. Padding lanes repeat the batch's first sphere and are dropped.
@@ -13,7 +13,7 @@
 #include "contact/hertz_mindlin.h"
 #include "contact/pair_params_gather.h"
 #include "contact/rolling_lever.h"
-#include "contact/sphere_scatter.h"
+#include "contact/sphere_sums.h"
 #include "contact/wall_geometry.h"
 #include "simd/simd.h"
 #include "store/kinematic_rows.h"
@@ -39,11 +39,11 @@ struct AlikeWall {
 };
 
 /// kDense: the batch's cLanes slots are consecutive (a bed's floor layer, which the cell order
-/// stores first), so every per-sphere value is one plain load and the results go back with
-/// plain loads and stores, lane by lane the same additions as the one-lane loop.
+/// stores first), so every per-sphere value is one plain load and the histories go back with
+/// plain stores.
 template <RollingLever kLever, bool kRecord, bool kAlike, bool kDense>
-void WallBatch(ParticleStore& s, const Wall& wall, int w, const MaterialTable& materials, const AlikeWall& alike,
-               DoubleW dt, NormalForceChoice normal, const std::int32_t* listed, int lanes) {
+void WallBatch(ParticleStore& s, SphereSums& sums, const Wall& wall, int w, const MaterialTable& materials,
+               const AlikeWall& alike, DoubleW dt, NormalForceChoice normal, const std::int32_t* listed, int lanes) {
   static_assert(!(kDense && kRecord), "recording scenes take the lane loop");
   alignas(64) std::int32_t slot[cLanes];
   for (int k = 0; k < cLanes; ++k) slot[k] = listed[k < lanes ? k : 0];
@@ -105,54 +105,52 @@ void WallBatch(ParticleStore& s, const Wall& wall, int w, const MaterialTable& m
     torque = torque - RelativeSpinTorque(spin, V3W{zero, zero, zero}, n, muR * rollingNormal * arm);
   }
 
-  alignas(64) double out[12][cLanes];
   DoubleW lever = arm;
   if constexpr (kLever == RollingLever::kBody)
     lever = LeverFromCentreOfMass(gather3(s.comOffX, s.comOffY, s.comOffZ), arm * n);
-  const DoubleW rolling = kRolling ? muR * rollingNormal * lever : DoubleW(0.0);
+  const DoubleW zero(0.0);
+  const DoubleW rolling = kRolling ? muR * rollingNormal * lever : zero;
   if constexpr (kDense) {
-    // Lane k is slot[0] + k: a lane that does not touch keeps its sums and gets zero history.
+    // Lane k is slot[0] + k: a lane that does not touch gets zero history.
     const MaskW m = touch.touching;
-    const DoubleW zero(0.0);
-    double* const at[3] = {hx + slot[0], hy + slot[0], hz + slot[0]};
-    StoreW(at[0], Select(m, c.history.x, zero)), StoreW(at[1], Select(m, c.history.y, zero));
-    StoreW(at[2], Select(m, c.history.z, zero));
-    const auto add = [&](double* sum, const DoubleW& v) {
-      const DoubleW old = LoadW(sum + slot[0]);
-      StoreW(sum + slot[0], Select(m, old + v, old));
-    };
-    add(s.forceX, c.force.x), add(s.forceY, c.force.y), add(s.forceZ, c.force.z);
-    add(s.torqueX, torque.x), add(s.torqueY, torque.y), add(s.torqueZ, torque.z);
-    if constexpr (kRolling) add(s.rollSum, rolling);
-    return;
-  }
-  // Per-lane results for the scatter: history, force, torque, rolling size, overlap, |F_n + F_nd|.
-  const DoubleW rows[12] = {c.history.x, c.history.y, c.history.z, c.force.x, c.force.y, c.force.z,
-                            torque.x,    torque.y,    torque.z,    rolling,   dn,        c.normalTotal};
-  for (int f = 0; f < 12; ++f) StoreW(out[f], rows[f]);
-  alignas(64) double ft[3][cLanes];
-  if constexpr (kRecord) StoreW(ft[0], c.tangential.x), StoreW(ft[1], c.tangential.y), StoreW(ft[2], c.tangential.z);
-  for (int k = 0; k < lanes; ++k) {
-    const std::int32_t i = slot[k];
-    if (!(touching >> k & 1u)) {
-      hx[i] = hy[i] = hz[i] = 0.0;
-      if constexpr (kRecord) s.wallOverlap[w][i] = 0.0;
-      continue;
-    }
-    hx[i] = out[0][k], hy[i] = out[1][k], hz[i] = out[2][k];
-    ApplyToSphere(s, i, 1.0, V3<double>{out[3][k], out[4][k], out[5][k]}, V3<double>{out[6][k], out[7][k], out[8][k]});
-    if constexpr (kRolling) s.rollSum[i] += out[9][k];
+    StoreW(hx + slot[0], Select(m, c.history.x, zero)), StoreW(hy + slot[0], Select(m, c.history.y, zero));
+    StoreW(hz + slot[0], Select(m, c.history.z, zero));
+  } else {
+    alignas(64) double history[3][cLanes], overlap[cLanes], normalTotal[cLanes], ft[3][cLanes];
+    StoreW(history[0], c.history.x), StoreW(history[1], c.history.y), StoreW(history[2], c.history.z);
     if constexpr (kRecord) {
-      const V3<double> t{ft[0][k], ft[1][k], ft[2][k]};
-      s.wallOverlap[w][i] = out[10][k];
-      s.wallNormalForce[w][i] = out[11][k];
-      s.wallTangentialForce[w][i] = std::sqrt(Dot(t, t));
+      StoreW(overlap, dn), StoreW(normalTotal, c.normalTotal);
+      StoreW(ft[0], c.tangential.x), StoreW(ft[1], c.tangential.y), StoreW(ft[2], c.tangential.z);
     }
+    for (int k = 0; k < lanes; ++k) {
+      const std::int32_t i = slot[k];
+      const bool touches = touching >> k & 1u;
+      hx[i] = touches ? history[0][k] : 0.0, hy[i] = touches ? history[1][k] : 0.0;
+      hz[i] = touches ? history[2][k] : 0.0;
+      if constexpr (kRecord) {
+        s.wallOverlap[w][i] = touches ? overlap[k] : 0.0;
+        if (!touches) continue;
+        const V3<double> t{ft[0][k], ft[1][k], ft[2][k]};
+        s.wallNormalForce[w][i] = normalTotal[k];
+        s.wallTangentialForce[w][i] = std::sqrt(Dot(t, t));
+      }
+    }
+  }
+  // The touching lanes' force, torque and rolling size onto their spheres' sums rows, as the
+  // pair pass left them (sphere_sums.h): element by element the additions ApplyToSphere made.
+  const DoubleW onSphere[8] = {c.force.x, c.force.y, c.force.z, torque.x, torque.y, torque.z, rolling, zero};
+  Row8 rows[cLanes];
+  ColumnsToRows8(onSphere, rows);
+  double* const sumRows = sums.rows;
+  for (int k = 0; k < lanes; ++k) {
+    if (!(touching >> k & 1u)) continue;
+    double* onto = sumRows + cSumsRow * slot[k];
+    StoreRow8(onto, LoadRow8(onto) + rows[k]);
   }
 }
 
 template <RollingLever kLever, bool kRecord, bool kAlike>
-void WallPass(ParticleStore& s, const WallStore& walls, const WallCandidates& candidates,
+void WallPass(ParticleStore& s, SphereSums& sums, const WallStore& walls, const WallCandidates& candidates,
               const MaterialTable& materials, double dt, NormalForceChoice normal, int w, std::int64_t slotBegin,
               std::int64_t slotEnd) {
   const DoubleW dtW(dt);
@@ -167,8 +165,13 @@ void WallPass(ParticleStore& s, const WallStore& walls, const WallCandidates& ca
     const int lanes = static_cast<int>(last - k < cLanes ? last - k : cLanes);
     // Ascending distinct slots: cLanes of them span cLanes - 1 only when consecutive.
     const bool dense = !kRecord && lanes == cLanes && listed[k + cLanes - 1] - listed[k] == cLanes - 1;
-    if (dense) WallBatch<kLever, false, kAlike, true>(s, walls.walls[w], w, materials, alike, dtW, normal, listed + k, lanes);
-    else WallBatch<kLever, kRecord, kAlike, false>(s, walls.walls[w], w, materials, alike, dtW, normal, listed + k, lanes);
+    if (dense) {
+      WallBatch<kLever, false, kAlike, true>(s, sums, walls.walls[w], w, materials, alike, dtW, normal, listed + k,
+                                             lanes);
+    } else {
+      WallBatch<kLever, kRecord, kAlike, false>(s, sums, walls.walls[w], w, materials, alike, dtW, normal, listed + k,
+                                                lanes);
+    }
   }
 }
 
@@ -176,10 +179,10 @@ void WallPass(ParticleStore& s, const WallStore& walls, const WallCandidates& ca
 
 void ComputeWallForces(ParticleStore& ioStore, const WallStore& walls, const WallCandidates& candidates,
                        const MaterialTable& materials, double dt, ContactFeatures features, int wall,
-                       std::int64_t slotBegin, std::int64_t slotEnd) {
+                       std::int64_t slotBegin, std::int64_t slotEnd, SphereSums& ioSums) {
   WithFeatures(features, [&](auto lever, auto record, auto alike, auto normal) {
     WallPass<decltype(lever)::value, decltype(record)::value, decltype(alike)::value>(
-        ioStore, walls, candidates, materials, dt, normal, wall, slotBegin, slotEnd);
+        ioStore, ioSums, walls, candidates, materials, dt, normal, wall, slotBegin, slotEnd);
   });
 }
 

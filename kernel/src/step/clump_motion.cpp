@@ -212,23 +212,28 @@ double PlaceClumpSpheres(ParticleStore& ioSpheres, const ClumpStore& bodies, std
   return PlaceSpheres<false>(ioSpheres, bodies, begin, end);
 }
 
-void GatherClumpForces(ClumpStore& ioBodies, const ParticleStore& spheres, const Vec3& gravity, std::int64_t begin,
-                       std::int64_t end) {
+void GatherClumpForces(ClumpStore& ioBodies, const ParticleStore& spheres, const SphereSums& sums,
+                       const Vec3& gravity, std::int64_t begin, std::int64_t end) {
   ClumpStore& c = ioBodies;
   const ParticleStore& s = spheres;
+  const bool rolling = s.rollSum != nullptr;
   for (std::int64_t b = begin; b < end; ++b) {
     double fx = c.mass[b] * gravity.x, fy = c.mass[b] * gravity.y, fz = c.mass[b] * gravity.z;
     double tx = 0.0, ty = 0.0, tz = 0.0, roll = 0.0;
     const std::int32_t first = c.firstSphere[b];
     for (std::int32_t k = 0; k < c.sphereCount[b]; ++k) {
       const std::int32_t i = s.slotOf[first + k];
-      fx += s.forceX[i], fy += s.forceY[i], fz += s.forceZ[i];
+      // The sphere's sums (force, torque, rollSum: one line) and its place row (x, y, z, R).
+      const double* sum = sums.rows + cSumsRow * i;
+      const double* place = s.placeRows + cPlaceRow * i;
+      const double f[3] = {sum[0], sum[1], sum[2]};
+      fx += f[0], fy += f[1], fz += f[2];
       // The lever arm from the centre of mass to the sphere centre turns the sphere's force.
-      const double rx = s.posX[i] - c.posX[b], ry = s.posY[i] - c.posY[b], rz = s.posZ[i] - c.posZ[b];
-      tx += s.torqueX[i] + (ry * s.forceZ[i] - rz * s.forceY[i]);
-      ty += s.torqueY[i] + (rz * s.forceX[i] - rx * s.forceZ[i]);
-      tz += s.torqueZ[i] + (rx * s.forceY[i] - ry * s.forceX[i]);
-      if (s.rollSum != nullptr) roll += s.rollSum[i];
+      const double rx = place[0] - c.posX[b], ry = place[1] - c.posY[b], rz = place[2] - c.posZ[b];
+      tx += sum[3] + (ry * f[2] - rz * f[1]);
+      ty += sum[4] + (rz * f[0] - rx * f[2]);
+      tz += sum[5] + (rx * f[1] - ry * f[0]);
+      if (rolling) roll += sum[6];
     }
     c.forceX[b] = fx, c.forceY[b] = fy, c.forceZ[b] = fz;
     c.torqueX[b] = tx, c.torqueY[b] = ty, c.torqueZ[b] = tz;

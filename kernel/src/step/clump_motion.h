@@ -5,6 +5,7 @@
 /// rotations about the principal axes in the symmetric sequence z(h) y(h) x(dt) y(h) z(h), each of
 /// which keeps |L| and the quaternion's norm; the quaternion is renormalised after every step.
 
+#include "contact/sphere_sums.h"
 #include "dem/vec3.h"
 #include "store/clump_store.h"
 #include "store/particle_store.h"
@@ -26,9 +27,10 @@ void DriftClumps(ClumpStore& ioBodies, double dt, std::int64_t begin, std::int64
 double PlaceClumpSpheres(ParticleStore& ioSpheres, const ClumpStore& bodies, std::int64_t begin, std::int64_t end);
 
 /// Sums the spheres' contact forces, torques (about the centre of mass) and rolling sizes onto
-/// each body, component by component in id order, and adds M g.
-void GatherClumpForces(ClumpStore& ioBodies, const ParticleStore& spheres, const Vec3& gravity, std::int64_t begin,
-                       std::int64_t end);
+/// each body, component by component in id order, and adds M g. Reads the sums from their rows
+/// (sphere_sums.h, final after the walls) and the positions from the place rows.
+void GatherClumpForces(ClumpStore& ioBodies, const ParticleStore& spheres, const SphereSums& sums,
+                       const Vec3& gravity, std::int64_t begin, std::int64_t end);
 
 /// Stores every body's rotation matrix from its quaternion and its pose row (after setting
 /// orientations directly).

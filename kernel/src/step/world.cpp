@@ -65,10 +65,9 @@ void WorldImpl::Layout(Arena& arena, const SceneDesc& scene, const Capacity& cap
   LayoutCellList(arena, cap.maxSpheres, cap.maxCells, cells);
   LayoutPairList(arena, cap.maxPairs, features.recordContacts, pairs);
   // Everything above is the state a checkpoint holds (world_state.cpp); what follows is scratch
-  // of a step: the pair pass's sums rows (double law), and the crossing rows only on more than
-  // one thread.
+  // of a step: the force passes' sums rows, and the crossing rows only on more than one thread.
   stateEnd = arena.Used();
-  if (!features.floatPairs) LayoutSphereSums(arena, cap.maxSpheres, sphereSums);
+  LayoutSphereSums(arena, cap.maxSpheres, sphereSums);
   if (scene.threads > 1 && !features.floatPairs) LayoutPairRows(arena, cap.maxPairs, crossingRows);
   permuteScratch = arena.Allocate<std::uint64_t>(store.capacity * cWorkBlocks);
   if (hasClumps) bodyOrder = arena.Allocate<std::int32_t>(PadToLanes(cap.maxBodies));
@@ -370,13 +369,20 @@ void RowScatterBlock(void* context, int block) {
   for (const auto& [from, to] : ranges)
     ScatterPairRows(w.sphereSums, w.pairs.a + from, w.pairs.b + from, to - from,
                     PairRowsSegment(w.crossingRows, from), begin, end);
-  StoreSphereSums(w.sphereSums, w.features.SumsRolling(), begin, end, w.store);
+}
+
+/// Block k's sums from their rows to the store, once they are final.
+void StoreSumsBlock(void* context, int block) {
+  WorldImpl& w = *static_cast<WorldImpl*>(context);
+  StoreSphereSums(w.sphereSums, w.features.SumsRolling(), w.sphereBlock[block], w.sphereBlock[block + 1], w.store);
 }
 
 void WallBlock(void* context, int block) {
   WorldImpl& w = *static_cast<WorldImpl*>(context);
   ComputeWallForces(w.store, w.walls, w.wallCandidates, w.materials, w.dt, w.features, w.wallInPass,
-                    w.sphereBlock[block], w.sphereBlock[block + 1]);
+                    w.sphereBlock[block], w.sphereBlock[block + 1], w.sphereSums);
+  // After the last wall the block's sums are final (the walls part by sphere block).
+  if (w.wallInPass == w.walls.count - 1) StoreSumsBlock(context, block);
 }
 
 void KickBlock(void* context, int block) {
@@ -392,7 +398,7 @@ void KickDriftBlock(void* context, int block) {
 
 void ClumpGatherBlock(void* context, int block) {
   WorldImpl& w = *static_cast<WorldImpl*>(context);
-  GatherClumpForces(w.clumps, w.store, w.gravity, w.bodyBlock[block], w.bodyBlock[block + 1]);
+  GatherClumpForces(w.clumps, w.store, w.sphereSums, w.gravity, w.bodyBlock[block], w.bodyBlock[block + 1]);
 }
 
 void ClumpKickBlock(void* context, int block) {
@@ -416,14 +422,14 @@ void ClumpPlaceBlock(void* context, int block) {
 void WorldImpl::ComputeForces() {
   if (pool.Threads() == 1) {
     // The segments and then the pairs across are the whole list in its order: one pass, the sums
-    // starting in their rows and copied to the store once.
+    // starting in their rows.
     if (features.floatPairs) {
       ResetForces(store, SumsStart(), 0, store.count);
       ComputePairForces(store, pairs, materials, dt, features);
+      LoadSphereSums(store, features.SumsRolling(), 0, store.count, sphereSums);
     } else {
       ResetSphereSums(store, SumsStart(), 0, store.count, sphereSums);
       ComputePairForcesWideInRows(store, pairs, materials, dt, features, sphereSums);
-      StoreSphereSums(sphereSums, features.SumsRolling(), 0, store.count, store);
     }
   } else {
     const bool rows = CrossingInParallel();
@@ -435,9 +441,13 @@ void WorldImpl::ComputeForces() {
     } else {
       PairList crossing = PairSegmentOf(cWorkBlocks);
       ComputePairForces(store, crossing, materials, dt, features);
+      LoadSphereSums(store, features.SumsRolling(), 0, store.count, sphereSums);
     }
   }
+  // The walls add onto the sums rows; the last one (or, without walls, StoreSumsBlock) copies
+  // each block's sums to the store, where the kick reads them (the clumps' gather reads the rows).
   for (wallInPass = 0; wallInPass < walls.count; ++wallInPass) pool.Run(WallBlock, this);
+  if (walls.count == 0) pool.Run(StoreSumsBlock, this);
   if (hasClumps) pool.Run(ClumpGatherBlock, this);
 }
 
