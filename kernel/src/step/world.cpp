@@ -1,10 +1,11 @@
 // The step loop and the World facade.
 //
 // One step (velocity Verlet, forces once per step):
-//   kick h = dt/2  ->  drift dt (spheres: forces reset to m g in the same sweep)  ->  move walls
-//   to t + dt  ->  rebuild neighbours if any sphere moved more than skin/2 since the last build
-//   (or else refresh the wall candidates if a wall moved skin/2 since their last refresh)  ->
-//   forces  ->  kick h = dt/2.
+//   kick h = dt/2  ->  drift dt (and the kinematic rows the force passes load, in the same sweep)
+//   ->  move walls to t + dt  ->  rebuild neighbours if any sphere moved more than skin/2 since
+//   the last build (or else refresh the wall candidates if a wall moved skin/2 since their last
+//   refresh)  ->  forces (each sphere's sums start at m g in its sums row, the pairs and then the
+//   walls add onto it, the last wall copies the rows to the store)  ->  kick h = dt/2.
 // Nothing here allocates: every array was carved in Create from the caller's block.
 //
 // Threads: every phase runs over cWorkBlocks fixed blocks (sphere slots, bodies, pair segments),
@@ -228,6 +229,7 @@ void PermuteBlock(void* context, int block) {
   if (w.hasClumps) PermuteClumpArrays(w.clumps, w.bodyOrder, scratch, block, cWorkBlocks);
 }
 
+/// Block k's kinematic rows (after a re-sort: the rows are not permuted).
 void PackBlock(void* context, int block) {
   WorldImpl& w = *static_cast<WorldImpl*>(context);
   PackKinematicRows(w.store, w.sphereBlock[block], w.sphereBlock[block + 1]);
