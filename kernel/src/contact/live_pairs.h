@@ -37,8 +37,10 @@ struct LiveRun {
 /// spares a wide law the lanes a scalar pass would skip (about 40% of a settled bed's list,
 /// which includes the skin). kAlike (SpheresAlike) takes R_i + R_j once, with the same expression.
 ///
-/// The store's kinematic rows must be packed (PackKinematicRows): the test loads positions
-/// and radii from them. The test runs cLanes pairs at a time in DoubleW (the same expressions in every lane, so the
+/// The store's kinematic rows must be packed (PackKinematicRows): the test loads positions and
+/// radii from them.
+///
+/// The test runs cLanes pairs at a time in DoubleW (the same expressions in every lane, so the
 /// same set as the scalar test of the remainder) and the listing is branch-free; the one branch
 /// is on a pair out of range whose history is not all +0 bits, which happens once per broken
 /// contact, so it is predicted and the other pairs out of range (the skin's, never touching)

@@ -49,13 +49,6 @@ inline V3W GatherV3W(const double* x, const double* y, const double* z, IntW ind
   return {GatherW(x, index), GatherW(y, index), GatherW(z, index)};
 }
 
-/// The velocities (at = 0) or spins (at = 4) of the lanes' spheres, from the store's motion rows.
-DEM_ALWAYS_INLINE V3W MotionOf(const ParticleStore& s, const std::int32_t* slots, int at) {
-  DoubleW columns[4];
-  LoadRowColumns4(s.motionRows + at, cMotionRow, slots, columns);
-  return {columns[0], columns[1], columns[2]};
-}
-
 /// What an alike-sphere scene (SpheresAlike) shares across its contacts: R_i, R_i + R_j, R*,
 /// m*, the law and mu_r, from sphere 0 with the per-contact expressions (the same bits as the
 /// gathered lanes). Unused otherwise.
@@ -203,8 +196,9 @@ inline void Batch(ParticleStore& s, PairList& pairs, const MaterialTable& materi
   const DoubleW dn = sumR - dist;
   const DoubleW half(0.5);
   const DoubleW armI = ri - half * dn, armJ = rj - half * dn;
-  const V3W vi = MotionOf(s, live.a, 0), vj = MotionOf(s, live.b, 0);
-  const V3W wi = MotionOf(s, live.a, 4), wj = MotionOf(s, live.b, 4);
+  const V3W vi = LoadRowsV3(s.motionRows, cMotionRow, live.a), vj = LoadRowsV3(s.motionRows, cMotionRow, live.b);
+  const V3W wi = LoadRowsV3(s.motionRows + 4, cMotionRow, live.a);
+  const V3W wj = LoadRowsV3(s.motionRows + 4, cMotionRow, live.b);
   // Contact-point velocities: r_i = armI n from i, r_j = -armJ n from j.
   const V3W vRel = (vj - armJ * Cross(wj, n)) - (vi + armI * Cross(wi, n));
   DoubleW rStar, mStar, muR;

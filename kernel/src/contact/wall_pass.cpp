@@ -55,18 +55,13 @@ void WallBatch(ParticleStore& s, SphereSums& sums, const Wall& wall, int w, cons
   const auto gather3 = [&](const double* x, const double* y, const double* z) {
     return V3W{gather(x), gather(y), gather(z)};
   };
-  // The lanes' rows of the store's kinematics (kinematic_rows.h; packed before the forces): a
-  // load per row and a transpose where scattered slots would take three gathers per vector.
-  const auto fromRows = [&](const double* rows, int stride) {
-    DoubleW columns[4];
-    LoadRowColumns4(rows, stride, slot, columns);
-    return V3W{columns[0], columns[1], columns[2]};
-  };
   double* hx = s.wallHistX[w];
   double* hy = s.wallHistY[w];
   double* hz = s.wallHistZ[w];
   const DoubleW radius = kAlike ? alike.radius : gather(s.radius);
-  const V3W position = kDense ? gather3(s.posX, s.posY, s.posZ) : fromRows(s.placeRows, cPlaceRow);
+  // Scattered slots load the store's kinematic rows (kinematic_rows.h; packed before the forces):
+  // a load per row and a transpose where they would take three gathers per vector.
+  const V3W position = kDense ? gather3(s.posX, s.posY, s.posZ) : LoadRowsV3(s.placeRows, cPlaceRow, slot);
   const WallTouch<DoubleW> touch = WallContact(wall, position, radius);
   const unsigned touching = MaskBitsW(touch.touching & TailMaskW(lanes));
   if (touching == 0) {
@@ -80,8 +75,8 @@ void WallBatch(ParticleStore& s, SphereSums& sums, const Wall& wall, int w, cons
   const DoubleW dn = radius - touch.dist;
   const DoubleW arm = radius - DoubleW(0.5) * dn;
   const V3W wallVel{DoubleW(wall.vx), DoubleW(wall.vy), DoubleW(wall.vz)};
-  const V3W spin = kDense ? gather3(s.angX, s.angY, s.angZ) : fromRows(s.motionRows + 4, cMotionRow);
-  const V3W velocity = kDense ? gather3(s.velX, s.velY, s.velZ) : fromRows(s.motionRows, cMotionRow);
+  const V3W spin = kDense ? gather3(s.angX, s.angY, s.angZ) : LoadRowsV3(s.motionRows + 4, cMotionRow, slot);
+  const V3W velocity = kDense ? gather3(s.velX, s.velY, s.velZ) : LoadRowsV3(s.motionRows, cMotionRow, slot);
   const V3W vRel = wallVel - (velocity + arm * Cross(spin, n));
   constexpr bool kRolling = SumsRolling(kLever);
   DoubleW mass, muR;

@@ -16,6 +16,7 @@
 
 #include "grid/radix_sort.h"
 #include "simd/simd.h"
+#include "store/kinematic_rows.h"
 
 namespace dem {
 
@@ -108,9 +109,6 @@ StepStatus BuildCellList(const double* posX, const double* posY, const double* p
 }
 
 namespace {
-
-/// Doubles per place row: x, y, z, R (ParticleStore::placeRows).
-constexpr int cPlaceRow = 4;
 
 template <bool kClumps>
 std::int64_t FindPairsOf(const CellList& list, const double* placeRows, const std::int32_t* owner, double skin,

@@ -18,6 +18,7 @@
 #include <cstdint>
 #include <type_traits>
 
+#include "simd/lane_math.h"
 #include "simd/simd.h"
 #include "store/particle_store.h"
 
@@ -45,6 +46,14 @@ DEM_ALWAYS_INLINE void PackRowsAt(ParticleStore& s, std::int64_t i) {
     ColumnsToRows8(motionColumns, rows);
     for (int k = 0; k < cLanes; ++k) StoreRow8(motion + cMotionRow * k, rows[k]);
   }
+}
+
+/// x, y, z (the first three columns) of the rows at rows + stride * slots[k], as a pass loads a
+/// position (place rows) or a velocity or spin (motion rows, + 0 or + 4).
+DEM_ALWAYS_INLINE V3<DoubleW> LoadRowsV3(const double* rows, int stride, const std::int32_t* slots) {
+  DoubleW columns[4];
+  LoadRowColumns4(rows, stride, slots, columns);
+  return {columns[0], columns[1], columns[2]};
 }
 
 /// The rows of spheres [begin, end).
