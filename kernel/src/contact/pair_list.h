@@ -1,11 +1,6 @@
 #pragma once
-/// The neighbour pairs of the current cell-list build and their tangential history.
-///
-/// History belongs to the pair of stable sphere ids, not to slots: before a rebuild the live
-/// history is saved in a hash table under the key (lower id, higher id), stored in the
-/// orientation "lower id is i" (the displacement flips sign with the pair's orientation); after
-/// the new pairs are found each looks its key up. So history survives re-sorting the store and
-/// rebuilding the list, and the result does not depend on where a pair sits in either list.
+/// The neighbour pairs of the current cell-list build and their tangential history (carried
+/// over a rebuild by history_carry.h).
 
 #include <cstdint>
 
@@ -29,20 +24,9 @@ struct PairList {
   /// Scratch for reordering the pair list (PartitionPairs).
   std::int32_t* scratchA = nullptr;
   std::int32_t* scratchB = nullptr;
-
-  /// Open-addressing table for carrying history over a rebuild (power-of-two capacity).
-  std::int64_t tableCapacity = 0;
-  std::int64_t tableSize = 0;  ///< slots in use by the current carry
-  std::uint64_t* tableKey = nullptr;
-  double* tableX = nullptr;
-  double* tableY = nullptr;
-  double* tableZ = nullptr;
 };
 
 void LayoutPairList(Arena& arena, std::int64_t pairs, bool recordContacts, PairList& outList);
-
-/// Saves the non-zero history of the current pairs under their id keys (call before re-sorting).
-void SaveHistory(PairList& ioList, const std::int32_t* ids);
 
 /// Reorders the pairs, keeping their relative order, into `blocks` segments of pairs whose two
 /// slots lie in the same block [blockBegin[k], blockBegin[k + 1]), followed by the pairs across
@@ -52,8 +36,5 @@ void PartitionPairs(PairList& ioList, const std::int64_t* blockBegin, int blocks
 
 /// The pairs [begin, end) as a list of their own (same arrays, offset pointers).
 PairList PairSegment(const PairList& list, std::int64_t begin, std::int64_t end);
-
-/// Gives every current pair the history saved for its ids, or zero (call after FindPairs).
-void RestoreHistory(PairList& ioList, const std::int32_t* ids);
 
 }  // namespace dem

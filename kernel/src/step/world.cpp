@@ -66,9 +66,11 @@ void WorldImpl::Layout(Arena& arena, const SceneDesc& scene, const Capacity& cap
   LayoutCellList(arena, cap.maxSpheres, cap.maxCells, cells);
   LayoutPairList(arena, cap.maxPairs, features.recordContacts, pairs);
   // Everything above is the state a checkpoint holds (world_state.cpp); what follows is scratch
-  // of a step: the force passes' sums rows, and the crossing rows only on more than one thread.
+  // of a step: the force passes' sums rows, the rebuild's history carry, and the crossing rows only on
+  // more than one thread.
   stateEnd = arena.Used();
   LayoutSphereSums(arena, cap.maxSpheres, sphereSums);
+  LayoutHistoryCarry(arena, cap.maxSpheres, cap.maxPairs, historyCarry);
   if (scene.threads > 1 && !features.floatPairs) LayoutPairRows(arena, cap.maxPairs, crossingRows);
   permuteScratch = arena.Allocate<std::uint64_t>(store.capacity * cWorkBlocks);
   if (hasClumps) bodyOrder = arena.Allocate<std::int32_t>(PadToLanes(cap.maxBodies));
@@ -254,7 +256,7 @@ void RestoreHistoryBlock(void* context, int block) {
   WorldImpl& w = *static_cast<WorldImpl*>(context);
   const std::int64_t n = w.pairs.count;
   PairList part = PairSegment(w.pairs, n * block / cWorkBlocks, n * (block + 1) / cWorkBlocks);
-  RestoreHistory(part, w.store.id);
+  RestoreHistory(part, w.historyCarry);
 }
 
 }  // namespace
@@ -289,11 +291,13 @@ std::int64_t WorldImpl::FindNeighbourPairs() {
 }
 
 StepStatus WorldImpl::RebuildNeighbours() {
-  SaveHistory(pairs, store.id);
   StepStatus status = BuildCellList(store.posX, store.posY, store.posZ, store.id, store.count, cells);
   if (!status.Ok()) return status;
   peak.cells = std::max(peak.cells, cells.cellCount);
-  if (rebuilds % resortEvery == 0) {
+  const bool resort = rebuilds % resortEvery == 0;
+  // Saved under the slots the spheres will have (the pair list still holds the old ones).
+  SaveHistory(pairs, resort ? cells.order : nullptr, store.count, historyCarry);
+  if (resort) {
     // The bodies follow their first spheres: a block's bodies are then the ones whose spheres it
     // holds, and each thread's clump phases touch little of what the other one has just written.
     // Per-body arithmetic does not depend on the slots, so the bits do not either.

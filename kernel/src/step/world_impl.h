@@ -4,6 +4,7 @@
 #include <cstdint>
 
 #include "contact/contact_pass.h"
+#include "contact/history_carry.h"
 #include "contact/material_table.h"
 #include "contact/pair_list.h"
 #include "contact/pair_results.h"
@@ -29,6 +30,7 @@ class WorldImpl {
   MaterialTable materials;
   CellList cells;
   PairList pairs;
+  HistoryCarry historyCarry;  ///< scratch of a rebuild (history_carry.h)
   void* permuteScratch = nullptr;  ///< store capacity x 8 bytes per work block
   std::int32_t* bodyOrder = nullptr;  ///< clump scenes: the bodies' order of the next re-sort
 

@@ -35,7 +35,7 @@ void VisitScalars(Impl& w, F&& f) {
   f(w.store.count), f(w.store.permutedCount), f(w.clumps.count);
   f(w.cells.cellSize), f(w.cells.minX), f(w.cells.minY), f(w.cells.minZ), f(w.cells.nx), f(w.cells.ny), f(w.cells.nz);
   f(w.cells.sphereCount), f(w.cells.cellCount);
-  f(w.pairs.count), f(w.pairs.tableSize);
+  f(w.pairs.count);
   f(w.sphereBlock), f(w.bodyBlock), f(w.pairSegmentEnd), f(w.cellSplit), f(w.blockFound), f(w.blockMoved2);
   f(w.wallInPass), f(w.dt), f(w.skin), f(w.time), f(w.steps), f(w.bodyCount), f(w.rebuilds), f(w.peak.pairs), f(w.peak.cells);
 }
