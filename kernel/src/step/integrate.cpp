@@ -1,7 +1,9 @@
 #include "step/integrate.h"
 
 #include <cmath>
+#include <type_traits>
 
+#include "contact/sphere_sums.h"
 #include "simd/lane_math.h"
 #include "simd/simd.h"
 #include "step/lane_loop.h"
@@ -30,25 +32,71 @@ void ResetForces(ParticleStore& ioStore, const Vec3& gravity, std::int64_t begin
 
 namespace {
 
-/// The kick of the spheres at i (cLanes of them for DoubleW, one for double), with the scalar
-/// expressions in every lane. Rolling friction: a constant directional torque
+/// The step's sums of the spheres at i: force, torque and (rolling) rollSum.
+template <class T>
+struct SumsAt {
+  T fx, fy, fz, tx, ty, tz, roll;
+};
+
+/// From the store's arrays.
+template <class T, bool kRolling>
+inline SumsAt<T> LoadSums(const ParticleStore& s, std::int64_t i) {
+  const auto load = [&](const double* p) { return LoadLanes<T>(p + i); };
+  SumsAt<T> f{load(s.forceX), load(s.forceY), load(s.forceZ), load(s.torqueX), load(s.torqueY), load(s.torqueZ), T(0.0)};
+  if constexpr (kRolling) f.roll = load(s.rollSum);
+  return f;
+}
+
+/// From their rows (sphere_sums.h), which are copied into the store's arrays (the state: a
+/// checkpoint and the next half kick read them there) and restarted as ResetSphereSums would:
+/// force m g, the rest zero. The rows are read once, where they were copying and restarting
+/// passes of their own.
+template <class T, bool kRolling>
+inline SumsAt<T> TakeSums(ParticleStore& s, SphereSums& sums, std::int64_t i, const Vec3& gravity) {
+  double* const rows = sums.rows + cSumsRow * i;
+  T c[8];
+  if constexpr (std::is_same_v<T, double>) {
+    for (int k = 0; k < 7; ++k) c[k] = rows[k];
+    const double m = s.mass[i];
+    rows[0] = m * gravity.x, rows[1] = m * gravity.y, rows[2] = m * gravity.z;
+    for (int k = 3; k < cSumsRow; ++k) rows[k] = 0.0;
+  } else {
+    Row8 in[cLanes];
+    for (int k = 0; k < cLanes; ++k) in[k] = LoadRow8(rows + cSumsRow * k);
+    RowsToColumns8(in, c);
+    const T m = LoadLanes<T>(s.mass + i), zero(0.0);
+    const T start[8] = {m * T(gravity.x), m * T(gravity.y), m * T(gravity.z), zero, zero, zero, zero, zero};
+    Row8 out[cLanes];
+    ColumnsToRows8(start, out);
+    for (int k = 0; k < cLanes; ++k) StoreRow8(rows + cSumsRow * k, out[k]);
+  }
+  double* const columns[7] = {s.forceX, s.forceY, s.forceZ, s.torqueX, s.torqueY, s.torqueZ, s.rollSum};
+  for (int k = 0; k < (kRolling ? 7 : 6); ++k) StoreLanes<T>(columns[k] + i, c[k]);
+  return {c[0], c[1], c[2], c[3], c[4], c[5], kRolling ? c[6] : T(0.0)};
+}
+
+/// The kick of the spheres at i (cLanes of them for DoubleW, one for double) by their sums f,
+/// with the scalar expressions in every lane. Rolling friction: a constant directional torque
 /// M_r = -(sum mu_r |F_n| R_i) omega_hat (EDEM's rolling model) with the no-reversal rule: over a
 /// half step it removes at most the spin the body has, so omega shrinks along its own direction
 /// and stops at exactly zero instead of flipping sign every step (the chatter of the naive
 /// form); omega_hat is taken after the contact torques. Branch-free: a sphere without rolling
 /// torque or without spin is scaled by exactly 1, which leaves its bits as they are.
 template <class T, bool kRolling>
-inline void KickAt(ParticleStore& s, std::int64_t i, const T& h) {
+DEM_ALWAYS_INLINE void KickAt(ParticleStore& s, std::int64_t i, const T& h, const SumsAt<T>& f) {
   const auto load = [&](const double* p) { return LoadLanes<T>(p + i); };
   const auto store = [&](double* p, const T& v) { StoreLanes<T>(p + i, v); };
-  KickTranslation(s, i, h);
+  const T hm = h * load(s.invMass);
+  store(s.velX, load(s.velX) + hm * f.fx);
+  store(s.velY, load(s.velY) + hm * f.fy);
+  store(s.velZ, load(s.velZ) + hm * f.fz);
   const T hi = h * load(s.invInertia);
-  T wx = load(s.angX) + hi * load(s.torqueX);
-  T wy = load(s.angY) + hi * load(s.torqueY);
-  T wz = load(s.angZ) + hi * load(s.torqueZ);
+  T wx = load(s.angX) + hi * f.tx;
+  T wy = load(s.angY) + hi * f.ty;
+  T wz = load(s.angZ) + hi * f.tz;
   if constexpr (kRolling) {
     const T zero(0.0), one(1.0);
-    const T drop = hi * load(s.rollSum);
+    const T drop = hi * f.roll;
     const T spin2 = wx * wx + wy * wy + wz * wz;
     const T spin = Sqrt(spin2);
     const T slowed = Select(spin > drop, (spin - drop) / spin, zero);
@@ -72,13 +120,15 @@ inline void DriftAt(ParticleStore& s, std::int64_t i, const T& dt, MoveSinceBuil
 }
 
 /// The first half kick, the drift and the kinematic rows in one sweep (kDrift), or the second
-/// half kick alone.
-template <bool kRolling, bool kDrift>
-double KickRange(ParticleStore& s, double h, double dt, std::int64_t begin, std::int64_t end) {
+/// half kick alone; the sums from their rows (kFromRows, TakeSums) or the store.
+template <bool kRolling, bool kDrift, bool kFromRows = false>
+double KickRange(ParticleStore& s, SphereSums* sums, const Vec3& gravity, double h, double dt, std::int64_t begin,
+                 std::int64_t end) {
   MoveSinceBuild largest;
   ForLaneGroups(begin, end, [&](std::int64_t i, auto lane) DEM_INLINE_LAMBDA {
     using T = decltype(lane);
-    KickAt<T, kRolling>(s, i, T(h));
+    if constexpr (kFromRows) KickAt<T, kRolling>(s, i, T(h), TakeSums<T, kRolling>(s, *sums, i, gravity));
+    else KickAt<T, kRolling>(s, i, T(h), LoadSums<T, kRolling>(s, i));
     if constexpr (kDrift) {
       DriftAt<T>(s, i, T(dt), largest);
       PackRowsAt<T>(s, i);  // the pair pass reads the new state from the rows
@@ -90,13 +140,20 @@ double KickRange(ParticleStore& s, double h, double dt, std::int64_t begin, std:
 }  // namespace
 
 void Kick(ParticleStore& ioStore, double h, std::int64_t begin, std::int64_t end) {
-  if (ioStore.rollSum != nullptr) KickRange<true, false>(ioStore, h, 0.0, begin, end);
-  else KickRange<false, false>(ioStore, h, 0.0, begin, end);
+  if (ioStore.rollSum != nullptr) KickRange<true, false>(ioStore, nullptr, {}, h, 0.0, begin, end);
+  else KickRange<false, false>(ioStore, nullptr, {}, h, 0.0, begin, end);
+}
+
+void KickFromSums(ParticleStore& ioStore, SphereSums& ioSums, const Vec3& gravity, double h, std::int64_t begin,
+                  std::int64_t end) {
+  DEM_ASSERT(end <= ioSums.capacity);
+  if (ioStore.rollSum != nullptr) KickRange<true, false, true>(ioStore, &ioSums, gravity, h, 0.0, begin, end);
+  else KickRange<false, false, true>(ioStore, &ioSums, gravity, h, 0.0, begin, end);
 }
 
 double KickDrift(ParticleStore& ioStore, double h, double dt, std::int64_t begin, std::int64_t end) {
-  if (ioStore.rollSum != nullptr) return KickRange<true, true>(ioStore, h, dt, begin, end);
-  return KickRange<false, true>(ioStore, h, dt, begin, end);
+  if (ioStore.rollSum != nullptr) return KickRange<true, true>(ioStore, nullptr, {}, h, dt, begin, end);
+  return KickRange<false, true>(ioStore, nullptr, {}, h, dt, begin, end);
 }
 
 }  // namespace dem

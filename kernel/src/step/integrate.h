@@ -2,6 +2,7 @@
 /// Velocity Verlet (kick-drift-kick) for spheres, with the rolling-friction torque applied inside
 /// the kick so that it can never reverse a spin (design.md sections 1 and 2).
 
+#include "contact/sphere_sums.h"
 #include "dem/vec3.h"
 #include "store/particle_store.h"
 
@@ -13,6 +14,12 @@ void ResetForces(ParticleStore& ioStore, const Vec3& gravity, std::int64_t begin
 /// For slots [begin, end): v += h F/m; omega += h T/I, then rolling friction slows |omega| by
 /// h rollSum / I, stopping at 0.
 void Kick(ParticleStore& ioStore, double h, std::int64_t begin, std::int64_t end);
+
+/// Kick(h) by the sums in their rows (sphere_sums.h), which go to the store's force, torque and
+/// rollSum arrays on the way (as StoreSphereSums would) and are restarted for the next step (as
+/// ResetSphereSums(gravity) would): one sweep for three. The same bits as StoreSphereSums, Kick.
+void KickFromSums(ParticleStore& ioStore, SphereSums& ioSums, const Vec3& gravity, double h, std::int64_t begin,
+                  std::int64_t end);
 
 /// For slots [begin, end): Kick(h), then x += dt v, then their kinematic rows (kinematic_rows.h),
 /// in one sweep; returns the largest squared distance of one of them from its last-build

@@ -102,7 +102,11 @@ StepStatus WorldImpl::Initialise(const SceneDesc& scene) {
   }
   PackKinematicRows(store, 0, store.count);
   StepStatus status = RebuildNeighbours();
-  if (status.Ok()) ComputeForces();
+  if (status.Ok()) {
+    ComputeForces();
+    // The first half kick reads a sphere scene's sums in the store.
+    if (!hasClumps) StoreSphereSums(sphereSums, features.SumsRolling(), 0, store.count, store);
+  }
   return status;
 }
 
@@ -355,7 +359,7 @@ void ResetAndPairBlock(void* context, int block) {
   }
   // The block's sums start in their rows and stay there until RowScatterBlock has added the rows
   // of its tail and of the pairs across.
-  ResetSphereSums(w.store, w.SumsStart(), begin, end, w.sphereSums);
+  if (!w.sumsRestarted) ResetSphereSums(w.store, w.SumsStart(), begin, end, w.sphereSums);
   ComputePairForcesWideInRows(w.store, head, w.materials, w.dt, w.features, w.sphereSums);
   plan.ForRowPieces(plan.rowShare[block], plan.rowShare[block + 1], [&](std::int64_t from, std::int64_t to) {
     PairList part = PairSegment(w.pairs, from, to);
@@ -387,13 +391,14 @@ void WallBlock(void* context, int block) {
   WorldImpl& w = *static_cast<WorldImpl*>(context);
   ComputeWallForces(w.store, w.walls, w.wallCandidates, w.materials, w.dt, w.features, w.wallInPass,
                     w.sphereBlock[block], w.sphereBlock[block + 1], w.sphereSums);
-  // After the last wall the block's sums are final (the walls part by sphere block).
-  if (w.wallInPass == w.walls.count - 1) StoreSumsBlock(context, block);
+  // After the last wall a clump scene's block sums are final (the walls part by sphere block).
+  if (w.hasClumps && w.wallInPass == w.walls.count - 1) StoreSumsBlock(context, block);
 }
 
+/// A sphere scene's second half kick takes the sums from their rows (and restarts them).
 void KickBlock(void* context, int block) {
   WorldImpl& w = *static_cast<WorldImpl*>(context);
-  Kick(w.store, 0.5 * w.dt, w.sphereBlock[block], w.sphereBlock[block + 1]);
+  KickFromSums(w.store, w.sphereSums, w.SumsStart(), 0.5 * w.dt, w.sphereBlock[block], w.sphereBlock[block + 1]);
 }
 
 void KickDriftBlock(void* context, int block) {
@@ -434,7 +439,7 @@ void WorldImpl::ComputeForces() {
       ComputePairForces(store, pairs, materials, dt, features);
       LoadSphereSums(store, features.SumsRolling(), 0, store.count, sphereSums);
     } else {
-      ResetSphereSums(store, SumsStart(), 0, store.count, sphereSums);
+      if (!sumsRestarted) ResetSphereSums(store, SumsStart(), 0, store.count, sphereSums);
       ComputePairForcesWideInRows(store, pairs, materials, dt, features, sphereSums);
     }
   } else {
@@ -450,11 +455,16 @@ void WorldImpl::ComputeForces() {
       LoadSphereSums(store, features.SumsRolling(), 0, store.count, sphereSums);
     }
   }
-  // The walls add onto the sums rows; the last one (or, without walls, StoreSumsBlock) copies
-  // each block's sums to the store, where the kick reads them (the clumps' gather reads the rows).
+  sumsRestarted = false;
+  // The walls add onto the sums rows. A sphere scene's sums stay there until the second half
+  // kick takes them (KickFromSums; Initialise stores them); in a clump scene the last wall (or,
+  // without walls, StoreSumsBlock) copies each block's sums to the store, and the gather reads
+  // the rows.
   for (wallInPass = 0; wallInPass < walls.count; ++wallInPass) pool.Run(WallBlock, this);
-  if (walls.count == 0) pool.Run(StoreSumsBlock, this);
-  if (hasClumps) pool.Run(ClumpGatherBlock, this);
+  if (hasClumps) {
+    if (walls.count == 0) pool.Run(StoreSumsBlock, this);
+    pool.Run(ClumpGatherBlock, this);
+  }
 }
 
 StepStatus WorldImpl::StepOnce() {
@@ -470,6 +480,7 @@ StepStatus WorldImpl::StepOnce() {
     RefreshWallCandidates(walls, skin, features.recordContacts, store, wallCandidates);
   ComputeForces();
   pool.Run(hasClumps ? ClumpKickBlock : KickBlock, this);
+  sumsRestarted = !hasClumps;
   return status;
 }
 

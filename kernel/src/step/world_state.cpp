@@ -125,6 +125,7 @@ void World::RestoreState(const void* image, std::size_t bytes) {
     std::memcpy(base + from, at + (from - w.stateBegin), to - from);
     if (k < tables) from = kept[k].end;
   }
+  w.sumsRestarted = false;  // the sums rows are scratch: the next force pass starts them afresh
 }
 
 }  // namespace dem
