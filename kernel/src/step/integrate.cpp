@@ -98,10 +98,15 @@ DEM_ALWAYS_INLINE void KickAt(ParticleStore& s, std::int64_t i, const T& h, cons
     const T zero(0.0), one(1.0);
     const T drop = hi * f.roll;
     const T spin2 = wx * wx + wy * wy + wz * wz;
-    const T spin = Sqrt(spin2);
-    const T slowed = Select(spin > drop, (spin - drop) / spin, zero);
-    const T scale = Select((drop == zero) | (spin2 == zero), one, slowed);
-    wx = wx * scale, wy = wy * scale, wz = wz * scale;
+    const auto slows = (drop != zero) & (spin2 != zero);
+    // Where no lane slows (no lane touches anything: the grains falling into the tube) the scale
+    // is 1: the same bits without the square root and the division.
+    if (!AllZeroW(slows)) {
+      const T spin = Sqrt(spin2);
+      const T slowed = Select(spin > drop, (spin - drop) / spin, zero);
+      const T scale = Select(slows, slowed, one);
+      wx = wx * scale, wy = wy * scale, wz = wz * scale;
+    }
   }
   store(s.angX, wx);
   store(s.angY, wy);
@@ -122,8 +127,12 @@ inline void DriftAt(ParticleStore& s, std::int64_t i, const T& dt, MoveSinceBuil
 /// The first half kick, the drift and the kinematic rows in one sweep (kDrift), or the second
 /// half kick alone; the sums from their rows (kFromRows, TakeSums) or the store.
 template <bool kRolling, bool kDrift, bool kFromRows = false>
-double KickRange(ParticleStore& s, SphereSums* sums, const Vec3& gravity, double h, double dt, std::int64_t begin,
-                 std::int64_t end) {
+double KickRange(ParticleStore& ioStore, SphereSums* sums, const Vec3& gravity, double h, double dt,
+                 std::int64_t begin, std::int64_t end) {
+  // A copy of the array pointers that no store can reach: vector stores may alias anything
+  // (the intrinsics' types are may_alias), so through ioStore every one of them made the compiler
+  // reload the pointers it had already loaded.
+  ParticleStore s = ioStore;
   MoveSinceBuild largest;
   ForLaneGroups(begin, end, [&](std::int64_t i, auto lane) DEM_INLINE_LAMBDA {
     using T = decltype(lane);
