@@ -13,14 +13,15 @@ namespace dem {
 
 namespace {
 
-/// Stores the rotation matrix of the unit quaternion (w, x, y, z), body to world.
+/// Stores the rotation matrix of the unit quaternion (w, x, y, z), body to world, and hands it
+/// back in outM (row-major).
 template <class T>
-void StoreRotation(ClumpStore& c, std::int64_t b, const T& w, const T& x, const T& y, const T& z) {
+void StoreRotation(ClumpStore& c, std::int64_t b, const T& w, const T& x, const T& y, const T& z, T (&outM)[9]) {
   const T one(1.0), two(2.0);
   const T m[9] = {one - two * (y * y + z * z), two * (x * y - w * z), two * (x * z + w * y),
                   two * (x * y + w * z), one - two * (x * x + z * z), two * (y * z - w * x),
                   two * (x * z - w * y), two * (y * z + w * x), one - two * (x * x + y * y)};
-  for (int k = 0; k < 9; ++k) StoreLanes<T>(c.rot[k] + b, m[k]);
+  for (int k = 0; k < 9; ++k) StoreLanes<T>(c.rot[k] + b, m[k]), outM[k] = m[k];
 }
 
 /// Free rotation about principal axis k for time t: the body turns by theta = t omega_k about its
@@ -80,16 +81,20 @@ inline void KickClumpAt(ClumpStore& c, std::int64_t b, const T& h) {
   const T zero(0.0), one(1.0);
   const T invIx = load(c.invIx), invIy = load(c.invIy), invIz = load(c.invIz);
   const T wx = mom[0] * invIx, wy = mom[1] * invIy, wz = mom[2] * invIz;
-  const T spin = Sqrt(wx * wx + wy * wy + wz * wz);
+  const T spin2 = wx * wx + wy * wy + wz * wz;
   const T roll = load(c.rollSum);
-  const auto active = (roll > zero) & (spin > zero);
-  const T safeSpin = Select(active, spin, one);
-  const T ux = wx / safeSpin, uy = wy / safeSpin, uz = wz / safeSpin;
-  const T compliance = Select(active, ux * ux * invIx + uy * uy * invIy + uz * uz * invIz, one);
-  const T drop = Min(h * roll, safeSpin / compliance);
-  mom[0] = Select(active, mom[0] - drop * ux, mom[0]);
-  mom[1] = Select(active, mom[1] - drop * uy, mom[1]);
-  mom[2] = Select(active, mom[2] - drop * uz, mom[2]);
+  const auto active = (roll > zero) & (spin2 > zero);  // spin2 > 0 exactly where sqrt(spin2) > 0
+  // Where no lane of the group is active (nothing touches: the grains falling into the tube) the
+  // momentum stays as it is: the same bits without the square root and the divisions.
+  if (!AllZeroW(active)) {
+    const T safeSpin = Select(active, Sqrt(spin2), one);
+    const T ux = wx / safeSpin, uy = wy / safeSpin, uz = wz / safeSpin;
+    const T compliance = Select(active, ux * ux * invIx + uy * uy * invIy + uz * uz * invIz, one);
+    const T drop = Min(h * roll, safeSpin / compliance);
+    mom[0] = Select(active, mom[0] - drop * ux, mom[0]);
+    mom[1] = Select(active, mom[1] - drop * uy, mom[1]);
+    mom[2] = Select(active, mom[2] - drop * uz, mom[2]);
+  }
   store(c.momX, mom[0]), store(c.momY, mom[1]), store(c.momZ, mom[2]);
   RefreshAngularVelocity(c, b, r, mom);
 }
@@ -135,26 +140,31 @@ inline void DriftClumpAt(ClumpStore& c, std::int64_t b, const T& dt) {
   w = w * norm, x = x * norm, y = y * norm, z = z * norm;
   store(c.qW, w), store(c.qX, x), store(c.qY, y), store(c.qZ, z);
   store(c.momX, mom[0]), store(c.momY, mom[1]), store(c.momZ, mom[2]);
-  StoreRotation(c, b, w, x, y, z);
   T r[9];
-  LoadRotation(c, b, r);
+  StoreRotation(c, b, w, x, y, z, r);
   RefreshAngularVelocity(c, b, r, mom);
   PackPoseRowsAt<T>(c, b);  // the pose is final for the step: the sphere placement reads it
 }
 
 }  // namespace
 
+// The loops below work on a copy of the store (its array pointers): vector stores may alias
+// anything (the intrinsics' types are may_alias), so through the caller's reference the compiler
+// reloads every pointer after every store.
+
 void KickClumps(ClumpStore& ioBodies, double h, std::int64_t begin, std::int64_t end) {
+  ClumpStore c = ioBodies;
   ForLaneGroups(begin, end, [&](std::int64_t b, auto lane) {
     using T = decltype(lane);
-    KickClumpAt<T>(ioBodies, b, T(h));
+    KickClumpAt<T>(c, b, T(h));
   });
 }
 
 void DriftClumps(ClumpStore& ioBodies, double dt, std::int64_t begin, std::int64_t end) {
+  ClumpStore c = ioBodies;
   ForLaneGroups(begin, end, [&](std::int64_t b, auto lane) DEM_INLINE_LAMBDA {
     using T = decltype(lane);
-    DriftClumpAt<T>(ioBodies, b, T(dt));
+    DriftClumpAt<T>(c, b, T(dt));
   });
 }
 
@@ -196,7 +206,8 @@ inline void PlaceSpheresAt(ParticleStore& s, const ClumpStore& c, std::int64_t i
 }
 
 template <bool kComOffsets>
-double PlaceSpheres(ParticleStore& s, const ClumpStore& bodies, std::int64_t begin, std::int64_t end) {
+double PlaceSpheres(ParticleStore& ioSpheres, const ClumpStore& bodies, std::int64_t begin, std::int64_t end) {
+  ParticleStore s = ioSpheres;  // a copy of the pointers, as above
   MoveSinceBuild largest;
   ForLaneGroups(begin, end, [&](std::int64_t i, auto lane) DEM_INLINE_LAMBDA {
     PlaceSpheresAt<decltype(lane), kComOffsets>(s, bodies, i, largest);
@@ -212,8 +223,8 @@ double PlaceClumpSpheres(ParticleStore& ioSpheres, const ClumpStore& bodies, std
   return PlaceSpheres<false>(ioSpheres, bodies, begin, end);
 }
 
-void GatherClumpForces(ClumpStore& ioBodies, const ParticleStore& spheres, const SphereSums& sums,
-                       const Vec3& gravity, std::int64_t begin, std::int64_t end) {
+void GatherClumpForces(ClumpStore& ioBodies, const ParticleStore& spheres, SphereSums& ioSums, const Vec3& gravity,
+                       std::int64_t begin, std::int64_t end) {
   ClumpStore& c = ioBodies;
   const ParticleStore& s = spheres;
   const bool rolling = s.rollSum != nullptr;
@@ -224,7 +235,7 @@ void GatherClumpForces(ClumpStore& ioBodies, const ParticleStore& spheres, const
     for (std::int32_t k = 0; k < c.sphereCount[b]; ++k) {
       const std::int32_t i = s.slotOf[first + k];
       // The sphere's sums (force, torque, rollSum: one line) and its place row (x, y, z, R).
-      const double* sum = sums.rows + cSumsRow * i;
+      double* const sum = ioSums.rows + cSumsRow * i;
       const double* place = s.placeRows + cPlaceRow * i;
       const double f[3] = {sum[0], sum[1], sum[2]};
       fx += f[0], fy += f[1], fz += f[2];
@@ -234,6 +245,7 @@ void GatherClumpForces(ClumpStore& ioBodies, const ParticleStore& spheres, const
       ty += sum[4] + (rz * f[0] - rx * f[2]);
       tz += sum[5] + (rx * f[1] - ry * f[0]);
       if (rolling) roll += sum[6];
+      for (int e = 0; e < cSumsRow; ++e) sum[e] = 0.0;
     }
     c.forceX[b] = fx, c.forceY[b] = fy, c.forceZ[b] = fz;
     c.torqueX[b] = tx, c.torqueY[b] = ty, c.torqueZ[b] = tz;
@@ -244,7 +256,8 @@ void GatherClumpForces(ClumpStore& ioBodies, const ParticleStore& spheres, const
 void RefreshClumpFrames(ClumpStore& ioBodies) {
   ClumpStore& c = ioBodies;
   for (std::int64_t b = 0; b < c.count; ++b) {
-    StoreRotation(c, b, c.qW[b], c.qX[b], c.qY[b], c.qZ[b]);
+    double r[9];
+    StoreRotation(c, b, c.qW[b], c.qX[b], c.qY[b], c.qZ[b], r);
     PackPoseRowsAt<double>(c, b);
   }
 }

@@ -28,9 +28,11 @@ double PlaceClumpSpheres(ParticleStore& ioSpheres, const ClumpStore& bodies, std
 
 /// Sums the spheres' contact forces, torques (about the centre of mass) and rolling sizes onto
 /// each body, component by component in id order, and adds M g. Reads the sums from their rows
-/// (sphere_sums.h, final after the walls) and the positions from the place rows.
-void GatherClumpForces(ClumpStore& ioBodies, const ParticleStore& spheres, const SphereSums& sums,
-                       const Vec3& gravity, std::int64_t begin, std::int64_t end);
+/// (sphere_sums.h, final after the walls) and the positions from the place rows, and restarts
+/// each row it has read at zero (where a clump scene's sums start: gravity acts on the body), so
+/// the next force pass need not reset them.
+void GatherClumpForces(ClumpStore& ioBodies, const ParticleStore& spheres, SphereSums& ioSums, const Vec3& gravity,
+                       std::int64_t begin, std::int64_t end);
 
 /// Stores every body's rotation matrix from its quaternion and its pose row (after setting
 /// orientations directly).

@@ -381,18 +381,10 @@ void RowScatterBlock(void* context, int block) {
                     PairRowsSegment(w.crossingRows, from), begin, end);
 }
 
-/// Block k's sums from their rows to the store, once they are final.
-void StoreSumsBlock(void* context, int block) {
-  WorldImpl& w = *static_cast<WorldImpl*>(context);
-  StoreSphereSums(w.sphereSums, w.features.SumsRolling(), w.sphereBlock[block], w.sphereBlock[block + 1], w.store);
-}
-
 void WallBlock(void* context, int block) {
   WorldImpl& w = *static_cast<WorldImpl*>(context);
   ComputeWallForces(w.store, w.walls, w.wallCandidates, w.materials, w.dt, w.features, w.wallInPass,
                     w.sphereBlock[block], w.sphereBlock[block + 1], w.sphereSums);
-  // After the last wall a clump scene's block sums are final (the walls part by sphere block).
-  if (w.hasClumps && w.wallInPass == w.walls.count - 1) StoreSumsBlock(context, block);
 }
 
 /// A sphere scene's second half kick takes the sums from their rows (and restarts them).
@@ -456,14 +448,14 @@ void WorldImpl::ComputeForces() {
     }
   }
   sumsRestarted = false;
-  // The walls add onto the sums rows. A sphere scene's sums stay there until the second half
-  // kick takes them (KickFromSums; Initialise stores them); in a clump scene the last wall (or,
-  // without walls, StoreSumsBlock) copies each block's sums to the store, and the gather reads
-  // the rows.
+  // The walls add onto the sums rows. They stay there: a sphere scene's second half kick takes
+  // them (KickFromSums; Initialise stores them), a clump scene's gather reads them onto the
+  // bodies; both restart the rows for the next step. The store's sphere sums are not written in
+  // a clump scene: nothing reads them there.
   for (wallInPass = 0; wallInPass < walls.count; ++wallInPass) pool.Run(WallBlock, this);
   if (hasClumps) {
-    if (walls.count == 0) pool.Run(StoreSumsBlock, this);
     pool.Run(ClumpGatherBlock, this);
+    sumsRestarted = true;
   }
 }
 
@@ -480,7 +472,7 @@ StepStatus WorldImpl::StepOnce() {
     RefreshWallCandidates(walls, skin, features.recordContacts, store, wallCandidates);
   ComputeForces();
   pool.Run(hasClumps ? ClumpKickBlock : KickBlock, this);
-  sumsRestarted = !hasClumps;
+  sumsRestarted = true;
   return status;
 }
 

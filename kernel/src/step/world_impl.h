@@ -44,8 +44,9 @@ class WorldImpl {
   /// does not add directly (pair_work.h), indexed by pair; empty otherwise.
   PairRows crossingRows;
   SphereSums sphereSums;  ///< the pair pass's sums in rows (double law)
-  /// Whether the rows already hold the next step's start (KickFromSums restarts them as it takes
-  /// the sums), so the next force pass need not reset them. Not state: a restored world resets.
+  /// Whether the rows already hold the next step's start (KickFromSums and GatherClumpForces
+  /// restart them as they take the sums), so the next force pass need not reset them. Not state:
+  /// a restored world resets.
   bool sumsRestarted = false;
   PairWorkPlan<cWorkBlocks> pairWork;  ///< this step's, from pairSegmentEnd (not state: any thread count)
   int wallInPass = 0;  ///< the wall whose contacts the running parallel phase computes
