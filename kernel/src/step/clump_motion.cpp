@@ -119,31 +119,44 @@ DEM_ALWAYS_INLINE void PackPoseRowsAt(ClumpStore& c, std::int64_t b) {
   }
 }
 
-/// The drift of the bodies at b: translation and the NO_SQUISH free-rotor sequence.
-template <class T>
-inline void DriftClumpAt(ClumpStore& c, std::int64_t b, const T& dt) {
-  const auto load = [&](const double* p) { return LoadLanes<T>(p + b); };
-  const auto store = [&](double* p, const T& v) { StoreLanes<T>(p + b, v); };
+/// The drift of N lane groups of bodies from b on (groups of cLanes bodies for DoubleW, of one for
+/// double): translation and the NO_SQUISH free-rotor sequence. Each sub-rotation is a chain of
+/// dependent multiplications (the series of small_angle.h) much longer than a group's other
+/// work, so each is taken for all N groups before the next: N independent chains side by side,
+/// where one group after another left the CPU waiting on one chain. Every group gets the same
+/// expressions as alone: the same bits.
+template <class T, int N>
+DEM_ALWAYS_INLINE void DriftClumpsAt(ClumpStore& c, std::int64_t b, const T& dt) {
+  constexpr std::int64_t cGroup = std::is_same_v<T, double> ? 1 : cLanes;
   const T h = T(0.5) * dt;
-  store(c.posX, load(c.posX) + dt * load(c.velX));
-  store(c.posY, load(c.posY) + dt * load(c.velY));
-  store(c.posZ, load(c.posZ) + dt * load(c.velZ));
-  T w = load(c.qW), x = load(c.qX), y = load(c.qY), z = load(c.qZ);
-  T mom[3] = {load(c.momX), load(c.momY), load(c.momZ)};
-  const T invIx = load(c.invIx), invIy = load(c.invIy), invIz = load(c.invIz);
-  RotateAbout<2>(h, invIz, w, x, y, z, mom);
-  RotateAbout<1>(h, invIy, w, x, y, z, mom);
-  RotateAbout<0>(dt, invIx, w, x, y, z, mom);
-  RotateAbout<1>(h, invIy, w, x, y, z, mom);
-  RotateAbout<2>(h, invIz, w, x, y, z, mom);
-  const T norm = T(1.0) / Sqrt(w * w + x * x + y * y + z * z);
-  w = w * norm, x = x * norm, y = y * norm, z = z * norm;
-  store(c.qW, w), store(c.qX, x), store(c.qY, y), store(c.qZ, z);
-  store(c.momX, mom[0]), store(c.momY, mom[1]), store(c.momZ, mom[2]);
-  T r[9];
-  StoreRotation(c, b, w, x, y, z, r);
-  RefreshAngularVelocity(c, b, r, mom);
-  PackPoseRowsAt<T>(c, b);  // the pose is final for the step: the sphere placement reads it
+  T w[N], x[N], y[N], z[N], mom[N][3], invIx[N], invIy[N], invIz[N];
+  for (int u = 0; u < N; ++u) {
+    const std::int64_t at = b + u * cGroup;
+    const auto load = [&](const double* p) { return LoadLanes<T>(p + at); };
+    StoreLanes<T>(c.posX + at, load(c.posX) + dt * load(c.velX));
+    StoreLanes<T>(c.posY + at, load(c.posY) + dt * load(c.velY));
+    StoreLanes<T>(c.posZ + at, load(c.posZ) + dt * load(c.velZ));
+    w[u] = load(c.qW), x[u] = load(c.qX), y[u] = load(c.qY), z[u] = load(c.qZ);
+    mom[u][0] = load(c.momX), mom[u][1] = load(c.momY), mom[u][2] = load(c.momZ);
+    invIx[u] = load(c.invIx), invIy[u] = load(c.invIy), invIz[u] = load(c.invIz);
+  }
+  for (int u = 0; u < N; ++u) RotateAbout<2>(h, invIz[u], w[u], x[u], y[u], z[u], mom[u]);
+  for (int u = 0; u < N; ++u) RotateAbout<1>(h, invIy[u], w[u], x[u], y[u], z[u], mom[u]);
+  for (int u = 0; u < N; ++u) RotateAbout<0>(dt, invIx[u], w[u], x[u], y[u], z[u], mom[u]);
+  for (int u = 0; u < N; ++u) RotateAbout<1>(h, invIy[u], w[u], x[u], y[u], z[u], mom[u]);
+  for (int u = 0; u < N; ++u) RotateAbout<2>(h, invIz[u], w[u], x[u], y[u], z[u], mom[u]);
+  for (int u = 0; u < N; ++u) {
+    const std::int64_t at = b + u * cGroup;
+    const auto store = [&](double* p, const T& v) { StoreLanes<T>(p + at, v); };
+    const T norm = T(1.0) / Sqrt(w[u] * w[u] + x[u] * x[u] + y[u] * y[u] + z[u] * z[u]);
+    const T qw = w[u] * norm, qx = x[u] * norm, qy = y[u] * norm, qz = z[u] * norm;
+    store(c.qW, qw), store(c.qX, qx), store(c.qY, qy), store(c.qZ, qz);
+    store(c.momX, mom[u][0]), store(c.momY, mom[u][1]), store(c.momZ, mom[u][2]);
+    T r[9];
+    StoreRotation(c, at, qw, qx, qy, qz, r);
+    RefreshAngularVelocity(c, at, r, mom[u]);
+    PackPoseRowsAt<T>(c, at);  // the pose is final for the step: the sphere placement reads it
+  }
 }
 
 }  // namespace
@@ -162,10 +175,12 @@ void KickClumps(ClumpStore& ioBodies, double h, std::int64_t begin, std::int64_t
 
 void DriftClumps(ClumpStore& ioBodies, double dt, std::int64_t begin, std::int64_t end) {
   ClumpStore c = ioBodies;
-  ForLaneGroups(begin, end, [&](std::int64_t b, auto lane) DEM_INLINE_LAMBDA {
-    using T = decltype(lane);
-    DriftClumpAt<T>(c, b, T(dt));
-  });
+  constexpr int cSideBySide = 2;  // lane groups whose sub-rotations run side by side
+  std::int64_t b = begin;
+  for (; b + cSideBySide * cLanes <= end; b += cSideBySide * cLanes)
+    DriftClumpsAt<DoubleW, cSideBySide>(c, b, DoubleW(dt));
+  for (; b + cLanes <= end; b += cLanes) DriftClumpsAt<DoubleW, 1>(c, b, DoubleW(dt));
+  for (; b < end; ++b) DriftClumpsAt<double, 1>(c, b, dt);
 }
 
 namespace {
