@@ -1,5 +1,6 @@
 #include "step/clump_motion.h"
 
+#include <algorithm>
 #include <cmath>
 #include <type_traits>
 
@@ -16,7 +17,8 @@ namespace {
 /// Stores the rotation matrix of the unit quaternion (w, x, y, z), body to world, and hands it
 /// back in outM (row-major).
 template <class T>
-void StoreRotation(ClumpStore& c, std::int64_t b, const T& w, const T& x, const T& y, const T& z, T (&outM)[9]) {
+DEM_ALWAYS_INLINE void StoreRotation(ClumpStore& c, std::int64_t b, const T& w, const T& x, const T& y, const T& z,
+                                     T (&outM)[9]) {
   const T one(1.0), two(2.0);
   const T m[9] = {one - two * (y * y + z * z), two * (x * y - w * z), two * (x * z + w * y),
                   two * (x * y + w * z), one - two * (x * x + z * z), two * (y * z - w * x),
@@ -238,34 +240,75 @@ double PlaceClumpSpheres(ParticleStore& ioSpheres, const ClumpStore& bodies, std
   return PlaceSpheres<false>(ioSpheres, bodies, begin, end);
 }
 
+namespace {
+
+/// The gather of the bodies at b (cLanes of them for DoubleW, one for double), sphere k of every
+/// body of the group at a time: in each lane the scalar expressions, in the scalar order. A lane
+/// whose body has no sphere k keeps its sums (Select, not + 0, which would turn a -0 into +0)
+/// and reads its first sphere's rows again, which are not written.
+template <class T, bool kRolling>
+DEM_ALWAYS_INLINE void GatherBodiesAt(ClumpStore& c, const ParticleStore& s, SphereSums& ioSums, const Vec3& gravity,
+                                      std::int64_t b) {
+  constexpr int cGroup = std::is_same_v<T, double> ? 1 : cLanes;
+  const auto load = [&](const double* p) { return LoadLanes<T>(p + b); };
+  const auto store = [&](double* p, const T& v) { StoreLanes<T>(p + b, v); };
+  const T mass = load(c.mass), zero(0.0);
+  T fx = mass * T(gravity.x), fy = mass * T(gravity.y), fz = mass * T(gravity.z);
+  T tx = zero, ty = zero, tz = zero, roll = zero;
+  const T px = load(c.posX), py = load(c.posY), pz = load(c.posZ);
+  int most = 0;
+  for (int l = 0; l < cGroup; ++l) most = std::max(most, static_cast<int>(c.sphereCount[b + l]));
+  alignas(64) std::int32_t slot[cGroup];
+  alignas(64) double has[cGroup];
+  alignas(64) static constexpr double cZeroRow[cSumsRow] = {};
+  for (int k = 0; k < most; ++k) {
+    for (int l = 0; l < cGroup; ++l) {
+      const bool on = k < c.sphereCount[b + l];
+      has[l] = on ? 1.0 : 0.0;
+      slot[l] = s.slotOf[c.firstSphere[b + l] + (on ? k : 0)];
+    }
+    // The spheres' sums (force, torque, rollSum: one row each) and place rows (x, y, z, R).
+    T sum[cSumsRow], place[4];
+    if constexpr (std::is_same_v<T, double>) {
+      for (int e = 0; e < cSumsRow; ++e) sum[e] = ioSums.rows[cSumsRow * slot[0] + e];
+      for (int e = 0; e < 4; ++e) place[e] = s.placeRows[cPlaceRow * slot[0] + e];
+    } else {
+      Row8 rows[cLanes];
+      for (int l = 0; l < cLanes; ++l) rows[l] = LoadRow8(ioSums.rows + cSumsRow * slot[l]);
+      RowsToColumns8(rows, sum);
+      LoadRowColumns4(s.placeRows, cPlaceRow, slot, place);
+    }
+    const auto on = LoadLanes<T>(has) > zero;
+    fx = Select(on, fx + sum[0], fx), fy = Select(on, fy + sum[1], fy), fz = Select(on, fz + sum[2], fz);
+    // The lever arm from the centre of mass to the sphere centre turns the sphere's force.
+    const T rx = place[0] - px, ry = place[1] - py, rz = place[2] - pz;
+    tx = Select(on, tx + (sum[3] + (ry * sum[2] - rz * sum[1])), tx);
+    ty = Select(on, ty + (sum[4] + (rz * sum[0] - rx * sum[2])), ty);
+    tz = Select(on, tz + (sum[5] + (rx * sum[1] - ry * sum[0])), tz);
+    if constexpr (kRolling) roll = Select(on, roll + sum[6], roll);
+    for (int l = 0; l < cGroup; ++l)
+      if (has[l] != 0.0) StoreRow8(ioSums.rows + cSumsRow * slot[l], LoadRow8(cZeroRow));
+  }
+  store(c.forceX, fx), store(c.forceY, fy), store(c.forceZ, fz);
+  store(c.torqueX, tx), store(c.torqueY, ty), store(c.torqueZ, tz);
+  store(c.rollSum, roll);
+}
+
+template <bool kRolling>
+void GatherBodies(ClumpStore& ioBodies, const ParticleStore& spheres, SphereSums& ioSums, const Vec3& gravity,
+                  std::int64_t begin, std::int64_t end) {
+  ClumpStore c = ioBodies;  // a copy of the pointers, as above
+  ForLaneGroups(begin, end, [&](std::int64_t b, auto lane) DEM_INLINE_LAMBDA {
+    GatherBodiesAt<decltype(lane), kRolling>(c, spheres, ioSums, gravity, b);
+  });
+}
+
+}  // namespace
+
 void GatherClumpForces(ClumpStore& ioBodies, const ParticleStore& spheres, SphereSums& ioSums, const Vec3& gravity,
                        std::int64_t begin, std::int64_t end) {
-  ClumpStore& c = ioBodies;
-  const ParticleStore& s = spheres;
-  const bool rolling = s.rollSum != nullptr;
-  for (std::int64_t b = begin; b < end; ++b) {
-    double fx = c.mass[b] * gravity.x, fy = c.mass[b] * gravity.y, fz = c.mass[b] * gravity.z;
-    double tx = 0.0, ty = 0.0, tz = 0.0, roll = 0.0;
-    const std::int32_t first = c.firstSphere[b];
-    for (std::int32_t k = 0; k < c.sphereCount[b]; ++k) {
-      const std::int32_t i = s.slotOf[first + k];
-      // The sphere's sums (force, torque, rollSum: one line) and its place row (x, y, z, R).
-      double* const sum = ioSums.rows + cSumsRow * i;
-      const double* place = s.placeRows + cPlaceRow * i;
-      const double f[3] = {sum[0], sum[1], sum[2]};
-      fx += f[0], fy += f[1], fz += f[2];
-      // The lever arm from the centre of mass to the sphere centre turns the sphere's force.
-      const double rx = place[0] - c.posX[b], ry = place[1] - c.posY[b], rz = place[2] - c.posZ[b];
-      tx += sum[3] + (ry * f[2] - rz * f[1]);
-      ty += sum[4] + (rz * f[0] - rx * f[2]);
-      tz += sum[5] + (rx * f[1] - ry * f[0]);
-      if (rolling) roll += sum[6];
-      for (int e = 0; e < cSumsRow; ++e) sum[e] = 0.0;
-    }
-    c.forceX[b] = fx, c.forceY[b] = fy, c.forceZ[b] = fz;
-    c.torqueX[b] = tx, c.torqueY[b] = ty, c.torqueZ[b] = tz;
-    c.rollSum[b] = roll;
-  }
+  if (spheres.rollSum != nullptr) GatherBodies<true>(ioBodies, spheres, ioSums, gravity, begin, end);
+  else GatherBodies<false>(ioBodies, spheres, ioSums, gravity, begin, end);
 }
 
 void RefreshClumpFrames(ClumpStore& ioBodies) {
