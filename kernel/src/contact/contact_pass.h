@@ -93,8 +93,9 @@ void ComputePairForcesScalar(ParticleStore& ioStore, PairList& ioPairs, const Ma
 
 /// Sphere-wall contact forces of wall `wall` on its candidate spheres whose slots lie in
 /// [slotBegin, slotEnd), in slot order (the others cannot touch; see wall_candidates.h), added onto
-/// their sums rows in `ioSums` (which hold the pair pass's sums; StoreSphereSums after the last
-/// wall gives the store its forces), and the wall histories into the store. A sphere
+/// their sums rows in `ioSums` (which hold the pair pass's sums; after the last wall a sphere
+/// scene's second half kick, KickFromSums, gives the store its forces and a clump scene's gather
+/// reads them onto the bodies), and the wall histories into the store. A sphere
 /// is listed once per wall, so disjoint ranges of one wall touch different spheres and can run at
 /// the same time; the walls go one after the other, in scene order, so that every sphere takes its
 /// wall contacts in that order. The world gives each thread its sphere block, though a floor's

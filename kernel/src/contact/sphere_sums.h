@@ -4,9 +4,10 @@
 /// one vector add, where the store's seven arrays take seven lines and seven scalar adds: that
 /// scatter, and the stack round trip of every lane's values before it, were a third of the pass.
 ///
-/// Why the bits are the store's: the rows start as copies of the store's sums, every addition is
+/// Why the bits are the store's: the rows start as the store's sums would (ResetSphereSums, or
+/// restarted by whatever took the last step's: KickFromSums, GatherClumpForces), every addition is
 /// the one RunScatter makes (the same IEEE add of the same two doubles, element by element, in
-/// the same order for each sphere), and the rows are copied back before anything else reads them.
+/// the same order for each sphere), and the rows are copied out before anything else reads them.
 
 #include <cstdint>
 
