@@ -148,11 +148,6 @@ double KickRange(ParticleStore& ioStore, SphereSums* sums, const Vec3& gravity, 
 
 }  // namespace
 
-void Kick(ParticleStore& ioStore, double h, std::int64_t begin, std::int64_t end) {
-  if (ioStore.rollSum != nullptr) KickRange<true, false>(ioStore, nullptr, {}, h, 0.0, begin, end);
-  else KickRange<false, false>(ioStore, nullptr, {}, h, 0.0, begin, end);
-}
-
 void KickFromSums(ParticleStore& ioStore, SphereSums& ioSums, const Vec3& gravity, double h, std::int64_t begin,
                   std::int64_t end) {
   DEM_ASSERT(end <= ioSums.capacity);

@@ -12,17 +12,14 @@ namespace dem {
 void ResetForces(ParticleStore& ioStore, const Vec3& gravity, std::int64_t begin, std::int64_t end);
 
 /// For slots [begin, end): v += h F/m; omega += h T/I, then rolling friction slows |omega| by
-/// h rollSum / I, stopping at 0.
-void Kick(ParticleStore& ioStore, double h, std::int64_t begin, std::int64_t end);
-
-/// Kick(h) by the sums in their rows (sphere_sums.h), which go to the store's force, torque and
-/// rollSum arrays on the way (as StoreSphereSums would) and are restarted for the next step (as
-/// ResetSphereSums(gravity) would): one sweep for three. The same bits as StoreSphereSums, Kick.
+/// h rollSum / I, stopping at 0. F, T and rollSum come from their rows (sphere_sums.h), which go
+/// to the store's arrays on the way (as StoreSphereSums would) and are restarted for the next
+/// step (as ResetSphereSums(gravity) would): one sweep for three.
 void KickFromSums(ParticleStore& ioStore, SphereSums& ioSums, const Vec3& gravity, double h, std::int64_t begin,
                   std::int64_t end);
 
-/// For slots [begin, end): Kick(h), then x += dt v, then their kinematic rows (kinematic_rows.h),
-/// in one sweep; returns the largest squared distance of one of them from its last-build
+/// For slots [begin, end): the same kick by the store's sums, then x += dt v, then their
+/// kinematic rows (kinematic_rows.h), in one sweep; returns the largest squared distance of one of them from its last-build
 /// position (NaN if one is NaN). The forces are left as they are: the next force pass starts them
 /// afresh (ResetForces, or its sums rows).
 double KickDrift(ParticleStore& ioStore, double h, double dt, std::int64_t begin, std::int64_t end);

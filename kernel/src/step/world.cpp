@@ -66,8 +66,8 @@ void WorldImpl::Layout(Arena& arena, const SceneDesc& scene, const Capacity& cap
   LayoutCellList(arena, cap.maxSpheres, cap.maxCells, cells);
   LayoutPairList(arena, cap.maxPairs, features.recordContacts, pairs);
   // Everything above is the state a checkpoint holds (world_state.cpp); what follows is scratch
-  // of a step: the force passes' sums rows, the rebuild's history carry, and the crossing rows only on
-  // more than one thread.
+  // of a step: the force passes' sums rows, the rebuild's history carry, and the crossing rows
+  // only on more than one thread.
   stateEnd = arena.Used();
   LayoutSphereSums(arena, cap.maxSpheres, sphereSums);
   LayoutHistoryCarry(arena, cap.maxSpheres, cap.maxPairs, historyCarry);
