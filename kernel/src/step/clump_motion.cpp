@@ -167,12 +167,16 @@ DEM_ALWAYS_INLINE void DriftClumpsAt(ClumpStore& c, std::int64_t b, const T& dt)
 // anything (the intrinsics' types are may_alias), so through the caller's reference the compiler
 // reloads every pointer after every store.
 
-void KickClumps(ClumpStore& ioBodies, double h, std::int64_t begin, std::int64_t end) {
+void KickClumps(ClumpStore& ioBodies, double h, int kicks, std::int64_t begin, std::int64_t end) {
   ClumpStore c = ioBodies;
-  ForLaneGroups(begin, end, [&](std::int64_t b, auto lane) {
-    using T = decltype(lane);
-    KickClumpAt<T>(c, b, T(h));
-  });
+  const auto sweep = [&](auto kickCount) {
+    ForLaneGroups(begin, end, [&](std::int64_t b, auto lane) {
+      using T = decltype(lane);
+      for (int k = 0; k < decltype(kickCount)::value; ++k) KickClumpAt<T>(c, b, T(h));
+    });
+  };
+  if (kicks == 2) sweep(std::integral_constant<int, 2>{});
+  else sweep(std::integral_constant<int, 1>{});
 }
 
 void DriftClumps(ClumpStore& ioBodies, double dt, std::int64_t begin, std::int64_t end) {

@@ -12,9 +12,11 @@
 
 namespace dem {
 
-/// Bodies (or, for the sphere placement, sphere slots) [begin, end) only. v += h F/M; L += h R^T T; then rolling friction removes angular momentum along the spin
-/// without ever reversing the spin's component along itself (see clump_motion.cpp).
-void KickClumps(ClumpStore& ioBodies, double h, std::int64_t begin, std::int64_t end);
+/// Bodies [begin, end) only. v += h F/M; L += h R^T T; then rolling friction removes angular
+/// momentum along the spin without ever reversing the spin's component along itself (see
+/// clump_motion.cpp). `kicks` (1 or 2) such kicks by the same forces, one after the other in one
+/// sweep: a step's second half kick and the next one's first, with the bits of two sweeps.
+void KickClumps(ClumpStore& ioBodies, double h, int kicks, std::int64_t begin, std::int64_t end);
 
 /// x += dt v; the NO_SQUISH free-rotor sequence over dt; refreshes the world angular velocity
 /// and the pose rows.

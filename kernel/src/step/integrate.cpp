@@ -47,11 +47,11 @@ inline SumsAt<T> LoadSums(const ParticleStore& s, std::int64_t i) {
   return f;
 }
 
-/// From their rows (sphere_sums.h), which are copied into the store's arrays (the state: a
-/// checkpoint and the next half kick read them there) and restarted as ResetSphereSums would:
-/// force m g, the rest zero. The rows are read once, where they were copying and restarting
-/// passes of their own.
-template <class T, bool kRolling>
+/// From their rows (sphere_sums.h), which are restarted as ResetSphereSums would (force m g, the
+/// rest zero) and, with kToStore, copied into the store's arrays (the state: a checkpoint and the
+/// next half kick read them there). The rows are read once, where they were copying and
+/// restarting passes of their own.
+template <class T, bool kRolling, bool kToStore>
 inline SumsAt<T> TakeSums(ParticleStore& s, SphereSums& sums, std::int64_t i, const Vec3& gravity) {
   double* const rows = sums.rows + cSumsRow * i;
   T c[8];
@@ -70,8 +70,10 @@ inline SumsAt<T> TakeSums(ParticleStore& s, SphereSums& sums, std::int64_t i, co
     ColumnsToRows8(start, out);
     for (int k = 0; k < cLanes; ++k) StoreRow8(rows + cSumsRow * k, out[k]);
   }
-  double* const columns[7] = {s.forceX, s.forceY, s.forceZ, s.torqueX, s.torqueY, s.torqueZ, s.rollSum};
-  for (int k = 0; k < (kRolling ? 7 : 6); ++k) StoreLanes<T>(columns[k] + i, c[k]);
+  if constexpr (kToStore) {
+    double* const columns[7] = {s.forceX, s.forceY, s.forceZ, s.torqueX, s.torqueY, s.torqueZ, s.rollSum};
+    for (int k = 0; k < (kRolling ? 7 : 6); ++k) StoreLanes<T>(columns[k] + i, c[k]);
+  }
   return {c[0], c[1], c[2], c[3], c[4], c[5], kRolling ? c[6] : T(0.0)};
 }
 
@@ -124,9 +126,15 @@ inline void DriftAt(ParticleStore& s, std::int64_t i, const T& dt, MoveSinceBuil
   ioLargest.Fold(s, i, x, y, z);
 }
 
-/// The first half kick, the drift and the kinematic rows in one sweep (kDrift), or the second
-/// half kick alone; the sums from their rows (kFromRows, TakeSums) or the store.
-template <bool kRolling, bool kDrift, bool kFromRows = false>
+/// Which kicks a sweep over the spheres takes, and where their sums come from.
+enum class EKickSweep {
+  kKickDrift,      ///< the first half kick by the store's sums, the drift and the kinematic rows
+  kKick,           ///< the second half kick by the sums rows (TakeSums, which gives the store its sums)
+  kKickKickDrift,  ///< both: the second half kick of a step and the first of the next by the same
+                   ///< sums, taken from their rows, then the drift and the rows
+};
+
+template <bool kRolling, EKickSweep kSweep>
 double KickRange(ParticleStore& ioStore, SphereSums* sums, const Vec3& gravity, double h, double dt,
                  std::int64_t begin, std::int64_t end) {
   // A copy of the array pointers that no store can reach: vector stores may alias anything
@@ -136,9 +144,18 @@ double KickRange(ParticleStore& ioStore, SphereSums* sums, const Vec3& gravity, 
   MoveSinceBuild largest;
   ForLaneGroups(begin, end, [&](std::int64_t i, auto lane) DEM_INLINE_LAMBDA {
     using T = decltype(lane);
-    if constexpr (kFromRows) KickAt<T, kRolling>(s, i, T(h), TakeSums<T, kRolling>(s, *sums, i, gravity));
-    else KickAt<T, kRolling>(s, i, T(h), LoadSums<T, kRolling>(s, i));
-    if constexpr (kDrift) {
+    if constexpr (kSweep == EKickSweep::kKickDrift) {
+      KickAt<T, kRolling>(s, i, T(h), LoadSums<T, kRolling>(s, i));
+    } else if constexpr (kSweep == EKickSweep::kKick) {
+      KickAt<T, kRolling>(s, i, T(h), TakeSums<T, kRolling, true>(s, *sums, i, gravity));
+    } else {
+      // The two kicks one after the other, as two sweeps would take them: the same bits. The
+      // store's sums are not written: the next force pass replaces them unread.
+      const SumsAt<T> f = TakeSums<T, kRolling, false>(s, *sums, i, gravity);
+      KickAt<T, kRolling>(s, i, T(h), f);
+      KickAt<T, kRolling>(s, i, T(h), f);
+    }
+    if constexpr (kSweep != EKickSweep::kKick) {
       DriftAt<T>(s, i, T(dt), largest);
       PackRowsAt<T>(s, i);  // the pair pass reads the new state from the rows
     }
@@ -151,13 +168,21 @@ double KickRange(ParticleStore& ioStore, SphereSums* sums, const Vec3& gravity, 
 void KickFromSums(ParticleStore& ioStore, SphereSums& ioSums, const Vec3& gravity, double h, std::int64_t begin,
                   std::int64_t end) {
   DEM_ASSERT(end <= ioSums.capacity);
-  if (ioStore.rollSum != nullptr) KickRange<true, false, true>(ioStore, &ioSums, gravity, h, 0.0, begin, end);
-  else KickRange<false, false, true>(ioStore, &ioSums, gravity, h, 0.0, begin, end);
+  if (ioStore.rollSum != nullptr) KickRange<true, EKickSweep::kKick>(ioStore, &ioSums, gravity, h, 0.0, begin, end);
+  else KickRange<false, EKickSweep::kKick>(ioStore, &ioSums, gravity, h, 0.0, begin, end);
 }
 
 double KickDrift(ParticleStore& ioStore, double h, double dt, std::int64_t begin, std::int64_t end) {
-  if (ioStore.rollSum != nullptr) return KickRange<true, true>(ioStore, nullptr, {}, h, dt, begin, end);
-  return KickRange<false, true>(ioStore, nullptr, {}, h, dt, begin, end);
+  if (ioStore.rollSum != nullptr) return KickRange<true, EKickSweep::kKickDrift>(ioStore, nullptr, {}, h, dt, begin, end);
+  return KickRange<false, EKickSweep::kKickDrift>(ioStore, nullptr, {}, h, dt, begin, end);
+}
+
+double KickKickDrift(ParticleStore& ioStore, SphereSums& ioSums, const Vec3& gravity, double h, double dt,
+                     std::int64_t begin, std::int64_t end) {
+  DEM_ASSERT(end <= ioSums.capacity);
+  if (ioStore.rollSum != nullptr)
+    return KickRange<true, EKickSweep::kKickKickDrift>(ioStore, &ioSums, gravity, h, dt, begin, end);
+  return KickRange<false, EKickSweep::kKickKickDrift>(ioStore, &ioSums, gravity, h, dt, begin, end);
 }
 
 }  // namespace dem

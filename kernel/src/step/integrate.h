@@ -24,4 +24,10 @@ void KickFromSums(ParticleStore& ioStore, SphereSums& ioSums, const Vec3& gravit
 /// afresh (ResetForces, or its sums rows).
 double KickDrift(ParticleStore& ioStore, double h, double dt, std::int64_t begin, std::int64_t end);
 
+/// For slots [begin, end): KickFromSums and then KickDrift in one sweep (the second half kick of a
+/// step and the first of the next take the same sums), with the same bits as the two; the store's
+/// sums are not written (the next force pass replaces them). Returns KickDrift's largest move.
+double KickKickDrift(ParticleStore& ioStore, SphereSums& ioSums, const Vec3& gravity, double h, double dt,
+                     std::int64_t begin, std::int64_t end);
+
 }  // namespace dem

@@ -357,7 +357,7 @@ void ResetAndPairBlock(void* context, int block) {
     ResetForces(w.store, w.SumsStart(), begin, end);
     return ComputePairForces(w.store, head, w.materials, w.dt, w.features);
   }
-  // The block's sums start in their rows and stay there until RowScatterBlock has added the rows
+  // The block's sums start in their rows and stay there until the step's end (SumsTail) has added the rows
   // of its tail and of the pairs across.
   if (!w.sumsRestarted) ResetSphereSums(w.store, w.SumsStart(), begin, end, w.sphereSums);
   ComputePairForcesWideInRows(w.store, head, w.materials, w.dt, w.features, w.sphereSums);
@@ -368,31 +368,40 @@ void ResetAndPairBlock(void* context, int block) {
   });
 }
 
-/// Block k's rows onto its spheres' sums, in list order: its own segment's tail, then the pairs
-/// across; then the sums back to the store.
-void RowScatterBlock(void* context, int block) {
-  WorldImpl& w = *static_cast<WorldImpl*>(context);
-  const PairWorkPlan<cWorkBlocks>& plan = w.pairWork;
+/// Block k's share of the sums once the pairs have run: on more than one thread (double law) the
+/// rows of its segment's tail and of the pairs across, in list order, then every wall's contacts
+/// with its spheres, wall by wall. All of it touches the block's spheres only.
+void SumsTail(WorldImpl& w, int block) {
   const std::int64_t begin = w.sphereBlock[block], end = w.sphereBlock[block + 1];
-  const std::int64_t ranges[2][2] = {{plan.headEnd[block], plan.segmentEnd[block]},
-                                     {plan.segmentEnd[cWorkBlocks - 1], plan.segmentEnd[cWorkBlocks]}};
-  for (const auto& [from, to] : ranges)
-    ScatterPairRows(w.sphereSums, w.pairs.a + from, w.pairs.b + from, to - from,
-                    PairRowsSegment(w.crossingRows, from), begin, end);
+  if (w.CrossingInParallel()) {
+    const PairWorkPlan<cWorkBlocks>& plan = w.pairWork;
+    const std::int64_t ranges[2][2] = {{plan.headEnd[block], plan.segmentEnd[block]},
+                                       {plan.segmentEnd[cWorkBlocks - 1], plan.segmentEnd[cWorkBlocks]}};
+    for (const auto& [from, to] : ranges)
+      ScatterPairRows(w.sphereSums, w.pairs.a + from, w.pairs.b + from, to - from,
+                      PairRowsSegment(w.crossingRows, from), begin, end);
+  }
+  for (int wall = 0; wall < w.walls.count; ++wall)
+    ComputeWallForces(w.store, w.walls, w.wallCandidates, w.materials, w.dt, w.features, wall, begin, end,
+                      w.sphereSums);
 }
 
-void WallBlock(void* context, int block) {
+void SumsTailBlock(void* context, int block) { SumsTail(*static_cast<WorldImpl*>(context), block); }
+
+/// A sphere scene's end of a step, block by block: the sums' tail, then the second half kick by
+/// the sums rows (which it restarts), and with kNext the next step's first half kick and drift in
+/// the same sweep (KickKickDrift: one pass over the spheres and one barrier where there were three).
+template <bool kNext>
+void SphereStepEndBlock(void* context, int block) {
   WorldImpl& w = *static_cast<WorldImpl*>(context);
-  ComputeWallForces(w.store, w.walls, w.wallCandidates, w.materials, w.dt, w.features, w.wallInPass,
-                    w.sphereBlock[block], w.sphereBlock[block + 1], w.sphereSums);
+  SumsTail(w, block);
+  const std::int64_t begin = w.sphereBlock[block], end = w.sphereBlock[block + 1];
+  const double h = 0.5 * w.dt;
+  if constexpr (kNext) w.blockMoved2[block] = KickKickDrift(w.store, w.sphereSums, w.SumsStart(), h, w.dt, begin, end);
+  else KickFromSums(w.store, w.sphereSums, w.SumsStart(), h, begin, end);
 }
 
-/// A sphere scene's second half kick takes the sums from their rows (and restarts them).
-void KickBlock(void* context, int block) {
-  WorldImpl& w = *static_cast<WorldImpl*>(context);
-  KickFromSums(w.store, w.sphereSums, w.SumsStart(), 0.5 * w.dt, w.sphereBlock[block], w.sphereBlock[block + 1]);
-}
-
+/// A step's first half kick and drift when the last step's second half kick has not taken them.
 void KickDriftBlock(void* context, int block) {
   WorldImpl& w = *static_cast<WorldImpl*>(context);
   w.blockMoved2[block] =
@@ -404,14 +413,20 @@ void ClumpGatherBlock(void* context, int block) {
   GatherClumpForces(w.clumps, w.store, w.sphereSums, w.gravity, w.bodyBlock[block], w.bodyBlock[block + 1]);
 }
 
-void ClumpKickBlock(void* context, int block) {
+/// A clump scene's end of a step, block by block: the bodies' forces from their spheres' rows, the
+/// second half kick, and with kNext the next step's first half kick and the drift.
+template <bool kNext>
+void ClumpStepEndBlock(void* context, int block) {
   WorldImpl& w = *static_cast<WorldImpl*>(context);
-  KickClumps(w.clumps, 0.5 * w.dt, w.bodyBlock[block], w.bodyBlock[block + 1]);
+  const std::int64_t begin = w.bodyBlock[block], end = w.bodyBlock[block + 1];
+  GatherClumpForces(w.clumps, w.store, w.sphereSums, w.gravity, begin, end);
+  KickClumps(w.clumps, 0.5 * w.dt, kNext ? 2 : 1, begin, end);
+  if constexpr (kNext) DriftClumps(w.clumps, w.dt, begin, end);
 }
 
 void ClumpKickDriftBlock(void* context, int block) {
   WorldImpl& w = *static_cast<WorldImpl*>(context);
-  KickClumps(w.clumps, 0.5 * w.dt, w.bodyBlock[block], w.bodyBlock[block + 1]);
+  KickClumps(w.clumps, 0.5 * w.dt, 1, w.bodyBlock[block], w.bodyBlock[block + 1]);
   DriftClumps(w.clumps, w.dt, w.bodyBlock[block], w.bodyBlock[block + 1]);
 }
 
@@ -422,7 +437,7 @@ void ClumpPlaceBlock(void* context, int block) {
 
 }  // namespace
 
-void WorldImpl::ComputeForces() {
+void WorldImpl::ComputePairs() {
   if (pool.Threads() == 1) {
     // The segments and then the pairs across are the whole list in its order: one pass, the sums
     // starting in their rows.
@@ -439,28 +454,29 @@ void WorldImpl::ComputeForces() {
     pairWork =
         rows ? PairWorkPlan<cWorkBlocks>::Balanced(pairSegmentEnd) : PairWorkPlan<cWorkBlocks>::Direct(pairSegmentEnd);
     pool.Run(ResetAndPairBlock, this);
-    if (rows) {
-      pool.Run(RowScatterBlock, this);
-    } else {
+    if (!rows) {
       PairList crossing = PairSegmentOf(cWorkBlocks);
       ComputePairForces(store, crossing, materials, dt, features);
       LoadSphereSums(store, features.SumsRolling(), 0, store.count, sphereSums);
     }
   }
   sumsRestarted = false;
+}
+
+void WorldImpl::ComputeForces() {
+  ComputePairs();
   // The walls add onto the sums rows. They stay there: a sphere scene's second half kick takes
   // them (KickFromSums; Initialise stores them), a clump scene's gather reads them onto the
   // bodies; both restart the rows for the next step. The store's sphere sums are not written in
   // a clump scene: nothing reads them there.
-  for (wallInPass = 0; wallInPass < walls.count; ++wallInPass) pool.Run(WallBlock, this);
+  pool.Run(SumsTailBlock, this);
   if (hasClumps) {
     pool.Run(ClumpGatherBlock, this);
     sumsRestarted = true;
   }
 }
 
-StepStatus WorldImpl::StepOnce() {
-  pool.Run(hasClumps ? ClumpKickDriftBlock : KickDriftBlock, this);
+StepStatus WorldImpl::ForcesOfNextStep() {
   if (hasClumps) pool.Run(ClumpPlaceBlock, this);
   const double moved2 = LargestMove2();
   ++steps;
@@ -470,10 +486,26 @@ StepStatus WorldImpl::StepOnce() {
   if (!(moved2 <= 0.25 * skin * skin)) status = RebuildNeighbours();
   else if (walls.anyMoving && WallsShiftedPastHalfSkin(walls, wallCandidates, skin))
     RefreshWallCandidates(walls, skin, features.recordContacts, store, wallCandidates);
-  ComputeForces();
-  pool.Run(hasClumps ? ClumpKickBlock : KickBlock, this);
-  sumsRestarted = true;
+  ComputePairs();
+  if (hasClumps) pool.Run(SumsTailBlock, this);
   return status;
+}
+
+StepStatus WorldImpl::Advance(std::int64_t count) {
+  if (count <= 0) return {};
+  // Each step: kick h, drift dt, forces, kick h. Between two steps of one call the second half
+  // kick and the next first one take the same sums in one sweep (the bits of two sweeps); the
+  // call's last step, or a step that failed, ends with the second half kick alone, so that the
+  // state between calls is the velocity Verlet state with the store holding the last sums.
+  pool.Run(hasClumps ? ClumpKickDriftBlock : KickDriftBlock, this);
+  for (std::int64_t k = 1;; ++k) {
+    const StepStatus status = ForcesOfNextStep();
+    const bool next = k < count && status.Ok();
+    if (hasClumps) pool.Run(next ? ClumpStepEndBlock<true> : ClumpStepEndBlock<false>, this);
+    else pool.Run(next ? SphereStepEndBlock<true> : SphereStepEndBlock<false>, this);
+    sumsRestarted = true;
+    if (!next) return status;
+  }
 }
 
 // ---- World facade ----
@@ -511,11 +543,7 @@ World* World::Create(const SceneDesc& scene, const Capacity& cap, void* memory, 
 World::~World() { mImpl->~WorldImpl(); }
 
 StepStatus World::Step(std::int64_t count) {
-  for (std::int64_t k = 0; k < count; ++k) {
-    const StepStatus status = mImpl->StepOnce();
-    if (!status.Ok()) return status;
-  }
-  return {};
+  return mImpl->Advance(count);
 }
 
 double World::Time() const { return mImpl->time; }

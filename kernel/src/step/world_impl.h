@@ -49,7 +49,6 @@ class WorldImpl {
   /// a restored world resets.
   bool sumsRestarted = false;
   PairWorkPlan<cWorkBlocks> pairWork;  ///< this step's, from pairSegmentEnd (not state: any thread count)
-  int wallInPass = 0;  ///< the wall whose contacts the running parallel phase computes
   double blockMoved2[cWorkBlocks] = {};
   /// A rebuild on more than one thread: each block's range of cells and the pairs it found.
   std::int64_t cellSplit[cWorkBlocks + 1] = {};
@@ -74,7 +73,8 @@ class WorldImpl {
   void Layout(Arena& arena, const SceneDesc& scene, const Capacity& cap);
   /// Copies the bodies into the store and builds the first neighbour list and forces.
   StepStatus Initialise(const SceneDesc& scene);
-  StepStatus StepOnce();
+  /// `count` steps (World::Step).
+  StepStatus Advance(std::int64_t count);
   /// Pair segment k < cWorkBlocks (pairs inside block k) or cWorkBlocks (pairs across blocks).
   PairList PairSegmentOf(int segment) const;
   /// Whether pairs run on every thread through rows (crossingRows): the pairs across blocks, and
@@ -92,7 +92,14 @@ class WorldImpl {
   StepStatus RebuildNeighbours();
   /// FindPairs into `pairs`, its cell ranges on every thread; returns the pairs found in all.
   std::int64_t FindNeighbourPairs();
+  /// The pair forces into the sums rows (the walls and the kick follow in the step's end).
+  void ComputePairs();
+  /// Every force of the state: the pairs, the walls and in a clump scene the bodies' gather.
   void ComputeForces();
+  /// A step after its first half kick and drift, up to its second half kick: the clumps' spheres
+  /// placed, the walls moved, the neighbours rebuilt if due, the pair forces (and in a clump scene
+  /// the walls' forces).
+  StepStatus ForcesOfNextStep();
   double LargestMove2() const;
   void InitialiseSpheres(const SceneDesc& scene, double& outMinRadius, double& outMaxRadius);
   void InitialiseClumps(const SceneDesc& scene, double& outMinRadius, double& outMaxRadius);
