@@ -134,6 +134,27 @@ enum class EKickSweep {
                    ///< sums, taken from their rows, then the drift and the rows
 };
 
+/// The second half kick of N lane groups from i on (groups of cLanes spheres for DoubleW, of one
+/// for double), the next step's first half kick by the same sums, the drift and the rows. Each
+/// kick's rolling part is a chain of a square root and a division; with the second kick right
+/// behind the first one group after another would leave the CPU waiting on one chain, so each
+/// kick is taken for all N groups before the next. Every group gets the expressions of two
+/// separate sweeps: the same bits.
+template <class T, bool kRolling, int N>
+DEM_ALWAYS_INLINE void KickKickDriftAt(ParticleStore& s, SphereSums& sums, std::int64_t i, const Vec3& gravity,
+                                       const T& h, const T& dt, MoveSinceBuild& ioLargest) {
+  constexpr std::int64_t cGroup = std::is_same_v<T, double> ? 1 : cLanes;
+  // The store's sums are not written: the next force pass replaces them unread.
+  SumsAt<T> f[N];
+  for (int u = 0; u < N; ++u) f[u] = TakeSums<T, kRolling, false>(s, sums, i + u * cGroup, gravity);
+  for (int u = 0; u < N; ++u) KickAt<T, kRolling>(s, i + u * cGroup, h, f[u]);
+  for (int u = 0; u < N; ++u) KickAt<T, kRolling>(s, i + u * cGroup, h, f[u]);
+  for (int u = 0; u < N; ++u) {
+    DriftAt<T>(s, i + u * cGroup, dt, ioLargest);
+    PackRowsAt<T>(s, i + u * cGroup);  // the pair pass reads the new state from the rows
+  }
+}
+
 template <bool kRolling, EKickSweep kSweep>
 double KickRange(ParticleStore& ioStore, SphereSums* sums, const Vec3& gravity, double h, double dt,
                  std::int64_t begin, std::int64_t end) {
@@ -142,22 +163,24 @@ double KickRange(ParticleStore& ioStore, SphereSums* sums, const Vec3& gravity, 
   // reload the pointers it had already loaded.
   ParticleStore s = ioStore;
   MoveSinceBuild largest;
-  ForLaneGroups(begin, end, [&](std::int64_t i, auto lane) DEM_INLINE_LAMBDA {
+  std::int64_t from = begin;
+  if constexpr (kSweep == EKickSweep::kKickKickDrift) {
+    constexpr int cSideBySide = 2;  // lane groups whose kicks run side by side
+    const DoubleW hW(h), dtW(dt);
+    for (; from + cSideBySide * cLanes <= end; from += cSideBySide * cLanes)
+      KickKickDriftAt<DoubleW, kRolling, cSideBySide>(s, *sums, from, gravity, hW, dtW, largest);
+  }
+  ForLaneGroups(from, end, [&](std::int64_t i, auto lane) DEM_INLINE_LAMBDA {
     using T = decltype(lane);
-    if constexpr (kSweep == EKickSweep::kKickDrift) {
-      KickAt<T, kRolling>(s, i, T(h), LoadSums<T, kRolling>(s, i));
-    } else if constexpr (kSweep == EKickSweep::kKick) {
-      KickAt<T, kRolling>(s, i, T(h), TakeSums<T, kRolling, true>(s, *sums, i, gravity));
+    if constexpr (kSweep == EKickSweep::kKickKickDrift) {
+      KickKickDriftAt<T, kRolling, 1>(s, *sums, i, gravity, T(h), T(dt), largest);
     } else {
-      // The two kicks one after the other, as two sweeps would take them: the same bits. The
-      // store's sums are not written: the next force pass replaces them unread.
-      const SumsAt<T> f = TakeSums<T, kRolling, false>(s, *sums, i, gravity);
-      KickAt<T, kRolling>(s, i, T(h), f);
-      KickAt<T, kRolling>(s, i, T(h), f);
-    }
-    if constexpr (kSweep != EKickSweep::kKick) {
-      DriftAt<T>(s, i, T(dt), largest);
-      PackRowsAt<T>(s, i);  // the pair pass reads the new state from the rows
+      if constexpr (kSweep == EKickSweep::kKickDrift) KickAt<T, kRolling>(s, i, T(h), LoadSums<T, kRolling>(s, i));
+      else KickAt<T, kRolling>(s, i, T(h), TakeSums<T, kRolling, true>(s, *sums, i, gravity));
+      if constexpr (kSweep == EKickSweep::kKickDrift) {
+        DriftAt<T>(s, i, T(dt), largest);
+        PackRowsAt<T>(s, i);  // the pair pass reads the new state from the rows
+      }
     }
   });
   return largest.Value();
