@@ -22,20 +22,41 @@ void LayoutPairList(Arena& arena, std::int64_t pairs, bool recordContacts, PairL
   outList.scratchB = arena.Allocate<std::int32_t>(pairs);
 }
 
-void PartitionPairs(PairList& ioList, const std::int64_t* blockBegin, int blocks, std::int64_t* outSegmentEnd) {
-  PairList& l = ioList;
-  auto blockOf = [&](std::int32_t slot) {
+namespace {
+
+/// The segment of the pair (i, j): the block holding both slots, or `blocks` for a pair across.
+inline int SegmentOf(std::int32_t i, std::int32_t j, const std::int64_t* blockBegin, int blocks) {
+  const auto blockOf = [&](std::int32_t slot) {
     int k = 0;
     while (k + 1 < blocks && slot >= blockBegin[k + 1]) ++k;
     return k;
   };
-  auto segmentOf = [&](std::int64_t p) {
-    const int ka = blockOf(l.a[p]), kb = blockOf(l.b[p]);
-    return ka == kb ? ka : blocks;
-  };
+  const int ki = blockOf(i), kj = blockOf(j);
+  return ki == kj ? ki : blocks;
+}
+
+}  // namespace
+
+void CountPairSegments(const std::int32_t* a, const std::int32_t* b, std::int64_t count,
+                       const std::int64_t* blockBegin, int blocks, std::int64_t* ioCount) {
+  for (std::int64_t p = 0; p < count; ++p) ++ioCount[SegmentOf(a[p], b[p], blockBegin, blocks)];
+}
+
+void CopyPairsToSegments(const std::int32_t* a, const std::int32_t* b, std::int64_t count,
+                         const std::int64_t* blockBegin, int blocks, std::int64_t* ioAt, std::int32_t* outA,
+                         std::int32_t* outB) {
+  for (std::int64_t p = 0; p < count; ++p) {
+    const std::int64_t to = ioAt[SegmentOf(a[p], b[p], blockBegin, blocks)]++;
+    outA[to] = a[p];
+    outB[to] = b[p];
+  }
+}
+
+void PartitionPairs(PairList& ioList, const std::int64_t* blockBegin, int blocks, std::int64_t* outSegmentEnd) {
+  PairList& l = ioList;
   std::int64_t fill[16 + 1] = {};
   DEM_ASSERT(blocks <= 16);
-  for (std::int64_t p = 0; p < l.count; ++p) ++fill[segmentOf(p)];
+  CountPairSegments(l.a, l.b, l.count, blockBegin, blocks, fill);
   std::int64_t at = 0;
   for (int k = 0; k <= blocks; ++k) {
     const std::int64_t size = fill[k];
@@ -43,11 +64,7 @@ void PartitionPairs(PairList& ioList, const std::int64_t* blockBegin, int blocks
     at += size;
     outSegmentEnd[k] = at;
   }
-  for (std::int64_t p = 0; p < l.count; ++p) {
-    const std::int64_t to = fill[segmentOf(p)]++;
-    l.scratchA[to] = l.a[p];
-    l.scratchB[to] = l.b[p];
-  }
+  CopyPairsToSegments(l.a, l.b, l.count, blockBegin, blocks, fill, l.scratchA, l.scratchB);
   std::memcpy(l.a, l.scratchA, static_cast<std::size_t>(l.count) * sizeof(std::int32_t));
   std::memcpy(l.b, l.scratchB, static_cast<std::size_t>(l.count) * sizeof(std::int32_t));
 }

@@ -21,7 +21,7 @@ struct PairList {
   double* normalForce = nullptr;
   double* tangentialForce = nullptr;
 
-  /// Scratch for reordering the pair list (PartitionPairs).
+  /// Scratch for reordering the pair list (PartitionPairs) and for a search in parts.
   std::int32_t* scratchA = nullptr;
   std::int32_t* scratchB = nullptr;
 };
@@ -33,6 +33,15 @@ void LayoutPairList(Arena& arena, std::int64_t pairs, bool recordContacts, PairL
 /// blocks; outSegmentEnd[k] is the end of segment k, outSegmentEnd[blocks] = count. Pairs of
 /// different blocks touch different spheres, so their segments can run at the same time.
 void PartitionPairs(PairList& ioList, const std::int64_t* blockBegin, int blocks, std::int64_t* outSegmentEnd);
+
+/// PartitionPairs in pieces, for a list found in parts (one per thread): the segment sizes of
+/// the pairs (a, b)[0 .. count) added onto ioCount[0 .. blocks], and the pairs copied to
+/// (outA, outB)[ioAt[segment]++], keeping their order within each segment.
+void CountPairSegments(const std::int32_t* a, const std::int32_t* b, std::int64_t count,
+                       const std::int64_t* blockBegin, int blocks, std::int64_t* ioCount);
+void CopyPairsToSegments(const std::int32_t* a, const std::int32_t* b, std::int64_t count,
+                         const std::int64_t* blockBegin, int blocks, std::int64_t* ioAt, std::int32_t* outA,
+                         std::int32_t* outB);
 
 /// The pairs [begin, end) as a list of their own (same arrays, offset pointers).
 PairList PairSegment(const PairList& list, std::int64_t begin, std::int64_t end);

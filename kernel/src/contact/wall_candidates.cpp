@@ -1,5 +1,7 @@
 #include "contact/wall_candidates.h"
 
+#include <algorithm>
+
 #include "contact/wall_geometry.h"
 
 namespace dem {
@@ -14,15 +16,15 @@ void LayoutWallCandidates(Arena& arena, int walls, std::int64_t spheres, WallCan
   outList.shiftZ = arena.Allocate<double>(walls);
 }
 
-void RefreshWallCandidates(const WallStore& walls, double skin, bool recordContacts, ParticleStore& ioStore,
-                           WallCandidates& ioList) {
+void FindWallCandidates(const WallStore& walls, double skin, bool recordContacts, ParticleStore& ioStore,
+                        std::int64_t begin, std::int64_t end, WallCandidates& ioList, std::int64_t* outCount) {
   ParticleStore& s = ioStore;
   const double margin = WallCandidates::cMarginSkins * skin;
   for (int w = 0; w < walls.count; ++w) {
     const Wall& wall = walls.walls[w];
-    std::int32_t* row = ioList.slots + static_cast<std::int64_t>(w) * ioList.stride;
+    std::int32_t* row = ioList.slots + static_cast<std::int64_t>(w) * ioList.stride + begin;
     std::int64_t listed = 0;
-    for (std::int64_t i = 0; i < s.count; ++i) {
+    for (std::int64_t i = begin; i < end; ++i) {
       if (WithinReach(wall, V3<double>{s.posX[i], s.posY[i], s.posZ[i]}, s.radius[i] + margin)) {
         row[listed++] = static_cast<std::int32_t>(i);
         continue;
@@ -30,9 +32,32 @@ void RefreshWallCandidates(const WallStore& walls, double skin, bool recordConta
       s.wallHistX[w][i] = s.wallHistY[w][i] = s.wallHistZ[w][i] = 0.0;
       if (recordContacts) s.wallOverlap[w][i] = 0.0;
     }
+    outCount[w] = listed;
+  }
+}
+
+void JoinWallCandidates(const WallStore& walls, const std::int64_t* partBegin, const std::int64_t* partCount,
+                        int parts, WallCandidates& ioList) {
+  for (int w = 0; w < walls.count; ++w) {
+    std::int32_t* row = ioList.slots + static_cast<std::int64_t>(w) * ioList.stride;
+    std::int64_t listed = 0;
+    for (int k = 0; k < parts; ++k) {
+      const std::int64_t n = partCount[k * walls.count + w];
+      // Part k starts at partBegin[k] >= listed: a move down (or none) within the row.
+      if (partBegin[k] != listed) std::copy(row + partBegin[k], row + partBegin[k] + n, row + listed);
+      listed += n;
+    }
+    const Wall& wall = walls.walls[w];
     ioList.count[w] = listed;
     ioList.shiftX[w] = wall.ox, ioList.shiftY[w] = wall.oy, ioList.shiftZ[w] = wall.oz;
   }
+}
+
+void RefreshWallCandidates(const WallStore& walls, double skin, bool recordContacts, ParticleStore& ioStore,
+                           WallCandidates& ioList) {
+  FindWallCandidates(walls, skin, recordContacts, ioStore, 0, ioStore.count, ioList, ioList.count);
+  const std::int64_t begin = 0;
+  JoinWallCandidates(walls, &begin, ioList.count, 1, ioList);
 }
 
 bool WallsShiftedPastHalfSkin(const WallStore& walls, const WallCandidates& list, double skin) {

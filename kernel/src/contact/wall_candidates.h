@@ -37,6 +37,16 @@ void LayoutWallCandidates(Arena& arena, int walls, std::int64_t spheres, WallCan
 void RefreshWallCandidates(const WallStore& walls, double skin, bool recordContacts, ParticleStore& ioStore,
                            WallCandidates& ioList);
 
+/// RefreshWallCandidates in parts that can run at the same time: the candidates among the slots
+/// [begin, end), listed in each wall's row from position `begin` on, outCount[w] of them (and the
+/// history of the others zeroed)...
+void FindWallCandidates(const WallStore& walls, double skin, bool recordContacts, ParticleStore& ioStore,
+                        std::int64_t begin, std::int64_t end, WallCandidates& ioList, std::int64_t* outCount);
+/// ... then the parts joined in slot order: part k began at slot partBegin[k] and found
+/// partCount[k * walls + w] for wall w.
+void JoinWallCandidates(const WallStore& walls, const std::int64_t* partBegin, const std::int64_t* partCount,
+                        int parts, WallCandidates& ioList);
+
 /// Whether some wall has shifted by more than skin/2 since the last refresh.
 bool WallsShiftedPastHalfSkin(const WallStore& walls, const WallCandidates& list, double skin);
 

@@ -40,7 +40,7 @@ struct SumsAt {
 
 /// From the store's arrays.
 template <class T, bool kRolling>
-inline SumsAt<T> LoadSums(const ParticleStore& s, std::int64_t i) {
+DEM_ALWAYS_INLINE SumsAt<T> LoadSums(const ParticleStore& s, std::int64_t i) {
   const auto load = [&](const double* p) { return LoadLanes<T>(p + i); };
   SumsAt<T> f{load(s.forceX), load(s.forceY), load(s.forceZ), load(s.torqueX), load(s.torqueY), load(s.torqueZ), T(0.0)};
   if constexpr (kRolling) f.roll = load(s.rollSum);
@@ -52,7 +52,7 @@ inline SumsAt<T> LoadSums(const ParticleStore& s, std::int64_t i) {
 /// next half kick read them there). The rows are read once, where they were copying and
 /// restarting passes of their own.
 template <class T, bool kRolling, bool kToStore>
-inline SumsAt<T> TakeSums(ParticleStore& s, SphereSums& sums, std::int64_t i, const Vec3& gravity) {
+DEM_ALWAYS_INLINE SumsAt<T> TakeSums(ParticleStore& s, SphereSums& sums, std::int64_t i, const Vec3& gravity) {
   double* const rows = sums.rows + cSumsRow * i;
   T c[8];
   if constexpr (std::is_same_v<T, double>) {
@@ -117,7 +117,7 @@ DEM_ALWAYS_INLINE void KickAt(ParticleStore& s, std::int64_t i, const T& h, cons
 
 /// x += dt v for the spheres at i, their moves folded into ioLargest.
 template <class T>
-inline void DriftAt(ParticleStore& s, std::int64_t i, const T& dt, MoveSinceBuild& ioLargest) {
+DEM_ALWAYS_INLINE void DriftAt(ParticleStore& s, std::int64_t i, const T& dt, MoveSinceBuild& ioLargest) {
   const auto load = [&](const double* p) { return LoadLanes<T>(p + i); };
   const T x = load(s.posX) + dt * load(s.velX);
   const T y = load(s.posY) + dt * load(s.velY);

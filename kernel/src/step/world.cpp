@@ -73,6 +73,7 @@ void WorldImpl::Layout(Arena& arena, const SceneDesc& scene, const Capacity& cap
   LayoutHistoryCarry(arena, cap.maxSpheres, cap.maxPairs, historyCarry);
   if (scene.threads > 1 && !features.floatPairs) LayoutPairRows(arena, cap.maxPairs, crossingRows);
   permuteScratch = arena.Allocate<std::uint64_t>(store.capacity * cWorkBlocks);
+  wallPartCount = arena.Allocate<std::int64_t>(static_cast<std::int64_t>(wallCount) * cWorkBlocks);
   if (hasClumps) bodyOrder = arena.Allocate<std::int32_t>(PadToLanes(cap.maxBodies));
 }
 
@@ -241,34 +242,56 @@ void PackBlock(void* context, int block) {
   PackKinematicRows(w.store, w.sphereBlock[block], w.sphereBlock[block + 1]);
 }
 
-/// Pairs of scratch for each block k > 0 of a parallel pair search.
-std::int64_t ScratchShare(const PairList& l) { return l.capacity / std::max(1, cWorkBlocks - 1); }
+/// Pairs of scratch for each block of a parallel pair search.
+std::int64_t ScratchShare(const PairList& l) { return l.capacity / cWorkBlocks; }
 
-/// Block 0 writes straight into the pair list; block k > 0 into its share of the scratch.
+/// Block k searches its range of cells into its share of the scratch and counts its pairs of each
+/// segment (PartitionPairs' segments).
 void FindPairsBlock(void* context, int block) {
   WorldImpl& w = *static_cast<WorldImpl*>(context);
   const PairList& l = w.pairs;
   const std::int64_t share = ScratchShare(l);
-  std::int32_t* a = block == 0 ? l.a : l.scratchA + (block - 1) * share;
-  std::int32_t* b = block == 0 ? l.b : l.scratchB + (block - 1) * share;
-  w.blockFound[block] = FindPairsInCells(w.cells, w.store.placeRows,
-                                         w.store.owner, w.skin, w.cellSplit[block], w.cellSplit[block + 1], a, b,
-                                         block == 0 ? l.capacity : share);
+  const std::int32_t *a = l.scratchA + block * share, *b = l.scratchB + block * share;
+  const std::int64_t found = FindPairsInCells(w.cells, w.store.placeRows, w.store.owner, w.skin, w.cellSplit[block],
+                                              w.cellSplit[block + 1], l.scratchA + block * share,
+                                              l.scratchB + block * share, share);
+  w.blockFound[block] = found;
+  std::int64_t* count = w.blockSegmentAt[block];
+  std::fill(count, count + cWorkBlocks + 1, 0);
+  if (found <= share) CountPairSegments(a, b, found, w.sphereBlock, cWorkBlocks, count);
 }
 
-void RestoreHistoryBlock(void* context, int block) {
+/// Block k copies the pairs it found to their places in the partitioned list.
+void PlacePairsBlock(void* context, int block) {
+  WorldImpl& w = *static_cast<WorldImpl*>(context);
+  PairList& l = w.pairs;
+  const std::int64_t share = ScratchShare(l);
+  CopyPairsToSegments(l.scratchA + block * share, l.scratchB + block * share, w.blockFound[block], w.sphereBlock,
+                      cWorkBlocks, w.blockSegmentAt[block], l.a, l.b);
+}
+
+/// The rest of a rebuild, block k's part: the history of its share of the new pairs, its
+/// spheres' reference positions and their walls' candidates (joined afterwards).
+void RebuildTailBlock(void* context, int block) {
   WorldImpl& w = *static_cast<WorldImpl*>(context);
   const std::int64_t n = w.pairs.count;
   PairList part = PairSegment(w.pairs, n * block / cWorkBlocks, n * (block + 1) / cWorkBlocks);
   RestoreHistory(part, w.historyCarry);
+  ParticleStore& s = w.store;
+  const std::int64_t begin = w.sphereBlock[block], end = w.sphereBlock[block + 1];
+  for (std::int64_t i = begin; i < end; ++i) s.refX[i] = s.posX[i], s.refY[i] = s.posY[i], s.refZ[i] = s.posZ[i];
+  FindWallCandidates(w.walls, w.skin, w.features.recordContacts, s, begin, end, w.wallCandidates,
+                     w.wallPartCount + block * w.walls.count);
 }
 
 }  // namespace
 
 std::int64_t WorldImpl::FindNeighbourPairs() {
   const auto serial = [&] {
-    return FindPairs(cells, store.placeRows, store.owner, skin, pairs.a, pairs.b,
-                     pairs.capacity);
+    const std::int64_t found = FindPairs(cells, store.placeRows, store.owner, skin, pairs.a, pairs.b, pairs.capacity);
+    pairs.count = std::min(found, pairs.capacity);
+    PartitionPairs(pairs, sphereBlock, cWorkBlocks, pairSegmentEnd);
+    return found;
   };
   if (pool.Threads() == 1) return serial();
   // Cell ranges holding equal parts of the sorted spheres.
@@ -279,18 +302,24 @@ std::int64_t WorldImpl::FindNeighbourPairs() {
   cellSplit[cWorkBlocks] = cells.cellCount;
   pool.Run(FindPairsBlock, this);
   const std::int64_t share = ScratchShare(pairs);
-  std::int64_t found = blockFound[0];
-  bool fits = found <= pairs.capacity;
-  for (int k = 1; k < cWorkBlocks; ++k) fits &= blockFound[k] <= share, found += blockFound[k];
+  std::int64_t found = 0;
+  bool fits = true;
+  for (int k = 0; k < cWorkBlocks; ++k) fits &= blockFound[k] <= share, found += blockFound[k];
   // A list near its capacity goes again in one piece, which also counts the pairs needed.
   if (!fits || found > pairs.capacity) return serial();
-  std::int64_t at = blockFound[0];
-  for (int k = 1; k < cWorkBlocks; ++k) {
-    const auto bytes = static_cast<std::size_t>(blockFound[k]) * sizeof(std::int32_t);
-    std::memcpy(pairs.a + at, pairs.scratchA + (k - 1) * share, bytes);
-    std::memcpy(pairs.b + at, pairs.scratchB + (k - 1) * share, bytes);
-    at += blockFound[k];
+  // The serial search's list is the blocks' parts one after the other, so each segment of its
+  // partition holds block 0's pairs of that segment, then block 1's, ...: where each block's go.
+  std::int64_t at = 0;
+  for (int segment = 0; segment <= cWorkBlocks; ++segment) {
+    for (int k = 0; k < cWorkBlocks; ++k) {
+      const std::int64_t size = blockSegmentAt[k][segment];
+      blockSegmentAt[k][segment] = at;
+      at += size;
+    }
+    pairSegmentEnd[segment] = at;
   }
+  pairs.count = found;
+  pool.Run(PlacePairsBlock, this);
   return found;
 }
 
@@ -321,12 +350,8 @@ StepStatus WorldImpl::RebuildNeighbours() {
   ++rebuilds;
   const std::int64_t found = FindNeighbourPairs();
   peak.pairs = std::max(peak.pairs, found);
-  pairs.count = std::min(found, pairs.capacity);
-  PartitionPairs(pairs, sphereBlock, cWorkBlocks, pairSegmentEnd);
-  pool.Run(RestoreHistoryBlock, this);
-  for (std::int64_t i = 0; i < store.count; ++i)
-    store.refX[i] = store.posX[i], store.refY[i] = store.posY[i], store.refZ[i] = store.posZ[i];
-  RefreshWallCandidates(walls, skin, features.recordContacts, store, wallCandidates);
+  pool.Run(RebuildTailBlock, this);
+  JoinWallCandidates(walls, sphereBlock, wallPartCount, cWorkBlocks, wallCandidates);
   if (found > pairs.capacity) {
     status.bits |= cStepPairsFull;
     status.needed = found;

@@ -32,6 +32,7 @@ class WorldImpl {
   PairList pairs;
   HistoryCarry historyCarry;  ///< scratch of a rebuild (history_carry.h)
   void* permuteScratch = nullptr;  ///< store capacity x 8 bytes per work block
+  std::int64_t* wallPartCount = nullptr;  ///< a rebuild's candidates per work block and wall (scratch)
   std::int32_t* bodyOrder = nullptr;  ///< clump scenes: the bodies' order of the next re-sort
 
   /// Threads and the fixed partition of the work (see worker_pool.h): slots and bodies in
@@ -53,6 +54,8 @@ class WorldImpl {
   /// A rebuild on more than one thread: each block's range of cells and the pairs it found.
   std::int64_t cellSplit[cWorkBlocks + 1] = {};
   std::int64_t blockFound[cWorkBlocks] = {};
+  /// A parallel pair search's pairs of each block in each segment, then where they go (scratch).
+  std::int64_t blockSegmentAt[cWorkBlocks][cWorkBlocks + 1] = {};
 
   ContactFeatures features;
   Vec3 gravity;
@@ -90,7 +93,8 @@ class WorldImpl {
 
  private:
   StepStatus RebuildNeighbours();
-  /// FindPairs into `pairs`, its cell ranges on every thread; returns the pairs found in all.
+  /// FindPairs into `pairs` and PartitionPairs (pairSegmentEnd), its cell ranges on every thread;
+  /// returns the pairs found in all.
   std::int64_t FindNeighbourPairs();
   /// The pair forces into the sums rows (the walls and the kick follow in the step's end).
   void ComputePairs();
