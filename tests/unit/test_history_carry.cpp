@@ -22,7 +22,7 @@ struct Lists {
   Lists(std::int64_t spheres, std::int64_t pairs) {
     LayoutPairList(arena, pairs, false, before);
     LayoutPairList(arena, pairs, false, after);
-    LayoutHistoryCarry(arena, spheres, pairs, carry);
+    LayoutHistoryCarry(arena, spheres, pairs, 2, carry);
   }
 };
 
@@ -86,4 +86,34 @@ TEST_CASE("history carry: across a re-sort the history follows the spheres to th
   tail.histX[0] = 0.0;
   RestoreHistory(tail, l.carry);
   CheckHistory(l.after, 2, 3.0);
+}
+
+TEST_CASE("history carry: saved in two parts, the buckets are those of one", "[unit]") {
+  constexpr std::int64_t cSpheres = 40, cPairs = 300;
+  Lists one(cSpheres, cPairs), two(cSpheres, cPairs);
+  std::int32_t order[cSpheres];
+  for (std::int32_t k = 0; k < cSpheres; ++k) order[k] = (k * 17 + 5) % cSpheres;  // a permutation (17 and 40 coprime)
+  for (std::int64_t p = 0; p < cPairs; ++p) {
+    const auto a = static_cast<std::int32_t>((p * 7) % cSpheres), b = static_cast<std::int32_t>((p * 13 + 1) % cSpheres);
+    const double h = p % 3 == 0 ? 0.0 : 0.5 + static_cast<double>(p);  // a third not touching
+    SetPair(one.before, p, a, b, h);
+    SetPair(two.before, p, a, b, h);
+  }
+  SaveHistory(one.before, order, cSpheres, one.carry);
+  BeginSaveHistory(order, cSpheres, two.carry);
+  const std::int64_t split = 123;
+  CountHistoryPart(two.before, split, cPairs, cSpheres, 1, two.carry);  // the parts in any order
+  CountHistoryPart(two.before, 0, split, cSpheres, 0, two.carry);
+  PlaceHistoryBuckets(cSpheres, two.carry);
+  CarryHistoryPart(two.before, split, cPairs, 1, two.carry);
+  CarryHistoryPart(two.before, 0, split, 0, two.carry);
+  for (std::int64_t k = 0; k <= cSpheres; ++k) REQUIRE(one.carry.start[k] == two.carry.start[k]);
+  const std::int32_t saved = one.carry.start[cSpheres];
+  CHECK(saved == 200);
+  for (std::int32_t e = 0; e < saved; ++e) {
+    CHECK(one.carry.partner[e] == two.carry.partner[e]);
+    CHECK(one.carry.x[e] == two.carry.x[e]);
+    CHECK(one.carry.y[e] == two.carry.y[e]);
+    CHECK(one.carry.z[e] == two.carry.z[e]);
+  }
 }

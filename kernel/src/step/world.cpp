@@ -70,7 +70,7 @@ void WorldImpl::Layout(Arena& arena, const SceneDesc& scene, const Capacity& cap
   // only on more than one thread.
   stateEnd = arena.Used();
   LayoutSphereSums(arena, cap.maxSpheres, sphereSums);
-  LayoutHistoryCarry(arena, cap.maxSpheres, cap.maxPairs, historyCarry);
+  LayoutHistoryCarry(arena, cap.maxSpheres, cap.maxPairs, cWorkBlocks, historyCarry);
   if (scene.threads > 1 && !features.floatPairs) LayoutPairRows(arena, cap.maxPairs, crossingRows);
   permuteScratch = arena.Allocate<std::uint64_t>(store.capacity * cWorkBlocks);
   wallPartCount = arena.Allocate<std::int64_t>(static_cast<std::int64_t>(wallCount) * cWorkBlocks);
@@ -229,7 +229,30 @@ namespace {
 // independently, the cell ranges' pair lists join into FindPairs' list, and each pair looks its
 // history up on its own.
 
+/// Block k's stretch of the old pair list for saving its history.
+void HistoryStretch(const WorldImpl& w, int block, std::int64_t& outBegin, std::int64_t& outEnd) {
+  const std::int64_t n = w.pairs.count;
+  outBegin = n * block / cWorkBlocks, outEnd = n * (block + 1) / cWorkBlocks;
+}
+
+void CountHistoryBlock(void* context, int block) {
+  WorldImpl& w = *static_cast<WorldImpl*>(context);
+  std::int64_t begin, end;
+  HistoryStretch(w, block, begin, end);
+  CountHistoryPart(w.pairs, begin, end, w.store.count, block, w.historyCarry);
+}
+
+void CarryHistoryBlock(void* context, int block) {
+  WorldImpl& w = *static_cast<WorldImpl*>(context);
+  std::int64_t begin, end;
+  HistoryStretch(w, block, begin, end);
+  CarryHistoryPart(w.pairs, begin, end, block, w.historyCarry);
+}
+
+/// A re-sort: block k's part of the history carry (which reads only the old list) and of the
+/// arrays' permutation.
 void PermuteBlock(void* context, int block) {
+  CarryHistoryBlock(context, block);
   WorldImpl& w = *static_cast<WorldImpl*>(context);
   auto* scratch = static_cast<std::uint64_t*>(w.permuteScratch) + block * w.store.capacity;
   PermuteParticleArrays(w.store, w.cells.order, scratch, block, cWorkBlocks);
@@ -329,7 +352,10 @@ StepStatus WorldImpl::RebuildNeighbours() {
   peak.cells = std::max(peak.cells, cells.cellCount);
   const bool resort = rebuilds % resortEvery == 0;
   // Saved under the slots the spheres will have (the pair list still holds the old ones).
-  SaveHistory(pairs, resort ? cells.order : nullptr, store.count, historyCarry);
+  BeginSaveHistory(resort ? cells.order : nullptr, store.count, historyCarry);
+  pool.Run(CountHistoryBlock, this);
+  PlaceHistoryBuckets(store.count, historyCarry);
+  if (!resort) pool.Run(CarryHistoryBlock, this);
   if (resort) {
     // The bodies follow their first spheres: a block's bodies are then the ones whose spheres it
     // holds, and each thread's clump phases touch little of what the other one has just written.
