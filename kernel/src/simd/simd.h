@@ -49,6 +49,8 @@ using IntW = simd::IntW;
 /// Lanes per wide register of this build (8, 4 or 8).
 inline constexpr int cLanes = simd::cWidth;
 static_assert(cLanes <= cLanePadding, "store arrays are padded to cLanePadding");
+/// Vector registers of this build: 32 with AVX-512, 16 otherwise.
+inline constexpr int cVectorRegisters = simd::cRegisters;
 
 // The operators and the functions taking a wide type are found by argument-dependent lookup;
 // these take only pointers or ints, so they are named here.

@@ -15,6 +15,8 @@ namespace dem::simd_avx2 {
 
 /// Lanes per register of this backend.
 inline constexpr int cWidth = 4;
+/// Vector registers of the instruction set (for loops that keep several lane groups in flight).
+inline constexpr int cRegisters = 16;
 
 /// Per lane all-ones (true) or all-zero (false) bits, as the AVX compares return them.
 struct MaskW {

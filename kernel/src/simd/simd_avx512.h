@@ -16,6 +16,8 @@ namespace dem::simd_avx512 {
 
 /// Lanes per register of this backend.
 inline constexpr int cWidth = 8;
+/// Vector registers of the instruction set (for loops that keep several lane groups in flight).
+inline constexpr int cRegisters = 32;
 
 /// One bit per lane.
 struct MaskW {

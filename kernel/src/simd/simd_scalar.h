@@ -15,6 +15,8 @@ namespace dem::simd_scalar {
 
 /// Lanes per register of this backend.
 inline constexpr int cWidth = 8;
+/// Vector registers of the instruction set (for loops that keep several lane groups in flight).
+inline constexpr int cRegisters = 16;
 
 /// One boolean per lane.
 struct MaskW {

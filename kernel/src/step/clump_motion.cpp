@@ -63,9 +63,10 @@ inline void LoadRotation(const ClumpStore& c, std::int64_t b, T (&r)[9]) {
   for (int k = 0; k < 9; ++k) r[k] = LoadLanes<T>(c.rot[k] + b);
 }
 
-/// The kick of the bodies at b (cLanes of them for DoubleW, one for double).
-template <class T>
-inline void KickClumpAt(ClumpStore& c, std::int64_t b, const T& h) {
+/// The kick of the bodies at b (cLanes of them for DoubleW, one for double); kSpin: and their world
+/// angular velocity from the new momentum (left out where a drift follows, which sets it).
+template <class T, bool kSpin = true>
+DEM_ALWAYS_INLINE void KickClumpAt(ClumpStore& c, std::int64_t b, const T& h) {
   const auto load = [&](const double* p) { return LoadLanes<T>(p + b); };
   const auto store = [&](double* p, const T& v) { StoreLanes<T>(p + b, v); };
   KickTranslation(c, b, h);
@@ -98,7 +99,7 @@ inline void KickClumpAt(ClumpStore& c, std::int64_t b, const T& h) {
     mom[2] = Select(active, mom[2] - drop * uz, mom[2]);
   }
   store(c.momX, mom[0]), store(c.momY, mom[1]), store(c.momZ, mom[2]);
-  RefreshAngularVelocity(c, b, r, mom);
+  if constexpr (kSpin) RefreshAngularVelocity(c, b, r, mom);
 }
 
 /// The pose rows of the bodies at b (cLanes of them for DoubleW, one for double) from their arrays.
@@ -126,11 +127,17 @@ DEM_ALWAYS_INLINE void PackPoseRowsAt(ClumpStore& c, std::int64_t b) {
 /// dependent multiplications (the series of small_angle.h) much longer than a group's other
 /// work, so each is taken for all N groups before the next: N independent chains side by side,
 /// where one group after another left the CPU waiting on one chain. Every group gets the same
-/// expressions as alone: the same bits.
-template <class T, int N>
+/// expressions as alone: the same bits. kKicks: first the kicks of a step's end and the next
+/// step's start by the same forces (KickKickDriftClumps), each for all N groups before the next;
+/// their angular velocity is left to the drift, which sets it.
+template <class T, int N, bool kKicks = false>
 DEM_ALWAYS_INLINE void DriftClumpsAt(ClumpStore& c, std::int64_t b, const T& dt) {
   constexpr std::int64_t cGroup = std::is_same_v<T, double> ? 1 : cLanes;
   const T h = T(0.5) * dt;
+  if constexpr (kKicks) {
+    for (int kick = 0; kick < 2; ++kick)
+      for (int u = 0; u < N; ++u) KickClumpAt<T, false>(c, b + u * cGroup, h);
+  }
   T w[N], x[N], y[N], z[N], mom[N][3], invIx[N], invIy[N], invIz[N];
   for (int u = 0; u < N; ++u) {
     const std::int64_t at = b + u * cGroup;
@@ -167,26 +174,37 @@ DEM_ALWAYS_INLINE void DriftClumpsAt(ClumpStore& c, std::int64_t b, const T& dt)
 // anything (the intrinsics' types are may_alias), so through the caller's reference the compiler
 // reloads every pointer after every store.
 
-void KickClumps(ClumpStore& ioBodies, double h, int kicks, std::int64_t begin, std::int64_t end) {
+void KickClumps(ClumpStore& ioBodies, double h, std::int64_t begin, std::int64_t end) {
   ClumpStore c = ioBodies;
-  const auto sweep = [&](auto kickCount) {
-    ForLaneGroups(begin, end, [&](std::int64_t b, auto lane) {
-      using T = decltype(lane);
-      for (int k = 0; k < decltype(kickCount)::value; ++k) KickClumpAt<T>(c, b, T(h));
-    });
-  };
-  if (kicks == 2) sweep(std::integral_constant<int, 2>{});
-  else sweep(std::integral_constant<int, 1>{});
+  ForLaneGroups(begin, end, [&](std::int64_t b, auto lane) {
+    using T = decltype(lane);
+    KickClumpAt<T>(c, b, T(h));
+  });
 }
 
-void DriftClumps(ClumpStore& ioBodies, double dt, std::int64_t begin, std::int64_t end) {
+namespace {
+
+template <bool kKicks>
+void DriftRange(ClumpStore& ioBodies, double dt, std::int64_t begin, std::int64_t end) {
   ClumpStore c = ioBodies;
-  constexpr int cSideBySide = 2;  // lane groups whose sub-rotations run side by side
+  // Lane groups whose sub-rotations run side by side: four measured best with AVX-512's 32
+  // registers (docs/performance.md, session 13), two are kept where there are 16.
+  constexpr int cSideBySide = cVectorRegisters >= 32 ? 4 : 2;
   std::int64_t b = begin;
   for (; b + cSideBySide * cLanes <= end; b += cSideBySide * cLanes)
-    DriftClumpsAt<DoubleW, cSideBySide>(c, b, DoubleW(dt));
-  for (; b + cLanes <= end; b += cLanes) DriftClumpsAt<DoubleW, 1>(c, b, DoubleW(dt));
-  for (; b < end; ++b) DriftClumpsAt<double, 1>(c, b, dt);
+    DriftClumpsAt<DoubleW, cSideBySide, kKicks>(c, b, DoubleW(dt));
+  for (; b + cLanes <= end; b += cLanes) DriftClumpsAt<DoubleW, 1, kKicks>(c, b, DoubleW(dt));
+  for (; b < end; ++b) DriftClumpsAt<double, 1, kKicks>(c, b, dt);
+}
+
+}  // namespace
+
+void DriftClumps(ClumpStore& ioBodies, double dt, std::int64_t begin, std::int64_t end) {
+  DriftRange<false>(ioBodies, dt, begin, end);
+}
+
+void KickKickDriftClumps(ClumpStore& ioBodies, double dt, std::int64_t begin, std::int64_t end) {
+  DriftRange<true>(ioBodies, dt, begin, end);
 }
 
 namespace {

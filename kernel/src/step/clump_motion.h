@@ -14,13 +14,16 @@ namespace dem {
 
 /// Bodies [begin, end) only. v += h F/M; L += h R^T T; then rolling friction removes angular
 /// momentum along the spin without ever reversing the spin's component along itself (see
-/// clump_motion.cpp). `kicks` (1 or 2) such kicks by the same forces, one after the other in one
-/// sweep: a step's second half kick and the next one's first, with the bits of two sweeps.
-void KickClumps(ClumpStore& ioBodies, double h, int kicks, std::int64_t begin, std::int64_t end);
+/// clump_motion.cpp).
+void KickClumps(ClumpStore& ioBodies, double h, std::int64_t begin, std::int64_t end);
 
 /// x += dt v; the NO_SQUISH free-rotor sequence over dt; refreshes the world angular velocity
 /// and the pose rows.
 void DriftClumps(ClumpStore& ioBodies, double dt, std::int64_t begin, std::int64_t end);
+
+/// KickClumps(dt / 2) twice (a step's second half kick and the next step's first, by the same
+/// forces) and DriftClumps in one sweep, with the bits of the three.
+void KickKickDriftClumps(ClumpStore& ioBodies, double dt, std::int64_t begin, std::int64_t end);
 
 /// Places every component sphere from its body's pose row (written by DriftClumps or
 /// RefreshClumpFrames) and gives it the body's rigid velocity (and, in body-lever rolling scenes,

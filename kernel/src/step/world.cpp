@@ -471,13 +471,13 @@ void ClumpStepEndBlock(void* context, int block) {
   WorldImpl& w = *static_cast<WorldImpl*>(context);
   const std::int64_t begin = w.bodyBlock[block], end = w.bodyBlock[block + 1];
   GatherClumpForces(w.clumps, w.store, w.sphereSums, w.gravity, begin, end);
-  KickClumps(w.clumps, 0.5 * w.dt, kNext ? 2 : 1, begin, end);
-  if constexpr (kNext) DriftClumps(w.clumps, w.dt, begin, end);
+  if constexpr (kNext) KickKickDriftClumps(w.clumps, w.dt, begin, end);
+  else KickClumps(w.clumps, 0.5 * w.dt, begin, end);
 }
 
 void ClumpKickDriftBlock(void* context, int block) {
   WorldImpl& w = *static_cast<WorldImpl*>(context);
-  KickClumps(w.clumps, 0.5 * w.dt, 1, w.bodyBlock[block], w.bodyBlock[block + 1]);
+  KickClumps(w.clumps, 0.5 * w.dt, w.bodyBlock[block], w.bodyBlock[block + 1]);
   DriftClumps(w.clumps, w.dt, w.bodyBlock[block], w.bodyBlock[block + 1]);
 }
 
