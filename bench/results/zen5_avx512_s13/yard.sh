@@ -11,5 +11,5 @@ for r in $(seq ${ROUNDS:-3}); do for b in "$@"; do
   rep=$(perf report -i $w/y_$b.data --stdio -n --sort symbol 2>/dev/null)
   tot=$(echo "$rep" | grep -v '^#' | awk 'NF>2{s+=$2} END {print s+0}')
   f() { echo "$rep" | grep "$@" | awk '{s+=$2} END {print s+0}'; }
-  echo "$r $b $t samples=$tot pair=$(f ForEachLiveBatch) kick=$(f KickRange) find=$(f FindPairsInCells) wall=$(f WallPass) hist=$(f History) sums=$(f -E '\] dem::(Reset|Store|Load)SphereSums') place=$(f PlaceSpheres) gather=$(f -E "GatherClump|GatherBodies") drift=$(f -E "DriftClump|StoreRotation") bodykick=$(f KickClump) hash=$(grep -o '"state_hash": "[0-9a-f]*"' $w/y_$b/result.json | cut -d'"' -f4)" >> $out
+  echo "$r $b $t samples=$tot pair=$(f ForEachLiveBatch) kick=$(f KickRange) find=$(f FindPairsInCells) wall=$(f WallPass) hist=$(f History) sums=$(f -E '\] dem::(Reset|Store|Load)SphereSums') place=$(f PlaceSpheres) gather=$(f -E "GatherClump|GatherBodies") drift=$(f -E "DriftClump|DriftRange|StoreRotation") bodykick=$(f KickClump) hash=$(grep -o '"state_hash": "[0-9a-f]*"' $w/y_$b/result.json | cut -d'"' -f4)" >> $out
 done; done
