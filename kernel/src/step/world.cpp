@@ -5,7 +5,11 @@
 //   ->  move walls to t + dt  ->  rebuild neighbours if any sphere moved more than skin/2 since
 //   the last build (or else refresh the wall candidates if a wall moved skin/2 since their last
 //   refresh)  ->  forces (each sphere's sums start at m g in its sums row, the pairs and then the
-//   walls add onto it, the last wall copies the rows to the store)  ->  kick h = dt/2.
+//   walls add onto it)  ->  kick h = dt/2.
+// Within one World::Step(count) the second half kick of a step and the first of the next take the
+// same sums, so they go in one sweep with the drift (KickKickDrift; the bits of separate sweeps),
+// and the walls, the pair rows' scatter and that sweep run block by block in one parallel phase;
+// the call's last step ends with the second half kick alone, which gives the store its sums.
 // Nothing here allocates: every array was carved in Create from the caller's block.
 //
 // Threads: every phase runs over cWorkBlocks fixed blocks (sphere slots, bodies, pair segments),
@@ -14,10 +18,11 @@
 // one thread, double law) into per-pair rows that each block adds onto its own spheres in list
 // order (pair_results.h), computed in equal shares together with the tails of the larger blocks'
 // pairs (pair_work.h). Each sphere's sums are therefore taken in one fixed order (its block's
-// pairs, the crossing pairs, the walls), and one thread gives the same bits as two. The walls go one at a time, each wall's candidate spheres split by the blocks
-// (a sphere is listed once per wall, so the parts touch different spheres). A rebuild permutes
-// the store's arrays, searches cell ranges for pairs and restores history in parallel too; the
-// cell list, the history table and the partition of the pairs are built on one thread.
+// pairs, the crossing pairs, the walls), and one thread gives the same bits as two. Each block
+// adds the walls' contacts with its own spheres, wall by wall (a sphere is listed once per wall).
+// A rebuild permutes the store's arrays, searches cell ranges for pairs (each range partitioned
+// by its own block), saves and restores history and lists the wall candidates in parallel too;
+// the cell list and the buckets of the history carry are laid out on one thread.
 #include "dem/world.h"
 
 #include <algorithm>
