@@ -27,7 +27,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 #include <string>
 #include <new>
 #include <numbers>
@@ -279,10 +278,9 @@ void FindPairsBlock(void* context, int block) {
   WorldImpl& w = *static_cast<WorldImpl*>(context);
   const PairList& l = w.pairs;
   const std::int64_t share = ScratchShare(l);
-  const std::int32_t *a = l.scratchA + block * share, *b = l.scratchB + block * share;
+  std::int32_t *const a = l.scratchA + block * share, *const b = l.scratchB + block * share;
   const std::int64_t found = FindPairsInCells(w.cells, w.store.placeRows, w.store.owner, w.skin, w.cellSplit[block],
-                                              w.cellSplit[block + 1], l.scratchA + block * share,
-                                              l.scratchB + block * share, share);
+                                              w.cellSplit[block + 1], a, b, share);
   w.blockFound[block] = found;
   std::int64_t* count = w.blockSegmentAt[block];
   std::fill(count, count + cWorkBlocks + 1, 0);
@@ -413,8 +411,8 @@ void ResetAndPairBlock(void* context, int block) {
     ResetForces(w.store, w.SumsStart(), begin, end);
     return ComputePairForces(w.store, head, w.materials, w.dt, w.features);
   }
-  // The block's sums start in their rows and stay there until the step's end (SumsTail) has added the rows
-  // of its tail and of the pairs across.
+  // The block's sums start in their rows and stay there until the step's end (SumsTail) has
+  // added the rows of its tail and of the pairs across.
   if (!w.sumsRestarted) ResetSphereSums(w.store, w.SumsStart(), begin, end, w.sphereSums);
   ComputePairForcesWideInRows(w.store, head, w.materials, w.dt, w.features, w.sphereSums);
   plan.ForRowPieces(plan.rowShare[block], plan.rowShare[block + 1], [&](std::int64_t from, std::int64_t to) {
