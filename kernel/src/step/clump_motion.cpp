@@ -14,16 +14,45 @@ namespace dem {
 
 namespace {
 
-/// Stores the rotation matrix of the unit quaternion (w, x, y, z), body to world, and hands it
-/// back in outM (row-major).
+/// The rotation matrix of the unit quaternion (w, x, y, z), body to world, row-major.
 template <class T>
-DEM_ALWAYS_INLINE void StoreRotation(ClumpStore& c, std::int64_t b, const T& w, const T& x, const T& y, const T& z,
-                                     T (&outM)[9]) {
+DEM_ALWAYS_INLINE void RotationOf(const T& w, const T& x, const T& y, const T& z, T (&outM)[9]) {
   const T one(1.0), two(2.0);
   const T m[9] = {one - two * (y * y + z * z), two * (x * y - w * z), two * (x * z + w * y),
                   two * (x * y + w * z), one - two * (x * x + z * z), two * (y * z - w * x),
                   two * (x * z - w * y), two * (y * z + w * x), one - two * (x * x + y * y)};
-  for (int k = 0; k < 9; ++k) StoreLanes<T>(c.rot[k] + b, m[k]), outM[k] = m[k];
+  for (int k = 0; k < 9; ++k) outM[k] = m[k];
+}
+
+/// The rotation of the bodies at b from their stored orientation. The drift computed the pose
+/// rows' matrix from the same stored numbers by the same expressions, so both have the same bits;
+/// computing it costs less than the memory of nine arrays written and read every step.
+template <class T>
+DEM_ALWAYS_INLINE void BodyRotation(const ClumpStore& c, std::int64_t b, T (&outM)[9]) {
+  RotationOf(LoadLanes<T>(c.qW + b), LoadLanes<T>(c.qX + b), LoadLanes<T>(c.qY + b), LoadLanes<T>(c.qZ + b), outM);
+}
+
+/// A body's sums of a step: the force with gravity, the torque about the centre of mass (world
+/// frame) and the rolling size, as the gather makes them and the kicks take them.
+template <class T>
+struct BodySums {
+  T force[3], torque[3], roll;
+};
+
+template <class T>
+DEM_ALWAYS_INLINE BodySums<T> LoadBodySums(const ClumpStore& c, std::int64_t b) {
+  const auto load = [&](const double* p) { return LoadLanes<T>(p + b); };
+  return {{load(c.forceX), load(c.forceY), load(c.forceZ)},
+          {load(c.torqueX), load(c.torqueY), load(c.torqueZ)},
+          load(c.rollSum)};
+}
+
+template <class T>
+DEM_ALWAYS_INLINE void StoreBodySums(ClumpStore& c, std::int64_t b, const BodySums<T>& sums) {
+  const auto store = [&](double* p, const T& v) { StoreLanes<T>(p + b, v); };
+  store(c.forceX, sums.force[0]), store(c.forceY, sums.force[1]), store(c.forceZ, sums.force[2]);
+  store(c.torqueX, sums.torque[0]), store(c.torqueY, sums.torque[1]), store(c.torqueZ, sums.torque[2]);
+  store(c.rollSum, sums.roll);
 }
 
 /// Free rotation about principal axis k for time t: the body turns by theta = t omega_k about its
@@ -48,31 +77,31 @@ inline void RotateAbout(const T& t, const T& invI, T& w, T& x, T& y, T& z, T (&m
   mom[b] = -st * la + ct * lb;
 }
 
-/// omega = R (I^-1 L) into angX/Y/Z.
+/// omega = R (I^-1 L) into angX/Y/Z and outAng.
 template <class T>
-inline void RefreshAngularVelocity(ClumpStore& c, std::int64_t b, const T (&r)[9], const T (&mom)[3]) {
+inline void RefreshAngularVelocity(ClumpStore& c, std::int64_t b, const T (&r)[9], const T (&mom)[3], T (&outAng)[3]) {
   const T bx = mom[0] * LoadLanes<T>(c.invIx + b), by = mom[1] * LoadLanes<T>(c.invIy + b);
   const T bz = mom[2] * LoadLanes<T>(c.invIz + b);
-  StoreLanes<T>(c.angX + b, r[0] * bx + r[1] * by + r[2] * bz);
-  StoreLanes<T>(c.angY + b, r[3] * bx + r[4] * by + r[5] * bz);
-  StoreLanes<T>(c.angZ + b, r[6] * bx + r[7] * by + r[8] * bz);
+  outAng[0] = r[0] * bx + r[1] * by + r[2] * bz;
+  outAng[1] = r[3] * bx + r[4] * by + r[5] * bz;
+  outAng[2] = r[6] * bx + r[7] * by + r[8] * bz;
+  StoreLanes<T>(c.angX + b, outAng[0]), StoreLanes<T>(c.angY + b, outAng[1]), StoreLanes<T>(c.angZ + b, outAng[2]);
 }
 
-template <class T>
-inline void LoadRotation(const ClumpStore& c, std::int64_t b, T (&r)[9]) {
-  for (int k = 0; k < 9; ++k) r[k] = LoadLanes<T>(c.rot[k] + b);
-}
-
-/// The kick of the bodies at b (cLanes of them for DoubleW, one for double); kSpin: and their world
-/// angular velocity from the new momentum (left out where a drift follows, which sets it).
+/// The kick of the bodies at b (cLanes of them for DoubleW, one for double) by their sums; kSpin:
+/// and their world angular velocity from the new momentum (left out where a drift follows, which
+/// sets it).
 template <class T, bool kSpin = true>
-DEM_ALWAYS_INLINE void KickClumpAt(ClumpStore& c, std::int64_t b, const T& h) {
+DEM_ALWAYS_INLINE void KickClumpAt(ClumpStore& c, std::int64_t b, const T& h, const BodySums<T>& sums) {
   const auto load = [&](const double* p) { return LoadLanes<T>(p + b); };
   const auto store = [&](double* p, const T& v) { StoreLanes<T>(p + b, v); };
-  KickTranslation(c, b, h);
+  const T hm = h * load(c.invMass);  // v += h F / M, as KickTranslation
+  store(c.velX, load(c.velX) + hm * sums.force[0]);
+  store(c.velY, load(c.velY) + hm * sums.force[1]);
+  store(c.velZ, load(c.velZ) + hm * sums.force[2]);
   T r[9];
-  LoadRotation(c, b, r);
-  const T fx = load(c.torqueX), fy = load(c.torqueY), fz = load(c.torqueZ);
+  BodyRotation(c, b, r);
+  const T fx = sums.torque[0], fy = sums.torque[1], fz = sums.torque[2];
   // The torque in the principal frame: R^T T.
   T mom[3] = {load(c.momX) + h * (r[0] * fx + r[3] * fy + r[6] * fz),
               load(c.momY) + h * (r[1] * fx + r[4] * fy + r[7] * fz),
@@ -85,7 +114,7 @@ DEM_ALWAYS_INLINE void KickClumpAt(ClumpStore& c, std::int64_t b, const T& h) {
   const T invIx = load(c.invIx), invIy = load(c.invIy), invIz = load(c.invIz);
   const T wx = mom[0] * invIx, wy = mom[1] * invIy, wz = mom[2] * invIz;
   const T spin2 = wx * wx + wy * wy + wz * wz;
-  const T roll = load(c.rollSum);
+  const T roll = sums.roll;
   const auto active = (roll > zero) & (spin2 > zero);  // spin2 > 0 exactly where sqrt(spin2) > 0
   // Where no lane of the group is active (nothing touches: the grains falling into the tube) the
   // momentum stays as it is: the same bits without the square root and the divisions.
@@ -99,27 +128,88 @@ DEM_ALWAYS_INLINE void KickClumpAt(ClumpStore& c, std::int64_t b, const T& h) {
     mom[2] = Select(active, mom[2] - drop * uz, mom[2]);
   }
   store(c.momX, mom[0]), store(c.momY, mom[1]), store(c.momZ, mom[2]);
-  if constexpr (kSpin) RefreshAngularVelocity(c, b, r, mom);
+  if constexpr (kSpin) {
+    T ang[3];
+    RefreshAngularVelocity(c, b, r, mom, ang);
+  }
 }
 
-/// The pose rows of the bodies at b (cLanes of them for DoubleW, one for double) from their arrays.
+/// The pose rows of the bodies at b (cLanes of them for DoubleW, one for double): the rotation
+/// and angular velocity as computed, the position and velocity from their arrays.
 template <class T>
-DEM_ALWAYS_INLINE void PackPoseRowsAt(ClumpStore& c, std::int64_t b) {
+DEM_ALWAYS_INLINE void PackPoseRowsAt(ClumpStore& c, std::int64_t b, const T (&r)[9], const T (&ang)[3]) {
+  const auto load = [&](const double* p) { return LoadLanes<T>(p + b); };
+  const T zero(0.0);
+  const T columns[cPoseRow] = {r[0], r[1], r[2], r[3], r[4], r[5], r[6], r[7], r[8],
+                               load(c.posX), load(c.posY), load(c.posZ), load(c.velX), load(c.velY), load(c.velZ),
+                               ang[0], ang[1], ang[2], zero, zero};
   double* const row = c.poseRows + cPoseRow * b;
-  const double* const columns[cPoseRow - 2] = {c.rot[0], c.rot[1], c.rot[2], c.rot[3], c.rot[4], c.rot[5],
-                                               c.rot[6], c.rot[7], c.rot[8], c.posX,   c.posY,   c.posZ,
-                                               c.velX,   c.velY,   c.velZ,   c.angX,   c.angY,   c.angZ};
   if constexpr (std::is_same_v<T, double>) {
-    for (int k = 0; k < cPoseRow - 2; ++k) row[k] = columns[k][b];
-    row[cPoseRow - 2] = row[cPoseRow - 1] = 0.0;
+    for (int k = 0; k < cPoseRow; ++k) row[k] = columns[k];
   } else {
-    const DoubleW zero(0.0);
     for (int g = 0; g < cPoseRow; g += 4) {
-      DoubleW four[4];
-      for (int k = 0; k < 4; ++k) four[k] = g + k < cPoseRow - 2 ? LoadW(columns[g + k] + b) : zero;
+      const DoubleW four[4] = {columns[g], columns[g + 1], columns[g + 2], columns[g + 3]};
       StoreRows4<cPoseRow>(row + g, four);
     }
   }
+}
+
+/// Where a body's gather reads its spheres' step sums.
+struct SphereSource {
+  const ParticleStore& spheres;
+  SphereSums& sums;
+  Vec3 gravity;
+};
+
+/// The gather of the bodies at b (cLanes of them for DoubleW, one for double), sphere k of every
+/// body of the group at a time: in each lane the scalar expressions, in the scalar order. A lane
+/// whose body has no sphere k keeps its sums (Select, not + 0, which would turn a -0 into +0)
+/// and reads its first sphere's rows again, which are not written.
+template <class T, bool kRolling>
+DEM_ALWAYS_INLINE BodySums<T> GatherBodiesAt(const ClumpStore& c, const SphereSource& from, std::int64_t b) {
+  const ParticleStore& s = from.spheres;
+  SphereSums& ioSums = from.sums;
+  const Vec3& gravity = from.gravity;
+  constexpr int cGroup = std::is_same_v<T, double> ? 1 : cLanes;
+  const auto load = [&](const double* p) { return LoadLanes<T>(p + b); };
+  const T mass = load(c.mass), zero(0.0);
+  T fx = mass * T(gravity.x), fy = mass * T(gravity.y), fz = mass * T(gravity.z);
+  T tx = zero, ty = zero, tz = zero, roll = zero;
+  const T px = load(c.posX), py = load(c.posY), pz = load(c.posZ);
+  int most = 0;
+  for (int l = 0; l < cGroup; ++l) most = std::max(most, static_cast<int>(c.sphereCount[b + l]));
+  alignas(64) std::int32_t slot[cGroup];
+  alignas(64) double has[cGroup];
+  alignas(64) static constexpr double cZeroRow[cSumsRow] = {};
+  for (int k = 0; k < most; ++k) {
+    for (int l = 0; l < cGroup; ++l) {
+      const bool on = k < c.sphereCount[b + l];
+      has[l] = on ? 1.0 : 0.0;
+      slot[l] = s.slotOf[c.firstSphere[b + l] + (on ? k : 0)];
+    }
+    // The spheres' sums (force, torque, rollSum: one row each) and place rows (x, y, z, R).
+    T sum[cSumsRow], place[4];
+    if constexpr (std::is_same_v<T, double>) {
+      for (int e = 0; e < cSumsRow; ++e) sum[e] = ioSums.rows[cSumsRow * slot[0] + e];
+      for (int e = 0; e < 4; ++e) place[e] = s.placeRows[cPlaceRow * slot[0] + e];
+    } else {
+      Row8 rows[cLanes];
+      for (int l = 0; l < cLanes; ++l) rows[l] = LoadRow8(ioSums.rows + cSumsRow * slot[l]);
+      RowsToColumns8(rows, sum);
+      LoadRowColumns4(s.placeRows, cPlaceRow, slot, place);
+    }
+    const auto on = LoadLanes<T>(has) > zero;
+    fx = Select(on, fx + sum[0], fx), fy = Select(on, fy + sum[1], fy), fz = Select(on, fz + sum[2], fz);
+    // The lever arm from the centre of mass to the sphere centre turns the sphere's force.
+    const T rx = place[0] - px, ry = place[1] - py, rz = place[2] - pz;
+    tx = Select(on, tx + (sum[3] + (ry * sum[2] - rz * sum[1])), tx);
+    ty = Select(on, ty + (sum[4] + (rz * sum[0] - rx * sum[2])), ty);
+    tz = Select(on, tz + (sum[5] + (rx * sum[1] - ry * sum[0])), tz);
+    if constexpr (kRolling) roll = Select(on, roll + sum[6], roll);
+    for (int l = 0; l < cGroup; ++l)
+      if (has[l] != 0.0) StoreRow8(ioSums.rows + cSumsRow * slot[l], LoadRow8(cZeroRow));
+  }
+  return {{fx, fy, fz}, {tx, ty, tz}, roll};
 }
 
 /// The drift of N lane groups of bodies from b on (groups of cLanes bodies for DoubleW, of one for
@@ -127,16 +217,19 @@ DEM_ALWAYS_INLINE void PackPoseRowsAt(ClumpStore& c, std::int64_t b) {
 /// dependent multiplications (the series of small_angle.h) much longer than a group's other
 /// work, so each is taken for all N groups before the next: N independent chains side by side,
 /// where one group after another left the CPU waiting on one chain. Every group gets the same
-/// expressions as alone: the same bits. kKicks: first the kicks of a step's end and the next
-/// step's start by the same forces (KickKickDriftClumps), each for all N groups before the next;
-/// their angular velocity is left to the drift, which sets it.
-template <class T, int N, bool kKicks = false>
-DEM_ALWAYS_INLINE void DriftClumpsAt(ClumpStore& c, std::int64_t b, const T& dt) {
+/// expressions as alone: the same bits. With a source (GatherKickKickDriftClumps): first the
+/// groups' sums, gathered from their spheres and kept in registers, then the kicks of a step's
+/// end and the next step's start by them, each for all N groups before the next; their angular
+/// velocity is left to the drift, which sets it.
+template <class T, int N, bool kKicks = false, bool kRolling = false>
+DEM_ALWAYS_INLINE void DriftClumpsAt(ClumpStore& c, const SphereSource* from, std::int64_t b, const T& dt) {
   constexpr std::int64_t cGroup = std::is_same_v<T, double> ? 1 : cLanes;
   const T h = T(0.5) * dt;
   if constexpr (kKicks) {
+    BodySums<T> sums[N];
+    for (int u = 0; u < N; ++u) sums[u] = GatherBodiesAt<T, kRolling>(c, *from, b + u * cGroup);
     for (int kick = 0; kick < 2; ++kick)
-      for (int u = 0; u < N; ++u) KickClumpAt<T, false>(c, b + u * cGroup, h);
+      for (int u = 0; u < N; ++u) KickClumpAt<T, false>(c, b + u * cGroup, h, sums[u]);
   }
   T w[N], x[N], y[N], z[N], mom[N][3], invIx[N], invIy[N], invIz[N];
   for (int u = 0; u < N; ++u) {
@@ -161,10 +254,10 @@ DEM_ALWAYS_INLINE void DriftClumpsAt(ClumpStore& c, std::int64_t b, const T& dt)
     const T qw = w[u] * norm, qx = x[u] * norm, qy = y[u] * norm, qz = z[u] * norm;
     store(c.qW, qw), store(c.qX, qx), store(c.qY, qy), store(c.qZ, qz);
     store(c.momX, mom[u][0]), store(c.momY, mom[u][1]), store(c.momZ, mom[u][2]);
-    T r[9];
-    StoreRotation(c, at, qw, qx, qy, qz, r);
-    RefreshAngularVelocity(c, at, r, mom[u]);
-    PackPoseRowsAt<T>(c, at);  // the pose is final for the step: the sphere placement reads it
+    T r[9], ang[3];
+    RotationOf(qw, qx, qy, qz, r);
+    RefreshAngularVelocity(c, at, r, mom[u], ang);
+    PackPoseRowsAt<T>(c, at, r, ang);  // the pose is final for the step: the sphere placement reads it
   }
 }
 
@@ -178,33 +271,52 @@ void KickClumps(ClumpStore& ioBodies, double h, std::int64_t begin, std::int64_t
   ClumpStore c = ioBodies;
   ForLaneGroups(begin, end, [&](std::int64_t b, auto lane) {
     using T = decltype(lane);
-    KickClumpAt<T>(c, b, T(h));
+    KickClumpAt<T>(c, b, T(h), LoadBodySums<T>(c, b));
   });
 }
 
 namespace {
 
-template <bool kKicks>
-void DriftRange(ClumpStore& ioBodies, double dt, std::int64_t begin, std::int64_t end) {
+template <bool kKicks, bool kRolling>
+void DriftRange(ClumpStore& ioBodies, const SphereSource* from, double dt, std::int64_t begin, std::int64_t end) {
   ClumpStore c = ioBodies;
   // Lane groups whose sub-rotations run side by side: four measured best with AVX-512's 32
   // registers (docs/performance.md, session 13), two are kept where there are 16.
   constexpr int cSideBySide = cVectorRegisters >= 32 ? 4 : 2;
   std::int64_t b = begin;
   for (; b + cSideBySide * cLanes <= end; b += cSideBySide * cLanes)
-    DriftClumpsAt<DoubleW, cSideBySide, kKicks>(c, b, DoubleW(dt));
-  for (; b + cLanes <= end; b += cLanes) DriftClumpsAt<DoubleW, 1, kKicks>(c, b, DoubleW(dt));
-  for (; b < end; ++b) DriftClumpsAt<double, 1, kKicks>(c, b, dt);
+    DriftClumpsAt<DoubleW, cSideBySide, kKicks, kRolling>(c, from, b, DoubleW(dt));
+  for (; b + cLanes <= end; b += cLanes) DriftClumpsAt<DoubleW, 1, kKicks, kRolling>(c, from, b, DoubleW(dt));
+  for (; b < end; ++b) DriftClumpsAt<double, 1, kKicks, kRolling>(c, from, b, dt);
+}
+
+template <bool kRolling>
+void GatherBodies(ClumpStore& ioBodies, const SphereSource& from, std::int64_t begin, std::int64_t end) {
+  ClumpStore c = ioBodies;  // a copy of the pointers, as above
+  ForLaneGroups(begin, end, [&](std::int64_t b, auto lane) DEM_INLINE_LAMBDA {
+    using T = decltype(lane);
+    StoreBodySums<T>(c, b, GatherBodiesAt<T, kRolling>(c, from, b));
+  });
 }
 
 }  // namespace
 
 void DriftClumps(ClumpStore& ioBodies, double dt, std::int64_t begin, std::int64_t end) {
-  DriftRange<false>(ioBodies, dt, begin, end);
+  DriftRange<false, false>(ioBodies, nullptr, dt, begin, end);
 }
 
-void KickKickDriftClumps(ClumpStore& ioBodies, double dt, std::int64_t begin, std::int64_t end) {
-  DriftRange<true>(ioBodies, dt, begin, end);
+void GatherKickKickDriftClumps(ClumpStore& ioBodies, const ParticleStore& spheres, SphereSums& ioSums,
+                               const Vec3& gravity, double dt, std::int64_t begin, std::int64_t end) {
+  const SphereSource from{spheres, ioSums, gravity};
+  if (spheres.rollSum != nullptr) DriftRange<true, true>(ioBodies, &from, dt, begin, end);
+  else DriftRange<true, false>(ioBodies, &from, dt, begin, end);
+}
+
+void GatherClumpForces(ClumpStore& ioBodies, const ParticleStore& spheres, SphereSums& ioSums, const Vec3& gravity,
+                       std::int64_t begin, std::int64_t end) {
+  const SphereSource from{spheres, ioSums, gravity};
+  if (spheres.rollSum != nullptr) GatherBodies<true>(ioBodies, from, begin, end);
+  else GatherBodies<false>(ioBodies, from, begin, end);
 }
 
 namespace {
@@ -216,7 +328,7 @@ template <class T, bool kComOffsets>
 inline void PlaceSpheresAt(ParticleStore& s, const ClumpStore& c, std::int64_t i, MoveSinceBuild& ioLargest) {
   const auto load = [&](const double* p) { return LoadLanes<T>(p + i); };
   const auto store = [&](double* p, const T& v) { StoreLanes<T>(p + i, v); };
-  // The bodies' pose rows, as columns: rot[0 .. 9), pos, vel, ang (ClumpStore::poseRows).
+  // The bodies' pose rows, as columns: rotation (9), pos, vel, ang (ClumpStore::poseRows).
   T pose[cPoseRow];
   if constexpr (std::is_same_v<T, double>) {
     const double* row = c.poseRows + cPoseRow * static_cast<std::int64_t>(s.owner[i]);
@@ -262,83 +374,13 @@ double PlaceClumpSpheres(ParticleStore& ioSpheres, const ClumpStore& bodies, std
   return PlaceSpheres<false>(ioSpheres, bodies, begin, end);
 }
 
-namespace {
-
-/// The gather of the bodies at b (cLanes of them for DoubleW, one for double), sphere k of every
-/// body of the group at a time: in each lane the scalar expressions, in the scalar order. A lane
-/// whose body has no sphere k keeps its sums (Select, not + 0, which would turn a -0 into +0)
-/// and reads its first sphere's rows again, which are not written.
-template <class T, bool kRolling>
-DEM_ALWAYS_INLINE void GatherBodiesAt(ClumpStore& c, const ParticleStore& s, SphereSums& ioSums, const Vec3& gravity,
-                                      std::int64_t b) {
-  constexpr int cGroup = std::is_same_v<T, double> ? 1 : cLanes;
-  const auto load = [&](const double* p) { return LoadLanes<T>(p + b); };
-  const auto store = [&](double* p, const T& v) { StoreLanes<T>(p + b, v); };
-  const T mass = load(c.mass), zero(0.0);
-  T fx = mass * T(gravity.x), fy = mass * T(gravity.y), fz = mass * T(gravity.z);
-  T tx = zero, ty = zero, tz = zero, roll = zero;
-  const T px = load(c.posX), py = load(c.posY), pz = load(c.posZ);
-  int most = 0;
-  for (int l = 0; l < cGroup; ++l) most = std::max(most, static_cast<int>(c.sphereCount[b + l]));
-  alignas(64) std::int32_t slot[cGroup];
-  alignas(64) double has[cGroup];
-  alignas(64) static constexpr double cZeroRow[cSumsRow] = {};
-  for (int k = 0; k < most; ++k) {
-    for (int l = 0; l < cGroup; ++l) {
-      const bool on = k < c.sphereCount[b + l];
-      has[l] = on ? 1.0 : 0.0;
-      slot[l] = s.slotOf[c.firstSphere[b + l] + (on ? k : 0)];
-    }
-    // The spheres' sums (force, torque, rollSum: one row each) and place rows (x, y, z, R).
-    T sum[cSumsRow], place[4];
-    if constexpr (std::is_same_v<T, double>) {
-      for (int e = 0; e < cSumsRow; ++e) sum[e] = ioSums.rows[cSumsRow * slot[0] + e];
-      for (int e = 0; e < 4; ++e) place[e] = s.placeRows[cPlaceRow * slot[0] + e];
-    } else {
-      Row8 rows[cLanes];
-      for (int l = 0; l < cLanes; ++l) rows[l] = LoadRow8(ioSums.rows + cSumsRow * slot[l]);
-      RowsToColumns8(rows, sum);
-      LoadRowColumns4(s.placeRows, cPlaceRow, slot, place);
-    }
-    const auto on = LoadLanes<T>(has) > zero;
-    fx = Select(on, fx + sum[0], fx), fy = Select(on, fy + sum[1], fy), fz = Select(on, fz + sum[2], fz);
-    // The lever arm from the centre of mass to the sphere centre turns the sphere's force.
-    const T rx = place[0] - px, ry = place[1] - py, rz = place[2] - pz;
-    tx = Select(on, tx + (sum[3] + (ry * sum[2] - rz * sum[1])), tx);
-    ty = Select(on, ty + (sum[4] + (rz * sum[0] - rx * sum[2])), ty);
-    tz = Select(on, tz + (sum[5] + (rx * sum[1] - ry * sum[0])), tz);
-    if constexpr (kRolling) roll = Select(on, roll + sum[6], roll);
-    for (int l = 0; l < cGroup; ++l)
-      if (has[l] != 0.0) StoreRow8(ioSums.rows + cSumsRow * slot[l], LoadRow8(cZeroRow));
-  }
-  store(c.forceX, fx), store(c.forceY, fy), store(c.forceZ, fz);
-  store(c.torqueX, tx), store(c.torqueY, ty), store(c.torqueZ, tz);
-  store(c.rollSum, roll);
-}
-
-template <bool kRolling>
-void GatherBodies(ClumpStore& ioBodies, const ParticleStore& spheres, SphereSums& ioSums, const Vec3& gravity,
-                  std::int64_t begin, std::int64_t end) {
-  ClumpStore c = ioBodies;  // a copy of the pointers, as above
-  ForLaneGroups(begin, end, [&](std::int64_t b, auto lane) DEM_INLINE_LAMBDA {
-    GatherBodiesAt<decltype(lane), kRolling>(c, spheres, ioSums, gravity, b);
-  });
-}
-
-}  // namespace
-
-void GatherClumpForces(ClumpStore& ioBodies, const ParticleStore& spheres, SphereSums& ioSums, const Vec3& gravity,
-                       std::int64_t begin, std::int64_t end) {
-  if (spheres.rollSum != nullptr) GatherBodies<true>(ioBodies, spheres, ioSums, gravity, begin, end);
-  else GatherBodies<false>(ioBodies, spheres, ioSums, gravity, begin, end);
-}
-
 void RefreshClumpFrames(ClumpStore& ioBodies) {
   ClumpStore& c = ioBodies;
   for (std::int64_t b = 0; b < c.count; ++b) {
     double r[9];
-    StoreRotation(c, b, c.qW[b], c.qX[b], c.qY[b], c.qZ[b], r);
-    PackPoseRowsAt<double>(c, b);
+    BodyRotation(c, b, r);
+    const double ang[3] = {c.angX[b], c.angY[b], c.angZ[b]};
+    PackPoseRowsAt<double>(c, b, r, ang);
   }
 }
 

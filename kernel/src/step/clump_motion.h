@@ -21,9 +21,11 @@ void KickClumps(ClumpStore& ioBodies, double h, std::int64_t begin, std::int64_t
 /// and the pose rows.
 void DriftClumps(ClumpStore& ioBodies, double dt, std::int64_t begin, std::int64_t end);
 
-/// KickClumps(dt / 2) twice (a step's second half kick and the next step's first, by the same
-/// forces) and DriftClumps in one sweep, with the bits of the three.
-void KickKickDriftClumps(ClumpStore& ioBodies, double dt, std::int64_t begin, std::int64_t end);
+/// GatherClumpForces, KickClumps(dt / 2) twice (a step's second half kick and the next step's
+/// first, by the same sums) and DriftClumps in one sweep, with the bits of the four; the sums stay
+/// in registers (the bodies' force, torque and rolling arrays keep the last call's).
+void GatherKickKickDriftClumps(ClumpStore& ioBodies, const ParticleStore& spheres, SphereSums& ioSums,
+                               const Vec3& gravity, double dt, std::int64_t begin, std::int64_t end);
 
 /// Places every component sphere from its body's pose row (written by DriftClumps or
 /// RefreshClumpFrames) and gives it the body's rigid velocity (and, in body-lever rolling scenes,
@@ -39,8 +41,8 @@ double PlaceClumpSpheres(ParticleStore& ioSpheres, const ClumpStore& bodies, std
 void GatherClumpForces(ClumpStore& ioBodies, const ParticleStore& spheres, SphereSums& ioSums, const Vec3& gravity,
                        std::int64_t begin, std::int64_t end);
 
-/// Stores every body's rotation matrix from its quaternion and its pose row (after setting
-/// orientations directly).
+/// Packs every body's pose row from its quaternion, position and velocities (after setting them
+/// directly).
 void RefreshClumpFrames(ClumpStore& ioBodies);
 
 /// World angular velocity of a body from its angular momentum. (unit: rad/s)

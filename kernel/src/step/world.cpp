@@ -473,9 +473,12 @@ template <bool kNext>
 void ClumpStepEndBlock(void* context, int block) {
   WorldImpl& w = *static_cast<WorldImpl*>(context);
   const std::int64_t begin = w.bodyBlock[block], end = w.bodyBlock[block + 1];
-  GatherClumpForces(w.clumps, w.store, w.sphereSums, w.gravity, begin, end);
-  if constexpr (kNext) KickKickDriftClumps(w.clumps, w.dt, begin, end);
-  else KickClumps(w.clumps, 0.5 * w.dt, begin, end);
+  if constexpr (kNext) {
+    GatherKickKickDriftClumps(w.clumps, w.store, w.sphereSums, w.gravity, w.dt, begin, end);
+  } else {
+    GatherClumpForces(w.clumps, w.store, w.sphereSums, w.gravity, begin, end);
+    KickClumps(w.clumps, 0.5 * w.dt, begin, end);
+  }
 }
 
 void ClumpKickDriftBlock(void* context, int block) {

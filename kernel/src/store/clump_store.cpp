@@ -17,7 +17,6 @@ void ForEachBodyArray(ClumpStore& c, F&& f) {
         &c.frameY, &c.frameZ, &c.boundRadius}) {
     f(*field);
   }
-  for (double*& entry : c.rot) f(entry);
   f(c.firstSphere), f(c.sphereCount), f(c.id);
 }
 

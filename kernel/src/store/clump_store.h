@@ -51,13 +51,11 @@ struct ClumpStore {
   double* frameY = nullptr;
   double* frameZ = nullptr;
   double* boundRadius = nullptr;  ///< largest distance from the centre of mass to a sphere surface (unit: m)
-  /// Rotation matrix of the orientation, row-major (rot[3 * row + col][body]), refreshed whenever
-  /// the orientation changes, so the kicks and the sphere placement never rebuild it.
-  double* rot[9] = {};
   /// Each body's pose and motion in one row of cPoseRow doubles for the sphere placement, which
-  /// loads a lane's row and transposes it (LoadRowColumns4) instead of gathering 18 arrays:
-  /// rot[0 .. 9), pos x, y, z, vel x, y, z, ang x, y, z, 0, 0. Derived, not permuted: the drift
-  /// writes it (and the world before the first placement).
+  /// loads a lane's row and transposes it (LoadRowColumns4) instead of gathering 18 arrays: the
+  /// rotation matrix of q (row-major, 9), pos x, y, z, vel x, y, z, ang x, y, z, 0, 0. Derived,
+  /// not permuted: the drift writes it (and the world before the first placement). The kicks
+  /// compute the matrix from q, which costs less than keeping it in arrays.
   double* poseRows = nullptr;
   std::int32_t* firstSphere = nullptr;
   std::int32_t* sphereCount = nullptr;
