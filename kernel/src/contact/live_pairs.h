@@ -88,7 +88,8 @@ inline void ForEachLiveBatch(const ParticleStore& s, PairList& pairs, Batch&& ba
     }
     const auto list = [&](int at, std::int64_t q) {
       const std::int32_t i = pairs.a[q], j = pairs.b[q];
-      const V3<double> d{s.posX[j] - s.posX[i], s.posY[j] - s.posY[i], s.posZ[j] - s.posZ[i]};
+      const double *const placeI = s.placeRows + cPlaceRow * i, *const placeJ = s.placeRows + cPlaceRow * j;
+      const V3<double> d{placeJ[0] - placeI[0], placeJ[1] - placeI[1], placeJ[2] - placeI[2]};
       pair[at] = static_cast<std::int32_t>(q), a[at] = i, b[at] = j;
       dx[at] = d.x, dy[at] = d.y, dz[at] = d.z, dist2[at] = Dot(d, d);
       hx[at] = pairs.histX[q], hy[at] = pairs.histY[q], hz[at] = pairs.histZ[q];

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "contact/wall_geometry.h"
+#include "store/kinematic_rows.h"
 
 namespace dem {
 
@@ -25,7 +26,9 @@ void FindWallCandidates(const WallStore& walls, double skin, bool recordContacts
     std::int32_t* row = ioList.slots + static_cast<std::int64_t>(w) * ioList.stride + begin;
     std::int64_t listed = 0;
     for (std::int64_t i = begin; i < end; ++i) {
-      if (WithinReach(wall, V3<double>{s.posX[i], s.posY[i], s.posZ[i]}, s.radius[i] + margin)) {
+      // From the place rows (x, y, z, R), which are current whenever a step's forces are due.
+      const double* const place = s.placeRows + cPlaceRow * i;
+      if (WithinReach(wall, V3<double>{place[0], place[1], place[2]}, place[3] + margin)) {
         row[listed++] = static_cast<std::int32_t>(i);
         continue;
       }

@@ -39,8 +39,8 @@ struct AlikeWall {
 };
 
 /// kDense: the batch's cLanes slots are consecutive (a bed's floor layer, which the cell order
-/// stores first), so every per-sphere value is one plain load and the histories go back with
-/// plain stores.
+/// stores first), so every per-sphere value is one plain load from the store's arrays (where they
+/// are current) and the histories go back with plain stores.
 template <RollingLever kLever, bool kRecord, bool kAlike, bool kDense>
 void WallBatch(ParticleStore& s, SphereSums& sums, const Wall& wall, int w, const MaterialTable& materials,
                const AlikeWall& alike, DoubleW dt, NormalForceChoice normal, const std::int32_t* listed, int lanes) {
@@ -146,8 +146,8 @@ void WallBatch(ParticleStore& s, SphereSums& sums, const Wall& wall, int w, cons
 
 template <RollingLever kLever, bool kRecord, bool kAlike>
 void WallPass(ParticleStore& s, SphereSums& sums, const WallStore& walls, const WallCandidates& candidates,
-              const MaterialTable& materials, double dt, NormalForceChoice normal, int w, std::int64_t slotBegin,
-              std::int64_t slotEnd) {
+              const MaterialTable& materials, double dt, NormalForceChoice normal, bool arraysCurrent, int w,
+              std::int64_t slotBegin, std::int64_t slotEnd) {
   const DoubleW dtW(dt);
   const std::int32_t* listed = candidates.slots + static_cast<std::int64_t>(w) * candidates.stride;
   const std::int32_t* listEnd = listed + candidates.count[w];
@@ -159,7 +159,8 @@ void WallPass(ParticleStore& s, SphereSums& sums, const WallStore& walls, const 
   for (std::int64_t k = first; k < last; k += cLanes) {
     const int lanes = static_cast<int>(last - k < cLanes ? last - k : cLanes);
     // Ascending distinct slots: cLanes of them span cLanes - 1 only when consecutive.
-    const bool dense = !kRecord && lanes == cLanes && listed[k + cLanes - 1] - listed[k] == cLanes - 1;
+    const bool dense =
+        arraysCurrent && !kRecord && lanes == cLanes && listed[k + cLanes - 1] - listed[k] == cLanes - 1;
     if (dense) {
       WallBatch<kLever, false, kAlike, true>(s, sums, walls.walls[w], w, materials, alike, dtW, normal, listed + k,
                                              lanes);
@@ -173,11 +174,11 @@ void WallPass(ParticleStore& s, SphereSums& sums, const WallStore& walls, const 
 }  // namespace
 
 void ComputeWallForces(ParticleStore& ioStore, const WallStore& walls, const WallCandidates& candidates,
-                       const MaterialTable& materials, double dt, ContactFeatures features, int wall,
-                       std::int64_t slotBegin, std::int64_t slotEnd, SphereSums& ioSums) {
+                       const MaterialTable& materials, double dt, ContactFeatures features, bool arraysCurrent,
+                       int wall, std::int64_t slotBegin, std::int64_t slotEnd, SphereSums& ioSums) {
   WithFeatures(features, [&](auto lever, auto record, auto alike, auto normal) {
     WallPass<decltype(lever)::value, decltype(record)::value, decltype(alike)::value>(
-        ioStore, ioSums, walls, candidates, materials, dt, normal, wall, slotBegin, slotEnd);
+        ioStore, ioSums, walls, candidates, materials, dt, normal, arraysCurrent, wall, slotBegin, slotEnd);
   });
 }
 

@@ -322,9 +322,10 @@ void GatherClumpForces(ClumpStore& ioBodies, const ParticleStore& spheres, Spher
 namespace {
 
 /// The spheres at i (cLanes of them for DoubleW, one for double) from their bodies' poses, with
-/// the scalar expressions in every lane, their moves folded into ioLargest; kComOffsets also
-/// keeps each one's offset from the centre of mass.
-template <class T, bool kComOffsets>
+/// the scalar expressions in every lane, into their kinematic rows, their moves folded into
+/// ioLargest; kArrays also into the store's arrays, kComOffsets each one's offset from the centre
+/// of mass.
+template <class T, bool kComOffsets, bool kArrays>
 inline void PlaceSpheresAt(ParticleStore& s, const ClumpStore& c, std::int64_t i, MoveSinceBuild& ioLargest) {
   const auto load = [&](const double* p) { return LoadLanes<T>(p + i); };
   const auto store = [&](double* p, const T& v) { StoreLanes<T>(p + i, v); };
@@ -345,33 +346,41 @@ inline void PlaceSpheresAt(ParticleStore& s, const ClumpStore& c, std::int64_t i
   const T rx = m[0] * x + m[1] * y + m[2] * z;
   const T ry = m[3] * x + m[4] * y + m[5] * z;
   const T rz = m[6] * x + m[7] * y + m[8] * z;
-  const T px = pose[9] + rx, py = pose[10] + ry, pz = pose[11] + rz;
-  store(s.posX, px), store(s.posY, py), store(s.posZ, pz);
+  const T place[cPlaceRow] = {pose[9] + rx, pose[10] + ry, pose[11] + rz, load(s.radius)};
   if constexpr (kComOffsets) store(s.comOffX, rx), store(s.comOffY, ry), store(s.comOffZ, rz);
-  const T wx = pose[15], wy = pose[16], wz = pose[17];
-  store(s.velX, pose[12] + (wy * rz - wz * ry));
-  store(s.velY, pose[13] + (wz * rx - wx * rz));
-  store(s.velZ, pose[14] + (wx * ry - wy * rx));
-  store(s.angX, wx), store(s.angY, wy), store(s.angZ, wz);
-  ioLargest.Fold(s, i, px, py, pz);
+  const T spin[3] = {pose[15], pose[16], pose[17]};
+  const T vel[3] = {pose[12] + (spin[1] * rz - spin[2] * ry), pose[13] + (spin[2] * rx - spin[0] * rz),
+                    pose[14] + (spin[0] * ry - spin[1] * rx)};
+  PackRowsFrom<T>(s, i, place, vel, spin);  // the passes read the new state from the rows
+  if constexpr (kArrays) {
+    store(s.posX, place[0]), store(s.posY, place[1]), store(s.posZ, place[2]);
+    store(s.velX, vel[0]), store(s.velY, vel[1]), store(s.velZ, vel[2]);
+    store(s.angX, spin[0]), store(s.angY, spin[1]), store(s.angZ, spin[2]);
+  }
+  ioLargest.Fold(s, i, place[0], place[1], place[2]);
 }
 
-template <bool kComOffsets>
+template <bool kComOffsets, bool kArrays>
 double PlaceSpheres(ParticleStore& ioSpheres, const ClumpStore& bodies, std::int64_t begin, std::int64_t end) {
   ParticleStore s = ioSpheres;  // a copy of the pointers, as above
   MoveSinceBuild largest;
   ForLaneGroups(begin, end, [&](std::int64_t i, auto lane) DEM_INLINE_LAMBDA {
-    PlaceSpheresAt<decltype(lane), kComOffsets>(s, bodies, i, largest);
-    PackRowsAt<decltype(lane)>(s, i);  // the pair pass reads the new state from the rows
+    PlaceSpheresAt<decltype(lane), kComOffsets, kArrays>(s, bodies, i, largest);
   });
   return largest.Value();
 }
 
 }  // namespace
 
-double PlaceClumpSpheres(ParticleStore& ioSpheres, const ClumpStore& bodies, std::int64_t begin, std::int64_t end) {
-  if (ioSpheres.comOffX != nullptr) return PlaceSpheres<true>(ioSpheres, bodies, begin, end);
-  return PlaceSpheres<false>(ioSpheres, bodies, begin, end);
+double PlaceClumpSpheres(ParticleStore& ioSpheres, const ClumpStore& bodies, bool arrays, std::int64_t begin,
+                         std::int64_t end) {
+  const bool offsets = ioSpheres.comOffX != nullptr;
+  if (arrays) {
+    return offsets ? PlaceSpheres<true, true>(ioSpheres, bodies, begin, end)
+                   : PlaceSpheres<false, true>(ioSpheres, bodies, begin, end);
+  }
+  return offsets ? PlaceSpheres<true, false>(ioSpheres, bodies, begin, end)
+                 : PlaceSpheres<false, false>(ioSpheres, bodies, begin, end);
 }
 
 void RefreshClumpFrames(ClumpStore& ioBodies) {

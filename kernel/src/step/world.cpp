@@ -56,6 +56,7 @@ void WorldImpl::Layout(Arena& arena, const SceneDesc& scene, const Capacity& cap
     spheres += b.spheres.empty() ? 1 : static_cast<std::int64_t>(b.spheres.size());
   }
   features.bodyLever = features.rolling && hasClumps && scene.rollingLever == ERollingLever::Body;
+  placeRowsOnly = hasClumps && !features.floatPairs;
   features.relativeSpin = scene.rollingModel == ERollingModel::RelativeSpin;
   features.normal = {scene.rollingNormalForce == ENormalForce::Total, scene.coulombNormalForce == ENormalForce::Elastic,
                      scene.dampingStep == EDampingStep::EndOfStep};
@@ -103,7 +104,7 @@ StepStatus WorldImpl::Initialise(const SceneDesc& scene) {
   pool.Start(scene.threads);
   if (hasClumps) {
     RefreshClumpFrames(clumps);
-    PlaceClumpSpheres(store, clumps, 0, store.count);
+    PlaceClumpSpheres(store, clumps, true, 0, store.count);
   }
   PackKinematicRows(store, 0, store.count);
   StepStatus status = RebuildNeighbours();
@@ -269,6 +270,12 @@ void PackBlock(void* context, int block) {
   PackKinematicRows(w.store, w.sphereBlock[block], w.sphereBlock[block + 1]);
 }
 
+/// Block k's position, velocity and spin arrays from its rows (WorldImpl::placeRowsOnly).
+void UnpackBlock(void* context, int block) {
+  WorldImpl& w = *static_cast<WorldImpl*>(context);
+  UnpackKinematicRows(w.store, w.sphereBlock[block], w.sphereBlock[block + 1]);
+}
+
 /// Pairs of scratch for each block of a parallel pair search.
 std::int64_t ScratchShare(const PairList& l) { return l.capacity / cWorkBlocks; }
 
@@ -350,6 +357,7 @@ std::int64_t WorldImpl::FindNeighbourPairs() {
 }
 
 StepStatus WorldImpl::RebuildNeighbours() {
+  if (placeRowsOnly) pool.Run(UnpackBlock, this);  // the cell list and the re-sort read the arrays
   StepStatus status = BuildCellList(store.posX, store.posY, store.posZ, store.id, store.count, cells);
   if (!status.Ok()) return status;
   peak.cells = std::max(peak.cells, cells.cellCount);
@@ -436,8 +444,8 @@ void SumsTail(WorldImpl& w, int block) {
                       PairRowsSegment(w.crossingRows, from), begin, end);
   }
   for (int wall = 0; wall < w.walls.count; ++wall)
-    ComputeWallForces(w.store, w.walls, w.wallCandidates, w.materials, w.dt, w.features, wall, begin, end,
-                      w.sphereSums);
+    ComputeWallForces(w.store, w.walls, w.wallCandidates, w.materials, w.dt, w.features, !w.placeRowsOnly, wall,
+                      begin, end, w.sphereSums);
 }
 
 void SumsTailBlock(void* context, int block) { SumsTail(*static_cast<WorldImpl*>(context), block); }
@@ -489,7 +497,8 @@ void ClumpKickDriftBlock(void* context, int block) {
 
 void ClumpPlaceBlock(void* context, int block) {
   WorldImpl& w = *static_cast<WorldImpl*>(context);
-  w.blockMoved2[block] = PlaceClumpSpheres(w.store, w.clumps, w.sphereBlock[block], w.sphereBlock[block + 1]);
+  w.blockMoved2[block] =
+      PlaceClumpSpheres(w.store, w.clumps, !w.placeRowsOnly, w.sphereBlock[block], w.sphereBlock[block + 1]);
 }
 
 }  // namespace
@@ -561,7 +570,9 @@ StepStatus WorldImpl::Advance(std::int64_t count) {
     if (hasClumps) pool.Run(next ? ClumpStepEndBlock<true> : ClumpStepEndBlock<false>, this);
     else pool.Run(next ? SphereStepEndBlock<true> : SphereStepEndBlock<false>, this);
     sumsRestarted = true;
-    if (!next) return status;
+    if (next) continue;
+    if (placeRowsOnly) pool.Run(UnpackBlock, this);  // the state between calls has its arrays
+    return status;
   }
 }
 

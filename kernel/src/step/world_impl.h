@@ -25,6 +25,11 @@ class WorldImpl {
   ParticleStore store;
   ClumpStore clumps;       ///< empty unless the scene has clumps
   bool hasClumps = false;
+  /// A clump scene of the double law, whose passes read the spheres' kinematics from their rows
+  /// only: within a call the placement writes the rows alone, and the store's position, velocity
+  /// and spin arrays (read by the rebuild, the host and checkpoints) are unpacked from them at a
+  /// rebuild and at the call's end. Saves a third of the placement's writes every step.
+  bool placeRowsOnly = false;
   WallStore walls;
   WallCandidates wallCandidates;
   MaterialTable materials;

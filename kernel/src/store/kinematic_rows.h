@@ -28,24 +28,32 @@ namespace dem {
 inline constexpr int cPlaceRow = 4;
 inline constexpr int cMotionRow = 8;
 
-/// The rows of the spheres at i: cLanes of them for DoubleW, one for double.
+/// The rows of the spheres at i (cLanes of them for DoubleW, one for double) from their values:
+/// position, radius, velocity and spin.
+template <class T>
+DEM_ALWAYS_INLINE void PackRowsFrom(ParticleStore& s, std::int64_t i, const T (&place)[cPlaceRow], const T (&vel)[3],
+                                    const T (&spin)[3]) {
+  double *const placeRow = s.placeRows + cPlaceRow * i, *const motionRow = s.motionRows + cMotionRow * i;
+  const T zero(0.0);
+  const T motion[cMotionRow] = {vel[0], vel[1], vel[2], zero, spin[0], spin[1], spin[2], zero};
+  if constexpr (std::is_same_v<T, double>) {
+    for (int k = 0; k < cPlaceRow; ++k) placeRow[k] = place[k];
+    for (int k = 0; k < cMotionRow; ++k) motionRow[k] = motion[k];
+  } else {
+    StoreRows4<cPlaceRow>(placeRow, place);
+    Row8 rows[cLanes];
+    ColumnsToRows8(motion, rows);
+    for (int k = 0; k < cLanes; ++k) StoreRow8(motionRow + cMotionRow * k, rows[k]);
+  }
+}
+
+/// The rows of the spheres at i from the store's arrays.
 template <class T>
 DEM_ALWAYS_INLINE void PackRowsAt(ParticleStore& s, std::int64_t i) {
-  double *const place = s.placeRows + cPlaceRow * i, *const motion = s.motionRows + cMotionRow * i;
-  if constexpr (std::is_same_v<T, double>) {
-    place[0] = s.posX[i], place[1] = s.posY[i], place[2] = s.posZ[i], place[3] = s.radius[i];
-    motion[0] = s.velX[i], motion[1] = s.velY[i], motion[2] = s.velZ[i], motion[3] = 0.0;
-    motion[4] = s.angX[i], motion[5] = s.angY[i], motion[6] = s.angZ[i], motion[7] = 0.0;
-  } else {
-    const DoubleW zero(0.0);
-    const DoubleW placeColumns[4] = {LoadW(s.posX + i), LoadW(s.posY + i), LoadW(s.posZ + i), LoadW(s.radius + i)};
-    StoreRows4<cPlaceRow>(place, placeColumns);
-    const DoubleW motionColumns[8] = {LoadW(s.velX + i), LoadW(s.velY + i), LoadW(s.velZ + i), zero,
-                                      LoadW(s.angX + i), LoadW(s.angY + i), LoadW(s.angZ + i), zero};
-    Row8 rows[cLanes];
-    ColumnsToRows8(motionColumns, rows);
-    for (int k = 0; k < cLanes; ++k) StoreRow8(motion + cMotionRow * k, rows[k]);
-  }
+  const auto load = [&](const double* p) { return LoadLanes<T>(p + i); };
+  const T place[cPlaceRow] = {load(s.posX), load(s.posY), load(s.posZ), load(s.radius)};
+  const T vel[3] = {load(s.velX), load(s.velY), load(s.velZ)}, spin[3] = {load(s.angX), load(s.angY), load(s.angZ)};
+  PackRowsFrom<T>(s, i, place, vel, spin);
 }
 
 /// x, y, z (the first three columns) of the rows at rows + stride * slots[k], as a pass loads a
@@ -58,5 +66,9 @@ DEM_ALWAYS_INLINE V3<DoubleW> LoadRowsV3(const double* rows, int stride, const s
 
 /// The rows of spheres [begin, end).
 void PackKinematicRows(ParticleStore& ioStore, std::int64_t begin, std::int64_t end);
+
+/// The position, velocity and spin arrays of spheres [begin, end) from their rows: the other way,
+/// for a clump scene whose placement writes only the rows (PlaceClumpSpheres).
+void UnpackKinematicRows(ParticleStore& ioStore, std::int64_t begin, std::int64_t end);
 
 }  // namespace dem
