@@ -101,11 +101,9 @@ void ComputePairForcesScalar(ParticleStore& ioStore, PairList& ioPairs, const Ma
 /// wall contacts in that order. The world gives each thread its sphere block, though a floor's
 /// contacts all lie in the lowest block: a thread then writes the forces of the spheres it kicks,
 /// where equal shares of the candidates had the other core write them (docs/performance.md,
-/// session 11). `arraysCurrent`: whether the store's position, velocity and spin arrays hold the
-/// step's values (not in a clump scene that places its spheres into the rows only, which the
-/// passes read then).
+/// session 11). The spheres' kinematics come from their rows (kinematic_rows.h).
 void ComputeWallForces(ParticleStore& ioStore, const WallStore& walls, const WallCandidates& candidates,
-                       const MaterialTable& materials, double dt, ContactFeatures features, bool arraysCurrent,
-                       int wall, std::int64_t slotBegin, std::int64_t slotEnd, SphereSums& ioSums);
+                       const MaterialTable& materials, double dt, ContactFeatures features, int wall,
+                       std::int64_t slotBegin, std::int64_t slotEnd, SphereSums& ioSums);
 
 }  // namespace dem

@@ -39,8 +39,9 @@ struct AlikeWall {
 };
 
 /// kDense: the batch's cLanes slots are consecutive (a bed's floor layer, which the cell order
-/// stores first), so every per-sphere value is one plain load from the store's arrays (where they
-/// are current) and the histories go back with plain stores.
+/// stores first), so every per-sphere array is one plain load and the histories go back with
+/// plain stores. The kinematics come from the rows (the spheres' state within a call: the arrays
+/// lag behind them, WorldImpl::rowsAreState).
 template <RollingLever kLever, bool kRecord, bool kAlike, bool kDense>
 void WallBatch(ParticleStore& s, SphereSums& sums, const Wall& wall, int w, const MaterialTable& materials,
                const AlikeWall& alike, DoubleW dt, NormalForceChoice normal, const std::int32_t* listed, int lanes) {
@@ -59,9 +60,9 @@ void WallBatch(ParticleStore& s, SphereSums& sums, const Wall& wall, int w, cons
   double* hy = s.wallHistY[w];
   double* hz = s.wallHistZ[w];
   const DoubleW radius = kAlike ? alike.radius : gather(s.radius);
-  // Scattered slots load the store's kinematic rows (kinematic_rows.h; packed before the forces):
-  // a load per row and a transpose where they would take three gathers per vector.
-  const V3W position = kDense ? gather3(s.posX, s.posY, s.posZ) : LoadRowsV3(s.placeRows, cPlaceRow, slot);
+  // The kinematic rows (kinematic_rows.h; packed before the forces): a load per row and a
+  // transpose where scattered slots would take three gathers per vector.
+  const V3W position = LoadRowsV3(s.placeRows, cPlaceRow, slot);
   const WallTouch<DoubleW> touch = WallContact(wall, position, radius);
   const unsigned touching = MaskBitsW(touch.touching & TailMaskW(lanes));
   if (touching == 0) {
@@ -75,8 +76,8 @@ void WallBatch(ParticleStore& s, SphereSums& sums, const Wall& wall, int w, cons
   const DoubleW dn = radius - touch.dist;
   const DoubleW arm = radius - DoubleW(0.5) * dn;
   const V3W wallVel{DoubleW(wall.vx), DoubleW(wall.vy), DoubleW(wall.vz)};
-  const V3W spin = kDense ? gather3(s.angX, s.angY, s.angZ) : LoadRowsV3(s.motionRows + 4, cMotionRow, slot);
-  const V3W velocity = kDense ? gather3(s.velX, s.velY, s.velZ) : LoadRowsV3(s.motionRows, cMotionRow, slot);
+  const V3W spin = LoadRowsV3(s.motionRows + 4, cMotionRow, slot);
+  const V3W velocity = LoadRowsV3(s.motionRows, cMotionRow, slot);
   const V3W vRel = wallVel - (velocity + arm * Cross(spin, n));
   constexpr bool kRolling = SumsRolling(kLever);
   DoubleW mass, muR;
@@ -146,8 +147,8 @@ void WallBatch(ParticleStore& s, SphereSums& sums, const Wall& wall, int w, cons
 
 template <RollingLever kLever, bool kRecord, bool kAlike>
 void WallPass(ParticleStore& s, SphereSums& sums, const WallStore& walls, const WallCandidates& candidates,
-              const MaterialTable& materials, double dt, NormalForceChoice normal, bool arraysCurrent, int w,
-              std::int64_t slotBegin, std::int64_t slotEnd) {
+              const MaterialTable& materials, double dt, NormalForceChoice normal, int w, std::int64_t slotBegin,
+              std::int64_t slotEnd) {
   const DoubleW dtW(dt);
   const std::int32_t* listed = candidates.slots + static_cast<std::int64_t>(w) * candidates.stride;
   const std::int32_t* listEnd = listed + candidates.count[w];
@@ -159,8 +160,7 @@ void WallPass(ParticleStore& s, SphereSums& sums, const WallStore& walls, const 
   for (std::int64_t k = first; k < last; k += cLanes) {
     const int lanes = static_cast<int>(last - k < cLanes ? last - k : cLanes);
     // Ascending distinct slots: cLanes of them span cLanes - 1 only when consecutive.
-    const bool dense =
-        arraysCurrent && !kRecord && lanes == cLanes && listed[k + cLanes - 1] - listed[k] == cLanes - 1;
+    const bool dense = !kRecord && lanes == cLanes && listed[k + cLanes - 1] - listed[k] == cLanes - 1;
     if (dense) {
       WallBatch<kLever, false, kAlike, true>(s, sums, walls.walls[w], w, materials, alike, dtW, normal, listed + k,
                                              lanes);
@@ -174,11 +174,11 @@ void WallPass(ParticleStore& s, SphereSums& sums, const WallStore& walls, const 
 }  // namespace
 
 void ComputeWallForces(ParticleStore& ioStore, const WallStore& walls, const WallCandidates& candidates,
-                       const MaterialTable& materials, double dt, ContactFeatures features, bool arraysCurrent,
-                       int wall, std::int64_t slotBegin, std::int64_t slotEnd, SphereSums& ioSums) {
+                       const MaterialTable& materials, double dt, ContactFeatures features, int wall,
+                       std::int64_t slotBegin, std::int64_t slotEnd, SphereSums& ioSums) {
   WithFeatures(features, [&](auto lever, auto record, auto alike, auto normal) {
     WallPass<decltype(lever)::value, decltype(record)::value, decltype(alike)::value>(
-        ioStore, ioSums, walls, candidates, materials, dt, normal, arraysCurrent, wall, slotBegin, slotEnd);
+        ioStore, ioSums, walls, candidates, materials, dt, normal, wall, slotBegin, slotEnd);
   });
 }
 

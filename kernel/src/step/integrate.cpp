@@ -85,17 +85,17 @@ DEM_ALWAYS_INLINE SumsAt<T> TakeSums(ParticleStore& s, SphereSums& sums, std::in
 /// form); omega_hat is taken after the contact torques. Branch-free: a sphere without rolling
 /// torque or without spin is scaled by exactly 1, which leaves its bits as they are.
 template <class T, bool kRolling>
-DEM_ALWAYS_INLINE void KickAt(ParticleStore& s, std::int64_t i, const T& h, const SumsAt<T>& f) {
+DEM_ALWAYS_INLINE void KickValues(const ParticleStore& s, std::int64_t i, const T& h, const SumsAt<T>& f, T (&ioVel)[3],
+                                  T (&ioSpin)[3]) {
   const auto load = [&](const double* p) { return LoadLanes<T>(p + i); };
-  const auto store = [&](double* p, const T& v) { StoreLanes<T>(p + i, v); };
   const T hm = h * load(s.invMass);
-  store(s.velX, load(s.velX) + hm * f.fx);
-  store(s.velY, load(s.velY) + hm * f.fy);
-  store(s.velZ, load(s.velZ) + hm * f.fz);
+  ioVel[0] = ioVel[0] + hm * f.fx;
+  ioVel[1] = ioVel[1] + hm * f.fy;
+  ioVel[2] = ioVel[2] + hm * f.fz;
   const T hi = h * load(s.invInertia);
-  T wx = load(s.angX) + hi * f.tx;
-  T wy = load(s.angY) + hi * f.ty;
-  T wz = load(s.angZ) + hi * f.tz;
+  T wx = ioSpin[0] + hi * f.tx;
+  T wy = ioSpin[1] + hi * f.ty;
+  T wz = ioSpin[2] + hi * f.tz;
   if constexpr (kRolling) {
     const T zero(0.0), one(1.0);
     const T drop = hi * f.roll;
@@ -110,9 +110,18 @@ DEM_ALWAYS_INLINE void KickAt(ParticleStore& s, std::int64_t i, const T& h, cons
       wx = wx * scale, wy = wy * scale, wz = wz * scale;
     }
   }
-  store(s.angX, wx);
-  store(s.angY, wy);
-  store(s.angZ, wz);
+  ioSpin[0] = wx, ioSpin[1] = wy, ioSpin[2] = wz;
+}
+
+/// KickValues on the store's arrays.
+template <class T, bool kRolling>
+DEM_ALWAYS_INLINE void KickAt(ParticleStore& s, std::int64_t i, const T& h, const SumsAt<T>& f) {
+  const auto load = [&](const double* p) { return LoadLanes<T>(p + i); };
+  const auto store = [&](double* p, const T& v) { StoreLanes<T>(p + i, v); };
+  T vel[3] = {load(s.velX), load(s.velY), load(s.velZ)}, spin[3] = {load(s.angX), load(s.angY), load(s.angZ)};
+  KickValues<T, kRolling>(s, i, h, f, vel, spin);
+  store(s.velX, vel[0]), store(s.velY, vel[1]), store(s.velZ, vel[2]);
+  store(s.angX, spin[0]), store(s.angY, spin[1]), store(s.angZ, spin[2]);
 }
 
 /// x += dt v for the spheres at i, their moves folded into ioLargest.
@@ -134,28 +143,64 @@ enum class EKickSweep {
                    ///< sums, taken from their rows, then the drift and the rows
 };
 
+/// The kinematics of the spheres at i (cLanes of them for DoubleW, one for double) from their rows.
+template <class T>
+DEM_ALWAYS_INLINE void LoadRowState(const ParticleStore& s, std::int64_t i, T (&outPlace)[cPlaceRow], T (&outVel)[3],
+                                    T (&outSpin)[3]) {
+  const double *const place = s.placeRows + cPlaceRow * i, *const motion = s.motionRows + cMotionRow * i;
+  if constexpr (std::is_same_v<T, double>) {
+    for (int k = 0; k < cPlaceRow; ++k) outPlace[k] = place[k];
+    for (int k = 0; k < 3; ++k) outVel[k] = motion[k], outSpin[k] = motion[4 + k];
+  } else {
+    alignas(64) std::int32_t slot[cLanes];
+    for (int k = 0; k < cLanes; ++k) slot[k] = k;
+    LoadRowColumns4(place, cPlaceRow, slot, outPlace);
+    Row8 rows[cLanes];
+    for (int k = 0; k < cLanes; ++k) rows[k] = LoadRow8(motion + cMotionRow * k);
+    T columns[cMotionRow];
+    RowsToColumns8(rows, columns);
+    for (int k = 0; k < 3; ++k) outVel[k] = columns[k], outSpin[k] = columns[4 + k];
+  }
+}
+
 /// The second half kick of N lane groups from i on (groups of cLanes spheres for DoubleW, of one
 /// for double), the next step's first half kick by the same sums, the drift and the rows. Each
 /// kick's rolling part is a chain of a square root and a division; with the second kick right
 /// behind the first one group after another would leave the CPU waiting on one chain, so each
 /// kick is taken for all N groups before the next. Every group gets the expressions of two
-/// separate sweeps: the same bits.
-template <class T, bool kRolling, int N>
+/// separate sweeps: the same bits. kRowsOnly: the kinematics are read from the rows and written to
+/// them alone (the store's arrays left as they were: WorldImpl::rowsAreState), about half the
+/// memory traffic of the arrays and the rows.
+template <class T, bool kRolling, bool kRowsOnly, int N>
 DEM_ALWAYS_INLINE void KickKickDriftAt(ParticleStore& s, SphereSums& sums, std::int64_t i, const Vec3& gravity,
                                        const T& h, const T& dt, MoveSinceBuild& ioLargest) {
   constexpr std::int64_t cGroup = std::is_same_v<T, double> ? 1 : cLanes;
   // The store's sums are not written: the next force pass replaces them unread.
   SumsAt<T> f[N];
   for (int u = 0; u < N; ++u) f[u] = TakeSums<T, kRolling, false>(s, sums, i + u * cGroup, gravity);
-  for (int u = 0; u < N; ++u) KickAt<T, kRolling>(s, i + u * cGroup, h, f[u]);
-  for (int u = 0; u < N; ++u) KickAt<T, kRolling>(s, i + u * cGroup, h, f[u]);
-  for (int u = 0; u < N; ++u) {
-    DriftAt<T>(s, i + u * cGroup, dt, ioLargest);
-    PackRowsAt<T>(s, i + u * cGroup);  // the pair pass reads the new state from the rows
+  if constexpr (kRowsOnly) {
+    T place[N][cPlaceRow], vel[N][3], spin[N][3];
+    for (int u = 0; u < N; ++u) LoadRowState<T>(s, i + u * cGroup, place[u], vel[u], spin[u]);
+    for (int kick = 0; kick < 2; ++kick)
+      for (int u = 0; u < N; ++u) KickValues<T, kRolling>(s, i + u * cGroup, h, f[u], vel[u], spin[u]);
+    for (int u = 0; u < N; ++u) {
+      const std::int64_t at = i + u * cGroup;
+      // x += dt v, as DriftAt
+      for (int k = 0; k < 3; ++k) place[u][k] = place[u][k] + dt * vel[u][k];
+      ioLargest.Fold(s, at, place[u][0], place[u][1], place[u][2]);
+      PackRowsFrom<T>(s, at, place[u], vel[u], spin[u]);
+    }
+  } else {
+    for (int u = 0; u < N; ++u) KickAt<T, kRolling>(s, i + u * cGroup, h, f[u]);
+    for (int u = 0; u < N; ++u) KickAt<T, kRolling>(s, i + u * cGroup, h, f[u]);
+    for (int u = 0; u < N; ++u) {
+      DriftAt<T>(s, i + u * cGroup, dt, ioLargest);
+      PackRowsAt<T>(s, i + u * cGroup);  // the pair pass reads the new state from the rows
+    }
   }
 }
 
-template <bool kRolling, EKickSweep kSweep>
+template <bool kRolling, EKickSweep kSweep, bool kRowsOnly = false>
 double KickRange(ParticleStore& ioStore, SphereSums* sums, const Vec3& gravity, double h, double dt,
                  std::int64_t begin, std::int64_t end) {
   // A copy of the array pointers that no store can reach: vector stores may alias anything
@@ -168,12 +213,12 @@ double KickRange(ParticleStore& ioStore, SphereSums* sums, const Vec3& gravity, 
     constexpr int cSideBySide = 2;  // lane groups whose kicks run side by side
     const DoubleW hW(h), dtW(dt);
     for (; from + cSideBySide * cLanes <= end; from += cSideBySide * cLanes)
-      KickKickDriftAt<DoubleW, kRolling, cSideBySide>(s, *sums, from, gravity, hW, dtW, largest);
+      KickKickDriftAt<DoubleW, kRolling, kRowsOnly, cSideBySide>(s, *sums, from, gravity, hW, dtW, largest);
   }
   ForLaneGroups(from, end, [&](std::int64_t i, auto lane) DEM_INLINE_LAMBDA {
     using T = decltype(lane);
     if constexpr (kSweep == EKickSweep::kKickKickDrift) {
-      KickKickDriftAt<T, kRolling, 1>(s, *sums, i, gravity, T(h), T(dt), largest);
+      KickKickDriftAt<T, kRolling, kRowsOnly, 1>(s, *sums, i, gravity, T(h), T(dt), largest);
     } else {
       if constexpr (kSweep == EKickSweep::kKickDrift) KickAt<T, kRolling>(s, i, T(h), LoadSums<T, kRolling>(s, i));
       else KickAt<T, kRolling>(s, i, T(h), TakeSums<T, kRolling, true>(s, *sums, i, gravity));
@@ -201,11 +246,15 @@ double KickDrift(ParticleStore& ioStore, double h, double dt, std::int64_t begin
 }
 
 double KickKickDrift(ParticleStore& ioStore, SphereSums& ioSums, const Vec3& gravity, double h, double dt,
-                     std::int64_t begin, std::int64_t end) {
+                     bool rowsOnly, std::int64_t begin, std::int64_t end) {
   DEM_ASSERT(end <= ioSums.capacity);
-  if (ioStore.rollSum != nullptr)
-    return KickRange<true, EKickSweep::kKickKickDrift>(ioStore, &ioSums, gravity, h, dt, begin, end);
-  return KickRange<false, EKickSweep::kKickKickDrift>(ioStore, &ioSums, gravity, h, dt, begin, end);
+  constexpr EKickSweep cSweep = EKickSweep::kKickKickDrift;
+  if (rowsOnly) {
+    if (ioStore.rollSum != nullptr) return KickRange<true, cSweep, true>(ioStore, &ioSums, gravity, h, dt, begin, end);
+    return KickRange<false, cSweep, true>(ioStore, &ioSums, gravity, h, dt, begin, end);
+  }
+  if (ioStore.rollSum != nullptr) return KickRange<true, cSweep>(ioStore, &ioSums, gravity, h, dt, begin, end);
+  return KickRange<false, cSweep>(ioStore, &ioSums, gravity, h, dt, begin, end);
 }
 
 }  // namespace dem

@@ -26,8 +26,10 @@ double KickDrift(ParticleStore& ioStore, double h, double dt, std::int64_t begin
 
 /// For slots [begin, end): KickFromSums and then KickDrift in one sweep (the second half kick of a
 /// step and the first of the next take the same sums), with the same bits as the two; the store's
-/// sums are not written (the next force pass replaces them). Returns KickDrift's largest move.
+/// sums are not written (the next force pass replaces them). With `rowsOnly` the positions,
+/// velocities and spins are read from the kinematic rows and written to them alone, the store's
+/// arrays left behind (UnpackKinematicRows brings them up). Returns KickDrift's largest move.
 double KickKickDrift(ParticleStore& ioStore, SphereSums& ioSums, const Vec3& gravity, double h, double dt,
-                     std::int64_t begin, std::int64_t end);
+                     bool rowsOnly, std::int64_t begin, std::int64_t end);
 
 }  // namespace dem

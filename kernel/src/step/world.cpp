@@ -56,7 +56,7 @@ void WorldImpl::Layout(Arena& arena, const SceneDesc& scene, const Capacity& cap
     spheres += b.spheres.empty() ? 1 : static_cast<std::int64_t>(b.spheres.size());
   }
   features.bodyLever = features.rolling && hasClumps && scene.rollingLever == ERollingLever::Body;
-  placeRowsOnly = hasClumps && !features.floatPairs;
+  rowsAreState = !features.floatPairs;
   features.relativeSpin = scene.rollingModel == ERollingModel::RelativeSpin;
   features.normal = {scene.rollingNormalForce == ENormalForce::Total, scene.coulombNormalForce == ENormalForce::Elastic,
                      scene.dampingStep == EDampingStep::EndOfStep};
@@ -270,7 +270,7 @@ void PackBlock(void* context, int block) {
   PackKinematicRows(w.store, w.sphereBlock[block], w.sphereBlock[block + 1]);
 }
 
-/// Block k's position, velocity and spin arrays from its rows (WorldImpl::placeRowsOnly).
+/// Block k's position, velocity and spin arrays from its rows (WorldImpl::rowsAreState).
 void UnpackBlock(void* context, int block) {
   WorldImpl& w = *static_cast<WorldImpl*>(context);
   UnpackKinematicRows(w.store, w.sphereBlock[block], w.sphereBlock[block + 1]);
@@ -357,7 +357,7 @@ std::int64_t WorldImpl::FindNeighbourPairs() {
 }
 
 StepStatus WorldImpl::RebuildNeighbours() {
-  if (placeRowsOnly) pool.Run(UnpackBlock, this);  // the cell list and the re-sort read the arrays
+  if (rowsAreState) pool.Run(UnpackBlock, this);  // the cell list and the re-sort read the arrays
   StepStatus status = BuildCellList(store.posX, store.posY, store.posZ, store.id, store.count, cells);
   if (!status.Ok()) return status;
   peak.cells = std::max(peak.cells, cells.cellCount);
@@ -444,8 +444,8 @@ void SumsTail(WorldImpl& w, int block) {
                       PairRowsSegment(w.crossingRows, from), begin, end);
   }
   for (int wall = 0; wall < w.walls.count; ++wall)
-    ComputeWallForces(w.store, w.walls, w.wallCandidates, w.materials, w.dt, w.features, !w.placeRowsOnly, wall,
-                      begin, end, w.sphereSums);
+    ComputeWallForces(w.store, w.walls, w.wallCandidates, w.materials, w.dt, w.features, wall, begin, end,
+                      w.sphereSums);
 }
 
 void SumsTailBlock(void* context, int block) { SumsTail(*static_cast<WorldImpl*>(context), block); }
@@ -459,8 +459,12 @@ void SphereStepEndBlock(void* context, int block) {
   SumsTail(w, block);
   const std::int64_t begin = w.sphereBlock[block], end = w.sphereBlock[block + 1];
   const double h = 0.5 * w.dt;
-  if constexpr (kNext) w.blockMoved2[block] = KickKickDrift(w.store, w.sphereSums, w.SumsStart(), h, w.dt, begin, end);
-  else KickFromSums(w.store, w.sphereSums, w.SumsStart(), h, begin, end);
+  if constexpr (kNext) {
+    w.blockMoved2[block] = KickKickDrift(w.store, w.sphereSums, w.SumsStart(), h, w.dt, w.rowsAreState, begin, end);
+  } else {
+    if (w.rowsAreState) UnpackKinematicRows(w.store, begin, end);  // the call's end: the arrays take over
+    KickFromSums(w.store, w.sphereSums, w.SumsStart(), h, begin, end);
+  }
 }
 
 /// A step's first half kick and drift when the last step's second half kick has not taken them.
@@ -498,7 +502,7 @@ void ClumpKickDriftBlock(void* context, int block) {
 void ClumpPlaceBlock(void* context, int block) {
   WorldImpl& w = *static_cast<WorldImpl*>(context);
   w.blockMoved2[block] =
-      PlaceClumpSpheres(w.store, w.clumps, !w.placeRowsOnly, w.sphereBlock[block], w.sphereBlock[block + 1]);
+      PlaceClumpSpheres(w.store, w.clumps, !w.rowsAreState, w.sphereBlock[block], w.sphereBlock[block + 1]);
 }
 
 }  // namespace
@@ -571,7 +575,8 @@ StepStatus WorldImpl::Advance(std::int64_t count) {
     else pool.Run(next ? SphereStepEndBlock<true> : SphereStepEndBlock<false>, this);
     sumsRestarted = true;
     if (next) continue;
-    if (placeRowsOnly) pool.Run(UnpackBlock, this);  // the state between calls has its arrays
+    // The state between calls has its arrays (a sphere scene's step end unpacked them).
+    if (rowsAreState && hasClumps) pool.Run(UnpackBlock, this);
     return status;
   }
 }

@@ -25,11 +25,12 @@ class WorldImpl {
   ParticleStore store;
   ClumpStore clumps;       ///< empty unless the scene has clumps
   bool hasClumps = false;
-  /// A clump scene of the double law, whose passes read the spheres' kinematics from their rows
-  /// only: within a call the placement writes the rows alone, and the store's position, velocity
-  /// and spin arrays (read by the rebuild, the host and checkpoints) are unpacked from them at a
-  /// rebuild and at the call's end. Saves a third of the placement's writes every step.
-  bool placeRowsOnly = false;
+  /// A scene of the double law, whose passes read the spheres' kinematics from their rows only:
+  /// within a call the rows are the spheres' state. The sweeps between two steps (the sphere
+  /// kicks and drift, a clump scene's placement) write the rows alone, and the store's position,
+  /// velocity and spin arrays (read by the rebuild, the host and checkpoints) are unpacked from
+  /// them at a rebuild and for the call's end (a sphere scene's last half kick takes the arrays).
+  bool rowsAreState = false;
   WallStore walls;
   WallCandidates wallCandidates;
   MaterialTable materials;
