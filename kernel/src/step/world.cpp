@@ -10,6 +10,10 @@
 // same sums, so they go in one sweep with the drift (KickKickDrift; the bits of separate sweeps),
 // and the walls, the pair rows' scatter and that sweep run block by block in one parallel phase;
 // the call's last step ends with the second half kick alone, which gives the store its sums.
+// In a scene of the double law the sweeps between steps write the kinematic rows alone (the
+// spheres' state within a call, rowsAreState); the rebuild and the call's end unpack the arrays.
+// A clump scene's step end gathers its bodies' sums, kicks them twice and drifts them in one
+// sweep (GatherKickKickDriftClumps); the spheres are placed in the next step's first phase.
 // Nothing here allocates: every array was carved in Create from the caller's block.
 //
 // Threads: every phase runs over cWorkBlocks fixed blocks (sphere slots, bodies, pair segments),

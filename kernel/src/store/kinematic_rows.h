@@ -10,10 +10,16 @@
 /// compute with the same values in the same order; only where they are read from changes.
 ///
 /// When they are written: whatever writes a sphere's position or velocity last before the forces
-/// packs its rows: the sphere integrator's kick and drift lane group by lane group (PackRowsAt,
-/// while the values are in L1), the clump phases' sphere placement for its block, and the
-/// rebuild after it re-sorts the store (PackKinematicRows). A pass that reads them (the range
-/// test, the wide pair passes) needs them packed since the arrays last changed.
+/// writes its rows: the first half kick and drift of a call (from the arrays, PackRowsAt), the
+/// sweep between two steps and a clump scene's placement (from registers, PackRowsFrom), and the
+/// rebuild after it re-sorts the store (PackKinematicRows). Every pass of a step reads them: the
+/// range test, the wide pair passes, the walls, the wall candidates.
+///
+/// In a scene of the double law they are the spheres' state within a call (WorldImpl::rowsAreState):
+/// the sweeps between steps write them alone, and the arrays, which the rebuild's cell list and
+/// re-sort, the host and checkpoints read, are unpacked from them (UnpackKinematicRows) at a
+/// rebuild and for the call's end. The float law's passes read the arrays, which its scenes keep
+/// current.
 
 #include <cstdint>
 #include <type_traits>

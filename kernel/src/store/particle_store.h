@@ -72,10 +72,12 @@ struct ParticleStore {
   double** wallNormalForce = nullptr;
   double** wallTangentialForce = nullptr;
 
-  /// The pair pass's copies of each sphere's kinematics in rows (kinematic_rows.h), so that it
-  /// loads a lane's values from one or two lines instead of gathering them from three to six
-  /// arrays: placeRows x, y, z, R (four per slot), motionRows v x, y, z, 0, omega x, y, z, 0
-  /// (eight per slot). Derived, not permuted: PackKinematicRows writes them before a pair pass.
+  /// Each sphere's kinematics in rows (kinematic_rows.h), so that a pass loads a lane's values
+  /// from one or two lines instead of gathering them from three to six arrays: placeRows x, y, z,
+  /// R (four per slot), motionRows v x, y, z, 0, omega x, y, z, 0 (eight per slot). Not permuted
+  /// (packed again after a re-sort); within a call of a double-law scene they are ahead of the
+  /// position, velocity and spin arrays, which are unpacked from them at a rebuild and for the
+  /// call's end.
   double* placeRows = nullptr;
   double* motionRows = nullptr;
 
