@@ -88,24 +88,22 @@ inline void RefreshAngularVelocity(ClumpStore& c, std::int64_t b, const T (&r)[9
   StoreLanes<T>(c.angX + b, outAng[0]), StoreLanes<T>(c.angY + b, outAng[1]), StoreLanes<T>(c.angZ + b, outAng[2]);
 }
 
-/// The kick of the bodies at b (cLanes of them for DoubleW, one for double) by their sums; kSpin:
-/// and their world angular velocity from the new momentum (left out where a drift follows, which
-/// sets it).
-template <class T, bool kSpin = true>
-DEM_ALWAYS_INLINE void KickClumpAt(ClumpStore& c, std::int64_t b, const T& h, const BodySums<T>& sums) {
+/// The kick of the bodies at b (cLanes of them for DoubleW, one for double) by their sums, on their
+/// velocity and principal-frame angular momentum; r: the rotation of their orientation.
+template <class T>
+DEM_ALWAYS_INLINE void KickClumpValues(const ClumpStore& c, std::int64_t b, const T& h, const BodySums<T>& sums,
+                                       const T (&r)[9], T (&ioVel)[3], T (&ioMom)[3]) {
   const auto load = [&](const double* p) { return LoadLanes<T>(p + b); };
-  const auto store = [&](double* p, const T& v) { StoreLanes<T>(p + b, v); };
   const T hm = h * load(c.invMass);  // v += h F / M, as KickTranslation
-  store(c.velX, load(c.velX) + hm * sums.force[0]);
-  store(c.velY, load(c.velY) + hm * sums.force[1]);
-  store(c.velZ, load(c.velZ) + hm * sums.force[2]);
-  T r[9];
-  BodyRotation(c, b, r);
+  ioVel[0] = ioVel[0] + hm * sums.force[0];
+  ioVel[1] = ioVel[1] + hm * sums.force[1];
+  ioVel[2] = ioVel[2] + hm * sums.force[2];
   const T fx = sums.torque[0], fy = sums.torque[1], fz = sums.torque[2];
   // The torque in the principal frame: R^T T.
-  T mom[3] = {load(c.momX) + h * (r[0] * fx + r[3] * fy + r[6] * fz),
-              load(c.momY) + h * (r[1] * fx + r[4] * fy + r[7] * fz),
-              load(c.momZ) + h * (r[2] * fx + r[5] * fy + r[8] * fz)};
+  T (&mom)[3] = ioMom;
+  mom[0] = mom[0] + h * (r[0] * fx + r[3] * fy + r[6] * fz);
+  mom[1] = mom[1] + h * (r[1] * fx + r[4] * fy + r[7] * fz);
+  mom[2] = mom[2] + h * (r[2] * fx + r[5] * fy + r[8] * fz);
   // Rolling friction M_r = -(sum mu_r |F_n| R_i) omega_hat. No-reversal rule: the angular
   // momentum removed along omega_hat, L -= drop omega_hat, lowers omega's component along
   // omega_hat by drop (omega_hat . I^-1 omega_hat); drop is capped so that this component
@@ -127,11 +125,21 @@ DEM_ALWAYS_INLINE void KickClumpAt(ClumpStore& c, std::int64_t b, const T& h, co
     mom[1] = Select(active, mom[1] - drop * uy, mom[1]);
     mom[2] = Select(active, mom[2] - drop * uz, mom[2]);
   }
+}
+
+/// KickClumpValues on the store's arrays, and the world angular velocity from the new momentum.
+template <class T>
+DEM_ALWAYS_INLINE void KickClumpAt(ClumpStore& c, std::int64_t b, const T& h, const BodySums<T>& sums) {
+  const auto load = [&](const double* p) { return LoadLanes<T>(p + b); };
+  const auto store = [&](double* p, const T& v) { StoreLanes<T>(p + b, v); };
+  T r[9];
+  BodyRotation(c, b, r);
+  T vel[3] = {load(c.velX), load(c.velY), load(c.velZ)}, mom[3] = {load(c.momX), load(c.momY), load(c.momZ)};
+  KickClumpValues<T>(c, b, h, sums, r, vel, mom);
+  store(c.velX, vel[0]), store(c.velY, vel[1]), store(c.velZ, vel[2]);
   store(c.momX, mom[0]), store(c.momY, mom[1]), store(c.momZ, mom[2]);
-  if constexpr (kSpin) {
-    T ang[3];
-    RefreshAngularVelocity(c, b, r, mom, ang);
-  }
+  T ang[3];
+  RefreshAngularVelocity(c, b, r, mom, ang);
 }
 
 /// The pose rows of the bodies at b (cLanes of them for DoubleW, one for double): the rotation
@@ -225,21 +233,31 @@ template <class T, int N, bool kKicks = false, bool kRolling = false>
 DEM_ALWAYS_INLINE void DriftClumpsAt(ClumpStore& c, const SphereSource* from, std::int64_t b, const T& dt) {
   constexpr std::int64_t cGroup = std::is_same_v<T, double> ? 1 : cLanes;
   const T h = T(0.5) * dt;
-  if constexpr (kKicks) {
-    BodySums<T> sums[N];
-    for (int u = 0; u < N; ++u) sums[u] = GatherBodiesAt<T, kRolling>(c, *from, b + u * cGroup);
-    for (int kick = 0; kick < 2; ++kick)
-      for (int u = 0; u < N; ++u) KickClumpAt<T, false>(c, b + u * cGroup, h, sums[u]);
-  }
-  T w[N], x[N], y[N], z[N], mom[N][3], invIx[N], invIy[N], invIz[N];
+  T w[N], x[N], y[N], z[N], vel[N][3], mom[N][3], invIx[N], invIy[N], invIz[N];
   for (int u = 0; u < N; ++u) {
     const std::int64_t at = b + u * cGroup;
     const auto load = [&](const double* p) { return LoadLanes<T>(p + at); };
-    StoreLanes<T>(c.posX + at, load(c.posX) + dt * load(c.velX));
-    StoreLanes<T>(c.posY + at, load(c.posY) + dt * load(c.velY));
-    StoreLanes<T>(c.posZ + at, load(c.posZ) + dt * load(c.velZ));
     w[u] = load(c.qW), x[u] = load(c.qX), y[u] = load(c.qY), z[u] = load(c.qZ);
+    vel[u][0] = load(c.velX), vel[u][1] = load(c.velY), vel[u][2] = load(c.velZ);
     mom[u][0] = load(c.momX), mom[u][1] = load(c.momY), mom[u][2] = load(c.momZ);
+  }
+  if constexpr (kKicks) {
+    // The kicks on the values in registers, from the rotation of the stored orientation.
+    BodySums<T> sums[N];
+    for (int u = 0; u < N; ++u) sums[u] = GatherBodiesAt<T, kRolling>(c, *from, b + u * cGroup);
+    T r[N][9];
+    for (int u = 0; u < N; ++u) RotationOf(w[u], x[u], y[u], z[u], r[u]);
+    for (int kick = 0; kick < 2; ++kick)
+      for (int u = 0; u < N; ++u) KickClumpValues<T>(c, b + u * cGroup, h, sums[u], r[u], vel[u], mom[u]);
+  }
+  for (int u = 0; u < N; ++u) {
+    const std::int64_t at = b + u * cGroup;
+    const auto load = [&](const double* p) { return LoadLanes<T>(p + at); };
+    const auto store = [&](double* p, const T& v) { StoreLanes<T>(p + at, v); };
+    if constexpr (kKicks) store(c.velX, vel[u][0]), store(c.velY, vel[u][1]), store(c.velZ, vel[u][2]);
+    store(c.posX, load(c.posX) + dt * vel[u][0]);
+    store(c.posY, load(c.posY) + dt * vel[u][1]);
+    store(c.posZ, load(c.posZ) + dt * vel[u][2]);
     invIx[u] = load(c.invIx), invIy[u] = load(c.invIy), invIz[u] = load(c.invIz);
   }
   for (int u = 0; u < N; ++u) RotateAbout<2>(h, invIz[u], w[u], x[u], y[u], z[u], mom[u]);
