@@ -94,7 +94,7 @@ template <class T>
 DEM_ALWAYS_INLINE void KickClumpValues(const ClumpStore& c, std::int64_t b, const T& h, const BodySums<T>& sums,
                                        const T (&r)[9], T (&ioVel)[3], T (&ioMom)[3]) {
   const auto load = [&](const double* p) { return LoadLanes<T>(p + b); };
-  const T hm = h * load(c.invMass);  // v += h F / M, as KickTranslation
+  const T hm = h * load(c.invMass);  // v += h F / M
   ioVel[0] = ioVel[0] + hm * sums.force[0];
   ioVel[1] = ioVel[1] + hm * sums.force[1];
   ioVel[2] = ioVel[2] + hm * sums.force[2];
@@ -370,11 +370,7 @@ inline void PlaceSpheresAt(ParticleStore& s, const ClumpStore& c, std::int64_t i
   const T vel[3] = {pose[12] + (spin[1] * rz - spin[2] * ry), pose[13] + (spin[2] * rx - spin[0] * rz),
                     pose[14] + (spin[0] * ry - spin[1] * rx)};
   PackRowsFrom<T>(s, i, place, vel, spin);  // the passes read the new state from the rows
-  if constexpr (kArrays) {
-    store(s.posX, place[0]), store(s.posY, place[1]), store(s.posZ, place[2]);
-    store(s.velX, vel[0]), store(s.velY, vel[1]), store(s.velZ, vel[2]);
-    store(s.angX, spin[0]), store(s.angY, spin[1]), store(s.angZ, spin[2]);
-  }
+  if constexpr (kArrays) StoreKinematicsAt<T>(s, i, place, vel, spin);
   ioLargest.Fold(s, i, place[0], place[1], place[2]);
 }
 

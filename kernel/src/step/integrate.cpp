@@ -143,34 +143,13 @@ enum class EKickSweep {
                    ///< sums, taken from their rows, then the drift and the rows
 };
 
-/// The kinematics of the spheres at i (cLanes of them for DoubleW, one for double) from their rows.
-template <class T>
-DEM_ALWAYS_INLINE void LoadRowState(const ParticleStore& s, std::int64_t i, T (&outPlace)[cPlaceRow], T (&outVel)[3],
-                                    T (&outSpin)[3]) {
-  const double *const place = s.placeRows + cPlaceRow * i, *const motion = s.motionRows + cMotionRow * i;
-  if constexpr (std::is_same_v<T, double>) {
-    for (int k = 0; k < cPlaceRow; ++k) outPlace[k] = place[k];
-    for (int k = 0; k < 3; ++k) outVel[k] = motion[k], outSpin[k] = motion[4 + k];
-  } else {
-    alignas(64) std::int32_t slot[cLanes];
-    for (int k = 0; k < cLanes; ++k) slot[k] = k;
-    LoadRowColumns4(place, cPlaceRow, slot, outPlace);
-    Row8 rows[cLanes];
-    for (int k = 0; k < cLanes; ++k) rows[k] = LoadRow8(motion + cMotionRow * k);
-    T columns[cMotionRow];
-    RowsToColumns8(rows, columns);
-    for (int k = 0; k < 3; ++k) outVel[k] = columns[k], outSpin[k] = columns[4 + k];
-  }
-}
-
 /// The second half kick of N lane groups from i on (groups of cLanes spheres for DoubleW, of one
 /// for double), the next step's first half kick by the same sums, the drift and the rows. Each
 /// kick's rolling part is a chain of a square root and a division; with the second kick right
 /// behind the first one group after another would leave the CPU waiting on one chain, so each
 /// kick is taken for all N groups before the next. Every group gets the expressions of two
-/// separate sweeps: the same bits. kRowsOnly: the kinematics are read from the rows and written to
-/// them alone (the store's arrays left as they were: WorldImpl::rowsAreState), about half the
-/// memory traffic of the arrays and the rows.
+/// separate sweeps: the same bits. The kinematics are read from the rows and written to them;
+/// without kRowsOnly also to the store's arrays (WorldImpl::rowsAreState).
 template <class T, bool kRolling, bool kRowsOnly, int N>
 DEM_ALWAYS_INLINE void KickKickDriftAt(ParticleStore& s, SphereSums& sums, std::int64_t i, const Vec3& gravity,
                                        const T& h, const T& dt, MoveSinceBuild& ioLargest) {
@@ -178,25 +157,17 @@ DEM_ALWAYS_INLINE void KickKickDriftAt(ParticleStore& s, SphereSums& sums, std::
   // The store's sums are not written: the next force pass replaces them unread.
   SumsAt<T> f[N];
   for (int u = 0; u < N; ++u) f[u] = TakeSums<T, kRolling, false>(s, sums, i + u * cGroup, gravity);
-  if constexpr (kRowsOnly) {
-    T place[N][cPlaceRow], vel[N][3], spin[N][3];
-    for (int u = 0; u < N; ++u) LoadRowState<T>(s, i + u * cGroup, place[u], vel[u], spin[u]);
-    for (int kick = 0; kick < 2; ++kick)
-      for (int u = 0; u < N; ++u) KickValues<T, kRolling>(s, i + u * cGroup, h, f[u], vel[u], spin[u]);
-    for (int u = 0; u < N; ++u) {
-      const std::int64_t at = i + u * cGroup;
-      // x += dt v, as DriftAt
-      for (int k = 0; k < 3; ++k) place[u][k] = place[u][k] + dt * vel[u][k];
-      ioLargest.Fold(s, at, place[u][0], place[u][1], place[u][2]);
-      PackRowsFrom<T>(s, at, place[u], vel[u], spin[u]);
-    }
-  } else {
-    for (int u = 0; u < N; ++u) KickAt<T, kRolling>(s, i + u * cGroup, h, f[u]);
-    for (int u = 0; u < N; ++u) KickAt<T, kRolling>(s, i + u * cGroup, h, f[u]);
-    for (int u = 0; u < N; ++u) {
-      DriftAt<T>(s, i + u * cGroup, dt, ioLargest);
-      PackRowsAt<T>(s, i + u * cGroup);  // the pair pass reads the new state from the rows
-    }
+  // The rows hold the state in every scene (the arrays may lag: WorldImpl::rowsAreState).
+  T place[N][cPlaceRow], vel[N][3], spin[N][3];
+  for (int u = 0; u < N; ++u) LoadRowState<T>(s, i + u * cGroup, place[u], vel[u], spin[u]);
+  for (int kick = 0; kick < 2; ++kick)
+    for (int u = 0; u < N; ++u) KickValues<T, kRolling>(s, i + u * cGroup, h, f[u], vel[u], spin[u]);
+  for (int u = 0; u < N; ++u) {
+    const std::int64_t at = i + u * cGroup;
+    for (int k = 0; k < 3; ++k) place[u][k] = place[u][k] + dt * vel[u][k];  // x += dt v, as DriftAt
+    ioLargest.Fold(s, at, place[u][0], place[u][1], place[u][2]);
+    PackRowsFrom<T>(s, at, place[u], vel[u], spin[u]);
+    if constexpr (!kRowsOnly) StoreKinematicsAt<T>(s, at, place[u], vel[u], spin[u]);
   }
 }
 

@@ -18,15 +18,6 @@ inline void ForLaneGroups(std::int64_t begin, std::int64_t end, Body&& body) {
   for (; i < end; ++i) body(i, 0.0);
 }
 
-/// v += h F / m for the bodies at i of a store with velX/Y/Z, forceX/Y/Z and invMass.
-template <class T, class Store>
-inline void KickTranslation(Store& s, std::int64_t i, const T& h) {
-  const T hm = h * LoadLanes<T>(s.invMass + i);
-  StoreLanes<T>(s.velX + i, LoadLanes<T>(s.velX + i) + hm * LoadLanes<T>(s.forceX + i));
-  StoreLanes<T>(s.velY + i, LoadLanes<T>(s.velY + i) + hm * LoadLanes<T>(s.forceY + i));
-  StoreLanes<T>(s.velZ + i, LoadLanes<T>(s.velZ + i) + hm * LoadLanes<T>(s.forceZ + i));
-}
-
 /// The largest squared move of a store's spheres since the last neighbour build (from refX/Y/Z),
 /// folded in lane group by lane group, with the one rule of every drift: a NaN sticks, so the
 /// caller's rebuild runs and reports the grain that blew up.

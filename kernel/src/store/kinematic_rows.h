@@ -53,6 +53,37 @@ DEM_ALWAYS_INLINE void PackRowsFrom(ParticleStore& s, std::int64_t i, const T (&
   }
 }
 
+/// The position, radius, velocity and spin of the spheres at i (cLanes of them for DoubleW, one for
+/// double) from their rows: the inverse of PackRowsFrom.
+template <class T>
+DEM_ALWAYS_INLINE void LoadRowState(const ParticleStore& s, std::int64_t i, T (&outPlace)[cPlaceRow], T (&outVel)[3],
+                                    T (&outSpin)[3]) {
+  const double *const place = s.placeRows + cPlaceRow * i, *const motion = s.motionRows + cMotionRow * i;
+  if constexpr (std::is_same_v<T, double>) {
+    for (int k = 0; k < cPlaceRow; ++k) outPlace[k] = place[k];
+    for (int k = 0; k < 3; ++k) outVel[k] = motion[k], outSpin[k] = motion[4 + k];
+  } else {
+    alignas(64) std::int32_t slot[cLanes];
+    for (int k = 0; k < cLanes; ++k) slot[k] = k;
+    LoadRowColumns4(place, cPlaceRow, slot, outPlace);
+    Row8 rows[cLanes];
+    for (int k = 0; k < cLanes; ++k) rows[k] = LoadRow8(motion + cMotionRow * k);
+    T columns[cMotionRow];
+    RowsToColumns8(rows, columns);
+    for (int k = 0; k < 3; ++k) outVel[k] = columns[k], outSpin[k] = columns[4 + k];
+  }
+}
+
+/// The store's position, velocity and spin arrays of the spheres at i from their values, for the
+/// scenes whose passes read the arrays (the float law).
+template <class T>
+DEM_ALWAYS_INLINE void StoreKinematicsAt(ParticleStore& s, std::int64_t i, const T (&place)[cPlaceRow],
+                                         const T (&vel)[3], const T (&spin)[3]) {
+  double* const arrays[9] = {s.posX, s.posY, s.posZ, s.velX, s.velY, s.velZ, s.angX, s.angY, s.angZ};
+  const T values[9] = {place[0], place[1], place[2], vel[0], vel[1], vel[2], spin[0], spin[1], spin[2]};
+  for (int k = 0; k < 9; ++k) StoreLanes<T>(arrays[k] + i, values[k]);
+}
+
 /// The rows of the spheres at i from the store's arrays.
 template <class T>
 DEM_ALWAYS_INLINE void PackRowsAt(ParticleStore& s, std::int64_t i) {
