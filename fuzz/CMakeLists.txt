@@ -4,8 +4,8 @@
 # With DEM_BUILD_FUZZ every target of the build (kernel, host, fuzz) is compiled with coverage
 # instrumentation and AddressSanitizer + UndefinedBehaviorSanitizer, so libFuzzer is guided by
 # the branches of the code under test, not only by those of the harness; only the fuzz
-# executables link libFuzzer's main(). Other programs of such a build (repose) still link and
-# run, sanitized.
+# executables link libFuzzer's main(). Other programs of such a build (repose, and the tests in
+# the `asan` preset, which builds them and the fuzz targets together) still link and run, sanitized.
 if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(FATAL_ERROR "DEM_BUILD_FUZZ needs Clang's libFuzzer (configure with toolchain/clang.cmake, "
                       "e.g. `cmake --preset fuzz`); the compiler is ${CMAKE_CXX_COMPILER_ID}")

@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # The test command: installs dependencies, then configures, builds and tests the `asan` preset
-# (AddressSanitizer + UndefinedBehaviorSanitizer), the `fuzz` preset (each libFuzzer target for
-# 20 s from its seed corpus, fuzz/README.md) and the `release` preset, release last so that the
-# final ctest summary is the release one; then examples/ against the installed kernel, a ParaView
-# series read back by VTK, and the Slurm launcher on a real one-node cluster.
+# (Clang, AddressSanitizer + UndefinedBehaviorSanitizer: the tests, then each libFuzzer target for
+# 20 s from its seed corpus, fuzz/README.md; one sanitized build for both, since builds are most of
+# this script's time on two cores) and the `release` preset, release last so that the final ctest
+# summary is the release one; then examples/ against the installed kernel, a ParaView series read
+# back by VTK, and the Slurm launcher on a real one-node cluster.
 # Exits non-zero if any step fails; a failure in an earlier stage is reported but the later stages
 # still run.
 set -euo pipefail
@@ -35,7 +36,6 @@ run_preset() {
 }
 
 run_preset asan
-run_preset fuzz
 run_preset release
 
 # The kernel as another project uses it: `cmake --install` of the release build, then examples/
