@@ -9,9 +9,13 @@ target_link_libraries(dem_catch_main PUBLIC Catch2::Catch2 dem_options)
 # Tests tagged [rig] run whole repose runs on a small rig through the binary (calibrations,
 # checkpoints): seconds each in a release build, many minutes under the sanitizers' -O1, where the
 # code they drive is covered by its own tests instead (the synthetic search, the state image, the
-# checkpoint fuzzer). The sanitizer build leaves them out.
+# checkpoint fuzzer). The sanitizer build leaves them out, and the [heavy] tests too: property and
+# regression tests of a few seconds in release that take two minutes each under the sanitizers'
+# -O1 with the fuzzers' coverage (the asan preset builds both), whose code other tests drive under
+# the sanitizers (the wide pass's tail lengths and fuzz_contact; the clump tests of tests/unit and
+# the golden clump hash).
 if(DEM_SANITIZE)
-  set(DEM_TEST_SPEC "~[rig]")
+  set(DEM_TEST_SPEC "~[rig]~[heavy]")
 else()
   set(DEM_TEST_SPEC "*")
 endif()

@@ -275,7 +275,7 @@ void ComputeWide(Fixture& f, ContactFeatures features, bool inRows) {
 
 #if defined(DEM_DETERMINISTIC)
 
-TEST_CASE("wide pair pass equals the scalar pass bitwise on 1e5 random pairs", "[contact][simd]") {
+TEST_CASE("wide pair pass equals the scalar pass bitwise on 1e5 random pairs", "[contact][simd][heavy]") {
   const bool floatPairs = GENERATE(false, true);
   const bool rolling = GENERATE(false, true);
   const bool record = GENERATE(false, true);

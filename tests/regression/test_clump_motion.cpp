@@ -115,7 +115,7 @@ TEST_CASE("a two-sphere grain dropped on a plane comes to rest lying down", "[cl
   CHECK(drift < 1e-5);
 }
 
-TEST_CASE("two-sphere grains stacked in a tube settle and stay put", "[clump][regression]") {
+TEST_CASE("two-sphere grains stacked in a tube settle and stay put", "[clump][regression][heavy]") {
   SceneDesc scene = test::ColumnInCylinder(240, 0.035, 4);
   // Turn every second lattice site's sphere into a two-sphere grain lying along x or z.
   std::vector<BodyDesc> grains;
