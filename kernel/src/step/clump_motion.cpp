@@ -374,11 +374,28 @@ inline void PlaceSpheresAt(ParticleStore& s, const ClumpStore& c, std::int64_t i
   ioLargest.Fold(s, i, place[0], place[1], place[2]);
 }
 
+/// Lane groups ahead of the one being placed whose bodies' pose rows are asked for: a sphere's
+/// owner is another body than its slot neighbour's, and at full scale the rows are no longer in the
+/// caches after the pair pass (placement samples -17% and -20% in two full-scale rounds,
+/// docs/performance.md session 16). Hints only: the bits do not change.
+inline constexpr std::int64_t cPoseAhead = 2 * cLanes;
+
+inline void PrefetchPoseRows(const ParticleStore& s, const ClumpStore& c, std::int64_t i) {
+  for (int l = 0; l < cLanes; ++l) {
+    const double* row = c.poseRows + cPoseRow * static_cast<std::int64_t>(s.owner[i + l]);
+    // A row of 20 doubles starts on a 32-byte boundary and spans three cache lines.
+    __builtin_prefetch(row), __builtin_prefetch(row + 8), __builtin_prefetch(row + cPoseRow - 1);
+  }
+}
+
 template <bool kComOffsets, bool kArrays>
 double PlaceSpheres(ParticleStore& ioSpheres, const ClumpStore& bodies, std::int64_t begin, std::int64_t end) {
   ParticleStore s = ioSpheres;  // a copy of the pointers, as above
   MoveSinceBuild largest;
   ForLaneGroups(begin, end, [&](std::int64_t i, auto lane) DEM_INLINE_LAMBDA {
+    if constexpr (!std::is_same_v<decltype(lane), double>) {
+      if (i + cPoseAhead + cLanes <= end) PrefetchPoseRows(s, bodies, i + cPoseAhead);
+    }
     PlaceSpheresAt<decltype(lane), kComOffsets, kArrays>(s, bodies, i, largest);
   });
   return largest.Value();
