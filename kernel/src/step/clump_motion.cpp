@@ -374,9 +374,10 @@ inline void PlaceSpheresAt(ParticleStore& s, const ClumpStore& c, std::int64_t i
   ioLargest.Fold(s, i, place[0], place[1], place[2]);
 }
 
-/// Lane groups ahead of the one being placed whose bodies' pose rows are asked for: a sphere's
-/// owner is another body than its slot neighbour's, and at full scale the rows are no longer in the
-/// caches after the pair pass (placement samples -17% and -20% in two full-scale rounds,
+/// How far ahead of the spheres being placed their bodies' pose rows are asked for (two lane
+/// groups): consecutive sphere slots belong to bodies spread over the body store (a body's second
+/// sphere lies a cell row or layer away from its first), and at full scale the pair pass has pushed
+/// the rows out of the caches by then (placement samples -17% and -20% in two full-scale rounds,
 /// docs/performance.md session 16). Hints only: the bits do not change.
 inline constexpr std::int64_t cPoseAhead = 2 * cLanes;
 
