@@ -96,6 +96,21 @@ inline SceneDesc MiniRepose(bool clumps) {
   return scene;
 }
 
+/// A column of 150 long grains (two spheres touching in one point, d = 2R), standing upright on
+/// the mini scene's lattice stretched to twice its height, in a tube that starts lifting at
+/// 0.01 s: a grain's spheres sit in different cells, so a re-sort's order of the spheres (the
+/// bodies' spheres together) differs from the cell order.
+inline SceneDesc LongGrainRepose() {
+  SceneDesc scene = ColumnInCylinder(150, 0.03, 9);
+  scene.walls[1].moving = true;
+  scene.walls[1].motion = {0.01, {0.0, 0.5, 0.0}};
+  for (BodyDesc& b : scene.bodies) {
+    b.spheres = {{{0, -0.0038, 0}, 0.0038}, {{0, 0.0038, 0}, 0.0038}};
+    b.position.y = 2.0 * b.position.y + 0.0038;  // layers 17.5 mm apart for grains 15.2 mm tall
+  }
+  return scene;
+}
+
 /// FNV-1a over the bits of every body's position and velocity, by stable id.
 inline std::uint64_t StateHash(const World& world) {
   std::uint64_t h = 1469598103934665603ull;

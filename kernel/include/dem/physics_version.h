@@ -7,6 +7,8 @@
 
 namespace dem {
 
-inline constexpr int cPhysicsVersion = 1;
+/// Version 2: a clump scene's re-sort keeps each body's spheres in consecutive slots (the pairs'
+/// order, so every sum's, changes), and the clump kick's rolling friction is one division.
+inline constexpr int cPhysicsVersion = 2;
 
 }  // namespace dem
