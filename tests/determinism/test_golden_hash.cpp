@@ -33,34 +33,27 @@ TEST_CASE("golden state hash: clumps", "[determinism]") {
   std::printf("MEASURED: golden hash clumps %016llx (%s)\n", static_cast<unsigned long long>(hash), BuildConfigString());
   // Changed from 0x4cff5e9926ec9d46 when the clump rotation's sine and cosine moved from libm
   // to a series of + and * (step/small_angle.h): the same rotation to well below an ulp, but
-  // other roundings, and no longer dependent on the machine's libm. Changed from
-  // 0x734d8047f27b5f60 in physics version 2: the clump kick's rolling friction in one division
-  // (the same quantity, rounded otherwise; these short grains' spheres share a cell, so the
-  // version's other change, the re-sort's order, leaves this scene's order as it was).
-  CHECK(hash == 0x1d57472dfb9f5becull);
+  // other roundings, and no longer dependent on the machine's libm.
+  CHECK(hash == 0x734d8047f27b5f60ull);
 }
 
 TEST_CASE("golden state hash: long grains", "[determinism]") {
-  // Grains whose two spheres lie in different cells: the re-sort's order of the spheres (each
-  // body's together, physics version 2) and the rolling friction's kick of the bodies.
+  // Grains whose two spheres lie in different cells, so a body's spheres lie apart in the store.
   const std::uint64_t hash = HashAfter(test::LongGrainRepose(), 4000);
   std::printf("MEASURED: golden hash long grains %016llx (%s)\n", static_cast<unsigned long long>(hash), BuildConfigString());
-  CHECK(hash == 0xcfa26a5f85bf0ed8ull);
+  CHECK(hash == 0x3a95c322d76e9b25ull);
 }
 
-TEST_CASE("the golden hashes belong to physics version 2", "[determinism]") {
+TEST_CASE("the golden hashes belong to physics version 1", "[determinism]") {
   // Re-blessing a hash above is a new physics version: bump dem::cPhysicsVersion with it, so that
   // no batch reuses a finished run of the old physics (batch/finished_runs.h), and this number.
-  // Version 2: a clump scene's re-sort keeps each body's spheres in consecutive slots, and the
-  // clump kick's rolling friction takes one division where it took four (docs/performance.md,
-  // session 17).
-  CHECK(cPhysicsVersion == 2);
+  CHECK(cPhysicsVersion == 1);
 }
 
 TEST_CASE("one thread and two threads give the same bits", "[determinism]") {
   // Alike spheres; clumps (not alike); clumps with the body lever, the other normal forces, the
   // end-of-step damper and recorded contacts; the float law (whose crossing pairs stay on one thread); clumps under
-  // LIGGGHTS's rolling model; long grains (each body's spheres kept together by a re-sort).
+  // LIGGGHTS's rolling model; long grains (a body's spheres apart in the store).
   enum Variant { kSpheres, kClumps, kBodyLeverRecorded, kFloat, kRelativeSpin, kLongGrains };
   for (Variant variant : {kSpheres, kClumps, kBodyLeverRecorded, kFloat, kRelativeSpin, kLongGrains}) {
     INFO("variant " << variant);

@@ -98,8 +98,9 @@ inline SceneDesc MiniRepose(bool clumps) {
 
 /// A column of 150 long grains (two spheres touching in one point, d = 2R), standing upright on
 /// the mini scene's lattice stretched to twice its height, in a tube that starts lifting at
-/// 0.01 s: a grain's spheres sit in different cells, so a re-sort's order of the spheres (the
-/// bodies' spheres together) differs from the cell order.
+/// 0.01 s: a grain's spheres sit in different cells, so after a re-sort they lie far apart in the
+/// store, which the clump phases' gather and placement must follow (MiniRepose's short grains
+/// keep both spheres in one cell).
 inline SceneDesc LongGrainRepose() {
   SceneDesc scene = ColumnInCylinder(150, 0.03, 9);
   scene.walls[1].moving = true;

@@ -1,7 +1,6 @@
-// The bodies of a clump scene follow their first spheres at every re-sort, and each body's spheres
-// follow it in consecutive slots: each work block then moves the bodies whose spheres it holds,
-// and the clump phases sweep both stores in step. The orders, the blocks and the owners are
-// checked on a small store by hand.
+// The bodies of a clump scene follow their first spheres at every re-sort: each work block then
+// moves the bodies whose spheres it holds. The order, the blocks and the owners are checked on a
+// small store by hand.
 #include <cstdint>
 #include <vector>
 
@@ -12,7 +11,7 @@
 
 using namespace dem;
 
-TEST_CASE("bodies take the order of their first spheres, their spheres follow them, and owners too", "[unit]") {
+TEST_CASE("bodies take the order of their first spheres, and owners follow them", "[unit]") {
   // Bodies 0, 1, 2 of 2, 1 and 2 spheres: stable sphere ids 0-1, 2, 3-4.
   const std::int32_t sphereCount[3] = {2, 1, 2}, firstSphere[3] = {0, 2, 3};
   std::vector<std::byte> block(1 << 16);
@@ -30,18 +29,16 @@ TEST_CASE("bodies take the order of their first spheres, their spheres follow th
       spheres.id[i] = spheres.slotOf[i] = i, spheres.owner[i] = b, spheres.posX[i] = 10.0 * b + k;
     }
   }
-  // The spheres' cell order (sorted position k holds old slot cellOrder[k]): 4, 2, 0, 3, 1; two
-  // blocks of sphere slots [0, 2) and [2, 5).
-  const std::int32_t cellOrder[5] = {4, 2, 0, 3, 1};
+  // The spheres' new order (new slot k takes old slot order[k]): 4, 2, 0, 3, 1; two blocks of
+  // sphere slots [0, 2) and [2, 5).
+  const std::int32_t sphereOrder[5] = {4, 2, 0, 3, 1};
   const std::int64_t sphereBlock[3] = {0, 2, 5};
-  std::int32_t bodyOrder[3], sphereOrder[5];
+  std::int32_t bodyOrder[3];
   std::int64_t bodyBlock[3];
-  OrderBodiesBySpheres(bodies, spheres, cellOrder, sphereBlock, 2, bodyOrder, bodyBlock, sphereOrder);
-  // First spheres in cell order: body 1's (id 2), body 0's (id 0), body 2's (id 3); each body's
-  // spheres after it, so body 0's first sphere lands at new slot 1 (block 0), body 2's at 3.
+  OrderBodiesBySpheres(bodies, spheres, sphereOrder, sphereBlock, 2, bodyOrder, bodyBlock);
+  // First spheres land at new slots: body 1's (id 2) at 1, body 0's (id 0) at 2, body 2's (id 3) at 3.
   CHECK(std::vector<std::int32_t>(bodyOrder, bodyOrder + 3) == std::vector<std::int32_t>{1, 0, 2});
-  CHECK(std::vector<std::int32_t>(sphereOrder, sphereOrder + 5) == std::vector<std::int32_t>{2, 0, 1, 3, 4});
-  CHECK(std::vector<std::int64_t>(bodyBlock, bodyBlock + 3) == std::vector<std::int64_t>{0, 2, 3});
+  CHECK(std::vector<std::int64_t>(bodyBlock, bodyBlock + 3) == std::vector<std::int64_t>{0, 1, 3});
 
   std::vector<std::uint64_t> scratch(8);
   RelabelOwners(spheres, bodies.id);
@@ -63,6 +60,5 @@ TEST_CASE("bodies take the order of their first spheres, their spheres follow th
     CHECK(i >= firstSphere[owner]);
     CHECK(i < firstSphere[owner] + sphereCount[owner]);
     CHECK(spheres.posX[slot] == 10.0 * owner + (i - firstSphere[owner]));
-    CHECK(slot == spheres.slotOf[firstSphere[owner]] + (i - firstSphere[owner]));  // consecutive
   }
 }

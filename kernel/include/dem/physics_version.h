@@ -7,8 +7,6 @@
 
 namespace dem {
 
-/// Version 2: a clump scene's re-sort keeps each body's spheres in consecutive slots (the pairs'
-/// order, so every sum's, changes), and the clump kick's rolling friction is one division.
-inline constexpr int cPhysicsVersion = 2;
+inline constexpr int cPhysicsVersion = 1;
 
 }  // namespace dem

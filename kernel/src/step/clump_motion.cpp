@@ -116,17 +116,14 @@ DEM_ALWAYS_INLINE void KickClumpValues(const ClumpStore& c, std::int64_t b, cons
   const auto active = (roll > zero) & (spin2 > zero);  // spin2 > 0 exactly where sqrt(spin2) > 0
   // Where no lane of the group is active (nothing touches: the grains falling into the tube) the
   // momentum stays as it is: the same bits without the square root and the divisions.
-  // With s = |omega| and p = omega . I^-1 omega, omega_hat . I^-1 omega_hat = p / s^2, so the cap
-  // is s^3 / p, and L -= drop omega_hat is L -= f omega with f = drop / s = min(h roll p, s^3) /
-  // (s p): one square root and one division per lane (physics version 2; version 1 divided omega
-  // by s and s by the compliance, four divisions, the same quantity rounded otherwise).
   if (!AllZeroW(active)) {
-    const T spin = Select(active, Sqrt(spin2), one);
-    const T p = Select(active, wx * wx * invIx + wy * wy * invIy + wz * wz * invIz, one);
-    const T f = Min(h * roll * p, spin * spin2) / (spin * p);
-    mom[0] = Select(active, mom[0] - f * wx, mom[0]);
-    mom[1] = Select(active, mom[1] - f * wy, mom[1]);
-    mom[2] = Select(active, mom[2] - f * wz, mom[2]);
+    const T safeSpin = Select(active, Sqrt(spin2), one);
+    const T ux = wx / safeSpin, uy = wy / safeSpin, uz = wz / safeSpin;
+    const T compliance = Select(active, ux * ux * invIx + uy * uy * invIy + uz * uz * invIz, one);
+    const T drop = Min(h * roll, safeSpin / compliance);
+    mom[0] = Select(active, mom[0] - drop * ux, mom[0]);
+    mom[1] = Select(active, mom[1] - drop * uy, mom[1]);
+    mom[2] = Select(active, mom[2] - drop * uz, mom[2]);
   }
 }
 
@@ -298,29 +295,18 @@ void KickClumps(ClumpStore& ioBodies, double h, std::int64_t begin, std::int64_t
 
 namespace {
 
-/// The drift of bodies [begin, end); after each lane group (or side-by-side groups) calls
-/// drifted(b), b the first body not yet drifted.
-template <bool kKicks, bool kRolling, class Drifted>
-void DriftRange(ClumpStore& ioBodies, const SphereSource* from, double dt, std::int64_t begin, std::int64_t end,
-                Drifted&& drifted) {
+template <bool kKicks, bool kRolling>
+void DriftRange(ClumpStore& ioBodies, const SphereSource* from, double dt, std::int64_t begin, std::int64_t end) {
   ClumpStore c = ioBodies;
   // Lane groups whose sub-rotations run side by side: four measured best with AVX-512's 32
   // registers (docs/performance.md, session 13), two are kept where there are 16.
   constexpr int cSideBySide = cVectorRegisters >= 32 ? 4 : 2;
   std::int64_t b = begin;
-  for (; b + cSideBySide * cLanes <= end; b += cSideBySide * cLanes) {
+  for (; b + cSideBySide * cLanes <= end; b += cSideBySide * cLanes)
     DriftClumpsAt<DoubleW, cSideBySide, kKicks, kRolling>(c, from, b, DoubleW(dt));
-    drifted(b + cSideBySide * cLanes);
-  }
-  for (; b + cLanes <= end; b += cLanes) {
-    DriftClumpsAt<DoubleW, 1, kKicks, kRolling>(c, from, b, DoubleW(dt));
-    drifted(b + cLanes);
-  }
+  for (; b + cLanes <= end; b += cLanes) DriftClumpsAt<DoubleW, 1, kKicks, kRolling>(c, from, b, DoubleW(dt));
   for (; b < end; ++b) DriftClumpsAt<double, 1, kKicks, kRolling>(c, from, b, dt);
-  drifted(end);
 }
-
-inline void NothingPlaced(std::int64_t) {}
 
 template <bool kRolling>
 void GatherBodies(ClumpStore& ioBodies, const SphereSource& from, std::int64_t begin, std::int64_t end) {
@@ -334,14 +320,14 @@ void GatherBodies(ClumpStore& ioBodies, const SphereSource& from, std::int64_t b
 }  // namespace
 
 void DriftClumps(ClumpStore& ioBodies, double dt, std::int64_t begin, std::int64_t end) {
-  DriftRange<false, false>(ioBodies, nullptr, dt, begin, end, NothingPlaced);
+  DriftRange<false, false>(ioBodies, nullptr, dt, begin, end);
 }
 
 void GatherKickKickDriftClumps(ClumpStore& ioBodies, const ParticleStore& spheres, SphereSums& ioSums,
                                const Vec3& gravity, double dt, std::int64_t begin, std::int64_t end) {
   const SphereSource from{spheres, ioSums, gravity};
-  if (spheres.rollSum != nullptr) DriftRange<true, true>(ioBodies, &from, dt, begin, end, NothingPlaced);
-  else DriftRange<true, false>(ioBodies, &from, dt, begin, end, NothingPlaced);
+  if (spheres.rollSum != nullptr) DriftRange<true, true>(ioBodies, &from, dt, begin, end);
+  else DriftRange<true, false>(ioBodies, &from, dt, begin, end);
 }
 
 void GatherClumpForces(ClumpStore& ioBodies, const ParticleStore& spheres, SphereSums& ioSums, const Vec3& gravity,
@@ -416,43 +402,7 @@ double PlaceSpheres(ParticleStore& ioSpheres, const ClumpStore& bodies, std::int
   return largest.Value();
 }
 
-/// The first slot of body b's spheres (of the spheres after the last body, for b = count).
-inline std::int64_t FirstSlotOf(const ParticleStore& s, const ClumpStore& c, std::int64_t b) {
-  return b < c.count ? s.slotOf[c.firstSphere[b]] : s.count;
-}
-
-template <bool kRolling, bool kComOffsets>
-double DriftAndPlace(ClumpStore& ioBodies, ParticleStore& ioSpheres, SphereSums& ioSums, const Vec3& gravity,
-                     double dt, std::int64_t begin, std::int64_t end) {
-  ParticleStore s = ioSpheres;  // copies of the pointers, as above
-  const ClumpStore c = ioBodies;
-  const SphereSource from{ioSpheres, ioSums, gravity};
-  MoveSinceBuild largest;
-  std::int64_t placed = FirstSlotOf(s, c, begin);
-  // Whole lane groups of the drifted bodies' spheres; at the range's end, all of them.
-  const auto drifted = [&](std::int64_t bodies) DEM_INLINE_LAMBDA {
-    const std::int64_t upTo = FirstSlotOf(s, c, bodies);
-    for (; placed + cLanes <= upTo; placed += cLanes)
-      PlaceSpheresAt<DoubleW, kComOffsets, false>(s, c, placed, largest);
-    if (bodies == end)
-      for (; placed < upTo; ++placed) PlaceSpheresAt<double, kComOffsets, false>(s, c, placed, largest);
-  };
-  DriftRange<true, kRolling>(ioBodies, &from, dt, begin, end, drifted);
-  return largest.Value();
-}
-
 }  // namespace
-
-double GatherKickKickDriftPlaceClumps(ClumpStore& ioBodies, ParticleStore& ioSpheres, SphereSums& ioSums,
-                                      const Vec3& gravity, double dt, std::int64_t begin, std::int64_t end) {
-  const bool offsets = ioSpheres.comOffX != nullptr;
-  if (ioSpheres.rollSum != nullptr) {
-    return offsets ? DriftAndPlace<true, true>(ioBodies, ioSpheres, ioSums, gravity, dt, begin, end)
-                   : DriftAndPlace<true, false>(ioBodies, ioSpheres, ioSums, gravity, dt, begin, end);
-  }
-  return offsets ? DriftAndPlace<false, true>(ioBodies, ioSpheres, ioSums, gravity, dt, begin, end)
-                 : DriftAndPlace<false, false>(ioBodies, ioSpheres, ioSums, gravity, dt, begin, end);
-}
 
 double PlaceClumpSpheres(ParticleStore& ioSpheres, const ClumpStore& bodies, bool arrays, std::int64_t begin,
                          std::int64_t end) {

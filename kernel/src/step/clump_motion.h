@@ -27,14 +27,6 @@ void DriftClumps(ClumpStore& ioBodies, double dt, std::int64_t begin, std::int64
 void GatherKickKickDriftClumps(ClumpStore& ioBodies, const ParticleStore& spheres, SphereSums& ioSums,
                                const Vec3& gravity, double dt, std::int64_t begin, std::int64_t end);
 
-/// GatherKickKickDriftClumps over bodies [begin, end), each lane group's spheres placed (as
-/// PlaceClumpSpheres, into their rows only) right after its bodies drift, while their pose rows
-/// are in the L1 cache; the same bits as the two sweeps. The spheres of bodies [begin, end) must
-/// fill consecutive slots in body order, as the re-sort lays them (OrderBodiesBySpheres); they are
-/// the ones placed. Returns the largest squared distance of one from its last-build position.
-double GatherKickKickDriftPlaceClumps(ClumpStore& ioBodies, ParticleStore& ioSpheres, SphereSums& ioSums,
-                                      const Vec3& gravity, double dt, std::int64_t begin, std::int64_t end);
-
 /// Places the component spheres in slots [begin, end) from their bodies' pose rows (written by
 /// DriftClumps or RefreshClumpFrames) with the bodies' rigid velocity, into their kinematic rows
 /// and, with `arrays`, into the store's position, velocity and spin arrays (else they keep older

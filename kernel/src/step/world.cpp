@@ -84,7 +84,6 @@ void WorldImpl::Layout(Arena& arena, const SceneDesc& scene, const Capacity& cap
   permuteScratch = arena.Allocate<std::uint64_t>(store.capacity * cWorkBlocks);
   wallPartCount = arena.Allocate<std::int64_t>(static_cast<std::int64_t>(wallCount) * cWorkBlocks);
   if (hasClumps) bodyOrder = arena.Allocate<std::int32_t>(PadToLanes(cap.maxBodies));
-  if (hasClumps) sphereOrder = arena.Allocate<std::int32_t>(PadToLanes(cap.maxSpheres));
 }
 
 StepStatus WorldImpl::Initialise(const SceneDesc& scene) {
@@ -265,7 +264,7 @@ void PermuteBlock(void* context, int block) {
   CarryHistoryBlock(context, block);
   WorldImpl& w = *static_cast<WorldImpl*>(context);
   auto* scratch = static_cast<std::uint64_t*>(w.permuteScratch) + block * w.store.capacity;
-  PermuteParticleArrays(w.store, w.resortOrder, scratch, block, cWorkBlocks);
+  PermuteParticleArrays(w.store, w.cells.order, scratch, block, cWorkBlocks);
   if (w.hasClumps) PermuteClumpArrays(w.clumps, w.bodyOrder, scratch, block, cWorkBlocks);
 }
 
@@ -367,22 +366,19 @@ StepStatus WorldImpl::RebuildNeighbours() {
   if (!status.Ok()) return status;
   peak.cells = std::max(peak.cells, cells.cellCount);
   const bool resort = rebuilds % resortEvery == 0;
-  // A re-sort puts the spheres in cell order; in a clump scene the bodies follow their first
-  // spheres and each body's spheres stay together, so that the clump phases sweep the spheres
-  // and the bodies in step. (Per-body arithmetic does not depend on the slots; the pairs' order,
-  // which follows the cell list's ties, does.)
-  resortOrder = cells.order;
-  if (resort && hasClumps) {
-    OrderBodiesBySpheres(clumps, store, cells.order, sphereBlock, cWorkBlocks, bodyOrder, bodyBlock, sphereOrder);
-    resortOrder = sphereOrder;
-  }
   // Saved under the slots the spheres will have (the pair list still holds the old ones).
-  BeginSaveHistory(resort ? resortOrder : nullptr, store.count, historyCarry);
+  BeginSaveHistory(resort ? cells.order : nullptr, store.count, historyCarry);
   pool.Run(CountHistoryBlock, this);
   PlaceHistoryBuckets(store.count, historyCarry);
   if (!resort) pool.Run(CarryHistoryBlock, this);
   if (resort) {
-    if (hasClumps) RelabelOwners(store, clumps.id);
+    // The bodies follow their first spheres: a block's bodies are then the ones whose spheres it
+    // holds, and each thread's clump phases touch little of what the other one has just written.
+    // Per-body arithmetic does not depend on the slots, so the bits do not either.
+    if (hasClumps) {
+      OrderBodiesBySpheres(clumps, store, cells.order, sphereBlock, cWorkBlocks, bodyOrder, bodyBlock);
+      RelabelOwners(store, clumps.id);
+    }
     pool.Run(PermuteBlock, this);
     pool.Run(PackBlock, this);  // the rows are not permuted: packed again from the new slots
     IndexSlotsById(store);
@@ -390,10 +386,7 @@ StepStatus WorldImpl::RebuildNeighbours() {
       IndexBodySlotsById(clumps);
       RelabelOwners(store, clumps.slotOf);
     }
-    // The cell list's sorted positions now name the new slots (the history carry's newSlot is
-    // the inverse of resortOrder; in a sphere scene the new slots are the sorted positions).
-    for (std::int64_t k = 0; k < store.count; ++k)
-      cells.order[k] = hasClumps ? historyCarry.newSlot[cells.order[k]] : static_cast<std::int32_t>(k);
+    for (std::int64_t k = 0; k < store.count; ++k) cells.order[k] = static_cast<std::int32_t>(k);
   }
   ++rebuilds;
   const std::int64_t found = FindNeighbourPairs();
@@ -491,17 +484,13 @@ void ClumpGatherBlock(void* context, int block) {
 }
 
 /// A clump scene's end of a step, block by block: the bodies' forces from their spheres' rows, the
-/// second half kick, and with kNext the next step's first half kick and the drift, which in a
-/// scene whose rows are the state places the block's bodies' spheres too.
+/// second half kick, and with kNext the next step's first half kick and the drift.
 template <bool kNext>
 void ClumpStepEndBlock(void* context, int block) {
   WorldImpl& w = *static_cast<WorldImpl*>(context);
   const std::int64_t begin = w.bodyBlock[block], end = w.bodyBlock[block + 1];
   if constexpr (kNext) {
-    if (w.rowsAreState)
-      w.blockMoved2[block] =
-          GatherKickKickDriftPlaceClumps(w.clumps, w.store, w.sphereSums, w.gravity, w.dt, begin, end);
-    else GatherKickKickDriftClumps(w.clumps, w.store, w.sphereSums, w.gravity, w.dt, begin, end);
+    GatherKickKickDriftClumps(w.clumps, w.store, w.sphereSums, w.gravity, w.dt, begin, end);
   } else {
     GatherClumpForces(w.clumps, w.store, w.sphereSums, w.gravity, begin, end);
     KickClumps(w.clumps, 0.5 * w.dt, begin, end);
@@ -561,8 +550,8 @@ void WorldImpl::ComputeForces() {
   }
 }
 
-StepStatus WorldImpl::ForcesOfNextStep(bool spheresPlaced) {
-  if (hasClumps && !spheresPlaced) pool.Run(ClumpPlaceBlock, this);
+StepStatus WorldImpl::ForcesOfNextStep() {
+  if (hasClumps) pool.Run(ClumpPlaceBlock, this);
   const double moved2 = LargestMove2();
   ++steps;
   time = static_cast<double>(steps) * dt;
@@ -584,8 +573,7 @@ StepStatus WorldImpl::Advance(std::int64_t count) {
   // state between calls is the velocity Verlet state with the store holding the last sums.
   pool.Run(hasClumps ? ClumpKickDriftBlock : KickDriftBlock, this);
   for (std::int64_t k = 1;; ++k) {
-    // Between two steps of a clump scene whose rows are the state, the drift placed the spheres.
-    const StepStatus status = ForcesOfNextStep(k > 1 && rowsAreState);
+    const StepStatus status = ForcesOfNextStep();
     const bool next = k < count && status.Ok();
     if (hasClumps) pool.Run(next ? ClumpStepEndBlock<true> : ClumpStepEndBlock<false>, this);
     else pool.Run(next ? SphereStepEndBlock<true> : SphereStepEndBlock<false>, this);

@@ -40,10 +40,6 @@ class WorldImpl {
   void* permuteScratch = nullptr;  ///< store capacity x 8 bytes per work block
   std::int64_t* wallPartCount = nullptr;  ///< a rebuild's candidates per work block and wall (scratch)
   std::int32_t* bodyOrder = nullptr;  ///< clump scenes: the bodies' order of the next re-sort
-  /// The spheres' order of a re-sort (new slot k takes old slot resortOrder[k]): the cell list's
-  /// order in a sphere scene, each body's spheres in consecutive slots in a clump scene.
-  const std::int32_t* resortOrder = nullptr;
-  std::int32_t* sphereOrder = nullptr;  ///< clump scenes: resortOrder's array
 
   /// Threads and the fixed partition of the work (see worker_pool.h): slots and bodies in
   /// cWorkBlocks contiguous blocks, the pair list in one segment per block plus the pairs across.
@@ -111,9 +107,9 @@ class WorldImpl {
   /// Every force of the state: the pairs, the walls and in a clump scene the bodies' gather.
   void ComputeForces();
   /// A step after its first half kick and drift, up to its second half kick: the clumps' spheres
-  /// placed (unless the drift placed them), the walls moved, the neighbours rebuilt if due, the
-  /// pair forces (and in a clump scene the walls' forces).
-  StepStatus ForcesOfNextStep(bool spheresPlaced);
+  /// placed, the walls moved, the neighbours rebuilt if due, the pair forces (and in a clump scene
+  /// the walls' forces).
+  StepStatus ForcesOfNextStep();
   double LargestMove2() const;
   void InitialiseSpheres(const SceneDesc& scene, double& outMinRadius, double& outMaxRadius);
   void InitialiseClumps(const SceneDesc& scene, double& outMinRadius, double& outMaxRadius);

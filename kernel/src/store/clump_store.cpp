@@ -40,21 +40,19 @@ void LayoutClumpStore(Arena& arena, std::int64_t bodies, ClumpStore& outStore) {
   c.poseRows = arena.Allocate<double>(cPoseRow * PadToLanes(bodies));
 }
 
-void OrderBodiesBySpheres(const ClumpStore& bodies, const ParticleStore& spheres, const std::int32_t* cellOrder,
-                          const std::int64_t* sphereBlock, int blocks, std::int32_t* outBodyOrder,
-                          std::int64_t* outBodyBlock, std::int32_t* outSphereOrder) {
-  std::int64_t placed = 0, at = 0;
+void OrderBodiesBySpheres(const ClumpStore& bodies, const ParticleStore& spheres, const std::int32_t* sphereOrder,
+                          const std::int64_t* sphereBlock, int blocks, std::int32_t* outOrder,
+                          std::int64_t* outBodyBlock) {
+  std::int64_t placed = 0;
   int block = 1;
   outBodyBlock[0] = 0;
   for (std::int64_t k = 0; k < spheres.count; ++k) {
-    const std::int32_t old = cellOrder[k], body = spheres.owner[old];
-    if (spheres.id[old] != bodies.firstSphere[body]) continue;
-    while (block < blocks && sphereBlock[block] <= at) outBodyBlock[block++] = placed;
-    outBodyOrder[placed++] = body;
-    for (std::int32_t e = 0; e < bodies.sphereCount[body]; ++e) outSphereOrder[at++] = spheres.slotOf[bodies.firstSphere[body] + e];
+    while (block < blocks && sphereBlock[block] <= k) outBodyBlock[block++] = placed;
+    const std::int32_t old = sphereOrder[k], body = spheres.owner[old];
+    if (spheres.id[old] == bodies.firstSphere[body]) outOrder[placed++] = body;
   }
   while (block <= blocks) outBodyBlock[block++] = placed;
-  DEM_ASSERT(placed == bodies.count && at == spheres.count);
+  DEM_ASSERT(placed == bodies.count);
 }
 
 void PermuteClumpArrays(ClumpStore& ioBodies, const std::int32_t* order, void* scratch, int part, int parts) {

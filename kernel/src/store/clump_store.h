@@ -68,16 +68,14 @@ inline constexpr int cPoseRow = 20;
 
 void LayoutClumpStore(Arena& arena, std::int64_t bodies, ClumpStore& outStore);
 
-/// The orders of a clump scene's re-sort, from the spheres' cell order `cellOrder` (sorted
-/// position k holds old slot cellOrder[k]): outBodyOrder[new body slot] = old body slot, the
-/// bodies by the sorted position of their first sphere, and outSphereOrder[new sphere slot] = old
-/// sphere slot, each body's spheres in consecutive slots in that order (in stable-id order), so
-/// that the gather and the placement sweep both stores in step. outBodyBlock[0 .. blocks] splits
-/// the new body slots as sphereBlock splits the new sphere slots: block k gets the bodies whose
-/// first sphere it holds. Reads the owners as body slots, before either store is permuted.
-void OrderBodiesBySpheres(const ClumpStore& bodies, const ParticleStore& spheres, const std::int32_t* cellOrder,
-                          const std::int64_t* sphereBlock, int blocks, std::int32_t* outBodyOrder,
-                          std::int64_t* outBodyBlock, std::int32_t* outSphereOrder);
+/// The order of the bodies after the spheres' permutation `sphereOrder` (new sphere slot k holds
+/// old slot sphereOrder[k]): outOrder[new body slot] = old body slot, the bodies by the new slot
+/// of their first sphere. outBodyBlock[0 .. blocks] splits the new body slots as sphereBlock splits
+/// the sphere slots: block k gets the bodies whose first sphere it holds. Reads the owners as body
+/// slots, before either store is permuted.
+void OrderBodiesBySpheres(const ClumpStore& bodies, const ParticleStore& spheres, const std::int32_t* sphereOrder,
+                          const std::int64_t* sphereBlock, int blocks, std::int32_t* outOrder,
+                          std::int64_t* outBodyBlock);
 
 /// Reorders the body arrays p = part, part + parts, ... of every one the order permutes (new slot
 /// k takes old slot order[k]), through `scratch` (8 bytes per body); then IndexBodySlotsById once.
