@@ -169,6 +169,16 @@ struct SphereSource {
   Vec3 gravity;
 };
 
+/// What a drift starts with: nothing (DriftClumps), or the gather from the spheres' sums and the
+/// two kicks of a step's end and the next step's start (GatherKickKickDriftClumps), with the
+/// rolling sums where the scene has rolling friction.
+struct DriftAlone {};
+template <bool kRolling>
+struct KicksFrom {
+  static constexpr bool cRolling = kRolling;
+  SphereSource source;
+};
+
 /// The gather of the bodies at b (cLanes of them for DoubleW, one for double), sphere k of every
 /// body of the group at a time: in each lane the scalar expressions, in the scalar order. A lane
 /// whose body has no sphere k keeps its sums (Select, not + 0, which would turn a -0 into +0)
@@ -225,12 +235,13 @@ DEM_ALWAYS_INLINE BodySums<T> GatherBodiesAt(const ClumpStore& c, const SphereSo
 /// dependent multiplications (the series of small_angle.h) much longer than a group's other
 /// work, so each is taken for all N groups before the next: N independent chains side by side,
 /// where one group after another left the CPU waiting on one chain. Every group gets the same
-/// expressions as alone: the same bits. With a source (GatherKickKickDriftClumps): first the
-/// groups' sums, gathered from their spheres and kept in registers, then the kicks of a step's
+/// expressions as alone: the same bits. Started with KicksFrom (GatherKickKickDriftClumps): first
+/// the groups' sums, gathered from their spheres and kept in registers, then the kicks of a step's
 /// end and the next step's start by them, each for all N groups before the next; their angular
 /// velocity is left to the drift, which sets it.
-template <class T, int N, bool kKicks = false, bool kRolling = false>
-DEM_ALWAYS_INLINE void DriftClumpsAt(ClumpStore& c, const SphereSource* from, std::int64_t b, const T& dt) {
+template <class T, int N, class Start>
+DEM_ALWAYS_INLINE void DriftClumpsAt(ClumpStore& c, const Start& start, std::int64_t b, const T& dt) {
+  constexpr bool kKicks = !std::is_same_v<Start, DriftAlone>;
   constexpr std::int64_t cGroup = std::is_same_v<T, double> ? 1 : cLanes;
   const T h = T(0.5) * dt;
   T w[N], x[N], y[N], z[N], vel[N][3], mom[N][3], invIx[N], invIy[N], invIz[N];
@@ -244,7 +255,7 @@ DEM_ALWAYS_INLINE void DriftClumpsAt(ClumpStore& c, const SphereSource* from, st
   if constexpr (kKicks) {
     // The kicks on the values in registers, from the rotation of the stored orientation.
     BodySums<T> sums[N];
-    for (int u = 0; u < N; ++u) sums[u] = GatherBodiesAt<T, kRolling>(c, *from, b + u * cGroup);
+    for (int u = 0; u < N; ++u) sums[u] = GatherBodiesAt<T, Start::cRolling>(c, start.source, b + u * cGroup);
     T r[N][9];
     for (int u = 0; u < N; ++u) RotationOf(w[u], x[u], y[u], z[u], r[u]);
     for (int kick = 0; kick < 2; ++kick)
@@ -295,17 +306,17 @@ void KickClumps(ClumpStore& ioBodies, double h, std::int64_t begin, std::int64_t
 
 namespace {
 
-template <bool kKicks, bool kRolling>
-void DriftRange(ClumpStore& ioBodies, const SphereSource* from, double dt, std::int64_t begin, std::int64_t end) {
+template <class Start>
+void DriftRange(ClumpStore& ioBodies, const Start& start, double dt, std::int64_t begin, std::int64_t end) {
   ClumpStore c = ioBodies;
   // Lane groups whose sub-rotations run side by side: four measured best with AVX-512's 32
   // registers (docs/performance.md, session 13), two are kept where there are 16.
   constexpr int cSideBySide = cVectorRegisters >= 32 ? 4 : 2;
   std::int64_t b = begin;
   for (; b + cSideBySide * cLanes <= end; b += cSideBySide * cLanes)
-    DriftClumpsAt<DoubleW, cSideBySide, kKicks, kRolling>(c, from, b, DoubleW(dt));
-  for (; b + cLanes <= end; b += cLanes) DriftClumpsAt<DoubleW, 1, kKicks, kRolling>(c, from, b, DoubleW(dt));
-  for (; b < end; ++b) DriftClumpsAt<double, 1, kKicks, kRolling>(c, from, b, dt);
+    DriftClumpsAt<DoubleW, cSideBySide>(c, start, b, DoubleW(dt));
+  for (; b + cLanes <= end; b += cLanes) DriftClumpsAt<DoubleW, 1>(c, start, b, DoubleW(dt));
+  for (; b < end; ++b) DriftClumpsAt<double, 1>(c, start, b, dt);
 }
 
 template <bool kRolling>
@@ -320,14 +331,14 @@ void GatherBodies(ClumpStore& ioBodies, const SphereSource& from, std::int64_t b
 }  // namespace
 
 void DriftClumps(ClumpStore& ioBodies, double dt, std::int64_t begin, std::int64_t end) {
-  DriftRange<false, false>(ioBodies, nullptr, dt, begin, end);
+  DriftRange(ioBodies, DriftAlone{}, dt, begin, end);
 }
 
 void GatherKickKickDriftClumps(ClumpStore& ioBodies, const ParticleStore& spheres, SphereSums& ioSums,
                                const Vec3& gravity, double dt, std::int64_t begin, std::int64_t end) {
   const SphereSource from{spheres, ioSums, gravity};
-  if (spheres.rollSum != nullptr) DriftRange<true, true>(ioBodies, &from, dt, begin, end);
-  else DriftRange<true, false>(ioBodies, &from, dt, begin, end);
+  if (spheres.rollSum != nullptr) DriftRange(ioBodies, KicksFrom<true>{from}, dt, begin, end);
+  else DriftRange(ioBodies, KicksFrom<false>{from}, dt, begin, end);
 }
 
 void GatherClumpForces(ClumpStore& ioBodies, const ParticleStore& spheres, SphereSums& ioSums, const Vec3& gravity,

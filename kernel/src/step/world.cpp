@@ -484,7 +484,9 @@ void ClumpGatherBlock(void* context, int block) {
 }
 
 /// A clump scene's end of a step, block by block: the bodies' forces from their spheres' rows, the
-/// second half kick, and with kNext the next step's first half kick and the drift.
+/// second half kick, and with kNext the next step's first half kick and the drift; without it (the
+/// call's end) the block's sphere arrays unpacked from their rows too, as a sphere scene's step
+/// end does (the gather and the kick read the rows and write the bodies only).
 template <bool kNext>
 void ClumpStepEndBlock(void* context, int block) {
   WorldImpl& w = *static_cast<WorldImpl*>(context);
@@ -494,6 +496,7 @@ void ClumpStepEndBlock(void* context, int block) {
   } else {
     GatherClumpForces(w.clumps, w.store, w.sphereSums, w.gravity, begin, end);
     KickClumps(w.clumps, 0.5 * w.dt, begin, end);
+    if (w.rowsAreState) UnpackKinematicRows(w.store, w.sphereBlock[block], w.sphereBlock[block + 1]);
   }
 }
 
@@ -579,9 +582,7 @@ StepStatus WorldImpl::Advance(std::int64_t count) {
     else pool.Run(next ? SphereStepEndBlock<true> : SphereStepEndBlock<false>, this);
     sumsRestarted = true;
     if (next) continue;
-    // The state between calls has its arrays (a sphere scene's step end unpacked them).
-    if (rowsAreState && hasClumps) pool.Run(UnpackBlock, this);
-    return status;
+    return status;  // the state between calls has its arrays: the step end unpacked them
   }
 }
 
