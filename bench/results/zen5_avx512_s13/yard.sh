@@ -2,6 +2,7 @@
 # yard.sh OUT BIN... : perf cpu-clock samples of `repose run` at scale ${SCALE:-0.6}, ${DUR:-1.2} s,
 # ${THREADS:-1} thread(s), the binaries interleaved in ${ROUNDS:-3} rounds ($EXTRA adds settings);
 # prints wall time, total samples and the samples of the step's phases per run.
+# (DriftAndPlace: session 17's placement inside the drift, tried and dropped.)
 out=$1; shift
 w=${WORK:-/tmp/s13}
 for r in $(seq ${ROUNDS:-3}); do for b in "$@"; do
@@ -11,5 +12,5 @@ for r in $(seq ${ROUNDS:-3}); do for b in "$@"; do
   rep=$(perf report -i $w/y_$b.data --stdio -n --sort symbol 2>/dev/null)
   tot=$(echo "$rep" | grep -v '^#' | awk 'NF>2{s+=$2} END {print s+0}')
   f() { echo "$rep" | grep "$@" | awk '{s+=$2} END {print s+0}'; }
-  echo "$r $b $t samples=$tot pair=$(f ForEachLiveBatch) kick=$(f KickRange) find=$(f FindPairsInCells) wall=$(f WallPass) hist=$(f History) sums=$(f -E '\] dem::(Reset|Store|Load)SphereSums') place=$(f PlaceSpheres) gather=$(f -E "GatherClump|GatherBodies") drift=$(f -E "DriftClump|DriftRange|StoreRotation") bodykick=$(f KickClump) hash=$(grep -o '"state_hash": "[0-9a-f]*"' $w/y_$b/result.json | cut -d'"' -f4)" >> $out
+  echo "$r $b $t samples=$tot pair=$(f ForEachLiveBatch) kick=$(f KickRange) find=$(f FindPairsInCells) wall=$(f WallPass) hist=$(f History) sums=$(f -E '\] dem::(Reset|Store|Load)SphereSums') place=$(f PlaceSpheres) gather=$(f -E "GatherClump|GatherBodies") drift=$(f -E "DriftClump|DriftRange|DriftAndPlace|StoreRotation") bodykick=$(f KickClump) hash=$(grep -o '"state_hash": "[0-9a-f]*"' $w/y_$b/result.json | cut -d'"' -f4)" >> $out
 done; done
