@@ -81,12 +81,18 @@ inline SceneDesc ColumnInCylinder(int count, double tubeRadius, std::uint32_t se
   return scene;
 }
 
+/// ColumnInCylinder(count, 0.03, 9) whose tube starts lifting at 0.01 s, at 0.5 m/s.
+inline SceneDesc LiftedColumn(int count) {
+  SceneDesc scene = ColumnInCylinder(count, 0.03, 9);
+  scene.walls[1].moving = true;
+  scene.walls[1].motion = {0.01, {0.0, 0.5, 0.0}};
+  return scene;
+}
+
 /// A mini repose scene: a column of 300 spheres settles in a tube that starts lifting at 0.01 s;
 /// with `clumps`, every third body a two-sphere grain (the golden hashes' and the checkpoints' scene).
 inline SceneDesc MiniRepose(bool clumps) {
-  SceneDesc scene = ColumnInCylinder(300, 0.03, 9);
-  scene.walls[1].moving = true;
-  scene.walls[1].motion = {0.01, {0.0, 0.5, 0.0}};
+  SceneDesc scene = LiftedColumn(300);
   if (clumps)
     for (std::size_t k = 0; k < scene.bodies.size(); k += 3) {
       BodyDesc& b = scene.bodies[k];
@@ -102,9 +108,7 @@ inline SceneDesc MiniRepose(bool clumps) {
 /// store, which the clump phases' gather and placement must follow (MiniRepose's short grains
 /// keep both spheres in one cell).
 inline SceneDesc LongGrainRepose() {
-  SceneDesc scene = ColumnInCylinder(150, 0.03, 9);
-  scene.walls[1].moving = true;
-  scene.walls[1].motion = {0.01, {0.0, 0.5, 0.0}};
+  SceneDesc scene = LiftedColumn(150);
   for (BodyDesc& b : scene.bodies) {
     b.spheres = {{{0, -0.0038, 0}, 0.0038}, {{0, 0.0038, 0}, 0.0038}};
     b.position.y = 2.0 * b.position.y + 0.0038;  // layers 17.5 mm apart for grains 15.2 mm tall
