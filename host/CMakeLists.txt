@@ -3,6 +3,7 @@ find_package(tomlplusplus REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(Eigen3 REQUIRED NO_MODULE)
+find_package(Boost 1.74 REQUIRED)  # header-only: Boost.Math's distributions (stats/)
 
 # Embed a text file in the program as `inline constexpr std::string_view NAME` in
 # generated/HEADER: the file in the repository stays the one source of truth, and editing it
@@ -23,7 +24,8 @@ repose_embed_text(tests/data/paper_table3.csv cPaperTable3Csv paper_table3_csv.h
 
 # One folder a room: common/ (errors, signals, text), scene/ (the scene file), repose/ (the test's
 # fill, protocol and angle), run/ (one run), report/ (what a run writes), batch/ (many runs as
-# child processes), sweep/ and fidelity/ (the batch commands); includes name the room.
+# child processes), sweep/ and fidelity/ (the batch commands), stats/ (distributions and
+# intervals); includes name the room.
 file(GLOB_RECURSE DEM_HOST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 list(REMOVE_ITEM DEM_HOST_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
 add_library(repose_host STATIC ${DEM_HOST_SOURCES})
@@ -31,7 +33,7 @@ target_include_directories(repose_host PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
                                        PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_compile_definitions(repose_host PRIVATE REPOSE_VERSION="${PROJECT_VERSION}")
 target_link_libraries(repose_host PUBLIC dem_kernel tomlplusplus::tomlplusplus CLI11::CLI11
-                                         nlohmann_json::nlohmann_json Eigen3::Eigen)
+                                         nlohmann_json::nlohmann_json Eigen3::Eigen Boost::headers)
 
 add_executable(repose main.cpp)
 target_link_libraries(repose PRIVATE repose_host)

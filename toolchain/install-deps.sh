@@ -6,7 +6,7 @@ set -euo pipefail
 packages=(
   build-essential cmake ninja-build g++ clang libclang-rt-14-dev
   libeigen3-dev catch2 libbenchmark-dev libcli11-dev libtomlplusplus-dev nlohmann-json3-dev
-  libfmt-dev
+  libfmt-dev libboost-dev
 )
 
 missing=()
