@@ -75,7 +75,7 @@ std::string InteractionText(const char* a, const char* b, dem::fuzz::ByteReader&
          "\nstatic_friction = " + Number(friction) + "\nrolling_friction = " + Number(rolling) + "\n\n";
 }
 
-/// Rayleigh step of a sphere (design.md section 2), to place bodies a few steps of travel apart.
+/// Rayleigh step of a sphere (docs/design.md section 2), to place bodies a few steps of travel apart.
 double RayleighStep(double radius, double shear, double poisson, double density) {
   return std::numbers::pi * radius * std::sqrt(density / shear) / (0.1631 * poisson + 0.8766);
 }

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""One damped Hertz impact (design.md section 1, normal part only) integrated with velocity Verlet
+"""One damped Hertz impact (docs/design.md section 1, normal part only) integrated with velocity Verlet
 as the kernel does it (damping at the half-step velocity), at N steps per Hertz contact time and
 100 phases of the first step. Prints the largest restitution over the phases for each e: where it
 exceeds e by far, the step makes energy. Backs cMinStepsPerContact (host/run/setup_checks.h) and

@@ -1,4 +1,4 @@
-// result.json. The keys of design.md section 6 are a stable interface read by scripts outside the
+// result.json. The keys of docs/design.md section 6 are a stable interface read by scripts outside the
 // code: add keys freely, never rename or drop one. Pile keys are null for a scene that is not a
 // repose test, so readers can tell "not measured" from zero.
 

@@ -1,5 +1,5 @@
 #pragma once
-/// DIR/result.json (design.md section 6), written atomically: a reader sees the old file or the
+/// DIR/result.json (docs/design.md section 6), written atomically: a reader sees the old file or the
 /// whole new one, never half of it.
 
 #include <filesystem>
@@ -10,7 +10,7 @@
 
 namespace repose {
 
-/// The JSON text of a report: the stable keys of design.md section 6 plus build, seed, status and
+/// The JSON text of a report: the stable keys of docs/design.md section 6 plus build, seed, status and
 /// an echo of the effective scene.
 std::string ResultJsonText(const RunReport& report, const SceneFile& file);
 

@@ -1,5 +1,5 @@
 #pragma once
-/// DIR/trace.csv: every body's state at fixed intervals (design.md section 6), for verification
+/// DIR/trace.csv: every body's state at fixed intervals (docs/design.md section 6), for verification
 /// scripts. Columns t,body,x,y,z,vx,vy,vz,wx,wy,wz,qw,qx,qy,qz; angular velocity in the world frame,
 /// the quaternion body-to-world. Numbers are written so that they read back to the same double.
 

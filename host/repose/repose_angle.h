@@ -1,5 +1,5 @@
 #pragma once
-/// The angle of repose of a pile of grains (paper eqs. 4 and 5, design.md section 4).
+/// The angle of repose of a pile of grains (paper eqs. 4 and 5, docs/design.md section 4).
 ///
 /// The pile is the largest cluster of grains linked sphere to sphere where the gap between two
 /// sphere surfaces is below gapRatio x the mean of their radii (0.1: centre distance < 1.05 x the

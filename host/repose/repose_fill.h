@@ -1,6 +1,6 @@
 #pragma once
 /// The fill of the repose test: grains placed at random, without overlaps, at rest, inside the
-/// tube (design.md section 4), by random sequential addition: each grain gets a uniform random
+/// tube (docs/design.md section 4), by random sequential addition: each grain gets a uniform random
 /// position and a uniform random orientation and is kept if it overlaps nothing placed before.
 /// A cell grid makes each try O(1), so 20,000+ grains take well under a second. The paper's mass
 /// fills about 22% of the tube, below where random sequential addition stalls (about 38% for spheres).

@@ -1,4 +1,4 @@
-// The paper's repose test (design.md section 4): the scene it builds and the pile it measures.
+// The paper's repose test (docs/design.md section 4): the scene it builds and the pile it measures.
 //
 // Scene: the file's materials and interactions, the floor y = 0, the open tube standing on it,
 // still until settle_time and then lifting at lift_speed, and the fill of grains inside it.
@@ -23,7 +23,7 @@ namespace {
 /// Kept free between inserted grains and from the tube, so that nothing starts in contact.
 constexpr double cFillClearance = 1.0e-5;
 
-/// Volume of the union of two spheres of radius r with centres d apart (design.md section 3).
+/// Volume of the union of two spheres of radius r with centres d apart (docs/design.md section 3).
 double GrainVolume(double r, double d) {
   const double sphere = 4.0 / 3.0 * std::numbers::pi * r * r * r;
   if (d == 0.0) return sphere;

@@ -1,5 +1,5 @@
 #pragma once
-/// The paper's repose test (design.md section 4): fill the tube, settle, lift it, measure the pile.
+/// The paper's repose test (docs/design.md section 4): fill the tube, settle, lift it, measure the pile.
 /// The run loop (run_scene.cpp) calls these two hooks for a scene with a [repose] section.
 
 #include <string>

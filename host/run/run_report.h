@@ -17,7 +17,7 @@ namespace repose {
 /// meaningless; nothing was stepped, and result.json says why (so a batch can record it).
 enum class ERunEnd { Completed, Interrupted, Failed, Refused };
 
-/// The repose test's measures of the final pile (design.md section 4); all empty for other scenes.
+/// The repose test's measures of the final pile (docs/design.md section 4); all empty for other scenes.
 struct PileMeasure {
   std::optional<double> alphaXDeg;              ///< atan(y_max / x_max) (unit: deg)
   std::optional<double> alphaZDeg;              ///< atan(y_max / z_max) (unit: deg)

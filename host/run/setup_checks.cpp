@@ -52,7 +52,7 @@ BodyExtent Extent(const dem::BodyDesc& b) {
   return e;
 }
 
-/// E* of two materials (design.md section 1).
+/// E* of two materials (docs/design.md section 1).
 double EffectiveYoung(const dem::MaterialDesc& a, const dem::MaterialDesc& b) {
   const double ea = 2.0 * a.shearModulus * (1.0 + a.poisson), eb = 2.0 * b.shearModulus * (1.0 + b.poisson);
   return 1.0 / ((1.0 - a.poisson * a.poisson) / ea + (1.0 - b.poisson * b.poisson) / eb);

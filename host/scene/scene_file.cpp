@@ -94,7 +94,7 @@ void ReadSimulation(const toml::table& table, SceneFile& file) {
   reader.RejectUnknown();
 }
 
-/// [model]: the choices in which DEM codes differ (defaults: design.md). rolling_lever was read
+/// [model]: the choices in which DEM codes differ (defaults: docs/design.md). rolling_lever was read
 /// from [simulation] before [model] existed, and still is there (not both).
 void ReadModel(const toml::table& table, const toml::table& simulation, dem::SceneDesc& scene) {
   TableReader reader(table, "model");

@@ -1,5 +1,5 @@
 #pragma once
-/// A scene file (TOML, design.md section 6) turned into the kernel's SceneDesc plus the host's own
+/// A scene file (TOML, docs/design.md section 6) turned into the kernel's SceneDesc plus the host's own
 /// settings. Parsing is strict: unknown keys, out-of-range values and missing material pairs are
 /// InputErrors naming the dotted key, so that a typo never silently changes a run.
 
@@ -28,7 +28,7 @@ struct RunSettings {
   bool allowInitialOverlap = false;
 };
 
-/// [repose]: the paper's test (design.md section 4). Defaults are the paper's values.
+/// [repose]: the paper's test (docs/design.md section 4). Defaults are the paper's values.
 struct ReposeSettings {
   double d = 0.0;                  ///< centre distance of a grain's two spheres (unit: m); 0 = one sphere
   double sphereRadius = 0.0038;    ///< R of each sphere of a grain (unit: m)

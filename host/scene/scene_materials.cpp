@@ -97,7 +97,7 @@ void ReadInteractions(const toml::array* interactions, dem::SceneDesc& outScene)
     }
 
     interaction.restitution = reader.RequiredNumber("restitution");
-    // e = 0 would make the damping ratio ln(e)/sqrt(ln^2 e + pi^2) undefined (design.md section 1).
+    // e = 0 would make the damping ratio ln(e)/sqrt(ln^2 e + pi^2) undefined (docs/design.md section 1).
     CheckRange(reader.KeyPath("restitution"), interaction.restitution, 0.0, 1.0, "(]");
     interaction.staticFriction = reader.RequiredNumber("static_friction");
     CheckNonNegative(reader.KeyPath("static_friction"), interaction.staticFriction);

@@ -18,7 +18,7 @@ namespace repose::detail {
 
 namespace {
 
-/// The Rayleigh step the kernel uses (design.md section 2) for the scene's grains: its [[bodies]],
+/// The Rayleigh step the kernel uses (docs/design.md section 2) for the scene's grains: its [[bodies]],
 /// or the repose test's grain sphere.
 double GrainRayleighStep(const SceneFile& file) {
   if (!file.repose) return dem::RayleighTimeStep(file.scene);

@@ -1,4 +1,4 @@
-// [repose]: the paper's test (design.md section 4). Every key has the paper's value as its default,
+// [repose]: the paper's test (docs/design.md section 4). Every key has the paper's value as its default,
 // so `[repose]` alone is the paper's scene given the paper's materials.
 
 #include "scene/scene_sections.h"

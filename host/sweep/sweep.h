@@ -1,5 +1,5 @@
 #pragma once
-/// `repose sweep`: the paper's Table 3 cases (design.md section 4), each a `repose run` child
+/// `repose sweep`: the paper's Table 3 cases (docs/design.md section 4), each a `repose run` child
 /// process in DIR/cases/d<mm>_s<seed>, on the batch engine (batch/batch_runner.h). Each case is
 /// deterministic, so the table does not depend on how the cases were spread over processes.
 /// Resumable: a case whose result.json says "completed" (for the same scene) is not run again.

@@ -1,6 +1,6 @@
 #pragma once
 /// The quadratic of the paper's Table 3: alpha = a2 x^2 + a1 x + a0 over all runs, x = d / d_max,
-/// fitted by least squares, with R^2 = 1 - SS_res / SS_tot (design.md section 4).
+/// fitted by least squares, with R^2 = 1 - SS_res / SS_tot (docs/design.md section 4).
 
 #include <cstdint>
 #include <optional>

@@ -1,4 +1,4 @@
-/// Damped normal impact: with the unclamped Hertz + nonlinear-damping normal force of design.md
+/// Damped normal impact: with the unclamped Hertz + nonlinear-damping normal force of docs/design.md
 /// section 1, the rebound-to-impact speed ratio of a binary impact equals the restitution e at every
 /// impact speed. Checked for e = 0.1, 0.5, 0.9 at impact speeds spanning 30x (0.1, 1, 3 m/s),
 /// sphere-sphere and sphere-plane, within 1%.
@@ -27,7 +27,7 @@ namespace {
 enum class EGeometry { SphereSphere, SpherePlane };
 
 constexpr double cStepsPerContact = 200.0;  // dt = elastic t_c / 200
-constexpr double cPaperStepFraction = 0.25;  // the paper's step: dt = 0.25 T_R (design.md)
+constexpr double cPaperStepFraction = 0.25;  // the paper's step: dt = 0.25 T_R (docs/design.md)
 constexpr int cPhases = 24;                  // starting phases averaged at the paper's step
 
 /// The rebound ratio of one impact of two equal spheres (or a sphere on a plane) at `speed` whose

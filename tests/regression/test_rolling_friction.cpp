@@ -1,4 +1,4 @@
-/// Rolling friction, constant directional torque (design.md section 1): a sphere rolling without
+/// Rolling friction, constant directional torque (docs/design.md section 1): a sphere rolling without
 /// slip on a plane decelerates at mu_r g / (1 + I/(m a^2)) (derivation in hertz_theory.h,
 /// RollingDeceleration) and comes to rest without chatter: the spin about the rolling axis keeps
 /// its sign until the sphere stops, and afterwards the sphere stays at rest.

@@ -4,7 +4,7 @@
 // spin, so rolling without slip at v = omega a gives
 //   dv/dt = -mu_r g (L / a) / (1 + I_axis / (M a^2)),
 // with a = R - dn/2 the contact point's distance from the sphere's centre and L the lever:
-// L = a for "sphere" (design.md) and L = sqrt((d/2)^2 + a^2) for "body" (the contact point's
+// L = a for "sphere" (docs/design.md) and L = sqrt((d/2)^2 + a^2) for "body" (the contact point's
 // distance from the grain's centre of mass). The ratio of the two decelerations is L / a, whatever
 // the inertia.
 

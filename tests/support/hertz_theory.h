@@ -1,7 +1,7 @@
 #pragma once
 /// Closed-form oracle for the physics regression tests: Hertz impact of two elastic spheres (or a
 /// sphere on a wall), the damping ratio from restitution, and the rigid-body results for sliding,
-/// oblique impact and rolling resistance. Everything here is derived from design.md section 1 and
+/// oblique impact and rolling resistance. Everything here is derived from docs/design.md section 1 and
 /// textbook mechanics (Johnson, "Contact Mechanics", 1985, ch. 4 and 11); nothing calls the kernel.
 ///
 /// Notation: m* effective mass, R* effective radius, E* effective Young's modulus, v the normal
@@ -107,7 +107,7 @@ inline double StaticOverlap(double weight, double effModulus, double effRadius) 
   return std::pow(weight / HertzConstant(effModulus, effRadius), 2.0 / 3.0);
 }
 
-/// Lever arm from a sphere's centre to its contact point (design.md: R - delta_n/2). (unit: m)
+/// Lever arm from a sphere's centre to its contact point (docs/design.md: R - delta_n/2). (unit: m)
 inline double ContactLeverArm(double radius, double overlap) { return radius - 0.5 * overlap; }
 
 /// A sphere launched sliding without spin on a plane. Angular momentum about the contact point

@@ -1,5 +1,5 @@
 // The repose program from the outside: exit codes, stderr lines and the files it writes, run as a
-// separate process the way scripts use it (design.md section 6).
+// separate process the way scripts use it (docs/design.md section 6).
 
 #include <catch2/catch.hpp>
 

@@ -361,7 +361,7 @@ TEST_CASE("a scene with nothing to run is an error", "[host]") {
 TEST_CASE("steps to reach a duration forgive rounding", "[host]") {
   CHECK(repose::StepsForDuration(2.5, 2.5e-5) == 100000);
   CHECK(repose::StepsForDuration(0.01, 3.0e-3) == 4);
-  // design.md section 2: 2.5 s at 0.25 T_R for the paper's grain is 123,835 steps.
+  // docs/design.md section 2: 2.5 s at 0.25 T_R for the paper's grain is 123,835 steps.
   const double rayleigh = M_PI * 0.0038 * std::sqrt(1180.0 / 3.0e7) / (0.1631 * 0.31 + 0.8766);
   CHECK(repose::StepsForDuration(2.5, 0.25 * rayleigh) == 123835);
 }

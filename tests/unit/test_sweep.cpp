@@ -52,7 +52,7 @@ std::size_t Count(const std::string& text, const std::string& what) {
 }  // namespace
 
 TEST_CASE("fitting the paper's 27 rows gives the paper's quadratic", "[host][sweep]") {
-  // From the test data file itself, with x = d / 7.6 mm (design.md section 4 gives the digits).
+  // From the test data file itself, with x = d / 7.6 mm (docs/design.md section 4 gives the digits).
   const std::vector<Table3Row> rows = ParseTable3Csv(ReadText(cPaperCsvPath), "paper_table3.csv");
   REQUIRE(rows.size() == 27);
   std::vector<double> x, y;

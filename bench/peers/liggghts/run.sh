@@ -23,7 +23,7 @@ SEED=${SEED:-1}
 LIGGGHTS_SEED=${LIGGGHTS_SEED:-15485863}
 WORK=${WORK:-$root/build/peer_liggghts}
 OUT=${OUT:-$root/bench/results/peer_liggghts.txt}
-DT=2.0188e-5          # s: 0.25 x the grain's Rayleigh time step (design.md section 2)
+DT=2.0188e-5          # s: 0.25 x the grain's Rayleigh time step (docs/design.md section 2)
 SETTLE=0.6            # s: the tube starts to lift
 RADIUS=0.0038         # m
 export OMP_NUM_THREADS=1
@@ -59,7 +59,7 @@ fi
 
 # --- the scene ------------------------------------------------------------------------------
 # Same counts as repose: grains round(5.56 S^3 / m_grain) (m_grain: the union of the two spheres,
-# design.md section 3); steps ceil(duration / dt) (with repose's 1e-9 relative slack); the lift
+# docs/design.md section 3); steps ceil(duration / dt) (with repose's 1e-9 relative slack); the lift
 # starts after ceil(0.6 / dt) steps.
 read -r N STEPS NSETTLE < <(awk -v S="$S" -v D="$D" -v T="$DURATION" -v dt="$DT" -v t0="$SETTLE" -v r="$RADIUS" 'BEGIN {
   pi = atan2(0, -1); v = 4 / 3 * pi * r ^ 3

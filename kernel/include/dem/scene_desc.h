@@ -1,5 +1,5 @@
 #pragma once
-/// The kernel's input: a plain-data description of a scene (design.md sections 1, 2, 6).
+/// The kernel's input: a plain-data description of a scene (docs/design.md sections 1, 2, 5).
 /// The host fills it (from TOML or code); the kernel never parses text. Vectors here are used at
 /// setup only: World::Create copies what it needs into its own arena.
 
@@ -70,14 +70,14 @@ struct WallDesc {
 /// Arithmetic of the sphere-sphere contact law (positions, velocities and sums stay double).
 enum class EPrecision { Double, Float };
 
-/// The lever R_i of the rolling-friction torque mu_r |F_n| R_i (design.md section 1).
+/// The lever R_i of the rolling-friction torque mu_r |F_n| R_i (docs/design.md section 1).
 enum class ERollingLever {
-  Sphere,  ///< contact point to the centre of the sphere (design.md)
+  Sphere,  ///< contact point to the centre of the sphere (docs/design.md)
   Body,    ///< contact point to the body's centre of mass (EDEM's documented R_i); for a lone
            ///< sphere the same, for a sphere of a clump longer
 };
 
-/// How the rolling-friction torque is formed (design.md section 1; [model] rolling of a scene file).
+/// How the rolling-friction torque is formed (docs/design.md section 1; [model] rolling of a scene file).
 enum class ERollingModel {
   OwnSpin,       ///< EDEM's standard model: M_r = -mu_r |F_n| R_i omega_hat_i, capped so that it never
                  ///< reverses a body's spin in one step (the default; the lever: ERollingLever)
@@ -95,7 +95,7 @@ enum class ENormalForce {
 
 /// Which normal velocity the normal damper F_nd = c v_n takes ([model] damping_step of a scene file).
 enum class EDampingStep {
-  HalfStep,   ///< the velocity the contact pass sees, half a step old under velocity Verlet (design.md);
+  HalfStep,   ///< the velocity the contact pass sees, half a step old under velocity Verlet (docs/design.md);
               ///< the restitution falls short of e by a term first order in dt (12-23% at e = 0.1,
               ///< 0.1-3 m/s and the paper's step)
   EndOfStep,  ///< the pair's normal velocity at the step's end, solved with the pair's own force:
@@ -118,8 +118,8 @@ struct SceneDesc {
   EPrecision precision = EPrecision::Double;  ///< of the sphere-sphere contact law
   ERollingLever rollingLever = ERollingLever::Sphere;  ///< Body needs precision Double
   ERollingModel rollingModel = ERollingModel::OwnSpin;  ///< RelativeSpin needs precision Double
-  /// The normal force of the rolling size mu_r |F| R_i (design.md: Elastic) and of the Coulomb
-  /// limit mu_s |F| (design.md: Total); other choices need precision Double.
+  /// The normal force of the rolling size mu_r |F| R_i (docs/design.md: Elastic) and of the Coulomb
+  /// limit mu_s |F| (docs/design.md: Total); other choices need precision Double.
   ENormalForce rollingNormalForce = ENormalForce::Elastic;
   ENormalForce coulombNormalForce = ENormalForce::Total;
   EDampingStep dampingStep = EDampingStep::HalfStep;  ///< EndOfStep needs precision Double
@@ -130,7 +130,7 @@ struct SceneDesc {
 };
 
 /// Rayleigh time step T_R = pi R sqrt(rho/G) / (0.1631 nu + 0.8766), minimum over all sphere
-/// components of all bodies (design.md section 2). (unit: s)
+/// components of all bodies (docs/design.md section 2). (unit: s)
 double RayleighTimeStep(const SceneDesc& scene);
 
 /// The step the scene asks for: dt if set, else dtRayleighFraction x RayleighTimeStep. (unit: s)

@@ -1,6 +1,6 @@
 #pragma once
 /// Mass, centre of mass and principal inertia of a union of spheres (overlaps counted once),
-/// design.md section 3. Two equal spheres have a closed form; any union has a numerical form
+/// docs/design.md section 3. Two equal spheres have a closed form; any union has a numerical form
 /// (exact along one axis, midpoint rule over the other two) that also checks the closed form.
 
 #include <cstdint>

@@ -21,7 +21,7 @@ namespace dem {
 /// relative-spin model (the passes add the torque itself; rolling_lever.h).
 enum class RollingLever {
   kNone,      ///< no pair has mu_r > 0: no rolling code
-  kSphere,    ///< own spin; contact point to the sphere's centre, R_i - dn/2 (design.md section 1)
+  kSphere,    ///< own spin; contact point to the sphere's centre, R_i - dn/2 (docs/design.md section 1)
   kBody,      ///< own spin; contact point to the body's centre of mass (EDEM's R_i; reads ParticleStore::comOff*)
   kRelative,  ///< relative spin, R* (LIGGGHTS 3.8 `rolling_friction cdt`; ERollingModel::RelativeSpin)
 };

@@ -1,5 +1,5 @@
 #pragma once
-/// The Hertz-Mindlin (no-slip) contact law of design.md section 1, written once for any lane
+/// The Hertz-Mindlin (no-slip) contact law of docs/design.md section 1, written once for any lane
 /// type T (double, float, and the wide types of simd/). No loops, no memory access, no libm
 /// beyond sqrt: the caller gathers the kinematics and scatters the result.
 ///
@@ -42,7 +42,7 @@ DEM_ALWAYS_INLINE ContactForce<T> HertzMindlin(const V3<T>& n, const T& dn, cons
   const T overlap = Max(dn, zero);
   const T sqrtRd = Sqrt(rStar * overlap);
 
-  // Hertz normal force and its damping (design.md section 1; Tsuji et al. 1992 form with the
+  // Hertz normal force and its damping (docs/design.md section 1; Tsuji et al. 1992 form with the
   // EDEM/LIGGGHTS factor 2 sqrt(5/6), which keeps the restitution equal to e at every speed).
   const T normalStiffness = T(2.0) * law.eStar * sqrtRd;
   const T tangentialStiffness = T(8.0) * law.gStar * sqrtRd;

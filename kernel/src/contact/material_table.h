@@ -1,5 +1,5 @@
 #pragma once
-/// Contact constants per material pair, mixed once at setup (design.md section 1) so the step
+/// Contact constants per material pair, mixed once at setup (docs/design.md section 1) so the step
 /// loop never calls libm for them: E*, G*, the damping factor 2 sqrt(5/6) |beta|, mu_s, mu_r.
 
 #include <cstdint>
@@ -27,7 +27,7 @@ struct MaterialTable {
   const PairParams& Pair(int a, int b) const { return pairs[a * count + b]; }
 };
 
-/// beta = ln(e) / sqrt(ln^2(e) + pi^2) (design.md section 1; negative for e < 1).
+/// beta = ln(e) / sqrt(ln^2(e) + pi^2) (docs/design.md section 1; negative for e < 1).
 double DampingRatio(double restitution);
 
 void LayoutMaterialTable(Arena& arena, const SceneDesc& scene, MaterialTable& outTable);

@@ -4,7 +4,7 @@
 
 namespace dem {
 
-/// The law's choices that are read at run time ([model] of a scene file; design.md's are the
+/// The law's choices that are read at run time ([model] of a scene file; docs/design.md's are the
 /// defaults), each the same for every contact of a pass: the rolling size mu_r |F| R takes the
 /// Hertz part F_n or, rollingTotal, |F_n + F_nd| (the passes pick it); the Coulomb limit mu_s |F|
 /// takes |F_n + F_nd| or, coulombElastic, F_n; the normal damper takes the half-step velocity the

@@ -4,7 +4,7 @@
 /// body's centre of mass (RollingLever::kBody), and the torque of LIGGGHTS's relative-spin model
 /// (RollingLever::kRelative).
 ///
-/// design.md section 1 takes R_i from the contact point to the sphere's centre, R_i - dn/2
+/// docs/design.md section 1 takes R_i from the contact point to the sphere's centre, R_i - dn/2
 /// (RollingLever::kSphere, the default). EDEM's documentation of its standard rolling model takes
 /// it from the contact point to the particle's centre of mass: for a sphere of a clump that is
 /// |o + c|, o the sphere's centre minus the body's centre of mass and c the contact point from

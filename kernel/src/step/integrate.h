@@ -1,6 +1,6 @@
 #pragma once
 /// Velocity Verlet (kick-drift-kick) for spheres, with the rolling-friction torque applied inside
-/// the kick so that it can never reverse a spin (design.md sections 1 and 2).
+/// the kick so that it can never reverse a spin (docs/design.md sections 1 and 2).
 
 #include "contact/sphere_sums.h"
 #include "dem/vec3.h"

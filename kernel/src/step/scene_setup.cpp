@@ -15,7 +15,7 @@ double RayleighTimeStep(const SceneDesc& scene) {
   double step = INFINITY;
   for (const BodyDesc& b : scene.bodies) {
     const MaterialDesc& m = scene.materials[static_cast<std::size_t>(b.material)];
-    // Rayleigh wave time across a sphere (design.md section 2).
+    // Rayleigh wave time across a sphere (docs/design.md section 2).
     auto rayleigh = [&](double r) {
       return std::numbers::pi * r * std::sqrt(m.density / m.shearModulus) / (0.1631 * m.poisson + 0.8766);
     };

@@ -215,7 +215,7 @@ void WorldImpl::InitialiseClumps(const SceneDesc& scene, double& minRadius, doub
                                             c.offset.z - props.centre.z});
       store.offX[sphere] = off.x, store.offY[sphere] = off.y, store.offZ[sphere] = off.z;
       store.radius[sphere] = c.radius;
-      // Contacts see the body's mass (m* of design.md section 1); inertia lives on the body.
+      // Contacts see the body's mass (m* of docs/design.md section 1); inertia lives on the body.
       store.mass[sphere] = props.mass;
       store.invMass[sphere] = 1.0 / props.mass;
       store.invInertia[sphere] = 0.0;

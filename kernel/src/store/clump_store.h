@@ -1,5 +1,5 @@
 #pragma once
-/// Rigid bodies of a scene with clumps (design.md section 3). Exists only when a scene has a body
+/// Rigid bodies of a scene with clumps (docs/design.md section 3). Exists only when a scene has a body
 /// given by `spheres`; a sphere-only scene has no ClumpStore and runs no clump code.
 ///
 /// A body has a stable id (its place in the scene) and a slot: the store's arrays are indexed by
