@@ -6,7 +6,7 @@
 # runs alone with the memory to itself. Prints one line per run (wall time, core, angle, state
 # hash), then each round's ratio B / A of the wall times and their median. Beside another run the
 # more memory-bound case may lose more than alone (the vCPUs share the host's memory): compare
-# medians of many rounds, and with runs one after the other (docs/performance.md, session 18).
+# medians of many rounds, and with runs one after the other (docs/performance.md).
 #
 #   bench/rounds/side_by_side.sh                               # spheres against d = 7.6 mm, full scale, 3 rounds
 #   ROUNDS=6 OUT=ratio.txt bench/rounds/side_by_side.sh

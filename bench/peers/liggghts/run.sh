@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The repose scene run by repose and by LIGGGHTS 3.8, one after the other, one core each; prints
-# both wall times, both sphere-steps per second and their ratio, and saves the report to
-# bench/results/peer_liggghts.txt.
+# both wall times, both sphere-steps per second and their ratio, and saves the report to OUT
+# (default build/peer_liggghts/report.txt; committed reports live in bench/results/<machine>/).
 #
 #   bench/peers/liggghts/run.sh                 # S = 0.4 (1312 spheres), the full 2.5 s
 #   S=0.3 DURATION=1.2 bench/peers/liggghts/run.sh
@@ -22,7 +22,7 @@ DURATION=${DURATION:-2.5}
 SEED=${SEED:-1}
 LIGGGHTS_SEED=${LIGGGHTS_SEED:-15485863}
 WORK=${WORK:-$root/build/peer_liggghts}
-OUT=${OUT:-$root/bench/results/peer_liggghts.txt}
+OUT=${OUT:-$WORK/report.txt}
 DT=2.0188e-5          # s: 0.25 x the grain's Rayleigh time step (docs/design.md section 2)
 SETTLE=0.6            # s: the tube starts to lift
 RADIUS=0.0038         # m

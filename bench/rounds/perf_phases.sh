@@ -1,10 +1,12 @@
 #!/bin/bash
-# yard.sh OUT BIN... : perf cpu-clock samples of `repose run` at scale ${SCALE:-0.6}, ${DUR:-1.2} s,
+# perf_phases.sh OUT BIN... : perf cpu-clock samples of `repose run` at scale ${SCALE:-0.6}, ${DUR:-1.2} s,
 # ${THREADS:-1} thread(s), the binaries interleaved in ${ROUNDS:-3} rounds ($EXTRA adds settings);
-# prints wall time, total samples and the samples of the step's phases per run.
-# (DriftAndPlace: session 17's placement inside the drift, tried and dropped.)
+# prints wall time, total samples and the samples of the step's phases per run, and the state
+# hash. Run from the directory holding the binaries; WORK (default /tmp/perf_phases) holds the runs.
+# (DriftAndPlace, counted as drift: a build that placed the spheres inside the drift.)
 out=$1; shift
-w=${WORK:-/tmp/s13}
+w=${WORK:-/tmp/perf_phases}
+mkdir -p "$w"
 for r in $(seq ${ROUNDS:-3}); do for b in "$@"; do
   perf record -e cpu-clock -F 1000 -o $w/y_$b.data ./$b run --no-progress --set simulation.threads=${THREADS:-1} \
     --set repose.scale=${SCALE:-0.6} --set simulation.duration=${DUR:-1.2} $EXTRA --out $w/y_$b > $w/y_$b.log 2>&1

@@ -3,7 +3,7 @@
 set -u
 cd /work/main
 R=/tmp/s14/m/repose
-res=/work/main/bench/results/zen5_avx512_s14
+res=/work/main/bench/results/epyc_zen5_avx512/2692b46
 out=$res/full_final_threads1_2.txt
 echo "# full scale (repose run, the paper scene), final build $(git rev-parse --short HEAD), one after the other, nothing else running; $(date -u +%FT%TZ)" >> $out
 full() {  # label, threads, extra...
