@@ -1,6 +1,6 @@
 #!/bin/bash
-# Full scale, one thread, alone, two rounds: this session's kernel (v2f, physics version 2) on
-# spheres and d = 7.6 mm, and the session-16 kernel (old, 16d824b, physics version 1) on d = 7.6 mm.
+# Full scale, one thread, alone, two rounds: 651f6be's kernel (v2f, physics version 2) on
+# spheres and d = 7.6 mm, and the version 1 kernel (old, 16d824b, physics version 1) on d = 7.6 mm.
 cd /tmp/s17
 for r in 1 2; do
   for run in "v2f 0" "v2f 0.0076" "old 0.0076"; do

@@ -1,5 +1,5 @@
 #!/bin/bash
-# Full scale, one thread, alone: this session's kernel (r_place) on spheres and d = 7.6 mm, and edd475a's (pf_0_0) on d = 7.6 mm, two rounds.
+# Full scale, one thread, alone: d4a52b0 (r_place) on spheres and d = 7.6 mm, and edd475a's (pf_0_0) on d = 7.6 mm, two rounds.
 cd /tmp/s16
 for r in 1 2; do
   for run in "r_place 0" "r_place 0.0076" "pf_0_0 0.0076"; do

@@ -1,5 +1,5 @@
 #!/bin/bash
-# Full scale, this session's kernel (r_place, d4a52b0), alone: one then two threads, spheres then d = 7.6 mm.
+# Full scale, d4a52b0 (r_place), alone: one then two threads, spheres then d = 7.6 mm.
 cd /tmp/s16
 for d in 0 0.0076; do for t in 1 2; do
   ./r_place run --no-progress --set simulation.threads=$t --set repose.d=$d --out thr_o_${t}_$d > thr_l_${t}_$d.log 2>&1
