@@ -350,7 +350,7 @@ void CheckLaw(const Fixture& before, double dt) {
                  static_cast<long long>(p), work);
     }
     // The tangential force lies in the tangent plane (the law drops a history that has turned onto
-    // the normal instead of rescaling its rounding noise: fuzz/crashes/README.md, now fixed).
+    // the normal instead of rescaling its rounding noise: fuzz/crashes/README.md).
     const double h2 = Dot(history, history);
     // Tolerance: rounding of the uncapped parts, spring S_t (|history| + dt |vRel|) and damper
     // c_t |vRel| (v_t = vRel - v_n n carries rounding of the whole vRel).

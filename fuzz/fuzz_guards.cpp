@@ -15,7 +15,7 @@
 // kernel's own stops (StepStatus) and the run loop's watchdog at its cadence (every cWatchdogEvery
 // steps and at the end, as run_scene.cpp). A refusal or a stop ends the input.
 //
-// Checked (issue 14's property): a run no guard stops keeps every state finite and within the
+// Checked (the guards' property, docs/stability.md): a run no guard stops keeps every state finite and within the
 // energy bound, both evaluated at *every* step (Watchdog::StateFinite, Watchdog::CheckEnergy),
 // not only where the watchdog looks. A violation names the step and the decoded scene.
 // The energy bound is not asserted when a wall moves: its allowance for the walls' work (lifting

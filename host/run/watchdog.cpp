@@ -13,7 +13,7 @@
 //   centre has crossed the surface it touches (through a tube's shell the normal flips: tunnelling).
 // - Speed, 4 x the fastest impact: a body gains at most twice a heavier one's speed in an elastic
 //   hit and twice a wall's speed off a moving wall; 4 x allows a chain of two such hits beyond the
-//   bound, while the runs the issue describes went 100 to 400 times too fast.
+//   bound, while unstable runs (docs/stability.md) go 100 to 400 times too fast.
 // - Energy, +50% of the budget: kinetic + gravity potential never rises in this model except by
 //   the work of the moving walls, which is bounded by lifting every body at the wall speed and
 //   throwing it at twice that speed, and by the spring energy of the contacts the scene starts

@@ -94,8 +94,8 @@ void ReadSimulation(const toml::table& table, SceneFile& file) {
   reader.RejectUnknown();
 }
 
-/// [model]: the choices in which DEM codes differ (defaults: docs/design.md). rolling_lever was read
-/// from [simulation] before [model] existed, and still is there (not both).
+/// [model]: the choices in which DEM codes differ (defaults: docs/design.md). rolling_lever is also
+/// read from [simulation] (one of the two, not both).
 void ReadModel(const toml::table& table, const toml::table& simulation, dem::SceneDesc& scene) {
   TableReader reader(table, "model");
   const std::string rolling = reader.String("rolling").value_or("edem_cdt");

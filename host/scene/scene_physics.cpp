@@ -116,7 +116,7 @@ Overlap WorstOverlap(const dem::SceneDesc& scene) {
 
 /// Why 1%: a settled pile's contacts overlap about 0.3% of R under a 0.25 m column of the paper's
 /// grain, and bodies placed touching overlap 0; the spring energy of a 1% overlap is that of a fall
-/// of about one radius, while the 1 mm apart (175%) launched the spheres at 75 m/s.
+/// of about one radius, while two grains placed 1 mm apart (175%) launch the spheres at 75 m/s.
 void CheckInitialOverlaps(const SceneFile& file) {
   if (file.repose || file.run.allowInitialOverlap) return;  // the repose fill never overlaps
   const Overlap worst = WorstOverlap(file.scene);

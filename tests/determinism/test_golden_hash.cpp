@@ -31,9 +31,8 @@ TEST_CASE("golden state hash: spheres", "[determinism]") {
 TEST_CASE("golden state hash: clumps", "[determinism]") {
   const std::uint64_t hash = HashAfter(test::MiniRepose(true), 4000);
   std::printf("MEASURED: golden hash clumps %016llx (%s)\n", static_cast<unsigned long long>(hash), BuildConfigString());
-  // Changed from 0x4cff5e9926ec9d46 when the clump rotation's sine and cosine moved from libm
-  // to a series of + and * (step/small_angle.h): the same rotation to well below an ulp, but
-  // other roundings, and no longer dependent on the machine's libm.
+  // The clump rotation's sine and cosine are a series of + and * (step/small_angle.h), not libm:
+  // the same rotation to well below an ulp, and independent of the machine's libm.
   CHECK(hash == 0x734d8047f27b5f60ull);
 }
 

@@ -184,12 +184,12 @@ TEST_CASE("values are snapped to 6 significant digits, the digits the runs are g
 }
 
 TEST_CASE("the full-scale rolling-friction round trip, replayed: the answer's interval holds the true value", "[calibrate]") {
-  // The angles session 8's round trip measured (docs/results/calibration/rolling_friction_d3.8):
+  // The angles of the full-scale round trip (docs/results/calibration/rolling_friction_d3.8):
   // the paper's d = 3.8 mm scene, target 15.8132 deg = its own 3-seed mean at rolling friction
   // 0.01; cheap = one seed at the scene's own settings. The cheap bracket ended between two single
-  // runs 0.16 deg apart and the confirmation came 0.19 deg low, within the 0.25 deg tolerance. The
-  // first estimator answered the confirmation's value with that bracket's slope: 0.00658, interval
-  // 0.0057 to 0.0076, without 0.01.
+  // runs 0.16 deg apart and the confirmation came 0.19 deg low, within the 0.25 deg tolerance. Taking
+  // that bracket's slope alone for the confirmation's value gives 0.00658, interval 0.0057 to
+  // 0.0076, without 0.01; the line fitted to every run near the answer holds it.
   const auto angle = [](double v, EFidelity fidelity, int seed) {
     if (fidelity == EFidelity::Cheap) {
       if (v == 0.002) return 14.983529778580072;

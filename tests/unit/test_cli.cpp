@@ -161,7 +161,7 @@ position = [0.0, 0.0085, 0.0]
   CHECK(result["failed"] == true);
   CHECK(result["failure"].get<std::string>().find("body ") != std::string::npos);
 
-  // A body shot at 1e9 m/s (it used to leave the indexable domain in the first step) is now refused
+  // A body shot at 1e9 m/s (it would leave the indexable domain in the first step) is refused
   // before any step: no step resolves its contacts.
   WriteText(dir.path / "shot.toml", std::string(cDropScene) + R"(
 [[bodies]]

@@ -1,4 +1,4 @@
-// The stability guards (docs/stability.md) on the four cases of issue 14, through the binary as a
+// The stability guards (docs/stability.md) on the four unstable cases of docs/stability.md, through the binary as a
 // user meets them, plus the paper's scene that they must accept: two spheres of the grain
 // (G = 3e7 Pa, R = 4 mm) over a concrete floor, each run a fraction of a second.
 

@@ -99,9 +99,9 @@ void ComputePairForcesScalar(ParticleStore& ioStore, PairList& ioPairs, const Ma
 /// is listed once per wall, so disjoint ranges of one wall touch different spheres and can run at
 /// the same time; the walls go one after the other, in scene order, so that every sphere takes its
 /// wall contacts in that order. The world gives each thread its sphere block, though a floor's
-/// contacts all lie in the lowest block: a thread then writes the forces of the spheres it kicks,
-/// where equal shares of the candidates had the other core write them (docs/performance.md,
-/// session 11). The spheres' kinematics come from their rows (kinematic_rows.h).
+/// contacts all lie in the lowest block: a thread then writes the forces of the spheres it kicks;
+/// equal shares of the candidates would have the other core write them, which measures slower
+/// (docs/performance.md). The spheres' kinematics come from their rows (kinematic_rows.h).
 void ComputeWallForces(ParticleStore& ioStore, const WallStore& walls, const WallCandidates& candidates,
                        const MaterialTable& materials, double dt, ContactFeatures features, int wall,
                        std::int64_t slotBegin, std::int64_t slotEnd, SphereSums& ioSums);

@@ -6,8 +6,8 @@
 /// (the re-sort's permutation applied), in the orientation "lower slot is i" (the displacement
 /// flips sign with the pair's orientation); after the new pairs are found each looks for its
 /// partner in its lower sphere's bucket. The new list runs sphere by sphere, so the lookups walk
-/// the buckets almost in order (where a hash table under the spheres' ids, this file's
-/// predecessor, jumped across a table twice the list's size; same values: a sign flip is exact).
+/// the buckets almost in order (a hash table under the spheres' ids would jump across a table
+/// twice the list's size; the values are the same either way: a sign flip is exact).
 /// The result does not depend on where a pair sits in either list.
 ///
 /// Saving runs in parts (threads) if wanted: each part counts and carries a stretch of the old

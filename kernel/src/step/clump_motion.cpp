@@ -310,7 +310,7 @@ template <class Start>
 void DriftRange(ClumpStore& ioBodies, const Start& start, double dt, std::int64_t begin, std::int64_t end) {
   ClumpStore c = ioBodies;
   // Lane groups whose sub-rotations run side by side: four measured best with AVX-512's 32
-  // registers (docs/performance.md, session 13), two are kept where there are 16.
+  // registers (bench/results/epyc_zen5_avx512/7e5eefa/), two are kept where there are 16.
   constexpr int cSideBySide = cVectorRegisters >= 32 ? 4 : 2;
   std::int64_t b = begin;
   for (; b + cSideBySide * cLanes <= end; b += cSideBySide * cLanes)
@@ -389,7 +389,7 @@ inline void PlaceSpheresAt(ParticleStore& s, const ClumpStore& c, std::int64_t i
 /// groups): consecutive sphere slots belong to bodies spread over the body store (a body's second
 /// sphere lies a cell row or layer away from its first), and at full scale the pair pass has pushed
 /// the rows out of the caches by then (placement samples -17% and -20% in two full-scale rounds,
-/// docs/performance.md session 16). Hints only: the bits do not change.
+/// bench/results/epyc_zen5_avx512/d4a52b0/). Hints only: the bits do not change.
 inline constexpr std::int64_t cPoseAhead = 2 * cLanes;
 
 inline void PrefetchPoseRows(const ParticleStore& s, const ClumpStore& c, std::int64_t i) {

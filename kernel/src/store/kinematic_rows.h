@@ -2,9 +2,9 @@
 /// The rows the pair pass loads a sphere's kinematics from (ParticleStore::placeRows,
 /// motionRows): its position and radius in 32 bytes, its velocity and spin in one 64-byte line.
 /// A batch of pairs then takes each lane's values with a load per row and a transpose in
-/// registers (LoadRowColumns4) where it gathered them from the store's arrays, seven to twelve
+/// registers (LoadRowColumns4) instead of gathering them from the store's arrays, seven to twelve
 /// gather instructions per side of a batch; on Zen 5 the loads and the transpose take 2.5x less
-/// time than the gathers (docs/performance.md, session 12).
+/// time than the gathers (docs/performance.md, bench/results/epyc_zen5_avx512/8228f2b/gather_vs_rows/).
 ///
 /// Why the bits stay: the rows hold copies of the very doubles the arrays hold, and the passes
 /// compute with the same values in the same order; only where they are read from changes.
