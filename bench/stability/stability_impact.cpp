@@ -18,7 +18,7 @@ namespace stability {
 
 namespace {
 
-// The paper's grain (Table 1) but for G, which the map sweeps: R = 4 mm as in issue 14's scenes.
+// The paper's grain (Table 1) but for G, which the map sweeps: R = 4 mm as in the unstable cases of docs/stability.md.
 constexpr double cRadius = 0.004;   // the smaller sphere (unit: m)
 constexpr double cPoisson = 0.31;
 constexpr double cDensity = 1180.0;  // (unit: kg/m^3)

@@ -1,4 +1,4 @@
-/// The stability map (issue 14 item 3, docs/stability.md): one binary impact per cell over G,
+/// The stability map (docs/stability.md): one binary impact per cell over G,
 /// restitution, impact speed, step (in Rayleigh steps), radius ratio, precision and impact kind,
 /// with the host's setup check and watchdog run on each. Writes stability_map.csv, one heat-map
 /// SVG per kind, precision and radius ratio, and summary.txt (the safe region the docs quote).
