@@ -51,24 +51,44 @@ else
   failed+=("examples")
 fi
 
-# A test script with the release build; exit 77 means what it needs cannot be installed here: a
-# skip, said as such, not a pass.
+# A test script with the release build. Exit 77 means what it needs cannot be installed or run
+# here: outside CI a skip, said as such and repeated in the summary at the end, never a pass;
+# under CI (CI=true, which .ci/run sets) a failure (the scripts themselves fail there too).
 run_script() {
   local name="$1" script="$2" needs="$3" status=0
   echo "== run-tests: ${name} =="
   "$script" build/release/host/repose || status=$?
   if [ "$status" -eq 77 ]; then
-    echo "run-tests: ${name}: SKIPPED (${needs} cannot be installed on this machine)"
+    if [ "${CI:-}" = true ]; then
+      failed+=("${name}: cannot run (${needs})")
+    else
+      skipped+=("${name}: ${needs} cannot be installed or run on this machine")
+      echo "run-tests: ${name}: SKIPPED (${needs} cannot be installed or run on this machine)"
+    fi
   elif [ "$status" -ne 0 ]; then
     failed+=("${name}: test")
   fi
 }
+skipped=()
 # A reduced run's ParaView series read back by VTK itself, and the Slurm launcher against a real
 # one-node cluster started by the script.
 run_script vtk ./tests/vtk/run.sh python3-vtk9
-run_script slurm ./tests/slurm/run.sh "slurm-wlm and munge"
+run_script slurm ./tests/slurm/run.sh "slurm-wlm and munge (and root)"
 
+# The summary: the last lines say what failed and what did not run at all.
+echo "== run-tests: summary =="
+for s in "${skipped[@]}"; do
+  echo "run-tests: SKIPPED, NOT RUN: ${s}" >&2
+done
+if [ "${#skipped[@]}" -ne 0 ]; then
+  echo "run-tests: WARNING: ${#skipped[@]} stage(s) did not run; under CI (CI=true) this is a failure" >&2
+fi
 if [ "${#failed[@]}" -ne 0 ]; then
   printf 'run-tests: FAILED (%s)\n' "$(IFS=','; echo "${failed[*]}")" >&2
   exit 1
+fi
+if [ "${#skipped[@]}" -ne 0 ]; then
+  echo "run-tests: passed what ran; ${#skipped[@]} stage(s) SKIPPED (see above)"
+else
+  echo "run-tests: passed (every stage ran)"
 fi

@@ -4,26 +4,53 @@
 #   1. a 4-case tiny sweep through --launcher slurm gives the local launcher's angles bit for bit;
 #   2. a task cancelled while queued is reported by case, and a rerun submits that case alone;
 #   3. --no-submit writes the script only; submitted by hand, a rerun follows and collects it.
-# Usage: tests/slurm/run.sh path/to/repose. Exit 0 passed, 1 failed, 77 skipped (the packages
-# cannot be installed here; the message says so, and run-tests.sh reports it as a skip, not a pass).
+# Usage: tests/slurm/run.sh path/to/repose. The cluster's daemons need root: not root, the script
+# runs itself again through sudo when sudo needs no password. Missing packages are installed as
+# toolchain/install-deps.sh installs (apt-get update, then install). Exit 0 passed, 1 failed, 77
+# skipped (no root, or the packages cannot be installed here; the message says which, and
+# run-tests.sh reports it as a skip, not a pass). Under CI (CI=true) a stage that cannot run fails
+# (exit 1) with a line saying why.
 set -euo pipefail
 
 repose="$(realpath "$1")"
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
-scratch="$(mktemp -d /tmp/repose-slurm-XXXXXX)"
+root="$(cd "$here/../.." && pwd)"
 failures=0
 
 say() { echo "slurm-test: $*"; }
 fail() { say "FAILED: $*"; failures=$((failures + 1)); }
 
+# The stage cannot run here: a skip (77), or under CI a failure.
+cannot_run() {
+  if [ "${CI:-}" = true ]; then
+    say "FAILED: $1 (CI=true: a stage that cannot run fails)"
+    exit 1
+  fi
+  say "SKIPPED: $1"
+  exit 77
+}
+
+# --- root -------------------------------------------------------------------------------------
+if [ "$(id -u)" -ne 0 ]; then
+  if command -v sudo >/dev/null 2>&1 && sudo -n true 2>/dev/null; then
+    say "not root: running again through sudo"
+    exec sudo -n env CI="${CI:-}" PATH="$PATH" "$0" "$repose"
+  fi
+  cannot_run "the one-node cluster (munge, slurmctld, slurmd) needs root, and sudo is not available without a password"
+fi
+
+scratch="$(mktemp -d /tmp/repose-slurm-XXXXXX)"
+
 # --- the packages -----------------------------------------------------------------------------
 if ! command -v slurmctld >/dev/null || ! command -v munged >/dev/null; then
-  if [ "$(id -u)" -eq 0 ] && DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends slurm-wlm munge \
-       >"$scratch/apt.log" 2>&1; then
-    say "installed slurm-wlm and munge"
-  else
-    say "SKIPPED: slurm-wlm and munge are not installed and cannot be installed here (see $scratch/apt.log)"
-    exit 77
+  if ! "$root/toolchain/apt-install.sh" "$scratch/apt.log" slurm-wlm munge; then
+    cp "$scratch/apt.log" /tmp/repose-slurm-apt.log 2>/dev/null || true
+    rm -rf "$scratch"
+    cannot_run "slurm-wlm and munge are not installed and cannot be installed here (apt output: /tmp/repose-slurm-apt.log)"
+  fi
+  if ! command -v slurmctld >/dev/null || ! command -v munged >/dev/null; then
+    rm -rf "$scratch"
+    cannot_run "slurm-wlm and munge are installed but slurmctld or munged is not on PATH"
   fi
 fi
 
