@@ -6,7 +6,8 @@
 # summary is the release one; then examples/ against the installed kernel, a ParaView series read
 # back by VTK, and the Slurm launcher on a real one-node cluster.
 # Exits non-zero if any step fails; a failure in an earlier stage is reported but the later stages
-# still run.
+# still run. A stage that cannot run here (VTK or Slurm packages that cannot be installed) is a
+# skip, named again in the summary at the end; under CI (CI=true, set by .ci/run) it fails.
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 
