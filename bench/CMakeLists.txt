@@ -20,3 +20,10 @@ if(TARGET repose_host)
                                stability/stability_heat_map.cpp)
   target_link_libraries(stability_map PRIVATE dem_kernel repose_host)
 endif()
+
+# The coverage of `repose calibrate`'s intervals on synthetic responses
+# (docs/results/calibration/coverage.md): the real search, no DEM.
+if(TARGET repose_host)
+  add_executable(calibration_coverage coverage/calibration_coverage.cpp)
+  target_link_libraries(calibration_coverage PRIVATE repose_host)
+endif()

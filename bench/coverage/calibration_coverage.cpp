@@ -8,7 +8,7 @@
 #include <cstdlib>
 #include <string>
 
-#include "coverage/coverage_cases.h"
+#include "calibrate/coverage_cases.h"
 
 namespace {
 

@@ -26,6 +26,8 @@ class FinishedRuns {
   std::optional<std::filesystem::path> Find(const std::string& effectiveToml) const;
 
   std::size_t Size() const { return mByScene.size(); }
+  /// Every indexed run: its scene.toml text and its directory.
+  const std::map<std::string, std::filesystem::path>& Runs() const { return mByScene; }
 
  private:
   std::map<std::string, std::filesystem::path> mByScene;  ///< scene.toml text -> run directory

@@ -10,10 +10,13 @@
 #include <fstream>
 #include <map>
 
+#include <toml++/toml.h>
+
 #include <nlohmann/json.hpp>
 
 #include "batch/batch_runner.h"
 #include "batch/case_lists.h"
+#include "batch/finished_runs.h"
 #include "calibrate/calibration_outputs.h"
 #include "common/input_error.h"
 #include "common/text_format.h"
@@ -103,13 +106,100 @@ std::optional<CheapFidelity> ResolveFidelity(const CalibrateOptions& o, const Sc
   return cheap;
 }
 
+/// "interactions.0.rolling_friction" -> "interactions[0].rolling_friction": a toml++ path.
+std::string TomlPath(const std::string& key) {
+  std::string path;
+  std::size_t begin = 0;
+  while (begin <= key.size()) {
+    const std::size_t dot = std::min(key.find('.', begin), key.size());
+    const std::string part = key.substr(begin, dot - begin);
+    const bool index = !part.empty() && part.find_first_not_of("0123456789") == std::string::npos;
+    path += index ? "[" + part + "]" : (path.empty() ? "" : ".") + part;
+    begin = dot + 1;
+  }
+  return path;
+}
+
+/// Finished runs under --reuse whose scene is this calibration's at some value of the parameter
+/// and some seed (the same scene text, byte for byte, at either level): every such run is a draw
+/// of the same response, so the fits take it (phase "known"; a grid or round run of the very same
+/// scene replaces it).
+std::vector<SearchRun> KnownRuns(const CalibrateOptions& o, const std::optional<CheapFidelity>& cheap,
+                                 const std::optional<double>& secondary) {
+  std::vector<SearchRun> known;
+  if (o.reuse.empty()) return known;
+  std::vector<fs::path> dirs(o.reuse.begin(), o.reuse.end());
+  const FinishedRuns finished(dirs);
+  const std::string path = TomlPath(o.params[0].key);
+  for (const auto& [text, dir] : finished.Runs()) {
+    toml::table scene;
+    try {
+      scene = toml::parse(text);
+    } catch (const std::exception&) {
+      continue;
+    }
+    const std::optional<double> value = scene.at_path(path).value<double>();
+    const std::optional<std::int64_t> seed = scene.at_path("simulation.seed").value<std::int64_t>();
+    if (!value || !seed || *seed < 0 || *value < o.params[0].lo || *value > o.params[0].hi) continue;
+    for (const EFidelity level : {EFidelity::Full, EFidelity::Cheap}) {
+      if (level == EFidelity::Cheap && !cheap) continue;
+      std::vector<std::string> own = level == EFidelity::Cheap ? cheap->sets : std::vector<std::string>{};
+      own.push_back(Override(o.params[0].key, *value));
+      if (secondary) own.push_back(Override(o.params[1].key, *secondary));
+      own.push_back("simulation.seed=" + std::to_string(*seed));
+      if (ParseBatchScene(o.scenePath, CaseOverrides(o.overrides, own)).effectiveToml != text) continue;
+      nlohmann::json result;
+      try {
+        result = nlohmann::json::parse(ReadWholeFile((dir / "result.json").string()));
+      } catch (const std::exception&) {
+        break;
+      }
+      if (result.value("failed", false) || !result["alpha_deg"].is_number()) break;
+      known.push_back({CalibrationSearch::Snap(*value), level, static_cast<std::uint64_t>(*seed), result["alpha_deg"].get<double>(), "known"});
+      break;
+    }
+  }
+  return known;
+}
+
+/// The fidelity map's scatter of one run at the scene's own settings, as a prior, where the map
+/// ran this very scene (its overrides but d) at this d: the reference's sd at that d with its
+/// degrees of freedom. None when the parameter is d itself, or the map is elsewhere.
+ScatterPrior MapScatter(const CalibrateOptions& o, const SceneFile& reference) {
+  if (!fs::exists(o.fidelityMap) || o.params[0].key == "repose.d" || !reference.repose) return {};
+  nlohmann::json map;
+  try {
+    map = nlohmann::json::parse(ReadWholeFile(o.fidelityMap));
+  } catch (const std::exception&) {
+    return {};
+  }
+  std::vector<std::string> others;
+  for (const std::string& s : o.overrides)
+    if (s.rfind("repose.d=", 0) != 0) others.push_back(s);
+  if (!map["overrides"].is_array() || map["overrides"].get<std::vector<std::string>>() != others) return {};
+  if (map.value("scene", std::string()) != (o.scenePath.empty() ? std::string("the paper's scene") : o.scenePath)) return {};
+  if (!map["variants"].is_array() || map["variants"].empty()) return {};
+  const double dMm = reference.repose->d * 1000.0;
+  for (const nlohmann::json& point : map["variants"][0]["by_d"]) {
+    if (std::fabs(point.value("d_mm", -1.0) - dMm) > 1e-6) continue;
+    const double runs = point.value("runs", 0.0);
+    if (runs >= 2.0) return {point.value("sd_deg", 0.0), runs - 1.0};
+  }
+  return {};
+}
+
 void CheckOptions(const CalibrateOptions& o) {
   if (o.params.empty()) throw InputError("--param: give the scene key to calibrate (e.g. --param interactions.0.rolling_friction)");
   if (o.params.size() > 2) throw InputError("--param: at most two (the second traces the iso-angle curve)");
   if (!std::isfinite(o.targetDeg) || o.targetDeg <= 0.0 || o.targetDeg >= 90.0) {
     throw InputError("--target: must be an angle in (0, 90) deg, got " + FormatG(o.targetDeg, 6));
   }
-  if (!(o.toleranceDeg > 0.0)) throw InputError("--tolerance: must be > 0 deg, got " + FormatG(o.toleranceDeg, 6));
+  if (o.toleranceDeg < 0.0 || o.toleranceValue < 0.0 || !(o.toleranceDeg > 0.0 || o.toleranceValue > 0.0)) {
+    throw InputError("--tolerance: give a half-width > 0, in deg or in the parameter's unit (0.25deg, 0.0002value)");
+  }
+  if (o.maxRuns < 6) throw InputError("--max-runs: must be >= 6, got " + std::to_string(o.maxRuns));
+  if (o.maxCpuHours < 0.0) throw InputError("--max-cpu-hours: must be >= 0, got " + FormatG(o.maxCpuHours, 6));
+  if (o.targetSdDeg >= 30.0) throw InputError("--target: the standard uncertainty " + FormatG(o.targetSdDeg, 6) + " deg is not a measurement's");
   if (o.seeds.empty()) throw InputError("--seeds: no seeds");
   if (o.gridPoints < 3) throw InputError("--grid: must be >= 3, got " + std::to_string(o.gridPoints));
   if (o.isoPoints < 2) throw InputError("--iso-points: must be >= 2, got " + std::to_string(o.isoPoints));
@@ -125,40 +215,37 @@ void CheckOptions(const CalibrateOptions& o) {
   if (o.params.size() == 2 && o.params[0].key == o.params[1].key) throw InputError("--param: the two parameters are the same key");
 }
 
-/// The cases of one search step: each value at each seed of its fidelity.
-struct StepCases {
-  std::vector<std::vector<std::size_t>> byValue;  ///< plan indices per value of the step
-};
-
 class Calibration {
  public:
   Calibration(const CalibrateOptions& o, std::optional<CheapFidelity> cheap, BatchRunner& runner, CalibrationFiles& files)
       : mO(o), mCheap(std::move(cheap)), mRunner(runner), mFiles(files) {}
 
   /// Runs one search to its end; false when stopped by a signal or when runs could not be made.
-  bool Search(std::size_t curve, const SearchSettings& settings) {
+  bool Search(std::size_t curve, const SearchSettings& settings, const std::vector<SearchRun>& known) {
     CalibrationSearch search(settings);
+    search.AddKnownRuns(known);
     SearchStep step = search.Start();
+    bool budgetSaid = false;
     while (step.kind == SearchStep::EKind::Evaluate) {
-      const StepCases cases = Plan(curve, step);
+      const std::vector<std::size_t> cases = Plan(curve, step);
       mOutcome = mRunner.Run(mPlan, mWhat, mFiles, mState);
       if (mOutcome.stopSignal != 0) return false;
-      std::vector<CalibrationPoint> points;
-      for (std::size_t v = 0; v < step.values.size(); ++v) {
-        CalibrationPoint p;
-        p.value = step.values[v];
-        p.fidelity = step.fidelity;
-        for (const std::size_t i : cases.byValue[v]) {
-          if (!mState.results[i]) return false;  // a run could not be made: the batch's closing lines say which
-          if (mState.results[i]->failed) ++p.brokeRuns;
-          else p.anglesDeg.push_back(mState.results[i]->alphaDeg);
-        }
-        points.push_back(p);
+      std::vector<SearchRun> made;
+      for (std::size_t k = 0; k < step.runs.size(); ++k) {
+        const std::optional<CaseResult>& r = mState.results[cases[k]];
+        if (!r) return false;  // a run could not be made: the batch's closing lines say which
+        made.push_back({step.runs[k].value, step.fidelity, step.runs[k].seed,
+                        r->failed ? std::nullopt : std::optional<double>(r->alphaDeg), step.phase});
       }
-      step = search.Next(points);
+      step = search.Next(made);
+      if (step.kind == SearchStep::EKind::Evaluate && step.phase != "answer" && mO.maxCpuHours > 0.0 && !budgetSaid &&
+          CpuSeconds() > 3600.0 * mO.maxCpuHours) {
+        budgetSaid = true;
+        step = search.Stop("the CPU budget (" + FormatG(mO.maxCpuHours, 3) + " h) ended before the 95% interval reached the tolerance");
+      }
       CurveSearch& c = mFiles.Curves()[curve];
-      c.history = search.History();
-      if (step.kind == SearchStep::EKind::Done) c.answer = search.Answer();
+      c.history = GroupRuns(search.History());
+      c.answer = search.Answer();
       if (step.kind == SearchStep::EKind::Error) c.error = step.error;
       mFiles.Write(mState);
     }
@@ -170,39 +257,43 @@ class Calibration {
   void SetWhat(std::string what) { mWhat = std::move(what); }
 
  private:
-  StepCases Plan(std::size_t curve, const SearchStep& step) {
-    StepCases out;
+  /// CPU seconds of the runs made (not reused) so far.
+  double CpuSeconds() const {
+    double s = 0.0;
+    for (const std::optional<CaseResult>& r : mState.results)
+      if (r && !r->reusedFrom) s += r->cpuSeconds.value_or(0.0);
+    return s;
+  }
+
+  /// The plan indices of a step's runs, planning those not planned yet.
+  std::vector<std::size_t> Plan(std::size_t curve, const SearchStep& step) {
+    std::vector<std::size_t> out;
     const CurveSearch& c = mFiles.Curves()[curve];
     const CalibrateParam& p = mO.params[0];
     const bool cheap = step.fidelity == EFidelity::Cheap;
-    const std::vector<std::uint64_t>& seeds = cheap ? mCheap->seeds : mO.seeds;
-    for (const double value : step.values) {
-      std::vector<std::size_t> indices;
-      for (const std::uint64_t seed : seeds) {
-        std::vector<std::string> own = cheap ? mCheap->sets : std::vector<std::string>{};
-        own.push_back(Override(p.key, value));
-        std::string name = std::string(cheap ? "cheap" : "full") + "_" + DirKey(p.key) + "_" + FormatG(value, 6);
-        std::string label = ShortKey(p.key) + " " + FormatG(value, 6);
-        if (c.secondary) {
-          own.push_back(Override(mO.params[1].key, *c.secondary));
-          // Appended piece by piece: GCC 12 warns falsely (-Wrestrict) on "_" + std::string here.
-          name.append("_").append(DirKey(mO.params[1].key)).append("_").append(FormatG(*c.secondary, 6));
-          label += ", " + ShortKey(mO.params[1].key) + " " + FormatG(*c.secondary, 6);
-        }
-        own.push_back("simulation.seed=" + std::to_string(seed));
-        name += "_s" + std::to_string(seed);
-        label += ", seed " + std::to_string(seed) + (cheap ? " (cheap: " + mCheap->name + ")" : "");
-        const auto known = mIndex.find(name);
-        if (known != mIndex.end()) {
-          indices.push_back(known->second);
-          continue;
-        }
-        mIndex[name] = mPlan.size();
-        indices.push_back(mPlan.size());
-        mPlan.push_back(PlanRunCase(mO.scenePath, CaseOverrides(mO.overrides, own), fs::path(mO.outDir) / "cases", name, label));
-        mFiles.Keys().push_back({curve, value, step.fidelity, seed, step.phase});
+    for (const PlannedRun& run : step.runs) {
+      std::vector<std::string> own = cheap ? mCheap->sets : std::vector<std::string>{};
+      own.push_back(Override(p.key, run.value));
+      std::string name = std::string(cheap ? "cheap" : "full") + "_" + DirKey(p.key) + "_" + FormatG(run.value, 6);
+      std::string label = ShortKey(p.key) + " " + FormatG(run.value, 6);
+      if (c.secondary) {
+        own.push_back(Override(mO.params[1].key, *c.secondary));
+        // Appended piece by piece: GCC 12 warns falsely (-Wrestrict) on "_" + std::string here.
+        name.append("_").append(DirKey(mO.params[1].key)).append("_").append(FormatG(*c.secondary, 6));
+        label += ", " + ShortKey(mO.params[1].key) + " " + FormatG(*c.secondary, 6);
       }
-      out.byValue.push_back(indices);
+      own.push_back("simulation.seed=" + std::to_string(run.seed));
+      name += "_s" + std::to_string(run.seed);
+      label += ", seed " + std::to_string(run.seed) + (cheap ? " (cheap: " + mCheap->name + ")" : "") + ", " + step.phase;
+      const auto known = mIndex.find(name);
+      if (known != mIndex.end()) {
+        out.push_back(known->second);
+        continue;
+      }
+      mIndex[name] = mPlan.size();
+      out.push_back(mPlan.size());
+      mPlan.push_back(PlanRunCase(mO.scenePath, CaseOverrides(mO.overrides, own), fs::path(mO.outDir) / "cases", name, label));
+      mFiles.Keys().push_back({curve, run.value, step.fidelity, run.seed, step.phase});
     }
     return out;
   }
@@ -220,10 +311,16 @@ class Calibration {
 
 std::string AnswerLine(const CalibrateOptions& o, const CurveSearch& c) {
   const CalibrationAnswer& a = *c.answer;
-  std::string line = o.params[0].key + " = " + FormatG(a.value, 4) + " (" + FormatG(a.intervalLo, 3) + " to " +
-                     FormatG(a.intervalHi, 3) + " consistent with " + Format("%.2f", o.targetDeg) + " deg given the seed scatter)";
-  if (!a.confirmed) line += ", not confirmed within the band at the scene's own settings";
-  if (!a.converged) line += ", " + a.stopReason;
+  std::string line = o.params[0].key + " = " + FormatG(a.value, 4) + ", 95% interval " + FormatG(a.lo95, 3) + " to " +
+                     FormatG(a.hi95, 3) + " (+-" + Format("%.2f", a.halfWidthDeg) + " deg of angle; one run's scatter " +
+                     Format("%.2f", a.sdRunDeg) + " deg)";
+  if (!a.ownAnglesDeg.empty()) {
+    double mean = 0.0;
+    for (const double v : a.ownAnglesDeg) mean += v / static_cast<double>(a.ownAnglesDeg.size());
+    line += "; its own runs " + Format("%.2f", mean) + " deg against " + Format("%.2f", a.meanLo) + " to " + Format("%.2f", a.meanHi) +
+            " predicted";
+  }
+  if (!a.converged) line += "; " + a.stopReason;
   return line;
 }
 
@@ -263,19 +360,33 @@ int RunCalibrate(const CalibrateOptions& options) {
     withCheap.insert(withCheap.end(), cheap->sets.begin(), cheap->sets.end());
     ParseBatchScene(options.scenePath, withCheap);  // its keys must suit this scene
     SayLine(options.progress, "calibrate: early runs at " + cheap->name + " (" + cheap->source + "), " +
-                                  std::to_string(cheap->seeds.size()) + " seed(s); the answer confirmed at the scene's own settings");
+                                  std::to_string(cheap->seeds.size()) + " seed(s) a grid value; the answer rests on runs at the scene's own settings");
   }
 
   BatchRunner runner(options, "calibration", /*failedRunsCount=*/true);
-  CalibrationFiles files(options, cheap, "");
-  Calibration calibration(options, cheap, runner, files);
+  const std::optional<CheapFidelity> cheapLevel = cheap && !cheap->sets.empty() ? cheap : std::nullopt;
+  CalibrationFiles files(options, cheapLevel, "");
+  Calibration calibration(options, cheapLevel, runner, files);
 
   SearchSettings settings;
   settings.lo = options.params[0].lo, settings.hi = options.params[0].hi;
   settings.targetDeg = options.targetDeg;
+  settings.targetSdDeg = options.targetSdDeg;
   settings.toleranceDeg = options.toleranceDeg;
+  settings.toleranceValue = options.toleranceValue;
   settings.gridPoints = options.gridPoints;
-  settings.cheap = cheap.has_value();
+  settings.seeds = options.seeds;
+  settings.maxRuns = options.maxRuns;
+  // A cheap setting that only takes fewer seeds ("reference x1") is the scene's own: its runs are
+  // full runs, one a grid value.
+  settings.cheap = cheap && !cheap->sets.empty();
+  settings.gridSeeds = options.gridSeeds > 0 ? options.gridSeeds : (cheap ? static_cast<int>(cheap->seeds.size()) : 1);
+  settings.priorFull = MapScatter(options, reference);
+  if (settings.priorFull.dof > 0.0) {
+    SayLine(options.progress, "calibrate: one run's scatter at the scene's own settings from " + options.fidelityMap + ": " +
+                                  Format("%.2f", settings.priorFull.sd) + " deg (" + FormatG(settings.priorFull.dof, 2) +
+                                  " degrees of freedom), pooled with the calibration's own");
+  }
 
   std::vector<std::optional<double>> secondaries{std::nullopt};
   if (options.params.size() == 2) {
@@ -297,7 +408,7 @@ int RunCalibrate(const CalibrateOptions& options) {
 
   bool finished = true;
   for (std::size_t c = 0; c < secondaries.size() && finished; ++c) {
-    finished = calibration.Search(c, settings);
+    finished = calibration.Search(c, settings, KnownRuns(options, settings.cheap ? cheap : std::nullopt, secondaries[c]));
   }
 
   const CurveSearch& first = files.Curves().front();

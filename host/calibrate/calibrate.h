@@ -1,7 +1,7 @@
 #pragma once
-/// `repose calibrate`: the value of a scene parameter that gives a measured angle of repose. Runs
-/// the repose test at the values calibration_search.h asks for, each value at every seed (or the
-/// cheap fidelity's seeds), each run a `repose run` child on one thread through the batch engine,
+/// `repose calibrate`: the value of a scene parameter that gives a measured angle of repose, with its
+/// interval. Runs the repose test where calibration_search.h asks (a value, a level and a seed a
+/// run), each run a `repose run` child on one thread through the batch engine,
 /// and writes DIR/calibration.json, calibrated.toml, curve.svg and report.md after every run.
 /// With a second parameter it traces the iso-angle curve: the first parameter calibrated at each
 /// value of a grid of the second. Resumable and parallel exactly like `repose sweep`.
@@ -23,10 +23,15 @@ struct CalibrateParam {
 struct CalibrateOptions : BatchOptions {
   CalibrateOptions() { outDir = "calibration"; }
   double targetDeg = 0.0;              ///< the measured angle (unit: deg)
+  double targetSdDeg = 0.0;            ///< its standard uncertainty (unit: deg)
   std::vector<CalibrateParam> params;  ///< one (calibrated) or two (an iso-angle curve)
   std::vector<std::uint64_t> seeds{1, 2, 3};
-  double toleranceDeg = 0.25;          ///< how close to the target the angle must come (unit: deg)
+  double toleranceDeg = 0.25;          ///< the stop: the 95% interval's half-width in angle (unit: deg; 0: not asked)
+  double toleranceValue = 0.0;         ///< ... in the parameter's unit (0: not asked)
+  int maxRuns = 60;                    ///< budget: runs of one search, the answer's own aside
+  double maxCpuHours = 0.0;            ///< budget: CPU hours of the runs made (0: none)
   int gridPoints = 5;                  ///< of the coarse grid of the first parameter
+  int gridSeeds = 0;                   ///< runs per grid value (0: the cheap setting's seeds, else 1)
   int isoPoints = 4;                   ///< values of the second parameter on the iso-angle curve
   /// The cheap setting of the early runs: "map" (the pick of fidelityMap, if that file exists),
   /// "none", a fidelity.json path, or a ladder variant of `repose fidelity` ("G3e6", "dt0.4",

@@ -15,6 +15,8 @@ struct CalibrateCommandLine {
   std::vector<std::string> params;
   std::vector<std::string> ranges;
   std::string seeds = "1,2,3";
+  std::string target;     ///< "17" or "17+-0.5" (the lab value's standard uncertainty)
+  std::string tolerance = "0.25";  ///< "0.25" or "0.25deg" (angle), or "0.0002value" (the parameter's unit)
   CalibrateOptions options;
 };
 

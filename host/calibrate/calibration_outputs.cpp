@@ -31,17 +31,11 @@ SearchSettings SettingsOf(const CalibrateParam& p) {
   return s;
 }
 
-/// The phase in which a value was first run.
-std::string PhaseOf(const std::vector<CalibrationRunKey>& keys, std::size_t curve, const CalibrationPoint& p) {
-  for (const CalibrationRunKey& k : keys)
-    if (k.curve == curve && k.value == p.value && k.fidelity == p.fidelity) return k.phase;
-  return "";
-}
 
 /// The totals of the runs done, and what a plain grid of full runs at the answer's resolution costs.
 struct Cost {
   std::size_t runs = 0, cheapRuns = 0, fullRuns = 0;
-  std::size_t reusedRuns = 0;  ///< taken from finished runs of the same scene: no cost now, not in the sums
+  std::size_t reusedRuns = 0;  ///< taken from finished runs of the same scene: not in the sums
   double wallS = 0.0, cpuS = 0.0, sphereSteps = 0.0;
   double fullWallS = 0.0, fullSphereSteps = 0.0;  ///< sums over the full runs made
   std::size_t fullMade = 0;                       ///< full runs made (not reused)
@@ -74,11 +68,17 @@ Cost CostOf(const std::vector<CalibrationRunKey>& keys, const BatchState& state,
   const auto u = [&](double v) { return LogScale(s) ? std::log10(v) : v; };
   for (const CurveSearch& curve : curves) {
     if (!curve.answer) continue;
-    const double width = std::fabs(u(curve.answer->intervalHi) - u(curve.answer->intervalLo));
+    const double width = std::fabs(u(curve.answer->hi95) - u(curve.answer->lo95));
     if (!(width > 0.0)) continue;
     c.gridValues += static_cast<std::size_t>(std::ceil((u(s.hi) - u(s.lo)) / width)) + 1;
   }
   return c;
+}
+
+double OwnMean(const CalibrationAnswer& a) {
+  double sum = 0.0;
+  for (const double v : a.ownAnglesDeg) sum += v;
+  return a.ownAnglesDeg.empty() ? NAN : sum / static_cast<double>(a.ownAnglesDeg.size());
 }
 
 nlohmann::json AnswerJson(const CalibrateOptions& o, const CalibrationAnswer& a, const std::optional<double>& secondary) {
@@ -88,11 +88,28 @@ nlohmann::json AnswerJson(const CalibrateOptions& o, const CalibrationAnswer& a,
   set += " --set " + o.params[0].key + "=" + FormatG(a.value, 6);
   if (secondary) set += " --set " + o.params[1].key + "=" + FormatG(*secondary, 6);
   return {{"value", a.value},
-          {"interval", {a.intervalLo, a.intervalHi}},
-          {"tolerance_interval", {a.toleranceLo, a.toleranceHi}},
+          {"interval_95", {a.lo95, a.hi95}},
+          {"interval_95_bounded", {a.lo95Bounded, a.hi95Bounded}},
+          {"interval_68", {a.lo68, a.hi68}},
+          {"half_width_95", a.halfWidthValue},
+          {"half_width_95_deg", a.halfWidthDeg},
           {"slope_deg_per_unit", a.slopeDegPerUnit},
-          {"se_deg", a.seDeg},
-          {"confirmed", a.confirmed},
+          {"response", a.degree == 2 ? "parabola" : "line"},
+          {"full_runs_in_fit", a.fullRuns},
+          {"sd_run_deg", a.sdRunDeg},
+          {"sd_dof", a.dof},
+          {"sd_all_runs_deg", a.sdAllRunsDeg},
+          {"sd_all_runs_dof", a.dofAllRuns},
+          {"predicted_deg", a.predictedDeg},
+          {"one_run_95_deg", {a.oneRunLo, a.oneRunHi}},
+          {"mean_seeds", a.meanSeeds},
+          {"mean_95_deg", {a.meanLo, a.meanHi}},
+          {"cheap_offset_deg", a.cheapOffsetDeg ? nlohmann::json(*a.cheapOffsetDeg) : nlohmann::json(nullptr)},
+          {"cheap_offset_se_deg", a.cheapOffsetDeg ? nlohmann::json(a.cheapOffsetSeDeg) : nlohmann::json(nullptr)},
+          {"own_runs_deg", a.ownAnglesDeg},
+          {"own_runs_broke", a.ownBroke},
+          {"own_mean_deg", a.ownAnglesDeg.empty() ? nlohmann::json(nullptr) : nlohmann::json(OwnMean(a))},
+          {"own_mean_within_prediction", !a.ownAnglesDeg.empty() && a.meanLo <= OwnMean(a) && OwnMean(a) <= a.meanHi},
           {"converged", a.converged},
           {"stop_reason", a.stopReason},
           {"command", "repose run" + std::string(o.scenePath.empty() ? "" : " " + o.scenePath) + set}};
@@ -105,7 +122,11 @@ std::string JsonText(const CalibrateOptions& o, const std::optional<CheapFidelit
   j["scene"] = o.scenePath.empty() ? "the paper's scene" : o.scenePath;
   j["overrides"] = o.overrides;
   j["target_deg"] = o.targetDeg;
+  j["target_sd_deg"] = o.targetSdDeg;
   j["tolerance_deg"] = o.toleranceDeg;
+  j["tolerance_value"] = o.toleranceValue;
+  j["max_runs"] = o.maxRuns;
+  j["max_cpu_hours"] = o.maxCpuHours;
   j["seeds"] = o.seeds;
   nlohmann::json params = nlohmann::json::array();
   for (const CalibrateParam& p : o.params) params.push_back({{"key", p.key}, {"range", {p.lo, p.hi}}, {"log_scale", LogScale(SettingsOf(p))}});
@@ -122,7 +143,7 @@ std::string JsonText(const CalibrateOptions& o, const std::optional<CheapFidelit
     for (const CalibrationPoint& p : curve.history) {
       values.push_back({{"value", p.value},
                         {"fidelity", FidelityName(p.fidelity)},
-                        {"phase", PhaseOf(keys, c, p)},
+                        {"phase", p.phase},
                         {"angles_deg", p.anglesDeg},
                         {"mean_deg", p.anglesDeg.empty() ? nlohmann::json(nullptr) : nlohmann::json(p.MeanDeg())},
                         {"sd_deg", p.SdDeg()},
@@ -192,7 +213,7 @@ std::string CurveSvg(const CalibrateOptions& o, const std::vector<CurveSearch>& 
   SvgCanvas canvas(900, 560, 80, 30, 60, 70);
   canvas.SetAxes(ParamAxis(o.params[0]), AngleAxis(curves, o.targetDeg));
   canvas.DrawFrame("Calibration of " + o.params[0].key + " to " + Format("%.2f", o.targetDeg) + " deg",
-                   "dots: each run; rings: seed means, bars +-1 sd; band: target +- tolerance");
+                   "dots: each run; rings: means of a value, bars +-1 sd; band: target +- tolerance; green: the answer, its 95% interval and its own runs");
   // The target band.
   const double x0 = canvas.X(ParamAxis(o.params[0]).min), x1 = canvas.X(ParamAxis(o.params[0]).max);
   const double yTop = canvas.Y(o.targetDeg + o.toleranceDeg), yBottom = canvas.Y(o.targetDeg - o.toleranceDeg);
@@ -201,12 +222,15 @@ std::string CurveSvg(const CalibrateOptions& o, const std::vector<CurveSearch>& 
   for (const CurveSearch& c : curves) {
     if (c.answer) {
       // The interval and the value.
-      const double a = canvas.X(c.answer->intervalLo), b = canvas.X(c.answer->intervalHi);
+      const double a = canvas.X(c.answer->lo95), b = canvas.X(c.answer->hi95);
       canvas.Rect(a, canvas.Y(AngleAxis(curves, o.targetDeg).max), std::max(b - a, 1.0),
                   canvas.Y(AngleAxis(curves, o.targetDeg).min) - canvas.Y(AngleAxis(curves, o.targetDeg).max),
                   "fill=\"#2a9d4b\" fill-opacity=\"0.10\"");
       canvas.Line(canvas.X(c.answer->value), canvas.Y(AngleAxis(curves, o.targetDeg).min), canvas.X(c.answer->value),
                   canvas.Y(AngleAxis(curves, o.targetDeg).max), std::string("stroke=\"") + cAnswerColour + "\" stroke-width=\"1.5\"");
+      for (const double own : c.answer->ownAnglesDeg) {
+        canvas.Circle(canvas.X(c.answer->value), canvas.Y(own), 3.5, std::string("fill=\"") + cAnswerColour + "\"");
+      }
     }
     std::vector<const CalibrationPoint*> sorted;
     for (const CalibrationPoint& p : c.history)
@@ -250,7 +274,7 @@ std::string IsoSvg(const CalibrateOptions& o, const std::vector<CurveSearch>& cu
   const CalibrateParam& p = o.params[0];
   canvas.SetAxes(ParamAxis(o.params[1]), ParamAxis(p));
   canvas.DrawFrame("Values that give " + Format("%.2f", o.targetDeg) + " deg: " + p.key + " against " + o.params[1].key,
-                   "each point a calibration of the first parameter, bars its interval; crosses: no value in range");
+                   "each point a calibration of the first parameter, bars its 95% interval; crosses: no value in range");
   std::vector<std::pair<double, double>> line;
   for (const CurveSearch& c : curves) {
     const double x = canvas.X(*c.secondary);
@@ -262,7 +286,7 @@ std::string IsoSvg(const CalibrateOptions& o, const std::vector<CurveSearch>& cu
       continue;
     }
     const CalibrationAnswer& a = *c.answer;
-    canvas.Line(x, canvas.Y(std::max(a.intervalLo, ParamAxis(p).min)), x, canvas.Y(std::min(a.intervalHi, ParamAxis(p).max)),
+    canvas.Line(x, canvas.Y(std::max(a.lo95, ParamAxis(p).min)), x, canvas.Y(std::min(a.hi95, ParamAxis(p).max)),
                 std::string("stroke=\"") + cFullColour + "\" stroke-width=\"1.5\"");
     canvas.Circle(x, canvas.Y(a.value), 5.0, std::string("fill=\"") + cFullColour + "\"");
     line.emplace_back(x, canvas.Y(a.value));
@@ -278,23 +302,49 @@ std::string ReportText(const CalibrateOptions& o, const std::optional<CheapFidel
   std::string md = "# Calibration of `" + p.key + "` to " + Format("%.2f", o.targetDeg) + " deg\n\n";
   md += "Scene: " + (o.scenePath.empty() ? std::string("the paper's scene") : "`" + o.scenePath + "`");
   for (const std::string& s : o.overrides) md += ", `--set " + s + "`";
-  md += "; seeds " + JoinSeeds(o.seeds) + ", tolerance " + Format("%.2f", o.toleranceDeg) + " deg, range " +
-        FormatG(p.lo, 6) + " to " + FormatG(p.hi, 6) + (LogScale(SettingsOf(p)) ? " (searched in log10)" : "") + ".\n";
+  md += "; seeds " + JoinSeeds(o.seeds) + "; the stop: the 95% interval's half-width within " +
+        (o.toleranceDeg > 0.0 ? Format("%.2f", o.toleranceDeg) + " deg of angle" : std::string()) +
+        (o.toleranceDeg > 0.0 && o.toleranceValue > 0.0 ? " and " : "") +
+        (o.toleranceValue > 0.0 ? FormatG(o.toleranceValue, 3) + " of the parameter" : std::string()) + ", or " +
+        std::to_string(o.maxRuns) + " runs" + (o.maxCpuHours > 0.0 ? " or " + FormatG(o.maxCpuHours, 3) + " CPU hours" : "") +
+        "; range " + FormatG(p.lo, 6) + " to " + FormatG(p.hi, 6) + (LogScale(SettingsOf(p)) ? " (searched in log10)" : "") + ".";
+  if (o.targetSdDeg > 0.0) md += " The target's own standard uncertainty: " + Format("%.2f", o.targetSdDeg) + " deg.";
+  md += "\n";
   md += cheap ? "Early runs at **" + cheap->name + "** (" + cheap->source + ", " + std::to_string(cheap->seeds.size()) +
-                    " seed(s)); the answer is confirmed with runs at the scene's own settings.\n\n"
+                    " seed(s)) place the runs; the answer rests on the runs at the scene's own settings alone.\n\n"
               : "Every run at the scene's own settings.\n\n";
+  md += "The model (docs/calibration-statistics.md): every run is a draw around a smooth response, a line or a parabola in the "
+        "parameter near the answer, with one run's scatter pooled from the residuals; the value's interval inverts that fit "
+        "(Fieller's interval for a line) with Student's t for the scatter's degrees of freedom.\n\n";
   for (std::size_t c = 0; c < curves.size(); ++c) {
     const CurveSearch& curve = curves[c];
     if (curve.secondary) md += "## At " + o.params[1].key + " = " + FormatG(*curve.secondary, 6) + "\n\n";
     if (curve.answer) {
       const CalibrationAnswer& a = *curve.answer;
-      md += "**" + p.key + " = " + FormatG(a.value, 4) + "**; values from " + FormatG(a.intervalLo, 3) + " to " +
-            FormatG(a.intervalHi, 3) + " are consistent with the target given the seed scatter (+-2 SE of the root of a line fitted to the runs "
-            "near it: slope " + FormatG(a.slopeDegPerUnit, 3) + " deg per unit, SE of one seed mean " + Format("%.2f", a.seDeg) +
-            " deg), and " +
-            FormatG(a.toleranceLo, 3) + " to " + FormatG(a.toleranceHi, 3) + " give it within the tolerance. " +
-            (a.confirmed ? "Confirmed at the scene's own settings. " : "**Not confirmed** within the band at the scene's own settings. ") +
-            "Stopped: " + a.stopReason + ".\n\n";
+      md += "**" + p.key + " = " + FormatG(a.value, 4) + "**, 95% interval " + FormatG(a.lo95, 3) + (a.lo95Bounded ? "" : " (the range's end)") +
+            " to " + FormatG(a.hi95, 3) + (a.hi95Bounded ? "" : " (the range's end)") + " (68%: " + FormatG(a.lo68, 3) + " to " +
+            FormatG(a.hi68, 3) + "). In angle the 95% half-width is " + Format("%.2f", a.halfWidthDeg) + " deg, against one run's scatter of " +
+            Format("%.2f", a.sdRunDeg) + " deg (" + FormatG(a.dof, 3) + " degrees of freedom; " + Format("%.2f", a.sdAllRunsDeg) +
+            " deg over all " + std::to_string(a.fullRuns) + " full runs of the fit, a " + (a.degree == 2 ? "parabola" : "line") +
+            ", slope " + FormatG(a.slopeDegPerUnit, 3) + " deg per unit). " +
+            (a.converged ? "Stopped: " : "**The tolerance was not reached**: ") + a.stopReason + ".\n\n";
+      md += "At the answer the model predicts " + Format("%.2f", a.predictedDeg) + " deg: one new run " + Format("%.2f", a.oneRunLo) +
+            " to " + Format("%.2f", a.oneRunHi) + " deg, a " + std::to_string(a.meanSeeds) + "-seed mean " + Format("%.2f", a.meanLo) +
+            " to " + Format("%.2f", a.meanHi) + " deg (95%). ";
+      if (!a.ownAnglesDeg.empty()) {
+        std::string each;
+        for (const double v : a.ownAnglesDeg) each += (each.empty() ? "" : ", ") + Format("%.2f", v);
+        const bool inside = a.meanLo <= OwnMean(a) && OwnMean(a) <= a.meanHi;
+        md += "**Its own runs** at seeds " + JoinSeeds(o.seeds) + ": " + each + " deg, mean " + Format("%.2f", OwnMean(a)) + " deg, " +
+              (inside ? "inside" : "**outside**") + " the prediction.";
+      } else {
+        md += "Its own runs: not made yet.";
+      }
+      if (a.cheapOffsetDeg) {
+        md += " The cheap level reads " + Format("%+.2f", *a.cheapOffsetDeg) + " deg (SE " + Format("%.2f", a.cheapOffsetSeDeg) +
+              ") against the scene's own settings there.";
+      }
+      md += "\n\n";
       md += "Run it: `" + AnswerJson(o, a, curve.secondary)["command"].get<std::string>() + "`" +
             (curve.secondary ? std::string() : " (or `repose run calibrated.toml`, the same scene)") + "\n\n";
     } else if (!curve.error.empty()) {
@@ -304,12 +354,14 @@ std::string ReportText(const CalibrateOptions& o, const std::optional<CheapFidel
     }
     std::vector<std::vector<std::string>> rows;
     for (const CalibrationPoint& pt : curve.history) {
-      rows.push_back({FormatG(pt.value, 6), FidelityName(pt.fidelity), PhaseOf(keys, c, pt), std::to_string(pt.anglesDeg.size()),
+      rows.push_back({FormatG(pt.value, 6), FidelityName(pt.fidelity), pt.phase, std::to_string(pt.anglesDeg.size()),
                       pt.anglesDeg.empty() ? "-" : Format("%.2f", pt.MeanDeg()), Format("%.2f", pt.SdDeg()),
                       std::to_string(pt.brokeRuns)});
     }
     if (!rows.empty()) {
       md += MarkdownTable({p.key, "fidelity", "phase", "runs", "mean [deg]", "sd [deg]", "broke"}, rows, "rllrrrr") + "\n";
+      md += "Phases: known (runs of the same scenes made before, taken by --reuse), grid, locate (cheap runs at the cheap fit's root), "
+            "round (runs at the scene's own settings about the root, at new seeds), answer (the answer's own runs).\n\n";
     }
   }
   const Cost cost = CostOf(keys, state, o, curves);
@@ -322,7 +374,7 @@ std::string ReportText(const CalibrateOptions& o, const std::optional<CheapFidel
     const double perRunSteps = cost.fullSphereSteps / static_cast<double>(cost.fullMade);
     const double perRunWall = cost.fullWallS / static_cast<double>(cost.fullMade);
     const double gridRuns = static_cast<double>(cost.gridValues * o.seeds.size());
-    md += " A plain grid of full runs at the answer's resolution (the width of its interval) would need " +
+    md += " A plain grid of full runs at the answer's resolution (the width of its 95% interval) would need " +
           std::to_string(cost.gridValues) + " values x " + std::to_string(o.seeds.size()) + " seeds = " +
           FormatG(gridRuns, 4) + " runs, about " + FormatG(gridRuns * perRunSteps, 3) + " sphere-steps (" +
           Format("%.1f", gridRuns * perRunSteps / std::max(cost.sphereSteps, 1.0)) + " x this calibration) and " +

@@ -1,104 +1,124 @@
-// The calibration's root finding (calibration_search.h).
+// The calibration's planning (calibration_search.h).
 //
-// Why Illinois false position: the angle is a smooth, monotonic function of the parameters we
-// calibrate (over a sensible range), measured with noise (the seed scatter), and every evaluation
-// is several full DEM runs. Bisection ignores the slope; the secant method may leave the bracket and
-// then chase the noise; plain false position keeps the bracket but can stall with one end fixed.
-// Illinois halves the weight of an end kept twice, which restores superlinear convergence and
-// never leaves the bracket, so a noisy angle can only slow it down, not send it out of range. A
-// Gaussian-process surrogate would spend fewer runs on a very curved response, but needs more
-// points to fit than the handful a calibration affords, and its answer depends on a kernel choice.
+// Why runs at the fitted root and not a bracketing method: one run's angle is a draw whose scatter
+// (0.3 to 1 deg at full scale) is often larger than what the last digits of a parameter do, so a
+// bracket of single runs chases the noise. A fit to every run near the root averages it, and its
+// interval says when to stop. The full runs go about the root at +-delta, delta about 1.5 sigma of
+// angle: the slope at the scene's own settings is then known from its own runs (a cheap level may
+// have another slope), while the runs stay close enough for the window's curvature not to matter.
 //
-// The stop rule: the bracket spans at most the band in angle (|g_below| + |g_above| <= 2 band),
-// with band = max(tolerance, 2 SE of one seed mean): then every value in the bracket gives the target
-// within the tolerance, or the seed scatter cannot tell them apart any more.
-//
-// The answer is not the last value run but the root of a line fitted to every point near it
-// (Estimate): the last bracket's two ends can lie closer together than the seed scatter resolves,
-// and then their slope is noise (the first full-scale round trip took its slope from two single
-// runs 0.16 deg apart and reported an interval that missed the true value); and a confirmation
-// that lands within the tolerance but off the target moves the root by its miss over the slope.
+// Seeds: the grid takes the seeds asked (a committed run of the same scene is then found and
+// reused); every other run, and every repeat at a value, takes a seed no run of the search has had,
+// so no two runs share a fill; the answer's own runs take the seeds asked again.
 
 #include "calibrate/calibration_search.h"
 
 #include <algorithm>
 #include <cmath>
-#include <numeric>
+#include <map>
 
 #include "common/text_format.h"
+#include "stats/student_t.h"
 
 namespace repose {
 
-double CalibrationPoint::MeanDeg() const {
-  if (anglesDeg.empty()) return NAN;
-  return std::accumulate(anglesDeg.begin(), anglesDeg.end(), 0.0) / static_cast<double>(anglesDeg.size());
+namespace {
+
+/// The grid's values at one level, with their angles.
+struct GridValue {
+  double value = 0.0;
+  std::vector<double> angles;
+  double Mean() const {
+    double s = 0.0;
+    for (const double a : angles) s += a;
+    return s / static_cast<double>(angles.size());
+  }
+};
+
+/// Scatter pooled within values that have several runs, with a prior.
+ScatterPrior WithinScatter(const std::vector<GridValue>& values, ScatterPrior prior) {
+  double squares = prior.dof * prior.sd * prior.sd, dof = prior.dof;
+  for (const GridValue& g : values) {
+    if (g.angles.size() < 2) continue;
+    const double m = g.Mean();
+    for (const double a : g.angles) squares += (a - m) * (a - m);
+    dof += static_cast<double>(g.angles.size()) - 1.0;
+  }
+  return {dof > 0.0 ? std::sqrt(squares / dof) : 0.0, dof};
 }
 
-double CalibrationPoint::SdDeg() const {
-  if (anglesDeg.size() < 2) return 0.0;
-  const double mean = MeanDeg();
-  double sum = 0.0;
-  for (const double a : anglesDeg) sum += (a - mean) * (a - mean);
-  return std::sqrt(sum / static_cast<double>(anglesDeg.size() - 1));
-}
+}  // namespace
 
 bool LogScale(const SearchSettings& s) { return s.lo > 0.0 && s.hi >= 10.0 * s.lo; }
 
-double CalibrationSearch::Snap(double value) { return std::stod(FormatG(value, 6)); }
+double CalibrationSearch::Snap(double value) { return SnapValue(value); }
 
-CalibrationSearch::CalibrationSearch(SearchSettings settings) : mSettings(settings) {}
+CalibrationSearch::CalibrationSearch(SearchSettings settings) : mSettings(std::move(settings)) {
+  std::uint64_t top = 0;
+  for (const std::uint64_t s : mSettings.seeds) top = std::max(top, s);
+  mNextSeed = top + 1;
+  mWindowLo = U(mSettings.lo), mWindowHi = U(mSettings.hi);
+}
 
 double CalibrationSearch::U(double value) const { return LogScale(mSettings) ? std::log10(value) : value; }
 double CalibrationSearch::FromU(double u) const { return LogScale(mSettings) ? std::pow(10.0, u) : u; }
 
-SearchStep CalibrationSearch::Start() {
+std::uint64_t CalibrationSearch::NewSeed() { return mNextSeed++; }
+
+void CalibrationSearch::AddKnownRuns(const std::vector<SearchRun>& runs) {
+  for (SearchRun r : runs) {
+    r.phase = "known";
+    mHistory.push_back(r);
+  }
+  mKnown = mHistory.size();
+}
+
+ResponseModel CalibrationSearch::Model() const {
+  ModelSettings m;
+  m.logScale = LogScale(mSettings);
+  m.uMin = U(mSettings.lo), m.uMax = U(mSettings.hi);
+  m.windowLo = mWindowLo, m.windowHi = mWindowHi;
+  m.targetDeg = mSettings.targetDeg, m.targetSdDeg = mSettings.targetSdDeg;
+  m.priorFull = mSettings.priorFull, m.priorCheap = mSettings.priorCheap;
+  return ResponseModel(mHistory, m);
+}
+
+SearchStep CalibrationSearch::Evaluate(std::vector<double> values, EFidelity level, int seedsEach, std::string phase) {
   SearchStep step;
-  step.fidelity = mSettings.cheap ? EFidelity::Cheap : EFidelity::Full;
-  step.phase = "grid";
-  const int n = std::max(3, mSettings.gridPoints);
-  const double a = U(mSettings.lo), b = U(mSettings.hi);
-  for (int i = 0; i < n; ++i) step.values.push_back(Snap(FromU(a + (b - a) * i / (n - 1))));
+  step.fidelity = level;
+  step.phase = std::move(phase);
+  for (const double v : values) {
+    for (int k = 0; k < seedsEach; ++k) {
+      const bool asked = step.phase == "answer" || (step.phase == "grid" && mPhase == EPhase::Grid && mGridValues.empty());
+      const std::uint64_t seed = asked ? mSettings.seeds[static_cast<std::size_t>(k) % mSettings.seeds.size()] : NewSeed();
+      step.runs.push_back({Snap(v), seed});
+    }
+  }
+  if (step.phase != "answer") mSearchRuns += static_cast<int>(step.runs.size());
   return step;
 }
 
-double CalibrationSearch::SdRun(EFidelity fidelity) const {
-  double squares = 0.0, dof = 0.0;
-  for (const CalibrationPoint& p : mHistory) {
-    if (p.fidelity != fidelity || p.anglesDeg.empty()) continue;
-    const double n = static_cast<double>(p.anglesDeg.size());
-    squares += (n - 1.0) * p.SdDeg() * p.SdDeg();
-    dof += n - 1.0;
-  }
-  return dof > 0.0 ? std::sqrt(squares / dof) : mSettings.knownSdDeg;
-}
-
-double CalibrationSearch::SeDeg(EFidelity fidelity) const {
-  std::size_t seeds = 1;
-  for (const CalibrationPoint& p : mHistory) {
-    if (p.fidelity == fidelity) seeds = std::max(seeds, p.anglesDeg.size());
-  }
-  return SdRun(fidelity) / std::sqrt(static_cast<double>(seeds));
-}
-
-double CalibrationSearch::Band(EFidelity fidelity) const { return std::max(mSettings.toleranceDeg, 2.0 * SeDeg(fidelity)); }
-
-double CalibrationSearch::PerUnit(double slopeU, double value) const {
-  return LogScale(mSettings) ? slopeU / (value * std::log(10.0)) : slopeU;
-}
-
-double CalibrationSearch::Slope(const Bracket& b) const {
-  return (b.above.MeanDeg() - b.below.MeanDeg()) / (U(b.above.value) - U(b.below.value));
+SearchStep CalibrationSearch::Start() {
+  mGridLevel = mSettings.cheap ? EFidelity::Cheap : EFidelity::Full;
+  const int n = std::max(3, mSettings.gridPoints);
+  const double a = U(mSettings.lo), b = U(mSettings.hi);
+  std::vector<double> values;
+  for (int i = 0; i < n; ++i) values.push_back(Snap(FromU(a + (b - a) * i / (n - 1))));
+  const int seeds = std::min<int>(mSettings.gridSeeds, static_cast<int>(mSettings.seeds.size()));
+  SearchStep step = Evaluate(values, mGridLevel, std::max(1, seeds), "grid");
+  mGridValues = values;
+  return step;
 }
 
 std::string CalibrationSearch::Curve() const {
-  std::vector<const CalibrationPoint*> points;
-  for (const CalibrationPoint& p : mHistory) points.push_back(&p);
-  std::stable_sort(points.begin(), points.end(), [](const auto* a, const auto* b) { return a->value < b->value; });
+  std::vector<CalibrationPoint> points = GroupRuns(mHistory);
+  std::stable_sort(points.begin(), points.end(), [](const auto& a, const auto& b) { return a.value < b.value; });
   std::string text;
-  for (const CalibrationPoint* p : points) {
-    text += (text.empty() ? "" : "; ") + FormatG(p->value, 6) + ": ";
-    text += p->anglesDeg.empty() ? std::string("no angle") : Format("%.2f deg", p->MeanDeg());
-    if (p->fidelity == EFidelity::Cheap) text += " (cheap)";
+  for (const CalibrationPoint& p : points) {
+    text += (text.empty() ? "" : "; ") + FormatG(p.value, 6) + ": ";
+    text += p.anglesDeg.empty() ? std::string("no angle") : Format("%.2f deg", p.MeanDeg());
+    if (p.anglesDeg.size() > 1) text += " (" + std::to_string(p.anglesDeg.size()) + " runs)";
+    if (p.fidelity == EFidelity::Cheap) text += " (cheap)";
   }
   return text;
 }
@@ -110,241 +130,289 @@ SearchStep CalibrationSearch::Fail(std::string error) const {
   return step;
 }
 
-SearchStep CalibrationSearch::Next(const std::vector<CalibrationPoint>& evaluated) {
-  mHistory.insert(mHistory.end(), evaluated.begin(), evaluated.end());
-  const double target = mSettings.targetDeg;
+SearchStep CalibrationSearch::Next(const std::vector<SearchRun>& made) {
+  for (const SearchRun& r : made) {
+    // A known run of the very same scene is this run: it counts once.
+    const auto same = std::find_if(mHistory.begin(), mHistory.begin() + static_cast<std::ptrdiff_t>(mKnown), [&](const SearchRun& k) {
+      return k.value == r.value && k.fidelity == r.fidelity && k.seed == r.seed;
+    });
+    if (same != mHistory.begin() + static_cast<std::ptrdiff_t>(mKnown)) mHistory.erase(same), --mKnown;
+    mHistory.push_back(r);
+  }
   switch (mPhase) {
-    case EPhase::Grid: {
-      std::vector<const CalibrationPoint*> usable;
-      for (const CalibrationPoint& p : evaluated)
-        if (!p.anglesDeg.empty()) usable.push_back(&p);
-      if (usable.size() < 2) return Fail("fewer than two values of the grid gave an angle (the others broke)");
-      const EFidelity level = evaluated.front().fidelity;
-      const double seDiff = std::sqrt(2.0) * SeDeg(level);
-      const double rise = usable.back()->MeanDeg() - usable.front()->MeanDeg();
-      if (std::fabs(rise) <= 2.0 * seDiff) {
-        return Fail("the parameter moves the angle too little over its range: " + Format("%.2f", rise) +
-                    " deg from one end to the other, within the seed scatter (2 SE of a difference: " +
-                    Format("%.2f", 2.0 * seDiff) + " deg)");
+    case EPhase::Grid: return AfterGrid();
+    case EPhase::Locate: return Locate();
+    case EPhase::Rounds: return Round();
+    case EPhase::Answer: {
+      for (const SearchRun& r : made) {
+        if (r.angleDeg) mAnswer->ownAnglesDeg.push_back(*r.angleDeg);
+        else ++mAnswer->ownBroke;
       }
-      const double trend = rise > 0.0 ? 1.0 : -1.0;
-      for (std::size_t i = 0; i + 1 < usable.size(); ++i) {
-        const double step = usable[i + 1]->MeanDeg() - usable[i]->MeanDeg();
-        if (step * trend < -2.0 * seDiff) {
-          return Fail("the angle is not monotonic in the parameter: it " + std::string(trend > 0 ? "falls" : "rises") +
-                      " by " + Format("%.2f", std::fabs(step)) + " deg between " + FormatG(usable[i]->value, 6) + " and " +
-                      FormatG(usable[i + 1]->value, 6) + ", beyond the seed scatter, against the trend over the range");
-        }
-      }
-      for (std::size_t i = 0; i + 1 < usable.size(); ++i) {
-        const double ga = usable[i]->MeanDeg() - target, gb = usable[i + 1]->MeanDeg() - target;
-        if (ga * gb > 0.0) continue;
-        Bracket b;
-        b.below = ga <= 0.0 && gb >= 0.0 ? *usable[i] : *usable[i + 1];
-        b.above = ga <= 0.0 && gb >= 0.0 ? *usable[i + 1] : *usable[i];
-        if (b.below.MeanDeg() > target) std::swap(b.below, b.above);
-        mBracket = b;
-        mGridCount = mHistory.size();
-        mGridLoU = std::min(U(b.below.value), U(b.above.value));
-        mGridHiU = std::max(U(b.below.value), U(b.above.value));
-        mGridSlope = Slope(b);
-        mPhase = EPhase::Refine;
-        mLevel = level;
-        return Refine(level, "refine");
-      }
-      double lo = INFINITY, hi = -INFINITY;
-      for (const CalibrationPoint* p : usable) lo = std::min(lo, p->MeanDeg()), hi = std::max(hi, p->MeanDeg());
-      return Fail("the target " + Format("%.2f", target) + " deg lies outside the angles over the range (" +
-                  Format("%.2f", lo) + " to " + Format("%.2f", hi) + " deg): widen --range");
-    }
-    case EPhase::Refine: {
-      const CalibrationPoint& p = evaluated.front();
-      if (p.anglesDeg.empty()) return Fail("every run of the value " + FormatG(p.value, 6) + " broke");
-      Bracket& b = *mBracket;
-      if (p.MeanDeg() < target) {
-        b.below = p, b.weightBelow = 1.0;
-        if (b.keptSide == 1) b.weightAbove *= 0.5;
-        b.keptSide = 1;
-      } else {
-        b.above = p, b.weightAbove = 1.0;
-        if (b.keptSide == -1) b.weightBelow *= 0.5;
-        b.keptSide = -1;
-      }
-      ++mRefinements;
-      return Refine(mLevel, "refine");
-    }
-    case EPhase::Confirm:
-    case EPhase::Secant: {
-      const CalibrationPoint& p = evaluated.front();
-      if (p.anglesDeg.empty()) return Fail("every run of the value " + FormatG(p.value, 6) + " at the scene's own settings broke");
-      const CalibrationPoint& previous = mConfirm ? *mConfirm : p;
-      const double g = p.MeanDeg() - target;
-      if (mConfirm && (g > 0.0) != (previous.MeanDeg() - target > 0.0)) {
-        // The two full-fidelity values bracket the target: Illinois again, at full fidelity.
-        Bracket b;
-        b.below = g < 0.0 ? p : previous;
-        b.above = g < 0.0 ? previous : p;
-        mBracket = b;
-        mPhase = EPhase::Refine;
-        mLevel = EFidelity::Full;
-        mRefinements = 0;
-        return Refine(EFidelity::Full, "refine");
-      }
-      if (std::fabs(g) <= Band(EFidelity::Full)) {
-        CalibrationAnswer a;
-        a.fidelity = EFidelity::Full;
-        a.confirmed = true;
-        a.converged = true;
-        a.stopReason = "the cheap answer, run at the scene's own settings, gives the target within " +
-                       Format("%.2f", Band(EFidelity::Full)) + " deg";
-        Estimate(a);
-        mAnswer = a;
-        mPhase = EPhase::Done;
-        SearchStep done;
-        done.kind = SearchStep::EKind::Done;
-        return done;
-      }
-      if (mSecants >= 3) {
-        return Fail("at the scene's own settings the angle does not come within " + Format("%.2f", Band(EFidelity::Full)) +
-                    " deg of the target after 3 secant steps from the cheap answer");
-      }
-      // A secant step: with the two full points once there are two, else the cheap slope.
-      double slope = mCheapSlope;
-      if (mConfirm && U(p.value) != U(previous.value)) {
-        const double s = (p.MeanDeg() - previous.MeanDeg()) / (U(p.value) - U(previous.value));
-        if (s * mCheapSlope > 0.0) slope = s;
-      }
-      const double u = std::clamp(U(p.value) - g / slope, U(mSettings.lo), U(mSettings.hi));
-      const double next = Snap(FromU(u));
-      if (next == p.value) {
-        return Fail("at the scene's own settings the target lies beyond the range (the angle at " + FormatG(p.value, 6) +
-                    " is " + Format("%.2f", p.MeanDeg()) + " deg): widen --range");
-      }
-      mConfirm = p;
-      mPhase = EPhase::Secant;
-      ++mSecants;
-      SearchStep step;
-      step.values = {next};
-      step.fidelity = EFidelity::Full;
-      step.phase = "confirm";
-      return step;
-    }
-    case EPhase::Done:
+      mPhase = EPhase::Done;
       break;
+    }
+    case EPhase::Done: break;
   }
   SearchStep done;
   done.kind = SearchStep::EKind::Done;
   return done;
 }
 
-SearchStep CalibrationSearch::Refine(EFidelity fidelity, const std::string& phase) {
-  const Bracket& b = *mBracket;
-  const double gBelow = b.below.MeanDeg() - mSettings.targetDeg, gAbove = b.above.MeanDeg() - mSettings.targetDeg;
-  const double band = Band(fidelity);
-  if (std::fabs(gBelow) + std::fabs(gAbove) <= 2.0 * band) {
-    return Finish(b, fidelity, true, "the bracket spans at most " + Format("%.2f", band) + " deg either side of the target");
+// The grid judged with the scatter: a difference of two values' means is beyond the scatter
+// when it exceeds the 95% t bound of a difference; with the scatter unknown (one run a value and
+// no prior) every step against the trend is resolved by more seeds before it is judged.
+SearchStep CalibrationSearch::AfterGrid() {
+  std::vector<GridValue> grid;
+  int broke = 0;
+  for (const double v : mGridValues) {
+    GridValue g{v, {}};
+    for (std::size_t i = mKnown; i < mHistory.size(); ++i) {
+      const SearchRun& r = mHistory[i];
+      if (r.fidelity != mGridLevel || r.value != v || r.phase != "grid") continue;
+      if (r.angleDeg) g.angles.push_back(*r.angleDeg);
+      else ++broke;
+    }
+    if (!g.angles.empty()) grid.push_back(g);
   }
-  if (mRefinements >= mSettings.maxRefinements) {
-    return Finish(b, fidelity, false, "stopped after " + std::to_string(mRefinements) + " refinements");
-  }
-  const double ua = U(b.below.value), ub = U(b.above.value);
-  const double wa = b.weightBelow * gBelow, wb = b.weightAbove * gAbove;
-  double u = ua - wa * (ub - ua) / (wb - wa);
-  // Keep off the ends: a value a hair from an end teaches nothing the end does not.
-  const double lo = std::min(ua, ub), hi = std::max(ua, ub), margin = 0.05 * (hi - lo);
-  u = std::clamp(u, lo + margin, hi - margin);
-  const double value = Snap(FromU(u));
-  if (value == b.below.value || value == b.above.value) {
-    return Finish(b, fidelity, true, "the bracket is as narrow as 6 significant digits allow");
-  }
-  SearchStep step;
-  step.values = {value};
-  step.fidelity = fidelity;
-  step.phase = phase;
-  return step;
-}
-
-SearchStep CalibrationSearch::Finish(const Bracket& b, EFidelity fidelity, bool converged, std::string reason) {
-  const double ua = U(b.below.value), ub = U(b.above.value);
-  const double ga = b.below.MeanDeg() - mSettings.targetDeg, gb = b.above.MeanDeg() - mSettings.targetDeg;
-  const double u = gb == ga ? 0.5 * (ua + ub) : ua - ga * (ub - ua) / (gb - ga);
-  const double slope = Slope(b);
-  if (fidelity == EFidelity::Cheap) {
-    // Confirmation: the cheap answer at the scene's own settings.
-    mCheapSlope = slope;
-    mPhase = EPhase::Confirm;
-    SearchStep step;
-    step.values = {Snap(FromU(u))};
-    step.fidelity = EFidelity::Full;
-    step.phase = "confirm";
-    return step;
-  }
-  CalibrationAnswer a;
-  a.fidelity = EFidelity::Full;
-  a.confirmed = std::min(std::fabs(ga), std::fabs(gb)) <= Band(EFidelity::Full);
-  a.converged = converged;
-  a.stopReason = std::move(reason);
-  Estimate(a);
-  mAnswer = a;
-  mPhase = EPhase::Done;
-  SearchStep done;
-  done.kind = SearchStep::EKind::Done;
-  return done;
-}
-
-// The line: one slope common to both fidelities, each with its own offset (a cheap setting may
-// read high or low), fitted by least squares to the seed means, each weighted by its seeds, of
-// the points in the grid's bracket of the target and of every point run after the grid (the
-// refinements, the confirmation and its secant steps). The root: where the line through the full
-// points' weighted mean crosses the target. Its standard error by the delta method, from the SE
-// of that mean and of the slope; the interval is +-2 of them. A slope of the wrong sign or none
-// (too few or too close points) falls back to the grid bracket's own secant.
-void CalibrationSearch::Estimate(CalibrationAnswer& a) const {
-  struct Sums {
-    double w = 0.0, wu = 0.0, wy = 0.0;
+  if (grid.size() < 2) return Fail("fewer than two values of the grid gave an angle (the others broke)");
+  const ScatterPrior scatter = WithinScatter(grid, mGridLevel == EFidelity::Full ? mSettings.priorFull : mSettings.priorCheap);
+  const bool known = scatter.dof > 0.0;
+  // A step against the trend stops the calibration, so it is judged at 99% (a false stop costs a
+  // user the whole search); the other judgements at 95%.
+  const double t = known ? StudentTTwoSided(0.95, scatter.dof) : 0.0;
+  const double t99 = known ? StudentTTwoSided(0.99, scatter.dof) : 0.0;
+  const auto bound = [&](const GridValue& a, const GridValue& b, double q) {
+    return q * scatter.sd * std::sqrt(1.0 / a.angles.size() + 1.0 / b.angles.size());
   };
-  Sums sums[2];
-  std::vector<std::size_t> used;
-  const double eps = 1e-12 * std::max(1.0, std::fabs(mGridHiU - mGridLoU));
-  for (std::size_t i = 0; i < mHistory.size(); ++i) {
-    const CalibrationPoint& p = mHistory[i];
-    if (p.anglesDeg.empty()) continue;
-    const double u = U(p.value);
-    if (i < mGridCount && (u < mGridLoU - eps || u > mGridHiU + eps)) continue;
-    Sums& s = sums[p.fidelity == EFidelity::Full ? 1 : 0];
-    const double w = static_cast<double>(p.anglesDeg.size());
-    s.w += w, s.wu += w * u, s.wy += w * p.MeanDeg();
-    used.push_back(i);
+  const auto more = [&](std::vector<const GridValue*> at) -> std::optional<SearchStep> {
+    std::vector<double> values;
+    for (const GridValue* g : at)
+      if (static_cast<int>(g->angles.size()) < mSettings.maxGridSeeds) values.push_back(g->value);
+    if (values.empty()) return std::nullopt;
+    return Evaluate(values, mGridLevel, 1, "grid");
+  };
+  const double target = mSettings.targetDeg;
+  const double rise = grid.back().Mean() - grid.front().Mean();
+  if (known && std::fabs(rise) <= bound(grid.front(), grid.back(), t)) {
+    if (auto step = more({&grid.front(), &grid.back()})) return *step;
+    return Fail("the parameter moves the angle too little over its range: " + Format("%.2f", rise) +
+                " deg from one end to the other, within the seed scatter (95% bound of a difference: " +
+                Format("%.2f", bound(grid.front(), grid.back(), t)) + " deg, one run's sd " + Format("%.2f", scatter.sd) + " deg)");
   }
-  double sxx = 0.0, sxy = 0.0;
-  for (const std::size_t i : used) {
-    const CalibrationPoint& p = mHistory[i];
-    const Sums& s = sums[p.fidelity == EFidelity::Full ? 1 : 0];
-    const double w = static_cast<double>(p.anglesDeg.size());
-    const double du = U(p.value) - s.wu / s.w, dy = p.MeanDeg() - s.wy / s.w;
-    sxx += w * du * du, sxy += w * du * dy;
+  const double trend = rise > 0.0 ? 1.0 : -1.0;
+  for (std::size_t i = 0; i + 1 < grid.size(); ++i) {
+    const double step = grid[i + 1].Mean() - grid[i].Mean();
+    if (step * trend >= 0.0) continue;
+    // Resolved by more seeds while the scatter is unknown or known too loosely to judge it
+    // (fewer than 3 degrees of freedom), or while it exceeds the bound.
+    const bool beyond = known && -step * trend > bound(grid[i], grid[i + 1], t99);
+    if (!known || scatter.dof < 3.0 || beyond) {
+      if (auto more_ = more({&grid[i], &grid[i + 1]})) return *more_;
+      if (beyond) {
+        return Fail("the angle is not monotonic in the parameter: its mean " + std::string(trend > 0 ? "falls" : "rises") +
+                    " by " + Format("%.2f", std::fabs(step)) + " deg between " + FormatG(grid[i].value, 6) + " and " +
+                    FormatG(grid[i + 1].value, 6) + " (" + std::to_string(grid[i].angles.size()) + " and " +
+                    std::to_string(grid[i + 1].angles.size()) + " runs), beyond the 99% bound of the seed scatter (" +
+                    Format("%.2f", bound(grid[i], grid[i + 1], t99)) + " deg)");
+      }
+    }
   }
-  double slope = sxx > 0.0 ? sxy / sxx : 0.0;
-  const bool fitted = slope != 0.0 && slope * mGridSlope > 0.0;
-  if (!fitted) slope = mGridSlope;
-  const Sums& full = sums[1];
-  const double u0 = full.wu / full.w, y0 = full.wy / full.w;
-  const double u = std::clamp(u0 + (mSettings.targetDeg - y0) / slope, U(mSettings.lo), U(mSettings.hi));
-  // One run's scatter: the full runs' pooled sd, or what the caller knows when that is larger
-  // (single cheap runs carry the slope and scatter at least as much).
-  const double sdRun = SdRun(EFidelity::Full);
-  const double sdSlope = std::max(sdRun, mSettings.knownSdDeg);
-  const double seMean = sdRun / std::sqrt(full.w);
-  const double seSlope = fitted && sxx > 0.0 ? sdSlope / std::sqrt(sxx) : 0.0;
-  const double miss = mSettings.targetDeg - y0;
-  const double seU = std::sqrt(seMean * seMean / (slope * slope) + miss * miss * seSlope * seSlope / std::pow(slope, 4.0));
-  a.value = Snap(FromU(u));
-  a.slopeDegPerUnit = PerUnit(slope, a.value);
-  a.seDeg = SeDeg(EFidelity::Full);
-  a.intervalLo = FromU(u - 2.0 * seU), a.intervalHi = FromU(u + 2.0 * seU);
-  a.toleranceLo = FromU(u - mSettings.toleranceDeg / std::fabs(slope));
-  a.toleranceHi = FromU(u + mSettings.toleranceDeg / std::fabs(slope));
-  if (a.toleranceLo > a.toleranceHi) std::swap(a.toleranceLo, a.toleranceHi);
+  // The bracket: where the means cross the target; of several (the scatter), the one that holds
+  // the root of a line through all the grid's means, or is nearest it.
+  std::vector<std::size_t> crossings;
+  for (std::size_t i = 0; i + 1 < grid.size(); ++i)
+    if ((grid[i].Mean() - target) * (grid[i + 1].Mean() - target) <= 0.0) crossings.push_back(i);
+  if (crossings.empty()) {
+    const GridValue& end = std::fabs(grid.front().Mean() - target) < std::fabs(grid.back().Mean() - target) ? grid.front() : grid.back();
+    const double reach = known ? t * std::sqrt(scatter.sd * scatter.sd / end.angles.size() +
+                                               mSettings.targetSdDeg * mSettings.targetSdDeg)
+                               : INFINITY;
+    if (std::fabs(end.Mean() - target) <= reach) {
+      if (auto step = more({&end})) return *step;
+    }
+    double lo = INFINITY, hi = -INFINITY;
+    for (const GridValue& g : grid) lo = std::min(lo, g.Mean()), hi = std::max(hi, g.Mean());
+    return Fail("the target " + Format("%.2f", target) + " deg lies outside the angles over the range (" + Format("%.2f", lo) +
+                " to " + Format("%.2f", hi) + " deg): widen --range");
+  }
+  std::size_t chosen = crossings.front();
+  if (crossings.size() > 1) {
+    std::vector<std::pair<double, double>> means;
+    for (const GridValue& g : grid)
+      for (const double a : g.angles) means.emplace_back(U(g.value), a);
+    const ResponseFit line = FitResponse(means, {}, 1 << 30);
+    const double root = line.Slope(0.0) != 0.0 ? line.centre + line.scale * (target - line.coef[0]) / line.coef[1] : 0.0;
+    double best = INFINITY;
+    for (const std::size_t i : crossings) {
+      const double a = U(grid[i].value), b = U(grid[i + 1].value);
+      const double distance = root < a ? a - root : (root > b ? root - b : 0.0);
+      if (distance < best) best = distance, chosen = i;
+    }
+  }
+  mWindowLo = U(grid[chosen].value), mWindowHi = U(grid[chosen + 1].value);
+  if (mSettings.cheap) {
+    mPhase = EPhase::Locate;
+    return Locate();
+  }
+  mPhase = EPhase::Rounds;
+  return Round();
+}
+
+bool CalibrationSearch::ToleranceMet(const CalibrationAnswer& a) const {
+  if (!a.lo95Bounded || !a.hi95Bounded) return false;
+  if (mSettings.toleranceDeg > 0.0 && a.halfWidthDeg > mSettings.toleranceDeg) return false;
+  if (mSettings.toleranceValue > 0.0 && a.halfWidthValue > mSettings.toleranceValue) return false;
+  return true;
+}
+
+// At the cheap level: a run at the cheap fit's root until its 95% interval is within the
+// tolerance, in angle. It places the full rounds; the answer does not rest on it.
+SearchStep CalibrationSearch::Locate() {
+  const ResponseModel model = Model();
+  const double mid = 0.5 * (mWindowLo + mWindowHi);
+  const RootInterval r = model.Root(EFidelity::Cheap, 0.95, mid);
+  const ResponseFit& fit = model.Fit(EFidelity::Cheap);
+  if (r.found && r.loBounded && r.hiBounded) {
+    const double slope = std::fabs(fit.Slope(r.root));
+    const double halfDeg = 0.5 * slope * (r.hi - r.lo);
+    const double tolDeg = mSettings.toleranceDeg > 0.0 ? mSettings.toleranceDeg
+                                                       : mSettings.toleranceValue * slope / std::fabs(FromU(r.hi) - FromU(r.lo)) * (r.hi - r.lo);
+    if (halfDeg <= tolDeg) {
+      mPhase = EPhase::Rounds;
+      return Round();
+    }
+  }
+  if (mLocateRuns >= mSettings.maxLocateRuns || 2 * mSearchRuns >= mSettings.maxRuns) {  // half the budget for full runs
+    mPhase = EPhase::Rounds;
+    return Round();
+  }
+  ++mLocateRuns;
+  double u = fit.degree > 0 ? r.root : mid;
+  if (!(fit.degree > 0) || u <= mWindowLo || u >= mWindowHi) {
+    // No usable fit yet: the bracket's secant root.
+    const double ya = fit.degree > 0 ? fit.Predict(mWindowLo) : mSettings.targetDeg;
+    const double yb = fit.degree > 0 ? fit.Predict(mWindowHi) : mSettings.targetDeg;
+    u = ya != yb ? mWindowLo + (mSettings.targetDeg - ya) * (mWindowHi - mWindowLo) / (yb - ya) : mid;
+    const double margin = 0.05 * (mWindowHi - mWindowLo);
+    u = std::clamp(u, mWindowLo + margin, mWindowHi - margin);
+  }
+  return Evaluate({FromU(u)}, EFidelity::Cheap, std::max(1, mSettings.gridSeeds), "locate");
+}
+
+// A round at the scene's own settings: as many runs as seeds asked, at new seeds, about the best
+// guess of the full root.
+SearchStep CalibrationSearch::Round() {
+  const ResponseModel model = Model();
+  const ResponseFit& full = model.Fit(EFidelity::Full);
+  const ResponseFit& cheap = model.Fit(EFidelity::Cheap);
+  const double mid = 0.5 * (mWindowLo + mWindowHi);
+  const int seeds = static_cast<int>(mSettings.seeds.size());
+  // The stop goes by plans (Stein's two-stage idea, repeated): from the first interval with
+  // minFullRuns full runs, the runs the tolerance needs are planned from the scatter then (the
+  // width falls as one over the root of the runs; at most twice the runs a plan, at least one
+  // round more), and when they are made the interval is judged with that same scatter. That
+  // estimate came before the runs it judges, so the stop cannot pick a round whose scatter
+  // happened to come out low; the fit's coefficients take every run, and the scatter of all of
+  // them is reported beside it.
+  const std::optional<CalibrationAnswer> current = model.Answer(seeds, mid);
+  std::optional<CalibrationAnswer> answer = current;
+  if (mPlanScatter) answer = model.Answer(seeds, mid, &*mPlanScatter);
+  if (mPlanScatter && answer && full.runs >= mPlannedFullRuns && ToleranceMet(*answer)) {
+    return AnswerRuns("the 95% interval is within the tolerance", true, true);
+  }
+  if (current && full.runs >= mSettings.minFullRuns && full.runs >= mPlannedFullRuns && full.dof > 0.0) {
+    double ratio = 1.0;
+    if (current->lo95Bounded && current->hi95Bounded) {
+      if (mSettings.toleranceDeg > 0.0) ratio = std::max(ratio, current->halfWidthDeg / mSettings.toleranceDeg);
+      if (mSettings.toleranceValue > 0.0) ratio = std::max(ratio, current->halfWidthValue / mSettings.toleranceValue);
+    } else {
+      ratio = 2.0;
+    }
+    mPlannedFullRuns = std::max(full.runs + seeds, static_cast<int>(std::ceil(full.runs * std::min(ratio * ratio, 2.0))));
+    mPlanScatter = ScatterPrior{full.sd, full.dof};
+  }
+  if (mSearchRuns >= mSettings.maxRuns) {
+    return AnswerRuns("the run budget (" + std::to_string(mSettings.maxRuns) + " runs) ended before the 95% interval reached the tolerance",
+                      false, false);
+  }
+  ++mRounds;
+  // The trend of the response over the window (its sign is the grid's).
+  const double trendSlope = [&] {
+    if (cheap.degree > 0) return cheap.Slope(mid);
+    if (full.degree > 0) return full.Slope(mid);
+    return 1.0;
+  }();
+  // The centre: the full fit's root when its slope is known to have the trend's sign, else the
+  // full runs' mean moved along the cheap (or trend) slope, else the cheap root.
+  double centre = mid;
+  double slope = trendSlope;
+  const bool fullSlopeKnown = [&] {
+    if (full.degree == 0 || full.dof <= 0.0) return false;
+    const double s = full.Slope(full.centre);
+    const double se = std::sqrt(full.xtxInv[1][1]) * full.sd / full.scale;
+    return s * trendSlope > 0.0 && std::fabs(s) > StudentTTwoSided(0.95, full.dof) * se;
+  }();
+  if (fullSlopeKnown && answer) {
+    centre = model.U(answer->value);
+    slope = full.Slope(centre);
+  } else if (full.runs > 0) {
+    double su = 0.0, sy = 0.0;
+    int n = 0;
+    for (const SearchRun& r : mHistory) {
+      if (r.fidelity != EFidelity::Full || !r.angleDeg || (r.phase != "round" && r.phase != "locate")) continue;
+      su += U(r.value), sy += *r.angleDeg, ++n;
+    }
+    if (n > 0 && trendSlope != 0.0) centre = su / n + (mSettings.targetDeg - sy / n) / trendSlope;
+    else if (full.degree > 0) centre = model.Root(EFidelity::Full, 0.95, mid).root;
+  } else if (cheap.degree > 0) {
+    centre = model.Root(EFidelity::Cheap, 0.95, mid).root;
+  }
+  const double uMin = U(mSettings.lo), uMax = U(mSettings.hi);
+  centre = std::clamp(centre, uMin, uMax);
+  const double sigma = full.dof > 0.0 ? full.sd
+                       : mSettings.priorFull.dof > 0.0 ? mSettings.priorFull.sd
+                       : cheap.dof > 0.0 ? cheap.sd
+                       : std::max(mSettings.toleranceDeg, 0.25);
+  const double spacing = (uMax - uMin) / std::max(2, mSettings.gridPoints - 1);
+  const double delta = std::clamp(1.5 * sigma / std::max(std::fabs(slope), 1e-300), 1e-4 * (uMax - uMin), 0.5 * spacing);
+  const int n = static_cast<int>(mSettings.seeds.size());
+  std::vector<double> values;
+  for (int k = 0; k < n; ++k) {
+    double offset = 0.0;
+    if (n % 2 == 0 || k > 0) {
+      const int pair = n % 2 == 0 ? k : k - 1;
+      offset = (pair % 2 == 0 ? -1.0 : 1.0) * delta;
+      if (n == 1) offset = (mRounds % 2 == 0 ? 1.0 : -1.0) * delta;
+    }
+    values.push_back(FromU(std::clamp(centre + offset, uMin, uMax)));
+  }
+  return Evaluate(values, EFidelity::Full, 1, "round");
+}
+
+SearchStep CalibrationSearch::AnswerRuns(std::string reason, bool converged, bool planScatter) {
+  const ResponseModel model = Model();
+  const ScatterPrior* scatter = planScatter && mPlanScatter ? &*mPlanScatter : nullptr;
+  std::optional<CalibrationAnswer> answer =
+      model.Answer(static_cast<int>(mSettings.seeds.size()), 0.5 * (mWindowLo + mWindowHi), scatter);
+  if (!answer) {
+    return Fail("the runs at the scene's own settings give no value for the target (" + reason +
+                "): their fit has no root in the range that the scatter allows");
+  }
+  answer->converged = converged;
+  answer->stopReason = std::move(reason);
+  mAnswer = answer;
+  mPhase = EPhase::Answer;
+  return Evaluate({answer->value}, EFidelity::Full, static_cast<int>(mSettings.seeds.size()), "answer");
+}
+
+SearchStep CalibrationSearch::Stop(const std::string& reason) {
+  if (mPhase == EPhase::Grid) return Fail("stopped (" + reason + ") before the grid bracketed the target");
+  if (mPhase == EPhase::Answer || mPhase == EPhase::Done) {
+    SearchStep done;
+    done.kind = SearchStep::EKind::Done;
+    return done;
+  }
+  return AnswerRuns(reason, false, false);
 }
 
 }  // namespace repose

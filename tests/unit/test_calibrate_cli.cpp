@@ -50,7 +50,7 @@ TEST_CASE("a small calibration finds a value, writes consistent files, and a rer
   TempDir dir("calibrate");
   const fs::path out = dir.path / "out";
   const std::string args = "calibrate --target 15 --param interactions.0.static_friction --range 0.05,0.6 --seeds 1,2 "
-                           "--tolerance 0.5 --fidelity dt0.4 --jobs 2" + cSmallRig + " --out " + Quote(out);
+                           "--tolerance 0.5 --max-runs 24 --fidelity dt0.4 --jobs 2" + cSmallRig + " --out " + Quote(out);
   const Outcome first = RunRepose(args, dir.path);
   INFO(first.out << first.err);
   REQUIRE(first.exitCode == 0);
@@ -63,8 +63,10 @@ TEST_CASE("a small calibration finds a value, writes consistent files, and a rer
   const double value = answer["value"].get<double>();
   CHECK(value > 0.05);
   CHECK(value < 0.6);
-  CHECK(answer["interval"][0].get<double>() <= value);
-  CHECK(answer["interval"][1].get<double>() >= value);
+  CHECK(answer["interval_95"][0].get<double>() <= value);
+  CHECK(answer["interval_95"][1].get<double>() >= value);
+  CHECK(answer["interval_68"][0].get<double>() >= answer["interval_95"][0].get<double>());
+  CHECK(answer["own_runs_deg"].size() == 2);  // the answer run at --seeds 1,2
   // Every run is a case of its own, with the case's own angle; cheap runs at dt 0.4 T_R.
   int cheap = 0, full = 0;
   for (const nlohmann::json& run : json["runs"]) {
@@ -81,7 +83,7 @@ TEST_CASE("a small calibration finds a value, writes consistent files, and a rer
     }
   }
   CHECK(cheap >= 10);  // the grid: 5 values x 2 seeds
-  CHECK(full >= 2);    // at least one value confirmed at the scene's own settings, both seeds
+  CHECK(full >= 4);    // a round at the scene's own settings (one run a seed) and the answer's own runs
   CHECK(json["cost"]["cheap_runs"] == cheap);
   CHECK(json["cost"]["full_runs"] == full);
   // The calibrated scene is the scene with the value, ready for `repose run`.
@@ -103,7 +105,7 @@ TEST_CASE("two parameters trace the iso-angle curve", "[host][calibrate][rig]") 
   const fs::path out = dir.path / "out";
   const Outcome run = RunRepose("calibrate --target 15 --param interactions.0.static_friction --range 0.05,0.6 "
                                 "--param interactions.0.rolling_friction --range 0.005,0.05 --iso-points 2 --seeds 1 "
-                                "--tolerance 2 --fidelity none --jobs 2" + cSmallRig + " --out " + Quote(out),
+                                "--tolerance 2 --max-runs 10 --fidelity none --jobs 2" + cSmallRig + " --out " + Quote(out),
                                 dir.path);
   INFO(run.out << run.err);
   REQUIRE(run.exitCode == 0);
@@ -153,6 +155,6 @@ TEST_CASE("a target the range cannot reach is an error after the grid, and the f
   CHECK(Has(run.err, "widen --range"));
   const nlohmann::json json = nlohmann::json::parse(ReadText(out / "calibration.json"));
   CHECK(json["status"] == "error");
-  CHECK(json["curves"][0]["values"].size() == 3);
+  CHECK(json["curves"][0]["values"].size() == 3);  // the grid's values; an end near the target may have more seeds
   CHECK(Has(ReadText(out / "report.md"), "**No value:**"));
 }
