@@ -42,6 +42,7 @@ double CostGuess(const FidelityVariant& v, const SceneFile& reference) {
     else if (key == "simulation.precision") factor *= 1.2;
     else if (key == "repose.scale") factor *= std::pow(value / reference.repose->scale, 3.0);
     else if (key == "simulation.rest_speed") factor *= 1.0;  // unknown until run: a pile may never rest
+    else if (key == "repose.sphere_radius") factor *= std::pow(value / reference.repose->sphereRadius, -4.0);
     else if (key.find(".shear_modulus") != std::string::npos) {
       const auto& grain = reference.scene.materials[static_cast<std::size_t>(reference.repose->grainMaterial)];
       factor *= std::sqrt(value / grain.shearModulus);
@@ -72,7 +73,7 @@ void PlanVariants(const FidelityOptions& options, const std::vector<FidelityVari
       for (const std::size_t v : *group) {
         for (const double d : options.dMm) {
           std::vector<std::string> own = variants[v].sets;
-          own.push_back(DOverride(d));
+          own.push_back(DOverride(d * variants[v].dScale));  // coarse graining scales d too
           own.push_back("simulation.seed=" + std::to_string(seed));
           ioPlan.cases.push_back(PlanRunCase(options.scenePath, CaseOverrides(options.overrides, own), casesDir,
                                              variants[v].name + "_" + CaseDirName(d, seed),
@@ -101,6 +102,9 @@ std::vector<FidelityVariant> Combinations(const std::vector<FidelityVariant>& va
   for (const VariantStats& s : stats) {
     const FidelityVariant& v = variants[s.variant];
     if (s.variant == 0 || v.combination || s.oneSeedForm || !s.complete || s.broke) continue;
+    // Coarse graining stays out of the combinations for now: its d is scaled per case, and the
+    // map's committed combinations were planned without it (adding a knob reorders them).
+    if (v.dScale != 1.0) continue;
     // A knob that saves steps saves time anywhere; one that saves only run time (float lanes)
     // must save clearly, since run times scatter.
     const bool saves = s.speedupSphereSteps > 1.0 || s.speedupRun > cClearRunSaving;

@@ -8,7 +8,7 @@ CLI::App* AddFidelityCommand(CLI::App& app, FidelityCommandLine& line) {
   CLI::App* fidelity = app.add_subcommand(
       "fidelity",
       "Error against run time: run the scene as given (the reference) and a ladder of cheaper settings of it (step, "
-      "float contact law, rig scale, softer grain, a stop when the grains rest; then their best combinations) at each "
+      "float contact law, rig scale, softer grain, a stop when the grains rest, coarser grains; then their best combinations) at each "
       "d and seed, each a `repose run` child on one thread in DIR/cases, and write DIR/fidelity.csv, fidelity.json "
       "(the cheapest setting within the tolerance at every d, as --set overrides), pareto.svg and report.md. "
       "Resumable like sweep");
@@ -21,7 +21,7 @@ CLI::App* AddFidelityCommand(CLI::App& app, FidelityCommandLine& line) {
       ->capture_default_str();
   fidelity->add_option("--variants", line.variants,
                        "Ladder entries to run besides the reference, comma-separated (default: all): dt0.1, dt0.4, "
-                       "dt0.6, dt0.8, float, scale0.4, scale0.6, scale0.8, G1e7, G3e6, G1e6, rest0.05")
+                       "dt0.6, dt0.8, float, scale0.4, scale0.6, scale0.8, G1e7, G3e6, G1e6, rest0.05, cg1.25, cg1.5, cg2")
       ->type_name("LIST");
   fidelity->add_flag("--no-combine", line.noCombine, "Run the single knobs only, no combinations");
   fidelity->add_option("--tolerance", o.toleranceDeg, "Largest |seed-mean angle error| at every d that the pick may have, deg")

@@ -47,6 +47,16 @@ std::vector<FidelityVariant> SingleKnobVariants(const SceneFile& reference) {
       if (g >= grain.shearModulus) continue;  // a stiffer grain is not a cheaper setting
       variants.push_back(Single(name, "G", "materials." + grain.name + ".shear_modulus=" + FormatG(g, 6)));
     }
+    // Coarse graining only when the grain's size is given by the radius (a count fixes the number
+    // of grains, so the mass would grow as k^3 instead).
+    if (reference.repose->count == 0) {
+      for (const double k : {1.25, 1.5, 2.0}) {
+        FidelityVariant v = Single("cg" + FormatG(k, 3), "coarse",
+                                   "repose.sphere_radius=" + FormatG(k * reference.repose->sphereRadius, 12));
+        v.dScale = k;
+        variants.push_back(v);
+      }
+    }
   }
   if (!reference.run.restSpeed) {
     // One level: at the paper's 2.5 s the grains' RMS speed is still about 0.02 m/s for two-sphere
@@ -78,6 +88,7 @@ FidelityVariant Combine(const std::vector<const FidelityVariant*>& parts) {
   FidelityVariant v;
   v.combination = true;
   for (const FidelityVariant* part : parts) {
+    v.dScale *= part->dScale;
     v.name += (v.name.empty() ? "" : "+") + part->name;
     v.knobs.insert(v.knobs.end(), part->knobs.begin(), part->knobs.end());
     v.sets.insert(v.sets.end(), part->sets.begin(), part->sets.end());

@@ -17,6 +17,9 @@ struct FidelityVariant {
   std::vector<std::string> knobs; ///< the knobs it turns: "dt", "precision", "scale", "G", "rest"
   std::vector<std::string> sets;  ///< its --set KEY=VALUE overrides, after the user's
   bool combination = false;       ///< planned from the single-knob results
+  /// Factor on the case's d (coarse graining scales the grain, both its radius and its d): the
+  /// case at d of the map runs with repose.d = dScale x d, and the map reports it at d.
+  double dScale = 1.0;
 };
 
 /// The single-knob ladder for `reference` (the scene as given, with the user's overrides):
@@ -25,6 +28,10 @@ struct FidelityVariant {
 ///   scale      repose.scale x 0.4, 0.6, 0.8 (the grain stays; the tube and the mass shrink)
 ///   G          the grain's shear modulus 1e7, 3e6, 1e6 Pa (the Rayleigh step grows as 1/sqrt(G))
 ///   rest       simulation.rest_speed 0.05 m/s (end when the grains rest, not at the duration)
+///   coarse     grains scaled up by k = 1.25, 1.5, 2 in the same rig ("cg1.25"): repose.sphere_radius
+///              x k and (dScale) repose.d x k, the shape kept; the total mass stays, so the count
+///              falls as k^-3, and the Rayleigh step and the default skin (0.2 x the smallest
+///              radius) grow as k: a run costs about k^-4 of the reference's
 /// Levels equal to the reference's own are left out. The reference comes first.
 std::vector<FidelityVariant> SingleKnobVariants(const SceneFile& reference);
 
