@@ -1,6 +1,8 @@
-// The error figure is honest: a difference the seeds cannot tell from zero (|error| <= 2 standard
-// errors of the difference of the two means) is marked "within seed scatter", and every error
-// comes with that standard error. Cost is given two ways: wall seconds of one-thread runs made in
+// The error figure is honest: each variant's bias (its seed mean less the reference's) comes with
+// its standard error, a bias the seeds cannot tell from zero is marked "within seed scatter", and
+// the pick goes by the 95% prediction bound of a fresh run's deviation as the variant will be used
+// (fidelity_stats.cpp). A variant with a failed run has no error figure: "broke" in every file.
+// Signs are kept: negative = the variant's angle is lower. Cost is given two ways: wall seconds of one-thread runs made in
 // this map (ratios of runs from other invocations or machines mean little) and sphere-steps, which
 // do not depend on the machine; CPU seconds sit beside the wall seconds to show a loaded machine.
 
@@ -51,15 +53,30 @@ std::string RunCommand(const FidelityOptions& options, const FidelityVariant& v)
   }
   sets.insert(sets.end(), v.sets.begin(), v.sets.end());
   if (!sets.empty()) command += " " + SetsText(sets);
+  if (v.dScale != 1.0) command += " --set repose.d=<" + FormatG(v.dScale, 6) + " x d>";
   return command;
 }
 
-std::string ErrorText(const FidelityPoint& p, bool oneSeedForm) {
-  const double e = oneSeedForm ? p.worstSingleDeg : p.errorDeg;
-  std::string text = (oneSeedForm ? "worst " : "") + F("%+.2f", e) + " ± " + F("%.2f", p.seErrorDeg);
-  if (p.withinScatter) text += " (within seed scatter)";
-  if (p.failed > 0) text += ", " + std::to_string(p.failed) + " failed";
-  return text;
+/// "0.42" for a finite bound, "none" when no seed scatter was measured (one seed).
+std::string BoundText(double bound) { return std::isfinite(bound) ? F("%.2f", bound) : std::string("none"); }
+
+std::string ErrorText(const FidelityPoint& p, bool oneSeedForm, bool reference) {
+  if (p.Broke()) return "broke (" + std::to_string(p.failed) + " failed)";
+  std::string text;
+  if (!reference) {
+    text = F("%+.2f", p.errorDeg) + " ± " + F("%.2f", p.seErrorDeg);
+    if (p.withinScatter) text += " (within seed scatter)";
+    if (oneSeedForm) text += ", worst run " + F("%+.2f", p.worstSingleDeg);
+  } else {
+    text = "worst run " + F("%+.2f", p.worstSingleDeg) + " against its other seeds";
+  }
+  return text + "; bound " + BoundText(p.boundDeg);
+}
+
+/// A number, or "broke" for a variant with failed runs (its numbers would mislead).
+json NumberOrBroke(bool broke, double value) {
+  if (broke) return "broke";
+  return std::isfinite(value) ? json(value) : json(nullptr);
 }
 
 json StatJson(const std::vector<FidelityVariant>& variants, const FidelityOptions& options, const VariantStats& s) {
@@ -72,7 +89,11 @@ json StatJson(const std::vector<FidelityVariant>& variants, const FidelityOption
   out["seeds_per_d"] = s.seedsUsed;
   out["complete"] = s.complete;
   out["broke"] = s.broke;
-  out["max_abs_error_deg"] = s.maxAbsErrorDeg;
+  out["max_abs_error_deg"] = NumberOrBroke(s.broke, s.maxAbsErrorDeg);
+  out["max_bound95_deg"] = NumberOrBroke(s.broke, s.maxBoundDeg);
+  out["pooled_sd_deg"] = NumberOrBroke(s.broke, s.pooledSdDeg);
+  out["pooled_sd_dof"] = s.pooledDof;
+  out["d_scale"] = v.dScale;
   out["wall_s_per_evaluation"] = s.wallPerEval;
   out["cpu_s_per_evaluation"] = s.cpuPerEval;
   out["sphere_steps_per_evaluation"] = s.sphereStepsPerEval;
@@ -81,15 +102,20 @@ json StatJson(const std::vector<FidelityVariant>& variants, const FidelityOption
   out["speedup_sphere_steps"] = s.speedupSphereSteps;
   json perD = json::array();
   for (const FidelityPoint& p : s.points) {
+    const bool broke = p.Broke() || p.runs == 0;
     perD.push_back({{"d_mm", p.dMm},
                     {"runs", p.runs},
                     {"failed", p.failed},
-                    {"mean_deg", p.meanDeg},
-                    {"sd_deg", p.sdDeg},
-                    {"error_deg", p.errorDeg},
-                    {"worst_single_run_error_deg", p.worstSingleDeg},
-                    {"se_error_deg", p.seErrorDeg},
-                    {"within_seed_scatter", p.withinScatter}});
+                    {"mean_deg", NumberOrBroke(broke, p.meanDeg)},
+                    {"sd_deg", NumberOrBroke(broke, p.sdDeg)},
+                    {"error_deg", NumberOrBroke(broke, p.errorDeg)},
+                    {"se_error_deg", NumberOrBroke(broke, p.seErrorDeg)},
+                    {"worst_single_run_error_deg", NumberOrBroke(broke, p.worstSingleDeg)},
+                    {"prediction_sd_deg", NumberOrBroke(broke, p.predictionSdDeg)},
+                    {"dof", NumberOrBroke(broke, p.dof)},
+                    {"t", NumberOrBroke(broke, p.tFactor)},
+                    {"bound95_deg", NumberOrBroke(broke, p.boundDeg)},
+                    {"within_seed_scatter", broke ? json("broke") : json(p.withinScatter)}});
   }
   out["by_d"] = perD;
   return out;
@@ -104,6 +130,7 @@ const char* Colour(const FidelityVariant& v) {
   if (k == "precision") return "#666666";
   if (k == "scale") return "#d0611a";
   if (k == "G") return "#2a9d4b";
+  if (k == "coarse") return "#17a2b8";
   return "#b8860b";  // rest
 }
 
@@ -115,10 +142,8 @@ std::string ParetoSvg(const std::vector<FidelityVariant>& variants, const std::v
     if (s.RunSeconds() <= 0.0) continue;
     tMin = std::min(tMin, s.RunSeconds());
     tMax = std::max(tMax, s.RunSeconds());
-    if (s.broke) continue;  // drawn at the top edge: its error would squash every other
-    double bar = 0.0;
-    for (const FidelityPoint& p : s.points) bar = std::max(bar, p.seErrorDeg);
-    eMax = std::max(eMax, s.maxAbsErrorDeg + bar);
+    if (s.broke || !std::isfinite(s.maxBoundDeg)) continue;  // drawn at the top edge: it would squash every other
+    eMax = std::max(eMax, s.maxBoundDeg);
   }
   if (!(tMax > 0.0)) {
     tMin = 1.0;
@@ -128,7 +153,8 @@ std::string ParetoSvg(const std::vector<FidelityVariant>& variants, const std::v
                     true, "run time of one angle at every d: CPU s of one-thread runs (log scale)"};
   if (x.max <= x.min) x.max = x.min * 10.0;
   const double eStep = NiceStep(eMax, 6.0);
-  SvgCanvas::Axis y{0.0, std::ceil(eMax * 1.1 / eStep) * eStep, false, "largest |angle error| over d [deg]"};
+  SvgCanvas::Axis y{0.0, std::ceil(eMax * 1.1 / eStep) * eStep, false,
+                    "95% bound of a fresh run's |angle error|, largest over d [deg]"};
   canvas.SetAxes(x, y);
   canvas.DrawFrame("Fidelity map: angle error against run time", note);
 
@@ -141,7 +167,7 @@ std::string ParetoSvg(const std::vector<FidelityVariant>& variants, const std::v
   for (std::size_t k = 0; k < front.size(); ++k) {
     const VariantStats& s = stats[front[k]];
     if (k > 0) stairs.push_back({canvas.X(s.RunSeconds()), stairs.back().second});
-    stairs.push_back({canvas.X(s.RunSeconds()), canvas.Y(s.maxAbsErrorDeg)});
+    stairs.push_back({canvas.X(s.RunSeconds()), canvas.Y(s.maxBoundDeg)});
   }
   if (stairs.size() > 1) canvas.Polyline(stairs, "stroke=\"#7b3294\" stroke-width=\"1.5\" stroke-opacity=\"0.6\"");
 
@@ -149,15 +175,14 @@ std::string ParetoSvg(const std::vector<FidelityVariant>& variants, const std::v
     if (s.RunSeconds() <= 0.0) continue;
     const FidelityVariant& v = variants[s.variant];
     const double cx = canvas.X(s.RunSeconds());
-    const double cy = canvas.Y(s.broke ? y.max : s.maxAbsErrorDeg);
-    double bar = 0.0;  // the seed spread at the d of the largest error
-    for (const FidelityPoint& p : s.points) {
-      const double e = s.oneSeedForm ? p.worstSingleDeg : std::fabs(p.errorDeg);
-      if (e == s.maxAbsErrorDeg) bar = p.seErrorDeg;
-    }
-    if (!s.broke) {
-      canvas.Line(cx, canvas.Y(std::max(0.0, s.maxAbsErrorDeg - bar)), cx, canvas.Y(std::min(y.max, s.maxAbsErrorDeg + bar)),
-                  std::string("stroke=\"") + Colour(v) + "\"");
+    const bool top = s.broke || !std::isfinite(s.maxBoundDeg);
+    const double cy = canvas.Y(top ? y.max : std::min(y.max, s.maxBoundDeg));
+    if (!top) {  // down to |bias| at the d of the largest bound: the rest of the bound is scatter
+      double bias = 0.0;
+      for (const FidelityPoint& p : s.points) {
+        if (p.boundDeg == s.maxBoundDeg) bias = std::fabs(p.errorDeg);
+      }
+      canvas.Line(cx, canvas.Y(std::min(y.max, bias)), cx, cy, std::string("stroke=\"") + Colour(v) + "\"");
     }
     const bool onFront = std::find_if(front.begin(), front.end(), [&](std::size_t i) { return &stats[i] == &s; }) != front.end();
     const std::string fill = s.oneSeedForm ? "fill=\"white\"" : std::string("fill=\"") + Colour(v) + "\"";
@@ -170,7 +195,7 @@ std::string ParetoSvg(const std::vector<FidelityVariant>& variants, const std::v
   }
   const double lx = 900.0 - 190.0;
   const char* entries[][2] = {{"#000000", "reference"}, {"#1f5fa8", "step (dt)"},   {"#666666", "float law"},
-                              {"#d0611a", "rig scale"}, {"#2a9d4b", "shear modulus"}, {"#b8860b", "rest stop"},
+                              {"#d0611a", "rig scale"}, {"#2a9d4b", "shear modulus"}, {"#b8860b", "rest stop"}, {"#17a2b8", "coarse grains"},
                               {"#7b3294", "combination / front"}};
   double ly = 80.0;
   for (const auto& entry : entries) {
@@ -181,10 +206,17 @@ std::string ParetoSvg(const std::vector<FidelityVariant>& variants, const std::v
   canvas.Circle(lx + 8, ly - 4, 4.0, "fill=\"white\" stroke=\"#000\"");
   canvas.Text(lx + 20, ly, "one seed per d (x1)", "start", " font-size=\"12\"");
   ly += 20.0;
-  canvas.Text(lx, ly + 6, "bars: standard error", "start", " font-size=\"11\" fill=\"#555\"");
+  canvas.Text(lx, ly + 6, "bars: from |bias| up to the bound", "start", " font-size=\"11\" fill=\"#555\"");
   canvas.Text(lx, ly + 22, "dashed: incomplete or broke", "start", " font-size=\"11\" fill=\"#555\"");
   canvas.Text(lx, ly + 38, "broke: on the top edge", "start", " font-size=\"11\" fill=\"#555\"");
   canvas.Text(lx, ly + 54, "named: the Pareto front", "start", " font-size=\"11\" fill=\"#555\"");
+  // Broken variants with no run time to place them by (refused at setup): named under the legend.
+  double by = ly + 78;
+  for (const VariantStats& s : stats) {
+    if (!s.broke || s.oneSeedForm || s.RunSeconds() > 0.0) continue;
+    canvas.Text(lx, by, s.Name(variants) + ": broke (no run time)", "start", " font-size=\"10\" fill=\"#c00\"");
+    by += 14.0;
+  }
   return canvas.Finish();
 }
 
@@ -199,7 +231,8 @@ std::string KnobByKnob(const std::vector<FidelityVariant>& variants, const std::
     if (std::find(knobs.begin(), knobs.end(), v.knobs.front()) == knobs.end()) knobs.push_back(v.knobs.front());
   }
   if (knobs.empty()) return "";
-  std::string md = "Knob by knob (levels by cost; *within* = every d within " + F("%.2g", tolerance) + " deg):\n\n";
+  std::string md = "Knob by knob (levels by cost, each with its largest 95% bound over d; *within* = the bound within " +
+                   F("%.2g", tolerance) + " deg at every d):\n\n";
   for (const std::string& knob : knobs) {
     std::vector<const VariantStats*> levels;
     for (const VariantStats& s : stats) {
@@ -214,8 +247,8 @@ std::string KnobByKnob(const std::vector<FidelityVariant>& variants, const std::
     for (std::size_t k = 0; k < levels.size(); ++k) {
       const VariantStats& s = *levels[k];
       md += (k > 0 ? "; " : "") + variants[s.variant].name + " " +
-            (s.broke ? std::string("broke") : F("%.2f", s.maxAbsErrorDeg) + " deg") + " at " + F("%.2f", s.speedupRun) +
-            "x" + (s.complete ? "" : " (incomplete)") + (s.complete && !s.broke && s.maxAbsErrorDeg <= tolerance ? " *within*" : "");
+            (s.broke ? std::string("broke") : BoundText(s.maxBoundDeg) + " deg") + " at " + F("%.2f", s.speedupRun) +
+            "x" + (s.complete ? "" : " (incomplete)") + (s.complete && !s.broke && s.maxBoundDeg <= tolerance ? " *within*" : "");
     }
     md += "\n";
   }
@@ -233,7 +266,7 @@ std::string FidelityCsvText(const std::vector<FidelityVariant>& variants, const 
     const CaseResult& c = r.result;
     text += v.name + "," + Joined(v.knobs, "+") + "," + Joined(v.sets, " ") + "," + F("%.6g", r.dMm) + "," +
             std::to_string(r.seed) + ",";
-    text += c.failed ? ",,," : F("%.6f", c.alphaDeg) + "," + F("%.6f", c.alphaXDeg) + "," + F("%.6f", c.alphaZDeg) + ",";
+    text += c.failed ? "broke,broke,broke," : F("%.6f", c.alphaDeg) + "," + F("%.6f", c.alphaXDeg) + "," + F("%.6f", c.alphaZDeg) + ",";
     text += std::string(c.failed ? "true" : "false") + "," + (c.stoppedAtRest ? "true" : "false") + "," +
             F("%.6g", c.simulatedSeconds) + "," + (c.wallSeconds ? F("%.3f", *c.wallSeconds) : "") + "," +
             (c.cpuSeconds ? F("%.3f", *c.cpuSeconds) : "") + "," + F("%.0f", c.sphereSteps) + "," + F("%.0f", c.steps) +
@@ -264,15 +297,20 @@ std::string FidelityFiles::Headline(const BatchState& state) const {
     return "pick:  none yet: the reference is not complete (" + std::to_string(state.Done()) + " of " +
            std::to_string(state.results.size()) + " runs done)";
   }
-  if (!pick) return "pick:  no variant is within " + F("%.2g", mOptions.toleranceDeg) + " deg at every d yet";
+  if (!pick && stats[0].pooledDof == 0.0) {
+    return "pick:  none: one seed per d measures no seed scatter, so no run's error can be bounded; give two seeds or more";
+  }
+  if (!pick) {
+    return "pick:  no variant's 95% bound is within " + F("%.2g", mOptions.toleranceDeg) + " deg at every d yet";
+  }
   const VariantStats& s = stats[*pick];
   if (s.variant == 0 && !s.oneSeedForm) {
     return "pick:  none cheaper: no variant is within " + F("%.2g", mOptions.toleranceDeg) +
            " deg of the reference at every d; run the scene as given";
   }
   return "pick:  " + s.Name(mVariants) + " (" + (mVariants[s.variant].sets.empty() ? "the scene as given" : SetsText(mVariants[s.variant].sets)) +
-         "): within " + F("%.2g", mOptions.toleranceDeg) + " deg at every d (largest " + F("%.2f", s.maxAbsErrorDeg) +
-         " deg), " + F("%.1f", s.speedupRun) + "x cheaper in run time (CPU s), " + F("%.1f", s.speedupSphereSteps) +
+         "): 95% bound of a fresh run's error within " + F("%.2g", mOptions.toleranceDeg) + " deg at every d (largest " +
+         F("%.2f", s.maxBoundDeg) + " deg, bias up to " + F("%.2f", s.maxAbsErrorDeg) + " deg), " + F("%.1f", s.speedupRun) + "x cheaper in run time (CPU s), " + F("%.1f", s.speedupSphereSteps) +
          "x in sphere-steps";
 }
 
@@ -306,8 +344,13 @@ void FidelityFiles::Write(const BatchState& state) {
   j["variants"] = all;
   j["machine"] = mMachine;
   j["build"] = dem::BuildConfigString();
-  j["error_rule"] = "error = seed-mean alpha_deg of the variant - the reference's, per d; 'within seed scatter' when "
-                    "|error| <= 2 x sqrt(se_variant^2 + se_reference^2); x1 forms: one run per d, judged by the worst seed";
+  j["error_rule"] =
+      "error (the bias) = seed-mean alpha_deg of the variant - the reference's, per d, se_error^2 = s_v^2/m_v + "
+      "s_ref^2/m_ref with s_v, s_ref each pooled over d; a variant used with n seeds per d (all seeds; x1: 1) passes "
+      "at d when bound95 = |error| + t_{0.975,dof} x sqrt(se_error^2 + s_v^2/n) <= tolerance_deg (dof by "
+      "Welch-Satterthwaite); the pick: the cheapest that passes at every d. 'within seed scatter': |error| <= "
+      "t_{0.975} x se_error. The reference's own forms: bias 0, bound t x s_ref/sqrt(n); its single runs are compared "
+      "with the mean of its other seeds. 'broke': a run failed, no figure";
   WriteFileAtomically(dir / "fidelity.json", j.dump(2) + "\n");
 
   std::string settings = "repose fidelity" + (mOptions.scenePath.empty() ? std::string() : " " + mOptions.scenePath) +
@@ -322,15 +365,17 @@ void FidelityFiles::Write(const BatchState& state) {
     md += "**No answer yet**: the reference (the scene as given) has not finished at every d and seed.\n\n";
   } else if (pick && !(stats[*pick].variant == 0 && !stats[*pick].oneSeedForm)) {
     const VariantStats& s = stats[*pick];
-    md += "**The cheapest setting within " + F("%.2g", mOptions.toleranceDeg) + " deg of the reference at every d: `" +
+    md += "**The cheapest setting whose fresh run stays within " + F("%.2g", mOptions.toleranceDeg) +
+          " deg of the reference at every d (95% prediction bound): `" +
           s.Name(mVariants) + "`** (" + (mVariants[s.variant].sets.empty() ? std::string("the scene as given") : "`" + SetsText(mVariants[s.variant].sets) + "`") +
           "), **" + F("%.1f", s.speedupRun) + "x cheaper in run time** (CPU seconds of one-thread runs; " +
           F("%.1f", s.speedupWall) + "x in wall time) and " + F("%.1f", s.speedupSphereSteps) +
-          "x in sphere-steps than the reference; largest error " + F("%.2f", s.maxAbsErrorDeg) + " deg.\n\n";
+          "x in sphere-steps than the reference; largest bound " + F("%.2f", s.maxBoundDeg) + " deg (bias up to " +
+          F("%.2f", s.maxAbsErrorDeg) + " deg).\n\n";
     if (s.speedupRun < 10.0) md += "That is below a 10x saving; the knobs below show where each one breaks.\n\n";
   } else {
-    md += "**No cheaper variant stays within " + F("%.2g", mOptions.toleranceDeg) +
-          " deg of the reference at every d**: run the scene as given.\n\n";
+    md += "**No cheaper variant's fresh run stays within " + F("%.2g", mOptions.toleranceDeg) +
+          " deg of the reference at every d (95% prediction bound)**: run the scene as given.\n\n";
   }
   md += KnobByKnob(mVariants, stats, mOptions.toleranceDeg);
   md += "Runs: " + std::to_string(state.Done()) + " of " + std::to_string(state.results.size()) + " done. Reference: " +
@@ -344,17 +389,24 @@ void FidelityFiles::Write(const BatchState& state) {
           "`reused_from.txt`): the same bits, but their wall seconds were timed where they ran, not beside this "
           "map's.\n\n";
   }
-  md += "Error = the variant's seed-mean angle (alpha_deg) less the reference's at that d, ± the standard error of "
-        "that difference; *within seed scatter* when |error| <= 2 standard errors. Cost per evaluation = the runs one "
-        "angle at every d takes (all seeds; `x1` = one seed per d, judged by its worst seed), in wall seconds of "
-        "one-thread runs made side by side in this map, CPU seconds, and sphere-steps (machine-independent). The "
-        "front and the pick go by **run time = the CPU seconds**: on an idle core they are a one-thread run's wall "
-        "time, while wall seconds on a shared machine also count the waits, which depend on what ran beside each "
-        "run.\n\n";
+  md += "Error = the variant's bias: its seed-mean angle (alpha_deg) less the reference's at that d, ± its standard "
+        "error sqrt(s_v^2/m_v + s_ref^2/m_ref), with each seed sd s pooled over every d (residuals about each d's "
+        "mean); *within seed scatter* when |bias| <= t_0.975 standard errors. Negative = the variant's angle is "
+        "lower. **The pick's rule**: a variant used with n seeds per d (all seeds; `x1`: one) passes at d when the "
+        "95% prediction bound of a fresh n-seed mean's deviation from the reference's true mean, "
+        "|bias| + t_{0.975,dof} x sqrt(se^2 + s_v^2/n) (dof by Welch-Satterthwaite), is within the tolerance; "
+        "`bound` in the table. The reference's own forms have bias 0 (bound t x s_ref/sqrt(n)); a reference single "
+        "run is shown against the mean of its other seeds, never a mean that includes it. `worst run` = the single "
+        "run farthest off, signed. *broke* = a run failed: no figure. Cost per evaluation = the runs one angle at "
+        "every d takes (all seeds; `x1` = one seed per d), in wall seconds of one-thread runs made side by side in "
+        "this map, CPU seconds, and sphere-steps (machine-independent). The front and the pick go by **run time = "
+        "the CPU seconds**: on an idle core they are a one-thread run's wall time, while wall seconds on a shared "
+        "machine also count the waits, which depend on what ran beside each run. Coarse-grained variants (`cg`) "
+        "also scale d and are never the pick: `repose calibrate` applies a pick's overrides at its own d.\n\n";
 
   std::vector<std::string> header{"variant", "knobs"};
   for (const double d : mOptions.dMm) header.push_back("error at d = " + FormatG(d, 6) + " mm [deg]");
-  header.insert(header.end(), {"max |error|", "wall s", "CPU s", "sphere-steps", "speed-up wall", "speed-up run (CPU)", "speed-up sphere-steps",
+  header.insert(header.end(), {"max |bias|", "max bound", "pooled sd (dof)", "wall s", "CPU s", "sphere-steps", "speed-up wall", "speed-up run (CPU)", "speed-up sphere-steps",
                                "status"});
   std::vector<std::vector<std::string>> rows;
   for (const VariantStats& s : stats) {
@@ -362,10 +414,12 @@ void FidelityFiles::Write(const BatchState& state) {
     if (row[1].empty()) row[1] = "–";
     for (const FidelityPoint& p : s.points) {
       row.push_back(p.runs + p.failed == 0 ? "–" : s.variant == 0 && !s.oneSeedForm
-                                                     ? F("%.2f", p.meanDeg) + " (sd " + F("%.2f", p.sdDeg) + ")"
-                                                     : ErrorText(p, s.oneSeedForm));
+                                                     ? F("%.2f", p.meanDeg) + " (sd " + F("%.2f", p.sdDeg) + "); bound " + BoundText(p.boundDeg)
+                                                     : ErrorText(p, s.oneSeedForm, s.variant == 0));
     }
-    row.push_back(F("%.2f", s.maxAbsErrorDeg));
+    row.push_back(s.broke ? "broke" : F("%.2f", s.maxAbsErrorDeg));
+    row.push_back(s.broke ? "broke" : BoundText(s.maxBoundDeg));
+    row.push_back(s.broke ? "broke" : F("%.2f", s.pooledSdDeg) + " (" + F("%.0f", s.pooledDof) + ")");
     row.push_back(F("%.4g", s.wallPerEval));
     row.push_back(F("%.4g", s.cpuPerEval));
     row.push_back(F("%.3g", s.sphereStepsPerEval));
@@ -377,11 +431,12 @@ void FidelityFiles::Write(const BatchState& state) {
                   (pick && &stats[*pick] == &s ? ", **pick**" : ""));
     rows.push_back(row);
   }
-  md += "## Every variant\n\nThe reference row gives its seed-mean angle (and the seed standard deviation).\n\n";
+  md += "## Every variant\n\nThe reference row gives its seed-mean angle (and the seed standard deviation at that d).\n\n";
   md += MarkdownTable(header, rows);
-  md += "\n## The Pareto front\n\nCheapest first: no other variant is both cheaper and closer.\n\n";
+  md += "\n## The Pareto front\n\nCheapest first: no other variant is both cheaper and of a smaller bound.\n\n";
   for (const std::size_t i : front) {
-    md += "- `" + stats[i].Name(mVariants) + "`: " + F("%.2f", stats[i].maxAbsErrorDeg) + " deg, " +
+    md += "- `" + stats[i].Name(mVariants) + "`: bound " + BoundText(stats[i].maxBoundDeg) + " deg (bias up to " +
+          F("%.2f", stats[i].maxAbsErrorDeg) + "), " +
           F("%.2f", stats[i].speedupRun) + "x run time, `" + RunCommand(mOptions, mVariants[stats[i].variant]) + "`\n";
   }
   // Why each broken variant broke: its first failed run.

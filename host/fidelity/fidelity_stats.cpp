@@ -1,8 +1,28 @@
+// The pick's rule, a 95% prediction bound. A variant used with n seeds per d (n = all the map's
+// seeds for its full form, 1 for its "x1" form) gives, at each d, the mean of n fresh runs. Its
+// deviation from the reference's true mean there is
+//     bias + noise,  noise ~ sigma_v^2 / n,
+// and the bias is estimated from the map's runs, m_v of the variant and m_ref of the reference:
+//     bias_hat = mean_v - mean_ref,  se_bias^2 = sigma_v^2 / m_v + sigma_ref^2 / m_ref.
+// The variant passes at d when
+//     |bias_hat| + t_{0.975, dof} x sqrt(se_bias^2 + sigma_v^2 / n) <= tolerance,
+// and it is a pick when it passes at every d. sigma_v and sigma_ref are each pooled over every d of
+// the map (residuals about each d's own mean, sum over d of (m_d - 1) degrees of freedom: three
+// seeds at one d fix an sd too loosely), and dof is Welch-Satterthwaite's for the sum
+//     V = (1/m_v + 1/n) s_v^2 + (1/m_ref) s_ref^2,
+//     dof = V^2 / ((1/m_v + 1/n)^2 s_v^4 / dof_v + (1/m_ref)^2 s_ref^4 / dof_ref).
+// Using |bias_hat| plus a symmetric bound is slightly conservative (the bound on |bias + noise|).
+// The reference's own forms have bias 0 by construction: V = s_ref^2 / n with dof_ref. No run is
+// judged against a mean that includes it: a reference single run's shown error is against the mean
+// of its other seeds (leave one out), whose variance is s_ref^2 (1 + 1/(m_ref - 1)).
+
 #include "fidelity/fidelity_stats.h"
 
 #include <algorithm>
 #include <cmath>
 #include <map>
+
+#include "stats/student_t.h"
 
 namespace repose {
 
@@ -32,10 +52,67 @@ MeanSd Moments(const std::vector<double>& values) {
 
 bool Usable(const VariantStats& s) { return s.complete && !s.broke; }
 
+/// Pooled over d: the residuals of each d's runs about that d's mean.
+struct Pooled {
+  double sd = 0.0, dof = 0.0;
+};
+
+Pooled PooledSd(const std::map<std::int64_t, std::vector<double>>& byD) {
+  double ss = 0.0, dof = 0.0;
+  for (const auto& [d, values] : byD) {
+    if (values.size() < 2) continue;
+    const MeanSd m = Moments(values);
+    for (const double v : values) ss += (v - m.mean) * (v - m.mean);
+    dof += static_cast<double>(values.size() - 1);
+  }
+  return {dof > 0.0 ? std::sqrt(ss / dof) : 0.0, dof};
+}
+
+/// Welch-Satterthwaite degrees of freedom of sum_k c_k s_k^2 (terms {c_k s_k^2, dof_k}).
+double Satterthwaite(std::initializer_list<std::pair<double, double>> terms) {
+  double sum = 0.0, denominator = 0.0, dofs = 0.0;
+  for (const auto& [variance, dof] : terms) {
+    sum += variance;
+    dofs += dof;
+    if (variance > 0.0) denominator += variance * variance / dof;
+  }
+  return denominator > 0.0 ? sum * sum / denominator : dofs;  // no scatter: t does not matter
+}
+
 }  // namespace
 
 std::string VariantStats::Name(const std::vector<FidelityVariant>& variants) const {
   return variants[variant].name + (oneSeedForm ? " x1" : "");
+}
+
+void PredictionBound(double sdV, double dofV, double runsV, double sdRef, double dofRef, double runsRef, double n,
+                     bool sameAsReference, FidelityPoint& ioPoint) {
+  FidelityPoint& p = ioPoint;
+  const double vRef = sdRef * sdRef;
+  if (sameAsReference) {
+    p.errorDeg = 0.0;
+    p.seErrorDeg = 0.0;
+    p.withinScatter = true;
+    p.predictionSdDeg = std::sqrt(vRef / n);
+    p.dof = dofRef;
+  } else {
+    const double vV = sdV * sdV;
+    p.seErrorDeg = std::sqrt(vV / runsV + vRef / runsRef);
+    const double biasDof = Satterthwaite({{vV / runsV, dofV}, {vRef / runsRef, dofRef}});
+    p.withinScatter =
+        dofV > 0.0 && dofRef > 0.0 && std::fabs(p.errorDeg) <= StudentTTwoSided(cFidelityLevel, biasDof) * p.seErrorDeg;
+    const double a = 1.0 / runsV + 1.0 / n;
+    p.predictionSdDeg = std::sqrt(a * vV + vRef / runsRef);
+    p.dof = dofV > 0.0 && dofRef > 0.0 ? Satterthwaite({{a * vV, dofV}, {vRef / runsRef, dofRef}}) : 0.0;
+  }
+  if (!(p.dof > 0.0)) {  // no seed scatter measured (one seed): nothing bounds a fresh run
+    p.dof = 0.0;
+    p.tFactor = INFINITY;
+    p.boundDeg = INFINITY;
+    return;
+  }
+  p.tFactor = StudentTTwoSided(cFidelityLevel, p.dof);
+  p.boundDeg = std::fabs(p.errorDeg) + p.tFactor * p.predictionSdDeg;
 }
 
 std::vector<VariantStats> SummariseFidelity(const std::vector<FidelityVariant>& variants,
@@ -62,6 +139,7 @@ std::vector<VariantStats> SummariseFidelity(const std::vector<FidelityVariant>& 
     ++c.n;
   }
   const auto refAt = [&](double d) { return Moments(angles[0][DKey(d)]); };
+  const Pooled refPooled = PooledSd(angles[0]);
   const double expected = static_cast<double>(dMm.size() * seeds.size());
 
   std::vector<VariantStats> out;
@@ -74,6 +152,11 @@ std::vector<VariantStats> SummariseFidelity(const std::vector<FidelityVariant>& 
       s.variant = v;
       s.seedsUsed = seedsUsed;
       s.oneSeedForm = derived;
+      s.scalesD = variants[v].dScale != 1.0;
+      const Pooled pooled = PooledSd(angles[v]);
+      s.pooledSdDeg = pooled.sd;
+      s.pooledDof = pooled.dof;
+      const bool isReference = v == 0;
       std::int64_t finished = 0;
       for (const double d : dMm) {
         FidelityPoint p;
@@ -86,17 +169,25 @@ std::vector<VariantStats> SummariseFidelity(const std::vector<FidelityVariant>& 
         p.meanDeg = m.mean;
         p.sdDeg = m.sd;
         p.errorDeg = m.mean - ref.mean;
-        const double seV = m.n > 0 ? m.sd / std::sqrt(static_cast<double>(m.n)) : 0.0;
-        const double seRef = ref.n > 0 ? ref.sd / std::sqrt(static_cast<double>(ref.n)) : 0.0;
-        p.seErrorDeg = std::hypot(seV, seRef);
-        for (const double a : values) p.worstSingleDeg = std::max(p.worstSingleDeg, std::fabs(a - ref.mean));
-        if (derived) {
-          // One run per d: judged by its worst seed, and its scatter is the spread of single runs.
-          p.seErrorDeg = std::hypot(m.sd, seRef);
+        // The single run farthest off, signed; the reference's against the mean of its other seeds.
+        for (const double a : values) {
+          double e = a - ref.mean;
+          if (isReference) {
+            if (ref.n < 2) continue;
+            e = (a - ref.mean) * static_cast<double>(ref.n) / static_cast<double>(ref.n - 1);  // a - mean of the others
+          }
+          if (std::fabs(e) > std::fabs(p.worstSingleDeg)) p.worstSingleDeg = e;
         }
-        p.withinScatter = std::fabs(derived ? p.worstSingleDeg : p.errorDeg) <= 2.0 * p.seErrorDeg;
-        s.broke = s.broke || p.failed > 0;
-        s.maxAbsErrorDeg = std::max(s.maxAbsErrorDeg, derived ? p.worstSingleDeg : std::fabs(p.errorDeg));
+        if (p.Broke() || p.runs == 0 || ref.n == 0) {
+          p.boundDeg = INFINITY;
+          p.tFactor = INFINITY;
+        } else {
+          PredictionBound(pooled.sd, pooled.dof, static_cast<double>(p.runs), refPooled.sd, refPooled.dof,
+                          static_cast<double>(ref.n), seedsUsed, isReference, p);
+        }
+        s.broke = s.broke || p.Broke();
+        s.maxAbsErrorDeg = std::max(s.maxAbsErrorDeg, std::fabs(p.errorDeg));
+        s.maxBoundDeg = std::max(s.maxBoundDeg, p.boundDeg);
         s.points.push_back(p);
       }
       const bool refComplete = cost[0].n == static_cast<std::int64_t>(expected);
@@ -131,14 +222,14 @@ std::vector<std::size_t> ParetoFront(const std::vector<VariantStats>& stats) {
   // every cheaper one's.
   std::sort(usable.begin(), usable.end(), [&](std::size_t a, std::size_t b) {
     return stats[a].RunSeconds() != stats[b].RunSeconds() ? stats[a].RunSeconds() < stats[b].RunSeconds()
-                                                          : stats[a].maxAbsErrorDeg < stats[b].maxAbsErrorDeg;
+                                                          : stats[a].maxBoundDeg < stats[b].maxBoundDeg;
   });
   std::vector<std::size_t> front;
   double best = INFINITY;
   for (const std::size_t i : usable) {
-    if (stats[i].maxAbsErrorDeg < best) {
+    if (stats[i].maxBoundDeg < best) {
       front.push_back(i);
-      best = stats[i].maxAbsErrorDeg;
+      best = stats[i].maxBoundDeg;
     }
   }
   return front;
@@ -147,7 +238,7 @@ std::vector<std::size_t> ParetoFront(const std::vector<VariantStats>& stats) {
 std::optional<std::size_t> CheapestWithin(const std::vector<VariantStats>& stats, double toleranceDeg) {
   std::optional<std::size_t> pick;
   for (std::size_t i = 0; i < stats.size(); ++i) {
-    if (!Usable(stats[i]) || stats[i].maxAbsErrorDeg > toleranceDeg) continue;
+    if (!Usable(stats[i]) || stats[i].scalesD || !(stats[i].maxBoundDeg <= toleranceDeg)) continue;
     if (!pick || stats[i].RunSeconds() < stats[*pick].RunSeconds()) pick = i;
   }
   return pick;

@@ -3,6 +3,9 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+#include <cmath>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -10,6 +13,7 @@
 #include "fidelity/fidelity_plan.h"
 #include "fidelity/fidelity_stats.h"
 #include "scene/scene_file.h"
+#include "stats/student_t.h"
 
 using namespace repose;
 
@@ -23,6 +27,7 @@ VariantStats Stat(std::size_t variant, double wall, double error) {
   s.complete = true;
   s.wallPerEval = wall;
   s.maxAbsErrorDeg = error;
+  s.maxBoundDeg = error;  // what the front and the pick go by
   return s;
 }
 
@@ -109,7 +114,7 @@ TEST_CASE("errors are seed means against the reference's, with the standard erro
   CHECK(cheap.points[0].errorDeg == Approx(2.0));
   // Reference: sd sqrt(2), se 1; the variant has no scatter: se of the difference 1.
   CHECK(cheap.points[0].seErrorDeg == Approx(1.0));
-  CHECK(cheap.points[0].withinScatter);  // 2 <= 2 x 1
+  CHECK(cheap.points[0].withinScatter);  // 2 <= t_0.975 x 1 (the variant's sd 0: the reference's 2 dof)
   CHECK(cheap.maxAbsErrorDeg == Approx(2.0));
   CHECK(cheap.speedupWall == Approx(10.0));
   CHECK(cheap.speedupSphereSteps == Approx(10.0));
@@ -118,7 +123,10 @@ TEST_CASE("errors are seed means against the reference's, with the standard erro
   CHECK(oneSeed.Name(variants) == "cheap x1");
   CHECK(oneSeed.maxAbsErrorDeg == Approx(2.0));   // |13 - 11| for either seed
   CHECK(oneSeed.speedupWall == Approx(20.0));     // one run per d instead of two, each 10x cheaper
-  CHECK(stats[2].maxAbsErrorDeg == Approx(1.0));  // the reference's own one-seed form: |10 - 11|
+  // The reference's own one-seed form: bias 0 by construction, and each single run against the mean
+  // of its other seed (never a mean that includes it): 10 - 12 and 12 - 10.
+  CHECK(stats[2].maxAbsErrorDeg == 0.0);
+  CHECK(std::fabs(stats[2].points[0].worstSingleDeg) == Approx(2.0));
 }
 
 TEST_CASE("a variant missing runs is incomplete, one with a failed run broke", "[host][fidelity]") {
@@ -168,4 +176,207 @@ TEST_CASE("the front and the pick go by CPU seconds, wall seconds only where no 
   stats[1].cpuPerEval = 0.0;  // not known: its wall time stands in
   CHECK(stats[1].RunSeconds() == 40.0);
   CHECK(CheapestWithin(stats, 0.5) == std::optional<std::size_t>(2));
+}
+
+namespace {
+
+/// A map of the reference and one variant whose angles are drawn at random: at each d the
+/// reference's true mean is mu_d, the variant's mu_d + bias, with seed sds sigmaRef and sigmaV.
+std::vector<FidelityRun> RandomMap(std::mt19937_64& rng, const std::vector<double>& dMm, int seeds, double bias,
+                                   double sigmaRef, double sigmaV) {
+  std::normal_distribution<double> unit(0.0, 1.0);
+  std::vector<FidelityRun> runs;
+  for (const double d : dMm) {
+    const double mu = 5.0 + 2.0 * d;  // any true mean: the rule does not depend on it
+    for (int k = 1; k <= seeds; ++k) {
+      runs.push_back(Run(0, d, static_cast<std::uint64_t>(k), mu + sigmaRef * unit(rng), 100.0));
+      runs.push_back(Run(1, d, static_cast<std::uint64_t>(k), mu + bias + sigmaV * unit(rng), 1.0));  // 100x cheaper
+    }
+  }
+  return runs;
+}
+
+std::vector<std::uint64_t> Seeds(int n) {
+  std::vector<std::uint64_t> seeds;
+  for (int k = 1; k <= n; ++k) seeds.push_back(static_cast<std::uint64_t>(k));
+  return seeds;
+}
+
+const std::vector<FidelityVariant> cTwo{{"reference", {}, {}, false}, {"cheap", {"G"}, {"x=1"}, false}};
+
+/// The stat of `name` ("cheap", "cheap x1", "reference x1").
+const VariantStats& Find(const std::vector<VariantStats>& stats, const std::string& name) {
+  for (const VariantStats& s : stats) {
+    if (s.Name(cTwo) == name) return s;
+  }
+  FAIL("no stat " << name);
+  return stats.front();
+}
+
+}  // namespace
+
+TEST_CASE("the bound is |bias| + t x sqrt(se^2 + s_v^2/n), pooled sds, Welch-Satterthwaite dof", "[host][fidelity]") {
+  std::mt19937_64 rng(20261221);
+  const std::vector<double> dMm{0.0, 3.8, 7.6};
+  const std::vector<FidelityRun> runs = RandomMap(rng, dMm, 4, 0.3, 0.1, 0.4);
+  const std::vector<VariantStats> stats = SummariseFidelity(cTwo, runs, dMm, Seeds(4));
+  // The pooled sds by hand: residuals about each d's mean, 3 x (4 - 1) = 9 dof each.
+  double ssRef = 0.0, ssV = 0.0;
+  std::vector<double> meanRef(3, 0.0), meanV(3, 0.0);
+  for (const FidelityRun& r : runs) (r.variant == 0 ? meanRef : meanV)[r.dMm == 0.0 ? 0 : r.dMm < 5 ? 1 : 2] += r.result.alphaDeg / 4.0;
+  for (const FidelityRun& r : runs) {
+    const std::size_t k = r.dMm == 0.0 ? 0 : r.dMm < 5 ? 1 : 2;
+    const double e = r.result.alphaDeg - (r.variant == 0 ? meanRef : meanV)[k];
+    (r.variant == 0 ? ssRef : ssV) += e * e;
+  }
+  const double sRef = std::sqrt(ssRef / 9.0), sV = std::sqrt(ssV / 9.0);
+  for (const char* name : {"cheap", "cheap x1"}) {
+    const VariantStats& s = Find(stats, name);
+    const double n = s.oneSeedForm ? 1.0 : 4.0;
+    CHECK(s.pooledSdDeg == Approx(sV));
+    CHECK(s.pooledDof == 9.0);
+    for (std::size_t k = 0; k < 3; ++k) {
+      const FidelityPoint& p = s.points[k];
+      CHECK(p.errorDeg == Approx(meanV[k] - meanRef[k]));
+      CHECK(p.seErrorDeg == Approx(std::sqrt(sV * sV / 4.0 + sRef * sRef / 4.0)));
+      const double a = (1.0 / 4.0 + 1.0 / n) * sV * sV, b = sRef * sRef / 4.0;
+      const double dof = (a + b) * (a + b) / (a * a / 9.0 + b * b / 9.0);
+      CHECK(p.dof == Approx(dof));
+      CHECK(p.boundDeg == Approx(std::fabs(p.errorDeg) + StudentTTwoSided(0.95, dof) * std::sqrt(a + b)));
+    }
+  }
+}
+
+TEST_CASE("a variant passes or fails as its bias and its scatter, used with n seeds, say", "[host][fidelity]") {
+  std::mt19937_64 rng(7);
+  const std::vector<double> dMm{0.0, 3.8, 7.6};
+  // Many seeds fix the bias and the sds well: the bound is near |bias| + 1.97 sigma_v sqrt(1/n).
+  // bias 0.1, sigma 0.1: passes 0.5 deg with all seeds and with one.
+  {
+    const std::vector<VariantStats> stats = SummariseFidelity(cTwo, RandomMap(rng, dMm, 40, 0.1, 0.1, 0.1), dMm, Seeds(40));
+    CHECK(Find(stats, "cheap").maxBoundDeg < 0.5);
+    CHECK(Find(stats, "cheap x1").maxBoundDeg < 0.5);
+    CHECK(Find(stats, "cheap x1").maxBoundDeg == Approx(0.1 + 1.97 * 0.1).margin(0.06));
+  }
+  // bias 0.1, sigma 0.3: its seed mean is close (passes with 40 seeds), but one fresh run misses
+  // 0.5 deg about one time in five: the x1 form fails, though its mean error is well within.
+  {
+    const std::vector<VariantStats> stats = SummariseFidelity(cTwo, RandomMap(rng, dMm, 40, 0.1, 0.1, 0.3), dMm, Seeds(40));
+    const VariantStats& x1 = Find(stats, "cheap x1");
+    CHECK(Find(stats, "cheap").maxBoundDeg < 0.5);
+    CHECK(x1.maxAbsErrorDeg < 0.25);
+    CHECK(x1.maxBoundDeg > 0.5);
+    CHECK(x1.maxBoundDeg == Approx(0.1 + 1.97 * 0.3).margin(0.12));
+    const std::optional<std::size_t> pick = CheapestWithin(stats, 0.5);
+    REQUIRE(pick.has_value());
+    CHECK(stats[*pick].Name(cTwo) == "cheap");  // x1 would be cheaper, but fails
+  }
+  // bias 0.3, sigma 0.15 (the reference's 0.02): the mean error is within 0.5 deg, yet with three
+  // seeds per d the bound is not (t_0.975 at 6 dof is 2.45): no pick but the reference's own forms.
+  {
+    const std::vector<VariantStats> stats = SummariseFidelity(cTwo, RandomMap(rng, dMm, 3, 0.3, 0.02, 0.15), dMm, Seeds(3));
+    CHECK(Find(stats, "cheap").maxAbsErrorDeg < 0.5);
+    CHECK(Find(stats, "cheap").maxBoundDeg > 0.5);
+    const std::optional<std::size_t> pick = CheapestWithin(stats, 0.5);
+    REQUIRE(pick.has_value());
+    CHECK(stats[*pick].variant == 0);
+  }
+}
+
+TEST_CASE("the prediction bound covers a fresh run's deviation 95% of the time", "[host][fidelity]") {
+  // Many maps of 3 d x 3 seeds; for each, a fresh run of the variant (the x1 form's use) and a fresh
+  // 3-seed mean (the full form's): how often each deviation from the reference's true mean lies
+  // within bias_hat +- t sqrt(V). The interval is the bound's two-sided form; Welch-Satterthwaite
+  // makes it near exact.
+  std::mt19937_64 rng(42);
+  std::normal_distribution<double> unit(0.0, 1.0);
+  const std::vector<double> dMm{0.0, 3.8, 7.6};
+  const double bias = 0.2, sigmaRef = 0.1, sigmaV = 0.3;
+  const int maps = 4000;
+  int inside1 = 0, inside3 = 0, covered1 = 0, total = 0;
+  for (int m = 0; m < maps; ++m) {
+    const std::vector<FidelityRun> runs = RandomMap(rng, dMm, 3, bias, sigmaRef, sigmaV);
+    const std::vector<VariantStats> stats = SummariseFidelity(cTwo, runs, dMm, Seeds(3));
+    const FidelityPoint& p1 = Find(stats, "cheap x1").points[1];
+    const FidelityPoint& p3 = Find(stats, "cheap").points[1];
+    const double fresh1 = bias + sigmaV * unit(rng);
+    const double fresh3 = bias + sigmaV / std::sqrt(3.0) * unit(rng);
+    inside1 += std::fabs(fresh1 - p1.errorDeg) <= p1.tFactor * p1.predictionSdDeg ? 1 : 0;
+    inside3 += std::fabs(fresh3 - p3.errorDeg) <= p3.tFactor * p3.predictionSdDeg ? 1 : 0;
+    ++total;
+    covered1 += std::fabs(fresh1) <= p1.boundDeg ? 1 : 0;
+  }
+  CHECK(covered1 >= inside1);  // the bound on |deviation| the pick uses holds at least as often
+  const double rate1 = static_cast<double>(inside1) / total, rate3 = static_cast<double>(inside3) / total;
+  CHECK(rate1 == Approx(0.95).margin(0.015));
+  CHECK(rate3 == Approx(0.95).margin(0.015));
+}
+
+TEST_CASE("a reference single run is judged against the mean of its other seeds", "[host][fidelity]") {
+  const std::vector<FidelityVariant> one{{"reference", {}, {}, false}};
+  // At d = 0 the seeds give 10, 11, 15: the run at 15 is 4.5 above the mean of the other two (10.5),
+  // though only 3 above the mean of all three, which includes it.
+  const std::vector<FidelityRun> runs{Run(0, 0.0, 1, 10.0, 1.0), Run(0, 0.0, 2, 11.0, 1.0), Run(0, 0.0, 3, 15.0, 1.0),
+                                      Run(0, 1.0, 1, 20.0, 1.0), Run(0, 1.0, 2, 21.0, 1.0), Run(0, 1.0, 3, 22.0, 1.0)};
+  const std::vector<VariantStats> stats = SummariseFidelity(one, runs, {0.0, 1.0}, {1, 2, 3});
+  REQUIRE(stats.size() == 2);
+  const VariantStats& x1 = stats[1];
+  REQUIRE(x1.oneSeedForm);
+  CHECK(x1.points[0].worstSingleDeg == Approx(4.5));
+  CHECK(x1.points[1].worstSingleDeg == Approx(-1.5));  // 20 - 21.5 and 22 - 20.5: -1.5 and +1.5, the first kept
+  CHECK(x1.points[0].errorDeg == 0.0);                 // its bias is 0 by construction
+  // Its bound: a fresh single run about the true mean, t_{0.975, 4} x the pooled sd (4 dof).
+  const double pooled = std::sqrt((14.0 + 2.0) / 4.0);  // residuals: (-2, -1, 3) and (-1, 0, 1)
+  CHECK(x1.pooledSdDeg == Approx(pooled));
+  CHECK(x1.points[0].boundDeg == Approx(StudentTTwoSided(0.95, 4.0) * pooled));
+  CHECK(stats[0].points[0].boundDeg == Approx(StudentTTwoSided(0.95, 4.0) * pooled / std::sqrt(3.0)));
+}
+
+TEST_CASE("a variant whose runs all broke has no error figure and is never picked", "[host][fidelity]") {
+  std::vector<FidelityRun> runs{Run(0, 0.0, 1, 10.0, 100.0), Run(0, 0.0, 2, 10.5, 100.0), Run(1, 0.0, 1, 0.0, 1.0),
+                                Run(1, 0.0, 2, 0.0, 1.0)};
+  runs[2].result.failed = true;
+  runs[3].result.failed = true;
+  const std::vector<VariantStats> stats = SummariseFidelity(cTwo, runs, {0.0}, {1, 2});
+  for (const char* name : {"cheap", "cheap x1"}) {
+    const VariantStats& s = Find(stats, name);
+    CHECK(s.broke);
+    CHECK(s.points[0].Broke());
+    CHECK_FALSE(std::isfinite(s.points[0].boundDeg));  // not "0.00 within seed scatter"
+    CHECK_FALSE(std::isfinite(s.maxBoundDeg));
+  }
+  const std::optional<std::size_t> pick = CheapestWithin(stats, 100.0);
+  REQUIRE(pick.has_value());
+  CHECK(stats[*pick].variant == 0);
+  for (const std::size_t i : ParetoFront(stats)) CHECK_FALSE(stats[i].broke);
+}
+
+TEST_CASE("single-run errors keep their sign", "[host][fidelity]") {
+  // The variant's runs lie 1.39 and 0.2 below the reference's mean: the worst is -1.39, not +1.39.
+  const std::vector<FidelityRun> runs{Run(0, 0.0, 1, 10.0, 100.0), Run(0, 0.0, 2, 10.2, 100.0),
+                                      Run(1, 0.0, 1, 10.1 - 1.39, 1.0), Run(1, 0.0, 2, 9.9, 1.0)};
+  const std::vector<VariantStats> stats = SummariseFidelity(cTwo, runs, {0.0}, {1, 2});
+  CHECK(Find(stats, "cheap x1").points[0].worstSingleDeg == Approx(-1.39));
+  CHECK(Find(stats, "cheap").points[0].errorDeg < 0.0);
+}
+
+TEST_CASE("coarse graining: grains k times larger at the same rig, d scaled with them, never the pick",
+          "[host][fidelity]") {
+  const SceneFile paper = ParseSceneText(DefaultSceneText(), "paper");
+  const std::vector<FidelityVariant> ladder = SingleKnobVariants(paper);
+  for (const auto& [name, k] : {std::pair<const char*, double>{"cg1.25", 1.25}, {"cg1.5", 1.5}, {"cg2", 2.0}}) {
+    const auto v = std::find_if(ladder.begin(), ladder.end(), [&](const FidelityVariant& x) { return x.name == name; });
+    REQUIRE(v != ladder.end());
+    CHECK(v->knobs == std::vector<std::string>{"coarse"});
+    CHECK(v->dScale == k);
+    REQUIRE(v->sets.size() == 1);
+    const SceneFile scaled = ParseSceneText(DefaultSceneText(), "paper", {v->sets[0]});
+    CHECK(scaled.repose->sphereRadius == Approx(k * paper.repose->sphereRadius));
+  }
+  // A count fixes the grains, not their mass: no coarse levels then.
+  CHECK_FALSE(HasVariant(SingleKnobVariants(ParseSceneText(DefaultSceneText(), "paper", {"repose.count=100"})), "cg2"));
+  // A coarse stat that passes is still no pick: its d is scaled per case.
+  std::vector<VariantStats> stats{Stat(0, 100.0, 0.0), Stat(1, 10.0, 0.1)};
+  stats[1].scalesD = true;
+  CHECK(CheapestWithin(stats, 0.5) == std::optional<std::size_t>(0));
 }

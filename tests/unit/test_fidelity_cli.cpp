@@ -90,7 +90,7 @@ TEST_CASE("a reduced fidelity map writes consistent files, and a rerun runs noth
   CHECK(byName["G1e6"]["sets"] == nlohmann::json::array({"materials.grain.shear_modulus=1e+06"}));
   CHECK(byName["reference"]["max_abs_error_deg"] == 0.0);
   if (!json["pick"].is_null()) {
-    CHECK(json["pick"]["max_abs_error_deg"].get<double>() <= 0.5);
+    CHECK(json["pick"]["max_bound95_deg"].get<double>() <= 0.5);
     CHECK(json["pick"]["command"].get<std::string>().rfind("repose run", 0) == 0);
   }
   CHECK_FALSE(json["front"].empty());
@@ -155,8 +155,38 @@ TEST_CASE("a variant the setup checks refuse is a result: broke, with the reason
   for (const auto& v : json["variants"]) broke = broke || (v["variant"] == "dt0.8" && v["broke"] == true);
   CHECK(broke);
   CHECK(ReadText(out / "report.md").find("`dt0.8` at d = 0 mm, seed 1: refused at setup: ") != std::string::npos);
+  // No number stands for a broken variant's error, in any file.
+  for (const auto& v : json["variants"]) {
+    if (v["variant"] != "dt0.8") continue;
+    CHECK(v["max_abs_error_deg"] == "broke");
+    CHECK(v["max_bound95_deg"] == "broke");
+    CHECK(v["by_d"][0]["error_deg"] == "broke");
+    CHECK(v["by_d"][0]["within_seed_scatter"] == "broke");
+  }
+  CHECK(ReadText(out / "report.md").find("| dt0.8 | dt | broke (1 failed) |") != std::string::npos);
+  CHECK(ReadText(out / "fidelity.csv").find(",0,1,broke,broke,broke,true,") != std::string::npos);
+  CHECK(ReadText(out / "pareto.svg").find("dt0.8: broke") != std::string::npos);
   const Outcome again = RunRepose(args, dir.path);
   CHECK(again.out.find("2 cases done, 0 to run") != std::string::npos);
+}
+
+TEST_CASE("a coarse-grained case runs at k x the map's d and is reported at the map's d", "[host][fidelity]") {
+  TempDir dir("fidelity_coarse");
+  const fs::path out = dir.path / "out";
+  const Outcome run = RunRepose("fidelity --d 3.8 --seeds 1 --variants cg2 --no-combine" + cReduced + " --out " + Quote(out),
+                                dir.path);
+  INFO(run.out << run.err);
+  REQUIRE(run.exitCode == 0);
+  const std::string scene = ReadText(out / "cases" / "cg2_d3.8_s1" / "scene.toml");
+  CHECK(scene.find("sphere_radius = 0.0076\n") != std::string::npos);
+  CHECK(scene.find("\nd = 0.0076\n") != std::string::npos);  // 2 x 3.8 mm
+  const nlohmann::json json = nlohmann::json::parse(ReadText(out / "fidelity.json"));
+  for (const auto& v : json["variants"]) {
+    if (v["variant"] != "cg2") continue;
+    CHECK(v["d_scale"] == 2.0);
+    CHECK(v["by_d"][0]["d_mm"] == 3.8);
+  }
+  CHECK((json["pick"].is_null() || json["pick"]["variant"].get<std::string>().rfind("cg", 0) != 0));
 }
 
 TEST_CASE("bad fidelity input exits 2 with one line, before any case runs", "[host][fidelity]") {
