@@ -20,7 +20,7 @@ struct FidelityOptions : BatchOptions {
   std::vector<std::uint64_t> seeds{1, 2, 3};
   std::vector<std::string> variants;   ///< ladder entries to run (empty: all)
   bool combine = true;                 ///< plan combinations once the single knobs are in
-  double toleranceDeg = 0.5;           ///< largest |seed-mean error| at every d that a pick may have (unit: deg)
+  double toleranceDeg = 0.5;           ///< largest 95% prediction bound of a fresh run's error at every d that a pick may have (unit: deg)
 };
 
 /// Runs the map and writes its files. Throws InputError for bad input (before any case starts).

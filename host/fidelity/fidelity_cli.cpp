@@ -24,7 +24,7 @@ CLI::App* AddFidelityCommand(CLI::App& app, FidelityCommandLine& line) {
                        "dt0.6, dt0.8, float, scale0.4, scale0.6, scale0.8, G1e7, G3e6, G1e6, rest0.05, cg1.25, cg1.5, cg2")
       ->type_name("LIST");
   fidelity->add_flag("--no-combine", line.noCombine, "Run the single knobs only, no combinations");
-  fidelity->add_option("--tolerance", o.toleranceDeg, "Largest |seed-mean angle error| at every d that the pick may have, deg")
+  fidelity->add_option("--tolerance", o.toleranceDeg, "Largest 95% prediction bound of a fresh run's angle error (|bias| + t x its scatter, as the variant is used) at every d that the pick may have, deg")
       ->capture_default_str();
   AddBatchOptions(*fidelity, o, "Override a scene key for every case, the reference included (as for sweep); repeatable");
   return fidelity;

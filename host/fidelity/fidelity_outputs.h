@@ -1,9 +1,10 @@
 #pragma once
 /// The fidelity map's files in DIR, all rewritten (atomically) after every case:
 ///   fidelity.csv   one row per finished run (variant, knobs, d, seed, angle, wall s, CPU s, sphere-steps, steps)
-///   fidelity.json  the pick (the cheapest variant within the tolerance at every d) as --set
-///                  overrides, its speed-ups and its error at each d; the front; every variant
-///   pareto.svg     error against run time (CPU s of one-thread runs, log axis), a marker per
+///   fidelity.json  the pick (the cheapest variant whose 95% prediction bound is within the
+///                  tolerance at every d, fidelity_stats.h) as --set overrides, its speed-ups and
+///                  its bias, standard error and bound at each d; the front; every variant
+///   pareto.svg     the bound against run time (CPU s of one-thread runs, log axis), a marker per
 ///                  variant, the front drawn
 ///   report.md      the answer first, then the table, the front and what is still missing
 
