@@ -62,6 +62,7 @@ std::optional<CheapFidelity> FromMap(const std::string& path, const std::vector<
   const std::size_t perD = pick.value("seeds_per_d", seeds.size());
   cheap.seeds.assign(seeds.begin(), seeds.begin() + static_cast<std::ptrdiff_t>(std::min(perD, seeds.size())));
   cheap.source = "the pick of the fidelity map " + path;
+  cheap.dScale = pick.value("d_scale", 1.0);
   if (cheap.sets.empty() && cheap.seeds.size() == seeds.size()) return std::nullopt;  // the reference itself
   return cheap;
 }
@@ -98,12 +99,28 @@ std::optional<CheapFidelity> ResolveFidelity(const CalibrateOptions& o, const Sc
                        " (join with +, add \" x1\" for one seed), or give none, map or a fidelity.json");
     }
     cheap.sets.insert(cheap.sets.end(), found->sets.begin(), found->sets.end());
+    cheap.dScale *= found->dScale;
   }
   cheap.seeds = o.seeds;
   if (oneSeed) cheap.seeds.resize(1);
   cheap.source = "--fidelity " + o.fidelity;
   if (cheap.sets.empty() && cheap.seeds.size() == o.seeds.size()) return std::nullopt;
   return cheap;
+}
+
+/// The overrides of one run at `value` of the parameter: the cheap setting's (a coarse-grained
+/// one scales the grain's d with its radius, whether d is the parameter or the scene's), then the
+/// value.
+std::vector<std::string> RunOverrides(const CalibrateParam& p, double value, const CheapFidelity* cheap, double sceneD) {
+  std::vector<std::string> own = cheap ? cheap->sets : std::vector<std::string>{};
+  const double scale = cheap ? cheap->dScale : 1.0;
+  if (p.key == "repose.d") {
+    own.push_back(Override(p.key, value * scale));
+  } else {
+    if (scale != 1.0) own.push_back(Override("repose.d", sceneD * scale));
+    own.push_back(Override(p.key, value));
+  }
+  return own;
 }
 
 /// "interactions.0.rolling_friction" -> "interactions[0].rolling_friction": a toml++ path.
@@ -125,7 +142,7 @@ std::string TomlPath(const std::string& key) {
 /// of the same response, so the fits take it (phase "known"; a grid or round run of the very same
 /// scene replaces it).
 std::vector<SearchRun> KnownRuns(const CalibrateOptions& o, const std::optional<CheapFidelity>& cheap,
-                                 const std::optional<double>& secondary) {
+                                 const std::optional<double>& secondary, double sceneD) {
   std::vector<SearchRun> known;
   if (o.reuse.empty()) return known;
   std::vector<fs::path> dirs(o.reuse.begin(), o.reuse.end());
@@ -143,8 +160,8 @@ std::vector<SearchRun> KnownRuns(const CalibrateOptions& o, const std::optional<
     if (!value || !seed || *seed < 0 || *value < o.params[0].lo || *value > o.params[0].hi) continue;
     for (const EFidelity level : {EFidelity::Full, EFidelity::Cheap}) {
       if (level == EFidelity::Cheap && !cheap) continue;
-      std::vector<std::string> own = level == EFidelity::Cheap ? cheap->sets : std::vector<std::string>{};
-      own.push_back(Override(o.params[0].key, *value));
+      const double at = level == EFidelity::Cheap && o.params[0].key == "repose.d" ? *value / cheap->dScale : *value;
+      std::vector<std::string> own = RunOverrides(o.params[0], at, level == EFidelity::Cheap ? &*cheap : nullptr, sceneD);
       if (secondary) own.push_back(Override(o.params[1].key, *secondary));
       own.push_back("simulation.seed=" + std::to_string(*seed));
       if (ParseBatchScene(o.scenePath, CaseOverrides(o.overrides, own)).effectiveToml != text) continue;
@@ -155,7 +172,7 @@ std::vector<SearchRun> KnownRuns(const CalibrateOptions& o, const std::optional<
         break;
       }
       if (result.value("failed", false) || !result["alpha_deg"].is_number()) break;
-      known.push_back({CalibrationSearch::Snap(*value), level, static_cast<std::uint64_t>(*seed), result["alpha_deg"].get<double>(), "known"});
+      known.push_back({CalibrationSearch::Snap(at), level, static_cast<std::uint64_t>(*seed), result["alpha_deg"].get<double>(), "known"});
       break;
     }
   }
@@ -217,8 +234,8 @@ void CheckOptions(const CalibrateOptions& o) {
 
 class Calibration {
  public:
-  Calibration(const CalibrateOptions& o, std::optional<CheapFidelity> cheap, BatchRunner& runner, CalibrationFiles& files)
-      : mO(o), mCheap(std::move(cheap)), mRunner(runner), mFiles(files) {}
+  Calibration(const CalibrateOptions& o, std::optional<CheapFidelity> cheap, double sceneD, BatchRunner& runner, CalibrationFiles& files)
+      : mO(o), mCheap(std::move(cheap)), mSceneD(sceneD), mRunner(runner), mFiles(files) {}
 
   /// Runs one search to its end; false when stopped by a signal or when runs could not be made.
   bool Search(std::size_t curve, const SearchSettings& settings, const std::vector<SearchRun>& known) {
@@ -272,8 +289,7 @@ class Calibration {
     const CalibrateParam& p = mO.params[0];
     const bool cheap = step.fidelity == EFidelity::Cheap;
     for (const PlannedRun& run : step.runs) {
-      std::vector<std::string> own = cheap ? mCheap->sets : std::vector<std::string>{};
-      own.push_back(Override(p.key, run.value));
+      std::vector<std::string> own = RunOverrides(p, run.value, cheap ? &*mCheap : nullptr, mSceneD);
       std::string name = std::string(cheap ? "cheap" : "full") + "_" + DirKey(p.key) + "_" + FormatG(run.value, 6);
       std::string label = ShortKey(p.key) + " " + FormatG(run.value, 6);
       if (c.secondary) {
@@ -300,6 +316,7 @@ class Calibration {
 
   const CalibrateOptions& mO;
   std::optional<CheapFidelity> mCheap;
+  double mSceneD = 0.0;  ///< the scene's repose.d (m)
   BatchRunner& mRunner;
   CalibrationFiles& mFiles;
   std::vector<BatchCase> mPlan;
@@ -366,7 +383,8 @@ int RunCalibrate(const CalibrateOptions& options) {
   BatchRunner runner(options, "calibration", /*failedRunsCount=*/true);
   const std::optional<CheapFidelity> cheapLevel = cheap && !cheap->sets.empty() ? cheap : std::nullopt;
   CalibrationFiles files(options, cheapLevel, "");
-  Calibration calibration(options, cheapLevel, runner, files);
+  const double sceneD = reference.repose->d;
+  Calibration calibration(options, cheapLevel, sceneD, runner, files);
 
   SearchSettings settings;
   settings.lo = options.params[0].lo, settings.hi = options.params[0].hi;
@@ -408,7 +426,7 @@ int RunCalibrate(const CalibrateOptions& options) {
 
   bool finished = true;
   for (std::size_t c = 0; c < secondaries.size() && finished; ++c) {
-    finished = calibration.Search(c, settings, KnownRuns(options, settings.cheap ? cheap : std::nullopt, secondaries[c]));
+    finished = calibration.Search(c, settings, KnownRuns(options, settings.cheap ? cheap : std::nullopt, secondaries[c], sceneD));
   }
 
   const CurveSearch& first = files.Curves().front();

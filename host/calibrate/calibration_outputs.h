@@ -20,6 +20,7 @@ struct CheapFidelity {
   std::vector<std::string> sets;     ///< its --set overrides
   std::vector<std::uint64_t> seeds;  ///< the seeds it runs (a prefix of --seeds)
   std::string source;                ///< where it came from: "the fidelity map docs/.../fidelity.json"
+  double dScale = 1.0;               ///< coarse graining: its runs take repose.d x dScale too
 };
 
 /// One planned run of the calibration.

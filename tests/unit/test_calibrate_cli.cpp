@@ -158,3 +158,18 @@ TEST_CASE("a target the range cannot reach is an error after the grid, and the f
   CHECK(json["curves"][0]["values"].size() == 3);  // the grid's values; an end near the target may have more seeds
   CHECK(Has(ReadText(out / "report.md"), "**No value:**"));
 }
+
+TEST_CASE("a coarse-grained cheap level scales the grain's d with its radius, whether d is the parameter or not",
+          "[host][calibrate][rig]") {
+  TempDir dir("calibrate_coarse");
+  const fs::path out = dir.path / "out";
+  const Outcome run = RunRepose("calibrate --target 15 --param interactions.0.static_friction --range 0.05,0.6 --seeds 1 "
+                                "--grid 3 --max-runs 6 --fidelity cg1.5 --jobs 2" + cSmallRig + " --out " + Quote(out),
+                                dir.path);
+  INFO(run.out << run.err);
+  const fs::path cheap = out / "cases" / "cheap_interactions.0.static_friction_0.05_s1";
+  REQUIRE(fs::exists(cheap / "scene.toml"));
+  const std::string scene = ReadText(cheap / "scene.toml");
+  CHECK(Has(scene, "d = 0.0057"));              // 1.5 x 3.8 mm
+  CHECK(Has(scene, "sphere_radius = 0.0057"));  // 1.5 x 3.8 mm
+}
