@@ -6,8 +6,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "common/files.h"
 #include "batch/finished_runs.h"
-#include "common/text_format.h"
 #include "scene/scene_file.h"
 
 namespace repose {

@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "batch/launcher_choice.h"
+#include "common/files.h"
 #include "common/input_error.h"
 #include "common/text_format.h"
 

@@ -2,10 +2,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include "common/files.h"
 #include "common/input_error.h"
-#include "common/text_format.h"
 #include "dem/physics_version.h"
-#include "report/result_json.h"
 
 namespace repose {
 

@@ -16,9 +16,9 @@
 #include <set>
 #include <sstream>
 
+#include "common/files.h"
 #include "common/input_error.h"
 #include "common/text_format.h"
-#include "report/result_json.h"
 
 namespace repose {
 

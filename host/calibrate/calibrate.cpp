@@ -18,6 +18,7 @@
 #include "batch/case_lists.h"
 #include "batch/finished_runs.h"
 #include "calibrate/calibration_outputs.h"
+#include "common/files.h"
 #include "common/input_error.h"
 #include "common/text_format.h"
 #include "fidelity/fidelity_plan.h"

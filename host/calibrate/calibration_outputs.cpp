@@ -6,11 +6,11 @@
 #include <nlohmann/json.hpp>
 
 #include "batch/case_lists.h"
+#include "common/files.h"
 #include "common/text_format.h"
 #include "dem/world.h"
 #include "report/machine.h"
 #include "report/markdown_table.h"
-#include "report/result_json.h"
 #include "report/svg_canvas.h"
 
 namespace repose {

@@ -2,8 +2,6 @@
 
 #include <cmath>
 #include <cstdio>
-#include <fstream>
-#include <sstream>
 
 namespace repose {
 
@@ -24,13 +22,6 @@ std::string FormatDuration(double seconds) {
     std::snprintf(text, sizeof text, "%.1f s", seconds);
   }
   return text;
-}
-
-std::string ReadWholeFile(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
 }
 
 std::string Format(const char* format, double value) {

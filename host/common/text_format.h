@@ -2,7 +2,6 @@
 /// Host-internal, for the sweep: small text helpers its files share.
 
 #include <cstdio>
-#include <filesystem>
 #include <string>
 
 namespace repose {
@@ -19,8 +18,5 @@ std::string FormatDuration(double seconds);
 /// Writes `line` and a newline and flushes: each goes out at once, even into a pipe or a log,
 /// since they are a batch's progress.
 void SayLine(std::FILE* out, const std::string& line);
-
-/// The whole file, or "" when it cannot be read.
-std::string ReadWholeFile(const std::filesystem::path& path);
 
 }  // namespace repose

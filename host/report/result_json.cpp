@@ -4,17 +4,12 @@
 
 #include "report/result_json.h"
 
-#include <unistd.h>
-
-#include <cerrno>
 #include <cstdio>
-#include <cstring>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
 #include <toml++/toml.h>
 
-#include "common/input_error.h"
 #include "common/version.h"
 #include "dem/physics_version.h"
 
@@ -132,21 +127,6 @@ std::string ResultJsonText(const RunReport& report, const SceneFile& file) {
   result["files"] = report.files;
   result["scene"] = SceneEcho(file);
   return result.dump(2) + "\n";
-}
-
-void WriteFileAtomically(const std::filesystem::path& path, const std::string& text) {
-  // The temporary sits next to the target so that rename() stays within one file system (atomic).
-  std::filesystem::path temporary = path;
-  temporary += ".tmp." + std::to_string(static_cast<long>(getpid()));
-  std::FILE* out = std::fopen(temporary.c_str(), "w");
-  if (out == nullptr) throw InputError(path.string() + ": cannot write (" + std::strerror(errno) + ")");
-  const bool written = std::fwrite(text.data(), 1, text.size(), out) == text.size();
-  const bool closed = std::fclose(out) == 0;
-  if (!written || !closed || std::rename(temporary.c_str(), path.c_str()) != 0) {
-    const int error = errno;
-    std::remove(temporary.c_str());
-    throw InputError(path.string() + ": cannot write (" + std::strerror(error) + ")");
-  }
 }
 
 }  // namespace repose

@@ -11,8 +11,8 @@
 #include <cstring>
 #include <numbers>
 
+#include "common/files.h"
 #include "dem/world.h"
-#include "report/result_json.h"
 
 namespace repose {
 

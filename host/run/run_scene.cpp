@@ -17,6 +17,7 @@
 
 #include "dem/capacity.h"
 #include "dem/world.h"
+#include "common/files.h"
 #include "common/input_error.h"
 #include "common/interrupt.h"
 #include "common/progress_line.h"

@@ -2,8 +2,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "common/files.h"
 #include "dem/world.h"
-#include "report/result_json.h"
 #include "sweep/sweep_paper.h"
 #include "sweep/sweep_plot.h"
 #include "sweep/sweep_report.h"
