@@ -6,8 +6,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "common/files.h"
 #include "batch/finished_runs.h"
+#include "common/files.h"
+#include "common/input_error.h"
 #include "scene/scene_file.h"
 
 namespace repose {
@@ -17,6 +18,23 @@ namespace fs = std::filesystem;
 SceneFile ParseBatchScene(const std::string& scenePath, const std::vector<std::string>& overrides) {
   return scenePath.empty() ? ParseSceneText(DefaultSceneText(), "paper_repose.toml", overrides)
                            : LoadSceneFile(scenePath, overrides);
+}
+
+void RejectBatchKeys(const std::vector<std::string>& overrides, const std::string& noun) {
+  for (const std::string& setting : overrides) {
+    const std::string key = setting.substr(0, setting.find('='));
+    if (key == "repose.d") throw InputError("--set repose.d: the " + noun + " sets d for each case; use --d (in mm)");
+    if (key == "simulation.seed") {
+      throw InputError("--set simulation.seed: the " + noun + " sets the seed for each case; use --seeds");
+    }
+  }
+}
+
+std::vector<std::string> CaseOverrides(const std::vector<std::string>& user, const std::vector<std::string>& own) {
+  std::vector<std::string> overrides{"simulation.threads=1"};
+  overrides.insert(overrides.end(), user.begin(), user.end());
+  overrides.insert(overrides.end(), own.begin(), own.end());
+  return overrides;
 }
 
 BatchCase PlanRunCase(const std::string& scenePath, const std::vector<std::string>& overrides, const fs::path& casesDir,

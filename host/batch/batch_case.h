@@ -47,6 +47,14 @@ BatchCase PlanRunCase(const std::string& scenePath, const std::vector<std::strin
 /// The scene file, or the paper's scene when `scenePath` is empty. Throws InputError.
 SceneFile ParseBatchScene(const std::string& scenePath, const std::vector<std::string>& overrides);
 
+/// The batch overrides every case gets, in order: threads=1 first (so that a user's --set
+/// simulation.threads=N still wins), the user's, then the case's own (so that they are the
+/// batch's).
+std::vector<std::string> CaseOverrides(const std::vector<std::string>& user, const std::vector<std::string>& own);
+
+/// Refuses a --set of a key the batch sets itself: repose.d (use --d) and simulation.seed (use --seeds).
+void RejectBatchKeys(const std::vector<std::string>& overrides, const std::string& noun);
+
 /// The case's result from its result.json, or empty (with `outWhy`) when it has none that counts:
 /// a completed run with a pile angle, or, with `failedRunsCount`, a run whose physics failed.
 std::optional<CaseResult> ReadCaseResult(const BatchCase& batchCase, bool failedRunsCount, std::string& outWhy);

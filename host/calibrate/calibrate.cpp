@@ -14,6 +14,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "batch/batch_case.h"
 #include "batch/batch_runner.h"
 #include "batch/case_lists.h"
 #include "batch/finished_runs.h"
@@ -23,7 +24,6 @@
 #include "common/text_format.h"
 #include "fidelity/fidelity_plan.h"
 #include "scene/scene_file.h"
-#include "sweep/sweep.h"
 
 namespace repose {
 

@@ -14,6 +14,7 @@
 #include <cmath>
 #include <map>
 
+#include "batch/batch_case.h"
 #include "batch/batch_runner.h"
 #include "batch/case_lists.h"
 #include "common/input_error.h"
@@ -21,7 +22,6 @@
 #include "fidelity/fidelity_outputs.h"
 #include "fidelity/fidelity_stats.h"
 #include "scene/scene_file.h"
-#include "sweep/sweep.h"
 
 namespace repose {
 

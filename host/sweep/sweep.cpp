@@ -85,23 +85,6 @@ class SweepFiles final : public BatchReport {
 
 std::vector<double> PaperDValuesMm() { return {0.0, 1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0, 7.6}; }
 
-void RejectBatchKeys(const std::vector<std::string>& overrides, const std::string& noun) {
-  for (const std::string& setting : overrides) {
-    const std::string key = setting.substr(0, setting.find('='));
-    if (key == "repose.d") throw InputError("--set repose.d: the " + noun + " sets d for each case; use --d (in mm)");
-    if (key == "simulation.seed") {
-      throw InputError("--set simulation.seed: the " + noun + " sets the seed for each case; use --seeds");
-    }
-  }
-}
-
-std::vector<std::string> CaseOverrides(const std::vector<std::string>& user, const std::vector<std::string>& own) {
-  std::vector<std::string> overrides{"simulation.threads=1"};
-  overrides.insert(overrides.end(), user.begin(), user.end());
-  overrides.insert(overrides.end(), own.begin(), own.end());
-  return overrides;
-}
-
 int RunSweep(const SweepOptions& options) {
   if (options.dMm.empty()) throw InputError("--d: no d values");
   if (options.seeds.empty()) throw InputError("--seeds: no seeds");

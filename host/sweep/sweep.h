@@ -26,14 +26,6 @@ std::vector<double> PaperDValuesMm();
 /// Exit code of a sweep: 0 every case completed, 3 some failed, 128 + signal when stopped.
 constexpr int cSweepExitFailed = cBatchExitFailed;
 
-/// The batch overrides every case gets, in order: threads=1 first (so that a user's --set
-/// simulation.threads=N still wins), the user's, then the case's own (so that they are the
-/// batch's).
-std::vector<std::string> CaseOverrides(const std::vector<std::string>& user, const std::vector<std::string>& own);
-
-/// Refuses a --set of a key the batch sets itself: repose.d (use --d) and simulation.seed (use --seeds).
-void RejectBatchKeys(const std::vector<std::string>& overrides, const std::string& noun);
-
 /// Runs the sweep and writes its files; prints a line per case to options.progress. Throws InputError for
 /// bad input (found before any case starts). Returns the exit code.
 int RunSweep(const SweepOptions& options);
