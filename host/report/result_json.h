@@ -4,7 +4,7 @@
 
 #include <string>
 
-#include "run/run_report.h"
+#include "report/run_report.h"
 #include "scene/scene_file.h"
 
 namespace repose {

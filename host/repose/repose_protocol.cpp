@@ -9,12 +9,12 @@
 #include <cmath>
 #include <numbers>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "common/input_error.h"
 #include "repose/repose_angle.h"
 #include "repose/repose_fill.h"
-#include "report/pile_svg.h"
 
 namespace repose {
 
@@ -70,8 +70,7 @@ dem::SceneDesc BuildReposeScene(const SceneFile& file) {
   return scene;
 }
 
-PileMeasure MeasurePile(const dem::World& world, const ReposeSettings& settings, std::string* outPileSvg,
-                        const std::string& title) {
+PileMeasure MeasurePile(const dem::World& world, const ReposeSettings& settings, MeasuredPile* outPile) {
   std::vector<PileSphere> spheres;
   spheres.reserve(static_cast<std::size_t>(world.SphereCount()));
   for (std::int64_t k = 0; k < world.SphereCount(); ++k) {
@@ -86,7 +85,6 @@ PileMeasure MeasurePile(const dem::World& world, const ReposeSettings& settings,
   }
   std::vector<std::uint8_t> inPile;
   const PileAngles a = MeasurePileAngles(spheres, world.BodyCount(), settings.pileGapRatio, &centres, &inPile);
-  if (outPileSvg != nullptr) *outPileSvg = PileSvgText(spheres, inPile, a, title);
   PileMeasure out;
   out.alphaXDeg = a.alphaXDeg;
   out.alphaZDeg = a.alphaZDeg;
@@ -107,6 +105,7 @@ PileMeasure MeasurePile(const dem::World& world, const ReposeSettings& settings,
     const PileAngles v = MeasurePileAngles(spheres, world.BodyCount(), gap);
     out.byGap.push_back({gap, v.alphaDeg, v.excludedGrains});
   }
+  if (outPile != nullptr) *outPile = {std::move(spheres), std::move(inPile), a};
   return out;
 }
 

@@ -2,11 +2,13 @@
 /// The paper's repose test (docs/design.md section 4): fill the tube, settle, lift it, measure the pile.
 /// The run loop (run_scene.cpp) calls these two hooks for a scene with a [repose] section.
 
-#include <string>
+#include <cstdint>
+#include <vector>
 
 #include "dem/scene_desc.h"
 #include "dem/world.h"
-#include "run/run_report.h"
+#include "repose/pile_measure.h"
+#include "repose/repose_angle.h"
 #include "scene/scene_file.h"
 
 namespace repose {
@@ -18,9 +20,15 @@ std::int64_t ReposeGrainCount(const SceneFile& file);
 /// of grains, the floor and the tube lifting from settle_time. Throws InputError.
 dem::SceneDesc BuildReposeScene(const SceneFile& file);
 
-/// The angle and extent of the pile in the world's final state; with `outPileSvg`, its picture
-/// (report/pile_svg.h) titled `title`.
-PileMeasure MeasurePile(const dem::World& world, const ReposeSettings& settings, std::string* outPileSvg = nullptr,
-                        const std::string& title = "");
+/// The pile as MeasurePile saw it: what pile.svg draws.
+struct MeasuredPile {
+  std::vector<PileSphere> spheres;   ///< every sphere of the final state
+  std::vector<std::uint8_t> inPile;  ///< one flag per sphere: in the pile, not a stray
+  PileAngles angles;                 ///< at the scene's pile_gap_ratio
+};
+
+/// The angle and extent of the pile in the world's final state; with `outPile`, what it measured
+/// them on.
+PileMeasure MeasurePile(const dem::World& world, const ReposeSettings& settings, MeasuredPile* outPile = nullptr);
 
 }  // namespace repose

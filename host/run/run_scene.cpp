@@ -28,6 +28,7 @@
 #include "run/rest_stop.h"
 #include "run/setup_checks.h"
 #include "run/watchdog.h"
+#include "report/pile_svg.h"
 #include "report/result_json.h"
 #include "report/trace_writer.h"
 #include "report/vtk_series.h"
@@ -333,12 +334,12 @@ RunReport RunScene(const SceneFile& file, const RunOptions& options) {
   if (rest) report.restRmsSpeed = rest->LastRmsSpeed();
   FillEndState(*world, report);
   if (file.repose && report.end == ERunEnd::Completed) {
-    std::string pileSvg;
+    MeasuredPile pile;
     char title[160];
     std::snprintf(title, sizeof title, "The pile at t = %.3g s: d = %.3g mm, seed %llu", world->Time(),
                   file.repose->d * 1000.0, static_cast<unsigned long long>(file.run.seed));
-    report.pile = MeasurePile(*world, *file.repose, &pileSvg, title);
-    WriteFileAtomically(dir / "pile.svg", pileSvg);
+    report.pile = MeasurePile(*world, *file.repose, &pile);
+    WriteFileAtomically(dir / "pile.svg", PileSvgText(pile.spheres, pile.inPile, pile.angles, title));
     report.files.push_back("pile.svg");
   }
   report.files.push_back("result.json");

@@ -5,7 +5,7 @@
 #include <cstdint>
 #include <string>
 
-#include "run/run_report.h"
+#include "report/run_report.h"
 #include "scene/scene_file.h"
 
 namespace repose {
