@@ -1,6 +1,6 @@
 // The repose program: command line only. Everything it runs lives in repose_host (tests link it).
-// Exit codes: 0 success, 2 bad input or a scene the setup checks refuse (one line on stderr), 3 the
-// run failed, 130 interrupted.
+// Exit codes (common/exit_codes.h): 0 success, 2 bad input or a scene the setup checks refuse (one
+// line on stderr), 3 the run failed, 130 interrupted.
 
 #include <algorithm>
 #include <cstdio>
@@ -11,6 +11,7 @@
 #include <CLI/CLI.hpp>
 
 #include "dem/world.h"
+#include "common/exit_codes.h"
 #include "common/input_error.h"
 #include "common/interrupt.h"
 #include "run/run_scene.h"
@@ -26,9 +27,9 @@
 
 namespace {
 
-constexpr int cExitOk = 0;
-constexpr int cExitBadInput = 2;
-constexpr int cExitRunFailed = 3;
+using repose::cExitBadInput;
+using repose::cExitOk;
+using repose::cExitRunFailed;
 
 int Error(const std::string& message, int code) {
   std::fprintf(stderr, "repose: error: %s\n", message.c_str());
@@ -48,7 +49,7 @@ int Run(const std::string& scenePath, const std::vector<std::string>& overrides,
     case repose::ERunEnd::Interrupted:
       std::fprintf(stderr, "repose: interrupted at t = %g s; wrote what it had and a checkpoint: repose run --resume %s\n",
                    report.simulated, options.outDir.c_str());
-      return 128 + (report.stopSignal != 0 ? report.stopSignal : 2);
+      return report.stopSignal != 0 ? repose::ExitCodeOfSignal(report.stopSignal) : repose::cExitInterrupted;
     case repose::ERunEnd::Failed:
       std::fprintf(stderr, "repose: run failed: %s\n", report.failure.c_str());
       return cExitRunFailed;

@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "batch/launcher_choice.h"
+#include "common/exit_codes.h"
 #include "common/files.h"
 #include "common/input_error.h"
 #include "common/text_format.h"
@@ -24,9 +25,6 @@ namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
 const char* Plural(std::size_t n, const char* one, const char* many) { return n == 1 ? one : many; }
-
-/// The exit code of a `repose run` whose scene its setup checks refused (as for bad input).
-constexpr int cRefusedExit = 2;
 
 /// The last non-empty line of a case's log: usually "repose: run failed: ..." or an error.
 std::string LastLogLine(const fs::path& log) {
@@ -60,10 +58,10 @@ class RunEvents final : public LaunchEvents {
     const BatchCase& c = mPlan[index];
     std::string why;
     std::optional<CaseResult>& result = mState.results[index];
-    // A run whose physics failed exits 3, one its setup checks refused exits 2; both write their
-    // result.json, and count as results when the command says so.
-    const bool exitOk =
-        exit.exited && (exit.code == 0 || (mFailedRunsCount && (exit.code == cBatchExitFailed || exit.code == cRefusedExit)));
+    // A run whose physics failed exits 3, one its setup checks refused exits 2 (as for bad input);
+    // both write their result.json, and count as results when the command says so.
+    const bool exitOk = exit.exited && (exit.code == cExitOk ||
+                                        (mFailedRunsCount && (exit.code == cExitRunFailed || exit.code == cExitBadInput)));
     result = exitOk ? ReadCaseResult(c, mFailedRunsCount, why) : std::nullopt;
     if (result) {
       ++mOutcome.finishedNow;
@@ -84,7 +82,7 @@ class RunEvents final : public LaunchEvents {
       return;
     }
     // While stopping, a case that answered the signal (exit 130) or died of it was stopped, not failed.
-    if (stopping && (!exit.exited || exit.code >= 128)) {
+    if (stopping && (!exit.exited || exit.code >= cExitSignalBase)) {
       SayLine(mProgress, c.label + ": stopped (" + exit.Describe() + "); it runs again when the batch resumes");
       mWrite();
       return;
@@ -92,7 +90,7 @@ class RunEvents final : public LaunchEvents {
     ++mOutcome.failedNow;
     const fs::path log = c.dir / "log.txt";
     const std::string lastLine = LastLogLine(log);
-    const std::string how = exit.Describe() + (exit.exited && exit.code == 0 ? ", but " + why : "");
+    const std::string how = exit.Describe() + (exit.exited && exit.code == cExitOk ? ", but " + why : "");
     mState.failures[index] = "failed (" + how + "), log " + log.string() + (lastLine.empty() ? "" : ": " + lastLine);
     SayLine(mProgress,
             c.label + ": FAILED (" + how + "); see " + log.string() + (lastLine.empty() ? "" : "\n    " + lastLine));
@@ -272,14 +270,14 @@ int BatchRunner::Finish(const BatchOutcome& outcome, const BatchState& state) co
     const std::size_t notDone = state.results.size() - state.Done();
     SayLine(mProgress, mNoun + ": stopped; " + std::to_string(notDone) + " " + Plural(notDone, "case", "cases") +
                            " not done: rerun the same command to continue");
-    return 128 + outcome.stopSignal;
+    return ExitCodeOfSignal(outcome.stopSignal);
   }
   if (outcome.failedNow > 0) {
     std::fprintf(stderr, "repose: %zu of %zu %s cases failed; see the lines above and their log.txt\n", outcome.failedNow,
                  state.results.size(), mNoun.c_str());
-    return cBatchExitFailed;
+    return cExitRunFailed;
   }
-  return outcome.writeFailed ? cBatchExitFailed : 0;
+  return outcome.writeFailed ? cExitRunFailed : cExitOk;
 }
 
 }  // namespace repose

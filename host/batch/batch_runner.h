@@ -21,9 +21,6 @@
 
 namespace repose {
 
-/// Exit code of a batch: 0 every case done, 3 some failed, 128 + signal when stopped.
-constexpr int cBatchExitFailed = 3;
-
 /// Where a batch stands: the plan, the result of every finished case, why the others are not.
 struct BatchState {
   const std::vector<BatchCase>* plan = nullptr;
@@ -73,7 +70,8 @@ class BatchRunner {
   /// finished case of another scene.
   BatchOutcome Run(const std::vector<BatchCase>& plan, const std::string& what, BatchReport& report, BatchState& state);
 
-  /// The closing lines after the command's own ("sweep: stopped; ..."); returns the exit code.
+  /// The closing lines after the command's own ("sweep: stopped; ..."); returns the exit code
+  /// (common/exit_codes.h): cExitOk every case done, cExitRunFailed some failed, the signal's when stopped.
   int Finish(const BatchOutcome& outcome, const BatchState& state) const;
 
   /// "sweep: 2 of 2 cases done (0 run now), 1 failed, in 3.2 s".

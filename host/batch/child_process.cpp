@@ -17,6 +17,7 @@
 #include <csignal>
 #include <cstring>
 
+#include "common/exit_codes.h"
 #include "common/input_error.h"
 
 namespace repose {
@@ -77,7 +78,7 @@ pid_t SpawnLogged(const std::string& program, const std::vector<std::string>& ar
   if (pid == 0) {
     setpgid(0, 0);
     prctl(PR_SET_PDEATHSIG, SIGTERM);
-    if (getppid() != parent) _exit(127);  // the batch died before prctl took effect
+    if (getppid() != parent) _exit(cExitNotStarted);  // the batch died before prctl took effect
     // Default dispositions and an empty mask, whatever the batch inherited (nohup, a blocked mask).
     for (const int signal : cStopSignals) std::signal(signal, SIG_DFL);
     sigset_t none;
@@ -90,7 +91,7 @@ pid_t SpawnLogged(const std::string& program, const std::vector<std::string>& ar
     ChildSay("repose: cannot execute the case program: ");
     ChildSay(std::strerror(errno));
     ChildSay("\n");
-    _exit(127);
+    _exit(cExitNotStarted);
   }
   close(log);
   if (devNull >= 0) close(devNull);
@@ -107,7 +108,7 @@ std::optional<ChildExit> TryReap(pid_t pid) {
   ChildExit result;
   if (reaped < 0) {  // not our child any more (cannot happen unless someone else reaped it)
     result.exited = true;
-    result.code = 127;
+    result.code = cExitNotStarted;
     return result;
   }
   if (WIFEXITED(status)) {

@@ -16,6 +16,7 @@
 #include <set>
 #include <sstream>
 
+#include "common/exit_codes.h"
 #include "common/files.h"
 #include "common/input_error.h"
 #include "common/text_format.h"
@@ -338,7 +339,7 @@ int SlurmLauncher::Run(const std::vector<BatchCase>& plan, const std::vector<std
       }
       t.endedAt.reset();
       ++done;
-      if (!(exit.exited && exit.code == 0)) ++failed;
+      if (!(exit.exited && exit.code == cExitOk)) ++failed;
       events.OnCaseEnded(t.index, exit, std::chrono::duration<double>(Clock::now() - t.start).count(), false);
     }
     const std::string counts = std::to_string(pending) + " pending, " + std::to_string(running) + " running, " +

@@ -18,7 +18,4 @@ class InterruptGuard {
   int Signal() const;
 };
 
-/// The exit code of a run stopped by SIGINT (128 + SIGINT, as shells report it).
-constexpr int cInterruptedExitCode = 130;
-
 }  // namespace repose

@@ -23,11 +23,9 @@ struct SweepOptions : BatchOptions {
 /// The paper's d values: 0, 1, ..., 7 mm and 7.6 mm (unit: mm).
 std::vector<double> PaperDValuesMm();
 
-/// Exit code of a sweep: 0 every case completed, 3 some failed, 128 + signal when stopped.
-constexpr int cSweepExitFailed = cBatchExitFailed;
-
 /// Runs the sweep and writes its files; prints a line per case to options.progress. Throws InputError for
-/// bad input (found before any case starts). Returns the exit code.
+/// bad input (found before any case starts). Returns the exit code (common/exit_codes.h): cExitOk every
+/// case completed, cExitRunFailed some failed, the signal's when stopped.
 int RunSweep(const SweepOptions& options);
 
 }  // namespace repose

@@ -15,6 +15,8 @@
 
 #include "support/run_repose.h"
 
+#include "common/exit_codes.h"
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -53,7 +55,7 @@ TEST_CASE("a small calibration finds a value, writes consistent files, and a rer
                            "--tolerance 0.5 --max-runs 24 --fidelity dt0.4 --jobs 2" + cSmallRig + " --out " + Quote(out);
   const Outcome first = RunRepose(args, dir.path);
   INFO(first.out << first.err);
-  REQUIRE(first.exitCode == 0);
+  REQUIRE(first.exitCode == repose::cExitOk);
   CHECK(Has(first.out, "calibrate: early runs at dt0.4 (--fidelity dt0.4), 2 seed(s)"));
   CHECK(Has(first.out, "calibrate: interactions.0.static_friction = "));
 
@@ -95,7 +97,7 @@ TEST_CASE("a small calibration finds a value, writes consistent files, and a rer
 
   const Outcome again = RunRepose(args, dir.path);
   INFO(again.out << again.err);
-  REQUIRE(again.exitCode == 0);
+  REQUIRE(again.exitCode == repose::cExitOk);
   CHECK(Has(again.out, std::to_string(cheap + full) + " cases done, 0 to run"));
   CHECK(nlohmann::json::parse(ReadText(out / "calibration.json"))["answer"]["value"].get<double>() == value);
 }
@@ -108,7 +110,7 @@ TEST_CASE("two parameters trace the iso-angle curve", "[host][calibrate][rig]") 
                                 "--tolerance 2 --max-runs 10 --fidelity none --jobs 2" + cSmallRig + " --out " + Quote(out),
                                 dir.path);
   INFO(run.out << run.err);
-  REQUIRE(run.exitCode == 0);
+  REQUIRE(run.exitCode == repose::cExitOk);
   CHECK(Has(run.out, "calibrate: the 15.00 deg curve has "));
   const nlohmann::json json = nlohmann::json::parse(ReadText(out / "calibration.json"));
   REQUIRE(json["curves"].size() == 2);
@@ -126,12 +128,12 @@ TEST_CASE("bad calibration input exits 2 with one line naming it, before any run
   const std::string out = " --out " + Quote(dir.path / "out");
   const std::string param = " --param interactions.0.static_friction";
   const Outcome ranges = RunRepose("calibrate --target 15" + param + " --range 0.1" + out, dir.path);
-  CHECK(ranges.exitCode == 2);
+  CHECK(ranges.exitCode == repose::cExitBadInput);
   CHECK(Has(ranges.err, "--range: give LO,HI (two numbers), got \"0.1\""));
   const Outcome order = RunRepose("calibrate --target 15" + param + " --range 0.6,0.1" + out, dir.path);
   CHECK(Has(order.err, "--range: LO must be below HI"));
   const Outcome key = RunRepose("calibrate --target 15 --param interactions.0.static_frict --range 0.1,0.6" + out, dir.path);
-  CHECK(key.exitCode == 2);
+  CHECK(key.exitCode == repose::cExitBadInput);
   CHECK(Has(key.err, "static_frict"));
   const Outcome target = RunRepose("calibrate --target 95" + param + " --range 0.1,0.6" + out, dir.path);
   CHECK(Has(target.err, "--target: must be an angle in (0, 90) deg"));
@@ -150,7 +152,7 @@ TEST_CASE("a target the range cannot reach is an error after the grid, and the f
   const Outcome run = RunRepose("calibrate --target 60 --param interactions.0.static_friction --range 0.05,0.6 --seeds 1 "
                                 "--grid 3 --fidelity none --jobs 2" + cSmallRig + " --out " + Quote(out),
                                 dir.path);
-  CHECK(run.exitCode == 2);
+  CHECK(run.exitCode == repose::cExitBadInput);
   CHECK(Has(run.err, "the target 60.00 deg lies outside the angles over the range"));
   CHECK(Has(run.err, "widen --range"));
   const nlohmann::json json = nlohmann::json::parse(ReadText(out / "calibration.json"));

@@ -22,6 +22,8 @@
 
 #include "support/run_repose.h"
 
+#include "common/exit_codes.h"
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -48,7 +50,7 @@ int StartAndStop(std::vector<std::string> all, const fs::path& checkpoint, int s
     for (std::string& a : all) argv.push_back(a.data());
     argv.push_back(nullptr);
     execv(REPOSE_BINARY, argv.data());
-    _exit(127);
+    _exit(repose::cExitNotStarted);
   }
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
   while (!fs::exists(checkpoint) && std::chrono::steady_clock::now() < deadline) {
@@ -87,14 +89,14 @@ TEST_CASE("a run stopped by SIGINT or SIGTERM and resumed ends in the bits of th
     const fs::path straight = dir.path / "straight", cut = dir.path / "cut";
     std::string args;
     for (const std::string& a : SmallRig(clumps, 1)) args += " " + (a[0] == '-' ? a : "'" + a + "'");
-    REQUIRE(RunRepose("run" + args + " --no-progress --out " + Quote(straight), dir.path).exitCode == 0);
+    REQUIRE(RunRepose("run" + args + " --no-progress --out " + Quote(straight), dir.path).exitCode == repose::cExitOk);
     CHECK_FALSE(fs::exists(straight / "checkpoint.bin"));  // a finished run leaves none
 
     // Written on two threads with a checkpoint every 0.2 s, stopped by SIGTERM; resumed on one
     // thread and stopped again by SIGINT; resumed to the end on two.
     std::vector<std::string> first = SmallRig(clumps, 2);
     first.insert(first.end(), {"--set", "output.checkpoint_interval=0.2"});
-    CHECK(RunAndStop(first, cut, SIGTERM) == 128 + SIGTERM);
+    CHECK(RunAndStop(first, cut, SIGTERM) == repose::ExitCodeOfSignal(SIGTERM));
     const nlohmann::json stopped = Result(cut);
     CHECK(stopped["end"] == "interrupted");
     CHECK(stopped["stop_signal"] == SIGTERM);
@@ -108,7 +110,7 @@ TEST_CASE("a run stopped by SIGINT or SIGTERM and resumed ends in the bits of th
       dup2(devnull, 1), dup2(devnull, 2);
       execl(REPOSE_BINARY, REPOSE_BINARY, "run", "--resume", cut.c_str(), "--set", "simulation.threads=1", "--no-progress",
             static_cast<char*>(nullptr));
-      _exit(127);
+      _exit(repose::cExitNotStarted);
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(300));
     kill(second, SIGINT);
@@ -116,11 +118,11 @@ TEST_CASE("a run stopped by SIGINT or SIGTERM and resumed ends in the bits of th
     waitpid(second, &status, 0);
     // It may have finished before the SIGINT came; either way the next resume (or none) ends the run.
     const int code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    CHECK((code == 0 || code == 128 + SIGINT));
+    CHECK((code == repose::cExitOk || code == repose::ExitCodeOfSignal(SIGINT)));
     if (code != 0) {
       const Outcome last = RunRepose("run --no-progress --resume " + Quote(cut), dir.path);
       INFO(last.err);
-      REQUIRE(last.exitCode == 0);
+      REQUIRE(last.exitCode == repose::cExitOk);
     }
     const nlohmann::json resumed = Result(cut);
     CHECK(resumed["end"] == "completed");
@@ -136,7 +138,7 @@ TEST_CASE("bad checkpoints are refused with one line naming the problem", "[host
   const fs::path cut = dir.path / "cut";
   std::vector<std::string> args = SmallRig(false, 1);
   args.insert(args.end(), {"--set", "output.checkpoint_interval=0.05"});
-  REQUIRE(RunAndStop(args, cut, SIGINT) == 128 + SIGINT);
+  REQUIRE(RunAndStop(args, cut, SIGINT) == repose::ExitCodeOfSignal(SIGINT));
   const fs::path file = cut / "checkpoint.bin";
   const std::string good = ReadText(file);
   REQUIRE(good.size() > 1000);
@@ -144,7 +146,7 @@ TEST_CASE("bad checkpoints are refused with one line naming the problem", "[host
     WriteText(file, bytes);
     const Outcome o = RunRepose("run --no-progress --resume " + Quote(cut), dir.path);
     INFO(o.err);
-    CHECK(o.exitCode == 2);
+    CHECK(o.exitCode == repose::cExitBadInput);
     CHECK(LineCount(o.err) == 1);
     CHECK(o.err.find(why) != std::string::npos);
   };
@@ -176,7 +178,7 @@ TEST_CASE("bad checkpoints are refused with one line naming the problem", "[host
   WriteText(file, withBuild("simd=scalar deterministic=on fp-contract=off"));
   const Outcome otherIsa = RunRepose("run --no-progress --resume " + Quote(cut), dir.path);
   INFO(otherIsa.err);
-  CHECK(otherIsa.exitCode == 0);
+  CHECK(otherIsa.exitCode == repose::cExitOk);
   // Another scene: the run's scene.toml changed under its checkpoint.
   WriteText(file, good);
   const std::string scene = ReadText(cut / "scene.toml");
@@ -186,15 +188,15 @@ TEST_CASE("bad checkpoints are refused with one line naming the problem", "[host
   edited.replace(at, 18, "settle_time = 0.26");
   WriteText(cut / "scene.toml", edited);
   const Outcome other = RunRepose("run --no-progress --resume " + Quote(cut), dir.path);
-  CHECK(other.exitCode == 2);
+  CHECK(other.exitCode == repose::cExitBadInput);
   CHECK(other.err.find("a checkpoint of another scene") != std::string::npos);
   WriteText(cut / "scene.toml", scene);
   fs::remove(file);
   const Outcome none = RunRepose("run --no-progress --resume " + Quote(cut), dir.path);
-  CHECK(none.exitCode == 2);
+  CHECK(none.exitCode == repose::cExitBadInput);
   CHECK(none.err.find("no checkpoint to resume from") != std::string::npos);
   const Outcome withScene = RunRepose("run some.toml --resume " + Quote(cut), dir.path);
-  CHECK(withScene.exitCode == 2);
+  CHECK(withScene.exitCode == repose::cExitBadInput);
   CHECK(withScene.err.find("--set only simulation.threads") != std::string::npos);
 }
 
@@ -210,13 +212,13 @@ TEST_CASE("a sweep stopped part way continues its case from the checkpoint", "[h
   for (const char* set : {"repose.scale=0.25", "repose.cylinder_height=0.4", "repose.settle_time=0.25",
                           "simulation.duration=1.4", "output.checkpoint_interval=0.2"})
     args.insert(args.end(), {"--set", set});
-  CHECK(StartAndStop(args, caseDir / "checkpoint.bin", SIGTERM) == 128 + SIGTERM);
+  CHECK(StartAndStop(args, caseDir / "checkpoint.bin", SIGTERM) == repose::ExitCodeOfSignal(SIGTERM));
   REQUIRE(fs::exists(caseDir / "checkpoint.bin"));
   REQUIRE(Result(caseDir)["end"] == "interrupted");
 
   const Outcome again = RunRepose(sweep, dir.path);
   INFO(again.out << again.err);
-  REQUIRE(again.exitCode == 0);
+  REQUIRE(again.exitCode == repose::cExitOk);
   CHECK(again.out.find("sweep: 1 case continues from its checkpoint") != std::string::npos);
   const nlohmann::json resumed = Result(caseDir);
   CHECK(resumed["resumed_at_step"].get<long>() > 0);
@@ -224,7 +226,7 @@ TEST_CASE("a sweep stopped part way continues its case from the checkpoint", "[h
   const Outcome straight = RunRepose("run --no-progress --set repose.d=0.0038 --set simulation.seed=1 --set simulation.threads=1" +
                                          rig + " --out " + Quote(dir.path / "straight"),
                                      dir.path);
-  REQUIRE(straight.exitCode == 0);
+  REQUIRE(straight.exitCode == repose::cExitOk);
   CheckSamePhysics(Result(dir.path / "straight"), resumed);
 }
 
@@ -234,13 +236,13 @@ TEST_CASE("a run killed without warning continues from its last checkpoint at th
   std::vector<std::string> args = SmallRig(true, 1);
   std::string line;
   for (const std::string& a : args) line += " " + (a[0] == '-' ? a : "'" + a + "'");
-  REQUIRE(RunRepose("run" + line + " --no-progress --out " + Quote(straight), dir.path).exitCode == 0);
+  REQUIRE(RunRepose("run" + line + " --no-progress --out " + Quote(straight), dir.path).exitCode == repose::cExitOk);
   args.insert(args.end(), {"--set", "output.checkpoint_interval=0.3"});
   CHECK(RunAndStop(args, cut, SIGKILL) == -1);  // killed: no result.json, only the interval's checkpoint
   CHECK_FALSE(fs::exists(cut / "result.json"));
   const Outcome resumed = RunRepose("run --no-progress --resume " + Quote(cut), dir.path);
   INFO(resumed.err);
-  REQUIRE(resumed.exitCode == 0);
+  REQUIRE(resumed.exitCode == repose::cExitOk);
   CheckSamePhysics(Result(straight), Result(cut));
   CHECK(ReadText(straight / "trace.csv") == ReadText(cut / "trace.csv"));
 }

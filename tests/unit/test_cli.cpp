@@ -20,6 +20,7 @@
 
 #include "support/run_repose.h"
 
+#include "common/exit_codes.h"
 #include "report/vtk_series.h"
 
 #include "scene/scene_file.h"
@@ -79,7 +80,7 @@ TEST_CASE("repose run writes result.json with the stable keys", "[host]") {
   const Outcome outcome = RunRepose("run " + Quote(dir.path / "drop.toml") + " --out " + Quote(dir.path / "out"),
                                     dir.path);
   INFO("stderr: " << outcome.err);
-  REQUIRE(outcome.exitCode == 0);
+  REQUIRE(outcome.exitCode == repose::cExitOk);
   CHECK(outcome.err.empty());  // no progress line: stderr is not a terminal
   CHECK(outcome.out.find("completed") != std::string::npos);
 
@@ -112,6 +113,16 @@ TEST_CASE("repose run writes result.json with the stable keys", "[host]") {
   }
 }
 
+TEST_CASE("the exit codes are the numbers scripts read", "[host]") {
+  // Scripts read these numbers, as the batch engine reads its cases': the names may move, the numbers stay.
+  CHECK(repose::cExitOk == 0);
+  CHECK(repose::cExitBadInput == 2);
+  CHECK(repose::cExitRunFailed == 3);
+  CHECK(repose::cExitNotStarted == 127);
+  CHECK(repose::ExitCodeOfSignal(SIGTERM) == 143);
+  CHECK(repose::cExitInterrupted == 130);
+}
+
 TEST_CASE("repose run with a bad key exits 2 with one line naming it", "[host]") {
   TempDir dir("badkey");
   WriteText(dir.path / "drop.toml", cDropScene);
@@ -119,26 +130,26 @@ TEST_CASE("repose run with a bad key exits 2 with one line naming it", "[host]")
   const std::string out = " --out " + Quote(dir.path / "out");
 
   const Outcome typo = RunRepose("run " + scene + out + " --set simulation.dtt=1e-6", dir.path);
-  CHECK(typo.exitCode == 2);
+  CHECK(typo.exitCode == repose::cExitBadInput);
   CHECK(LineCount(typo.err) == 1);
   CHECK(typo.err.rfind("repose: error: simulation.dtt: unknown key", 0) == 0);
 
   const Outcome range = RunRepose("run " + scene + out + " --set bodies[0].radius=-0.001", dir.path);
-  CHECK(range.exitCode == 2);
+  CHECK(range.exitCode == repose::cExitBadInput);
   CHECK(LineCount(range.err) == 1);
   CHECK(range.err.find("bodies[0].radius: must be > 0, got -0.001") != std::string::npos);
 
   WriteText(dir.path / "typo.toml", std::string(cDropScene) + "\n[outptu]\n");
   const Outcome section = RunRepose("run " + Quote(dir.path / "typo.toml") + out, dir.path);
-  CHECK(section.exitCode == 2);
+  CHECK(section.exitCode == repose::cExitBadInput);
   CHECK(section.err.find("outptu: unknown key") != std::string::npos);
 
   const Outcome missing = RunRepose("run " + Quote(dir.path / "nope.toml") + out, dir.path);
-  CHECK(missing.exitCode == 2);
+  CHECK(missing.exitCode == repose::cExitBadInput);
   CHECK(LineCount(missing.err) == 1);
 
   const Outcome option = RunRepose("run --frobnicate", dir.path);
-  CHECK(option.exitCode == 2);
+  CHECK(option.exitCode == repose::cExitBadInput);
   CHECK(LineCount(option.err) == 1);
 }
 
@@ -155,7 +166,7 @@ position = [0.0, 0.0085, 0.0]
   const std::string out = " --out " + Quote(dir.path / "out");
   const Outcome outcome = RunRepose("run " + Quote(dir.path / "drop.toml") + out + " --set simulation.allow_initial_overlap=true",
                                     dir.path);
-  CHECK(outcome.exitCode == 3);
+  CHECK(outcome.exitCode == repose::cExitRunFailed);
   CHECK(outcome.err.find("repose: run failed: watchdog: ") == 0);
   const nlohmann::json result = nlohmann::json::parse(ReadText(dir.path / "out" / "result.json"));
   CHECK(result["failed"] == true);
@@ -171,27 +182,27 @@ position = [0.1, 0.0045, 0.0]
 velocity = [1.0e9, 0.0, 0.0]
 )");
   const Outcome shot = RunRepose("run " + Quote(dir.path / "shot.toml") + out, dir.path);
-  CHECK(shot.exitCode == 2);
+  CHECK(shot.exitCode == repose::cExitBadInput);
   CHECK(shot.err.find("repose: error: simulation.dt_rayleigh_fraction: ") == 0);
 }
 
 TEST_CASE("repose scene prints the embedded paper scene", "[host]") {
   TempDir dir("scene");
   const Outcome outcome = RunRepose("scene", dir.path);
-  CHECK(outcome.exitCode == 0);
+  CHECK(outcome.exitCode == repose::cExitOk);
   CHECK(outcome.out == repose::DefaultSceneText());
 }
 
 TEST_CASE("repose --version and --help exit 0", "[host]") {
   TempDir dir("version");
   const Outcome version = RunRepose("--version", dir.path);
-  CHECK(version.exitCode == 0);
+  CHECK(version.exitCode == repose::cExitOk);
   CHECK(version.out.rfind("repose ", 0) == 0);
   const Outcome help = RunRepose("--help", dir.path);
-  CHECK(help.exitCode == 0);
+  CHECK(help.exitCode == repose::cExitOk);
   CHECK(help.out.find("run") != std::string::npos);
   const Outcome runHelp = RunRepose("run --help", dir.path);
-  CHECK(runHelp.exitCode == 0);
+  CHECK(runHelp.exitCode == repose::cExitOk);
   CHECK(runHelp.out.find("--set") != std::string::npos);
 }
 
@@ -202,9 +213,9 @@ TEST_CASE("a reduced repose run completes and repeats exactly", "[host][repose]"
   const std::string settings =
       "--set repose.scale=0.2 --set repose.settle_time=0.15 --set simulation.duration=0.4 --set simulation.threads=1";
   const Outcome first = RunRepose("run " + settings + " --out " + Quote(dir.path / "a"), dir.path);
-  REQUIRE(first.exitCode == 0);
+  REQUIRE(first.exitCode == repose::cExitOk);
   const Outcome second = RunRepose("run " + settings + " --out " + Quote(dir.path / "b"), dir.path);
-  REQUIRE(second.exitCode == 0);
+  REQUIRE(second.exitCode == repose::cExitOk);
   nlohmann::json a, b;
   std::ifstream(dir.path / "a" / "result.json") >> a;
   std::ifstream(dir.path / "b" / "result.json") >> b;
@@ -232,7 +243,7 @@ TEST_CASE("Ctrl-C stops a run, keeps what it had and exits 130", "[host]") {
     // A run far too long to finish: 10^4 s of simulated time.
     execl(REPOSE_BINARY, REPOSE_BINARY, "run", scene.c_str(), "--out", out.c_str(), "--set",
           "simulation.duration=1e4", "--set", "output.trace_interval=1", static_cast<char*>(nullptr));
-    _exit(127);
+    _exit(repose::cExitNotStarted);
   }
   // Wait until the run is stepping (its trace exists), then interrupt it.
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(20);
@@ -244,7 +255,7 @@ TEST_CASE("Ctrl-C stops a run, keeps what it had and exits 130", "[host]") {
   int status = 0;
   waitpid(child, &status, 0);
   REQUIRE(WIFEXITED(status));
-  CHECK(WEXITSTATUS(status) == 130);
+  CHECK(WEXITSTATUS(status) == repose::cExitInterrupted);
   const nlohmann::json result = nlohmann::json::parse(ReadText(fs::path(out) / "result.json"));
   CHECK(result["interrupted"] == true);
   CHECK(result["simulated_s"].get<double>() < 1.0e4);
@@ -257,7 +268,7 @@ TEST_CASE("ParaView series: particles and walls at the times asked for, and run.
   const Outcome outcome = RunRepose("run " + Quote(dir.path / "drop.toml") + " --set \"output.vtk_times=[0.0, 0.005]\" --out " +
                                         Quote(dir.path / "out"),
                                     dir.path);
-  REQUIRE(outcome.exitCode == 0);
+  REQUIRE(outcome.exitCode == repose::cExitOk);
   for (const char* name : {"particles_0000.vtp", "particles_0001.vtp"}) {
     const std::string text = ReadText(dir.path / "out" / name);
     CHECK(text.rfind("<?xml version=\"1.0\"?>\n<VTKFile type=\"PolyData\"", 0) == 0);
@@ -292,7 +303,7 @@ TEST_CASE("simulation.rest_speed ends a run once the grains rest, at a step fixe
   for (int k = 0; k < 2; ++k) {
     const fs::path out = dir.path / ("out" + std::to_string(k));
     const Outcome outcome = RunRepose("run " + Quote(dir.path / "rest.toml") + " --out " + Quote(out), dir.path);
-    REQUIRE(outcome.exitCode == 0);
+    REQUIRE(outcome.exitCode == repose::cExitOk);
     results[k] = nlohmann::json::parse(ReadText(out / "result.json"));
   }
   CHECK(results[0]["end"] == "completed");
@@ -306,12 +317,12 @@ TEST_CASE("simulation.rest_speed ends a run once the grains rest, at a step fixe
                                    "simulation.duration=0.25 --set simulation.rest_speed=1000 --out " +
                                        Quote(dir.path / "repose"),
                                    dir.path);
-  REQUIRE(repose.exitCode == 0);
+  REQUIRE(repose.exitCode == repose::cExitOk);
   const nlohmann::json tube = nlohmann::json::parse(ReadText(dir.path / "repose" / "result.json"));
   CHECK(tube["stopped_at_rest"] == false);
   CHECK(tube["steps"] == tube["planned_steps"]);
 
   const Outcome alone = RunRepose("run --set simulation.rest_window=0.1 --out " + Quote(dir.path / "bad"), dir.path);
-  CHECK(alone.exitCode == 2);
+  CHECK(alone.exitCode == repose::cExitBadInput);
   CHECK(alone.err.find("simulation.rest_window: needs simulation.rest_speed") != std::string::npos);
 }

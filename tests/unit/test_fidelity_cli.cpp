@@ -16,6 +16,8 @@
 
 #include "support/run_repose.h"
 
+#include "common/exit_codes.h"
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -51,7 +53,7 @@ TEST_CASE("a reduced fidelity map writes consistent files, and a rerun runs noth
                            " --out " + Quote(out);
   const Outcome first = RunRepose(args, dir.path);
   INFO(first.out << first.err);
-  REQUIRE(first.exitCode == 0);
+  REQUIRE(first.exitCode == repose::cExitOk);
   CHECK(first.out.find("6 cases (3 variants x 1 d x 2 seeds)") != std::string::npos);
   CHECK(first.out.find("6 of 6 cases done (6 run now), 0 failed") != std::string::npos);
   CHECK(first.out.find("pick:  ") != std::string::npos);
@@ -106,7 +108,7 @@ TEST_CASE("a reduced fidelity map writes consistent files, and a rerun runs noth
 
   const auto stamp = fs::last_write_time(out / "cases" / "reference_d0_s1" / "result.json");
   const Outcome second = RunRepose(args, dir.path);
-  CHECK(second.exitCode == 0);
+  CHECK(second.exitCode == repose::cExitOk);
   CHECK(second.out.find("6 cases done, 0 to run") != std::string::npos);
   CHECK(fs::last_write_time(out / "cases" / "reference_d0_s1" / "result.json") == stamp);
 
@@ -114,7 +116,7 @@ TEST_CASE("a reduced fidelity map writes consistent files, and a rerun runs noth
   fs::remove(out / "report.md");
   fs::remove_all(out / "cases" / "G1e6_d0_s2");
   const Outcome collect = RunRepose(args + " --collect-only", dir.path);
-  CHECK(collect.exitCode == 0);
+  CHECK(collect.exitCode == repose::cExitOk);
   CHECK(collect.out.find("5 cases done, 1 to run") != std::string::npos);
   CHECK(collect.out.find("(0 run now)") != std::string::npos);
   CHECK(fs::exists(out / "report.md"));
@@ -129,7 +131,7 @@ TEST_CASE("the knobs that keep the angle are combined, cheapest saving first", "
                                     " --out " + Quote(out),
                                 dir.path);
   INFO(run.out << run.err);
-  REQUIRE(run.exitCode == 0);
+  REQUIRE(run.exitCode == repose::cExitOk);
   CHECK(run.out.find("then 1 combinations") != std::string::npos);
   CHECK(fs::exists(out / "cases" / "G1e6+dt0.4_d0_s1" / "result.json"));
   const std::string scene = ReadText(out / "cases" / "G1e6+dt0.4_d0_s1" / "scene.toml");
@@ -145,7 +147,7 @@ TEST_CASE("a variant the setup checks refuse is a result: broke, with the reason
   const std::string args = "fidelity --d 0 --seeds 1 --variants dt0.8 --no-combine" + cReduced + " --out " + Quote(out);
   const Outcome run = RunRepose(args, dir.path);
   INFO(run.out << run.err);
-  REQUIRE(run.exitCode == 0);
+  REQUIRE(run.exitCode == repose::cExitOk);
   CHECK(run.out.find("dt0.8, d = 0 mm, seed 1: refused at setup (simulation.dt_rayleigh_fraction: 0.8") != std::string::npos);
   const nlohmann::json result = nlohmann::json::parse(ReadText(out / "cases" / "dt0.8_d0_s1" / "result.json"));
   CHECK(result["end"] == "refused");
@@ -176,7 +178,7 @@ TEST_CASE("a coarse-grained case runs at k x the map's d and is reported at the 
   const Outcome run = RunRepose("fidelity --d 3.8 --seeds 1 --variants cg2 --no-combine" + cReduced + " --out " + Quote(out),
                                 dir.path);
   INFO(run.out << run.err);
-  REQUIRE(run.exitCode == 0);
+  REQUIRE(run.exitCode == repose::cExitOk);
   const std::string scene = ReadText(out / "cases" / "cg2_d3.8_s1" / "scene.toml");
   CHECK(scene.find("sphere_radius = 0.0076\n") != std::string::npos);
   CHECK(scene.find("\nd = 0.0076\n") != std::string::npos);  // 2 x 3.8 mm
@@ -193,13 +195,13 @@ TEST_CASE("bad fidelity input exits 2 with one line, before any case runs", "[ho
   TempDir dir("fidelity_bad");
   const std::string out = " --out " + Quote(dir.path / "out");
   const Outcome variant = RunRepose("fidelity --variants dt9" + out, dir.path);
-  CHECK(variant.exitCode == 2);
+  CHECK(variant.exitCode == repose::cExitBadInput);
   CHECK(variant.err.find("--variants: no variant \"dt9\"") != std::string::npos);
   const Outcome d = RunRepose("fidelity --set repose.d=0.001" + out, dir.path);
-  CHECK(d.exitCode == 2);
+  CHECK(d.exitCode == repose::cExitBadInput);
   CHECK(d.err.find("use --d") != std::string::npos);
   const Outcome tolerance = RunRepose("fidelity --tolerance 0" + out, dir.path);
-  CHECK(tolerance.exitCode == 2);
+  CHECK(tolerance.exitCode == repose::cExitBadInput);
   CHECK(tolerance.err.find("--tolerance") != std::string::npos);
   CHECK_FALSE(fs::exists(dir.path / "out"));
 }

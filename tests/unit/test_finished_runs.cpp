@@ -12,6 +12,7 @@
 #include "support/run_repose.h"
 
 #include "batch/finished_runs.h"
+#include "common/exit_codes.h"
 #include "common/input_error.h"
 #include "dem/physics_version.h"
 
@@ -85,14 +86,14 @@ TEST_CASE("a sweep takes a finished run of the same scene from --reuse and runs 
                            "--set simulation.duration=0.25";
   const Outcome first = RunRepose("sweep --d 0 --seeds 1 --jobs 1" + sets + " --out " + Quote(dir.path / "a"), dir.path);
   INFO("first: " << first.out << first.err);
-  REQUIRE(first.exitCode == 0);
+  REQUIRE(first.exitCode == repose::cExitOk);
 
   // Seeds 1 and 2: seed 1 is the first sweep's run, seed 2 must run.
   const Outcome second = RunRepose("sweep --d 0 --seeds 1,2 --jobs 1" + sets + " --reuse " + Quote(dir.path / "a") +
                                        " --out " + Quote(dir.path / "b"),
                                    dir.path);
   INFO("second: " << second.out << second.err);
-  REQUIRE(second.exitCode == 0);
+  REQUIRE(second.exitCode == repose::cExitOk);
   CHECK(second.out.find("1 case taken from finished runs of the same scene") != std::string::npos);
   CHECK(second.out.find("1 case done, 1 to run") != std::string::npos);
   CHECK(second.out.find("(1 run now)") != std::string::npos);
@@ -108,7 +109,7 @@ TEST_CASE("a sweep takes a finished run of the same scene from --reuse and runs 
                                       Quote(dir.path / "a") + " --out " + Quote(dir.path / "c"),
                                   dir.path);
   INFO("third: " << third.out << third.err);
-  REQUIRE(third.exitCode == 0);
+  REQUIRE(third.exitCode == repose::cExitOk);
   CHECK(third.out.find("taken from finished runs") == std::string::npos);
   CHECK(third.out.find("(1 run now)") != std::string::npos);
 }

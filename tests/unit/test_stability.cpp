@@ -11,6 +11,7 @@
 
 #include "support/run_repose.h"
 
+#include "common/exit_codes.h"
 #include "repose/repose_protocol.h"
 #include "run/owned_world.h"
 #include "run/setup_checks.h"
@@ -122,7 +123,7 @@ TEST_CASE("the two-sphere scene runs clean: the watchdog checks and passes", "[h
   const Scene scene("stable");
   const Outcome outcome = scene.Run("");
   INFO(outcome.err);
-  REQUIRE(outcome.exitCode == 0);
+  REQUIRE(outcome.exitCode == repose::cExitOk);
   const nlohmann::json result = scene.Result();
   CHECK(result["failed"] == false);
   CHECK(result["failure_quantity"].is_null());
@@ -132,14 +133,14 @@ TEST_CASE("the two-sphere scene runs clean: the watchdog checks and passes", "[h
 TEST_CASE("an explicit dt above the Rayleigh step is a setup error naming simulation.dt", "[host][stability]") {
   const Scene scene("dt");
   const Outcome outcome = scene.Run("--set simulation.dt=1e-3");
-  CHECK(outcome.exitCode == 2);
+  CHECK(outcome.exitCode == repose::cExitBadInput);
   CHECK(LineCount(outcome.err) == 1);
   CHECK(Has(outcome.err, "simulation.dt: must be <= the Rayleigh step"));
   CHECK(Has(outcome.err, "T_R = 8.5e-05 s"));
   CHECK(Has(outcome.err, "got 0.001 s"));
   CHECK_FALSE(repose::test::fs::exists(scene.dir.path / "out" / "result.json"));
   // Below it (and resolving the contacts, 4 steps each) the scene is accepted.
-  CHECK(scene.Run("--set simulation.dt=5e-5").exitCode == 0);
+  CHECK(scene.Run("--set simulation.dt=5e-5").exitCode == repose::cExitOk);
 }
 
 TEST_CASE("a step too long for the fastest impact is a setup error naming the step key", "[host][stability]") {
@@ -147,30 +148,30 @@ TEST_CASE("a step too long for the fastest impact is a setup error naming the st
   // Thrown at the floor at 30 m/s, a grain's contact lasts about 1.2e-4 s: the Rayleigh step
   // (8.5e-5 s) resolves it in under 2 steps.
   const Outcome outcome = scene.Run("--set simulation.dt_rayleigh_fraction=1 --set 'bodies[0].velocity=[0,-30,0]'");
-  CHECK(outcome.exitCode == 2);
+  CHECK(outcome.exitCode == repose::cExitBadInput);
   CHECK(LineCount(outcome.err) == 1);
   CHECK(Has(outcome.err, "simulation.dt_rayleigh_fraction: 1 (dt 8.5e-05 s) resolves the Hertz contact"));
   CHECK(Has(outcome.err, "it needs at least 4"));
   // The paper's fraction resolves the step, and the depth check refuses what is left: at 30 m/s
   // the grain would sink about 1.2 R into the soft concrete floor (G = 1e6 Pa).
   const Outcome paperStep = scene.Run("--set 'bodies[0].velocity=[0,-30,0]'");
-  CHECK(paperStep.exitCode == 2);
+  CHECK(paperStep.exitCode == repose::cExitBadInput);
   CHECK_FALSE(Has(paperStep.err, "simulation.dt_rayleigh_fraction"));
   CHECK(Has(paperStep.err, "materials.concrete.shear_modulus: the Hertz contact grain-concrete (body-wall)"));
-  CHECK(scene.Run("--set 'bodies[0].velocity=[0,-3,0]'").exitCode == 0);
+  CHECK(scene.Run("--set 'bodies[0].velocity=[0,-3,0]'").exitCode == repose::cExitOk);
 }
 
 TEST_CASE("spheres placed 1 mm apart are a setup error naming both; allowed, the watchdog stops them", "[host][stability]") {
   const Scene scene("overlap");
   const std::string apart = "--set 'bodies[1].position=[0.0,0.031,0.0]' --set output.trace_interval=1e-4";
   const Outcome refused = scene.Run(apart);
-  CHECK(refused.exitCode == 2);
+  CHECK(refused.exitCode == repose::cExitBadInput);
   CHECK(LineCount(refused.err) == 1);
   CHECK(Has(refused.err, "bodies[1].position: starts overlapping bodies[0] by 0.007 m = 1.75 x the smaller radius"));
   CHECK(Has(refused.err, "simulation.allow_initial_overlap"));
 
   const Outcome allowed = scene.Run(apart + " --set simulation.allow_initial_overlap=true");
-  CHECK(allowed.exitCode == 3);
+  CHECK(allowed.exitCode == repose::cExitRunFailed);
   const nlohmann::json result = scene.Result();
   CHECK(result["failed"] == true);
   CHECK(result["failure_quantity"] == "speed");
@@ -189,7 +190,7 @@ TEST_CASE("a soft grain a falling one would go through is a setup error naming i
   const Scene scene("soft");
   const Outcome outcome =
       scene.Run("--set 'bodies[0].material=\"soft\"' --set 'bodies[0].position=[0,0.004,0]' --set simulation.duration=0.5");
-  CHECK(outcome.exitCode == 2);
+  CHECK(outcome.exitCode == repose::cExitBadInput);
   CHECK(LineCount(outcome.err) == 1);
   CHECK(Has(outcome.err, "materials.soft.shear_modulus: the Hertz contact grain-soft (body-body) at the fastest impact"));
   CHECK(Has(outcome.err, "x the smaller radius; Hertz's law holds to 0.5 x"));
@@ -218,7 +219,7 @@ TEST_CASE("an overlap released without gravity is spring energy, not energy made
   const Outcome outcome = scene.Run("--set 'bodies[1].position=[0.0,0.0379,0.0]' --set 'bodies[0].position=[0.0,0.03,0.0]' "
                                     "--set 'simulation.gravity=[0,0,0]' --set simulation.allow_initial_overlap=true");
   INFO(outcome.err);
-  CHECK(outcome.exitCode == 0);
+  CHECK(outcome.exitCode == repose::cExitOk);
   CHECK(scene.Result()["end"] == "completed");
 }
 
@@ -245,7 +246,7 @@ TEST_CASE("energy made by a step far too long for the contact stops the run on t
 TEST_CASE("a repose fill too large for the memory is a setup error naming the count and the bytes", "[host][stability]") {
   TempDir dir("memory");
   const Outcome outcome = RunRepose("run --no-progress --set repose.count=2000000000 --out " + Quote(dir.path / "out"), dir.path);
-  CHECK(outcome.exitCode == 2);
+  CHECK(outcome.exitCode == repose::cExitBadInput);
   CHECK(LineCount(outcome.err) == 1);
   CHECK(Has(outcome.err, "repose.count: the scene needs about"));
   CHECK(Has(outcome.err, "max_spheres = 2000000000"));

@@ -23,6 +23,7 @@
 
 #include "support/run_repose.h"
 
+#include "common/exit_codes.h"
 #include "common/input_error.h"
 #include "sweep/sweep.h"
 #include "sweep/sweep_table.h"
@@ -63,7 +64,7 @@ TEST_CASE("a reduced sweep writes its table, fit, plot and report, and a rerun r
   const std::string command = "sweep --d 0,7.6 --seeds 1 --jobs 2" + ReducedSets() + " --out " + Quote(out);
   const Outcome first = RunRepose(command, dir.path);
   INFO("stdout: " << first.out << "\nstderr: " << first.err);
-  REQUIRE(first.exitCode == 0);
+  REQUIRE(first.exitCode == repose::cExitOk);
   CHECK(first.out.find("0 cases done, 2 to run") != std::string::npos);
   CHECK(first.out.find("d = 0 mm, seed 1: alpha ") != std::string::npos);
   CHECK(first.out.find("d = 7.6 mm, seed 1: alpha ") != std::string::npos);
@@ -121,7 +122,7 @@ TEST_CASE("a reduced sweep writes its table, fit, plot and report, and a rerun r
   const auto stamp = fs::last_write_time(out / "cases" / "d0_s1" / "result.json");
   const Outcome second = RunRepose(command, dir.path);
   INFO("second stdout: " << second.out);
-  CHECK(second.exitCode == 0);
+  CHECK(second.exitCode == repose::cExitOk);
   CHECK(second.out.find("2 cases done, 0 to run") != std::string::npos);
   CHECK(second.out.find("(0 run now)") != std::string::npos);
   CHECK(fs::last_write_time(out / "cases" / "d0_s1" / "result.json") == stamp);
@@ -147,7 +148,7 @@ TEST_CASE("a failing case is reported, the others finish, and a resume reruns on
   std::FILE* progress = std::tmpfile();
   REQUIRE(progress != nullptr);
   options.progress = progress;
-  CHECK(repose::RunSweep(options) == repose::cSweepExitFailed);
+  CHECK(repose::RunSweep(options) == repose::cExitRunFailed);
   const std::string firstLines = Drain(progress);
   CHECK(firstLines.find("d = 7.6 mm, seed 1: FAILED (exit 3); see ") != std::string::npos);
   CHECK(firstLines.find("log.txt\n    repose: run failed: injected\n") != std::string::npos);
@@ -165,7 +166,7 @@ TEST_CASE("a failing case is reported, the others finish, and a resume reruns on
   // Resume: the finished case is kept as it is; the failed one runs (and fails) again.
   const auto stamp = fs::last_write_time(out / "cases" / "d0_s1" / "result.json");
   fs::remove(out / "cases" / "d7.6_s1" / "log.txt");
-  CHECK(repose::RunSweep(options) == repose::cSweepExitFailed);
+  CHECK(repose::RunSweep(options) == repose::cExitRunFailed);
   CHECK(Drain(progress).find("1 case done, 1 to run") != std::string::npos);
   std::fclose(progress);
   options.progress = stdout;
@@ -189,7 +190,7 @@ TEST_CASE("Ctrl-C stops a sweep: the cases are told, the files written, exit 130
     execl(REPOSE_BINARY, REPOSE_BINARY, "sweep", "--d", "0", "--seeds", "1", "--jobs", "1", "--set",
           "repose.scale=0.15", "--set", "repose.settle_time=0.1", "--set", "simulation.duration=100", "--set",
           "output.trace_interval=10", "--out", out.c_str(), static_cast<char*>(nullptr));
-    _exit(127);
+    _exit(repose::cExitNotStarted);
   }
   // The case is stepping once its trace has the t = 0 rows. The SIGINT goes to the sweep alone
   // (the case runs in its own process group), so the case hears of it only if the sweep forwards it.
@@ -211,7 +212,7 @@ TEST_CASE("Ctrl-C stops a sweep: the cases are told, the files written, exit 130
     FAIL("the sweep did not stop within 30 s of Ctrl-C");
   }
   REQUIRE(WIFEXITED(status));
-  CHECK(WEXITSTATUS(status) == 130);
+  CHECK(WEXITSTATUS(status) == repose::cExitInterrupted);
   const nlohmann::json result = ReadJson(caseDir / "result.json");
   CHECK(result["interrupted"] == true);
   CHECK(result["end"] == "interrupted");
@@ -226,28 +227,28 @@ TEST_CASE("bad sweep input exits 2 with one line, before any case runs", "[host]
   TempDir dir("bad");
   const std::string out = " --out " + Quote(dir.path / "out");
   const Outcome d = RunRepose("sweep --set repose.d=0.001" + out, dir.path);
-  CHECK(d.exitCode == 2);
+  CHECK(d.exitCode == repose::cExitBadInput);
   CHECK(LineCount(d.err) == 1);
   CHECK(d.err.find("use --d") != std::string::npos);
   const Outcome seed = RunRepose("sweep --set simulation.seed=4" + out, dir.path);
-  CHECK(seed.exitCode == 2);
+  CHECK(seed.exitCode == repose::cExitBadInput);
   CHECK(seed.err.find("use --seeds") != std::string::npos);
   const Outcome list = RunRepose("sweep --d 1,x" + out, dir.path);
-  CHECK(list.exitCode == 2);
+  CHECK(list.exitCode == repose::cExitBadInput);
   CHECK(list.err.find("--d: not a number of mm") != std::string::npos);
   const Outcome tooLong = RunRepose("sweep --d 9" + out, dir.path);  // d_max is 7.6 mm
-  CHECK(tooLong.exitCode == 2);
+  CHECK(tooLong.exitCode == repose::cExitBadInput);
   CHECK(LineCount(tooLong.err) == 1);
   CHECK(tooLong.err.find("repose.d: must be in [0, 2 x sphere_radius]") != std::string::npos);
   const Outcome jobs = RunRepose("sweep --jobs 0" + out, dir.path);
-  CHECK(jobs.exitCode == 2);
+  CHECK(jobs.exitCode == repose::cExitBadInput);
   CHECK(jobs.err.find("--jobs") != std::string::npos);
   const Outcome key = RunRepose("sweep --set repose.scal=0.2" + out, dir.path);
-  CHECK(key.exitCode == 2);
+  CHECK(key.exitCode == repose::cExitBadInput);
   CHECK(key.err.find("repose.scal") != std::string::npos);
   CHECK_FALSE(fs::exists(dir.path / "out"));  // nothing was started
 
   const Outcome help = RunRepose("sweep --help", dir.path);
-  CHECK(help.exitCode == 0);
+  CHECK(help.exitCode == repose::cExitOk);
   CHECK(help.out.find("MILLIMETRES") != std::string::npos);
 }
