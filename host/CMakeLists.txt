@@ -22,10 +22,11 @@ endfunction()
 repose_embed_text(host/scenes/paper_repose.toml cPaperReposeToml paper_repose_toml.h)
 repose_embed_text(tests/data/paper_table3.csv cPaperTable3Csv paper_table3_csv.h)
 
-# One folder a room: common/ (errors, signals, text), scene/ (the scene file), repose/ (the test's
-# fill, protocol and angle), run/ (one run), report/ (what a run writes), batch/ (many runs as
-# child processes), sweep/ and fidelity/ (the batch commands), stats/ (distributions and
-# intervals); includes name the room.
+# One folder a room, by floors; a room includes only the rooms below it: common/ (errors, signals,
+# text, files, exit codes) and stats/ (distributions and intervals); scene/ (the scene file);
+# repose/ (the test's fill, protocol and angle) and batch/ (many runs as child processes);
+# report/ (what a run writes) and pile/ (`repose pile`); run/ (one run); sweep/, fidelity/ and
+# calibrate/ (the batch commands); main.cpp on top. Includes name the room.
 file(GLOB_RECURSE DEM_HOST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 list(REMOVE_ITEM DEM_HOST_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
 add_library(repose_host STATIC ${DEM_HOST_SOURCES})
