@@ -14,15 +14,16 @@
 
 #include <nlohmann/json.hpp>
 
+#include "batch/batch_case.h"
 #include "batch/batch_runner.h"
 #include "batch/case_lists.h"
 #include "batch/finished_runs.h"
 #include "calibrate/calibration_outputs.h"
+#include "common/files.h"
 #include "common/input_error.h"
 #include "common/text_format.h"
 #include "fidelity/fidelity_plan.h"
 #include "scene/scene_file.h"
-#include "sweep/sweep.h"
 
 namespace repose {
 

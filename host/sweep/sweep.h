@@ -23,19 +23,9 @@ struct SweepOptions : BatchOptions {
 /// The paper's d values: 0, 1, ..., 7 mm and 7.6 mm (unit: mm).
 std::vector<double> PaperDValuesMm();
 
-/// Exit code of a sweep: 0 every case completed, 3 some failed, 128 + signal when stopped.
-constexpr int cSweepExitFailed = cBatchExitFailed;
-
-/// The batch overrides every case gets, in order: threads=1 first (so that a user's --set
-/// simulation.threads=N still wins), the user's, then the case's own (so that they are the
-/// batch's).
-std::vector<std::string> CaseOverrides(const std::vector<std::string>& user, const std::vector<std::string>& own);
-
-/// Refuses a --set of a key the batch sets itself: repose.d (use --d) and simulation.seed (use --seeds).
-void RejectBatchKeys(const std::vector<std::string>& overrides, const std::string& noun);
-
 /// Runs the sweep and writes its files; prints a line per case to options.progress. Throws InputError for
-/// bad input (found before any case starts). Returns the exit code.
+/// bad input (found before any case starts). Returns the exit code (common/exit_codes.h): cExitOk every
+/// case completed, cExitRunFailed some failed, the signal's when stopped.
 int RunSweep(const SweepOptions& options);
 
 }  // namespace repose
