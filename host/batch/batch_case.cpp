@@ -82,6 +82,12 @@ std::optional<CaseResult> ReadCaseResult(const BatchCase& c, bool failedRunsCoun
   if (const std::optional<double> excluded = number("excluded_grains")) {
     out.excludedGrains = static_cast<std::int64_t>(*excluded);
   }
+  out.bulkDensity = number("bulk_density_kg_m3");
+  out.fillHeight = number("fill_height_m");
+  out.fillMass = number("fill_mass_kg");
+  out.pileTopHeight = number("pile_top_height_m");
+  out.footprintDiameter = number("pile_footprint_diameter_m");
+  out.strayShare = number("stray_share");
   out.wallSeconds = number("wall_s");
   out.cpuSeconds = number("cpu_s");
   out.steps = number("steps").value_or(0.0);

@@ -28,6 +28,12 @@ struct CaseResult {
   double alphaXDeg = 0.0, alphaZDeg = 0.0, alphaDeg = 0.0;  ///< (unit: deg); 0 when failed
   std::optional<double> alphaFitDeg;   ///< (unit: deg)
   std::optional<std::int64_t> excludedGrains;
+  std::optional<double> bulkDensity;        ///< bulk_density_kg_m3: the fill before the lift (unit: kg/m^3)
+  std::optional<double> fillHeight;         ///< fill_height_m (unit: m)
+  std::optional<double> fillMass;           ///< fill_mass_kg (unit: kg)
+  std::optional<double> pileTopHeight;      ///< pile_top_height_m (unit: m)
+  std::optional<double> footprintDiameter;  ///< pile_footprint_diameter_m (unit: m)
+  std::optional<double> strayShare;         ///< stray_share (unit: 1)
   std::optional<double> wallSeconds;   ///< stepping time (unit: s)
   std::optional<double> cpuSeconds;    ///< its CPU time (unit: s)
   double steps = 0.0;

@@ -12,6 +12,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <utility>
 
 #include <nlohmann/json.hpp>
 
@@ -260,7 +261,8 @@ std::string KnobByKnob(const std::vector<FidelityVariant>& variants, const std::
 std::string FidelityCsvText(const std::vector<FidelityVariant>& variants, const std::vector<FidelityRun>& runs) {
   std::string text =
       "variant,knobs,sets,d_mm,seed,alpha_deg,alpha_x_deg,alpha_z_deg,failed,stopped_at_rest,simulated_s,wall_s,cpu_s,"
-      "sphere_steps,steps\n";
+      "sphere_steps,steps,bulk_density_kg_m3,fill_height_m,fill_mass_kg,pile_top_height_m,pile_footprint_diameter_m,"
+      "stray_share\n";
   for (const FidelityRun& r : runs) {
     const FidelityVariant& v = variants[r.variant];
     const CaseResult& c = r.result;
@@ -269,8 +271,15 @@ std::string FidelityCsvText(const std::vector<FidelityVariant>& variants, const 
     text += c.failed ? "broke,broke,broke," : F("%.6f", c.alphaDeg) + "," + F("%.6f", c.alphaXDeg) + "," + F("%.6f", c.alphaZDeg) + ",";
     text += std::string(c.failed ? "true" : "false") + "," + (c.stoppedAtRest ? "true" : "false") + "," +
             F("%.6g", c.simulatedSeconds) + "," + (c.wallSeconds ? F("%.3f", *c.wallSeconds) : "") + "," +
-            (c.cpuSeconds ? F("%.3f", *c.cpuSeconds) : "") + "," + F("%.0f", c.sphereSteps) + "," + F("%.0f", c.steps) +
-            "\n";
+            (c.cpuSeconds ? F("%.3f", *c.cpuSeconds) : "") + "," + F("%.0f", c.sphereSteps) + "," + F("%.0f", c.steps);
+    // The run's other measurements (docs/repose-test.md); empty for a run without them.
+    for (const auto& [value, format] : {std::pair{&c.bulkDensity, "%.1f"}, std::pair{&c.fillHeight, "%.6f"},
+                                        std::pair{&c.fillMass, "%.6f"}, std::pair{&c.pileTopHeight, "%.6f"},
+                                        std::pair{&c.footprintDiameter, "%.6f"}, std::pair{&c.strayShare, "%.4f"}}) {
+      text += ",";
+      if (*value) text += F(format, **value);
+    }
+    text += "\n";
   }
   return text;
 }

@@ -73,6 +73,12 @@ std::string ResultJsonText(const RunReport& report, const SceneFile& file) {
   result["alpha_fit_deg"] = OrNull(pile.alphaFitDeg);
   result["alpha_top_deg"] = OrNull(pile.alphaTopDeg);
   result["alpha_com_deg"] = OrNull(pile.alphaComDeg);
+  result["pile_top_height_m"] = OrNull(pile.pileTopHeight);
+  result["pile_footprint_diameter_m"] = OrNull(pile.footprintDiameter);
+  result["stray_share"] = OrNull(pile.strayShare);
+  result["fill_mass_kg"] = OrNull(report.fill.massKg);
+  result["fill_height_m"] = OrNull(report.fill.heightM);
+  result["bulk_density_kg_m3"] = OrNull(report.fill.bulkDensity);
   json byGap = json::array();
   for (const PileMeasure::GapVariant& v : pile.byGap)
     byGap.push_back({{"pile_gap_ratio", v.gapRatio}, {"alpha_deg", v.alphaDeg}, {"excluded_grains", v.excludedGrains}});

@@ -47,6 +47,13 @@ void PrintSummary(std::FILE* out, const RunReport& report, const SceneFile& file
                  report.pile.footprintRadius.value_or(0.0), report.pile.x0.value_or(0.0), report.pile.z0.value_or(0.0));
     std::fprintf(out, "        other readings: to the top of the highest sphere %.3f deg, from grain centres of mass %.3f deg\n",
                  report.pile.alphaTopDeg.value_or(0.0), report.pile.alphaComDeg.value_or(0.0));
+    std::fprintf(out, "        top %.4g m, footprint diameter %.4g m, stray share %.3g\n",
+                 report.pile.pileTopHeight.value_or(0.0), report.pile.footprintDiameter.value_or(0.0),
+                 report.pile.strayShare.value_or(0.0));
+  }
+  if (report.fill.bulkDensity) {
+    std::fprintf(out, "fill    before the lift: bulk density %.4g kg/m^3, height %.4g m, mass %.4g kg\n",
+                 *report.fill.bulkDensity, report.fill.heightM.value_or(0.0), report.fill.massKg.value_or(0.0));
   }
   std::string files;
   for (const std::string& name : report.files) files += (files.empty() ? "" : ", ") + outDir + "/" + name;

@@ -14,6 +14,7 @@
 #include "common/input_error.h"
 #include "repose/repose_angle.h"
 #include "repose/repose_fill.h"
+#include "repose/repose_measures.h"
 #include "report/pile_svg.h"
 
 namespace repose {
@@ -70,6 +71,30 @@ dem::SceneDesc BuildReposeScene(const SceneFile& file) {
   return scene;
 }
 
+FillMeasure MeasureFillInTube(const dem::World& world, const ReposeSettings& settings) {
+  std::vector<PileSphere> spheres;
+  spheres.reserve(static_cast<std::size_t>(world.SphereCount()));
+  for (std::int64_t k = 0; k < world.SphereCount(); ++k) {
+    const dem::SphereState s = world.Sphere(k);
+    spheres.push_back({s.position.x, s.position.y, s.position.z, s.radius, s.body});
+  }
+  std::vector<GrainMass> grains;
+  grains.reserve(static_cast<std::size_t>(world.BodyCount()));
+  for (std::int64_t g = 0; g < world.BodyCount(); ++g) {
+    const dem::BodyState b = world.Body(g);
+    grains.push_back({b.position.x, b.position.y, b.position.z, b.mass});
+  }
+  const FillReading f = MeasureFill(spheres, grains, 0.5 * settings.cylinderDiameter * settings.scale,
+                                    settings.cylinderHeight * settings.scale);
+  FillMeasure out;
+  out.massKg = f.massKg;
+  if (f.cells > 0) {
+    out.heightM = f.heightM;
+    out.bulkDensity = f.bulkDensity;
+  }
+  return out;
+}
+
 PileMeasure MeasurePile(const dem::World& world, const ReposeSettings& settings, std::string* outPileSvg,
                         const std::string& title) {
   std::vector<PileSphere> spheres;
@@ -102,6 +127,10 @@ PileMeasure MeasurePile(const dem::World& world, const ReposeSettings& settings,
   if (a.fitRings >= 3) out.alphaFitDeg = a.alphaFitDeg;
   out.alphaTopDeg = a.alphaTopDeg;
   out.alphaComDeg = a.alphaComDeg;
+  const PileReading extent = MeasurePileExtent(spheres, inPile);
+  out.pileTopHeight = extent.topHeightM;
+  out.footprintDiameter = extent.footprintDiameterM;
+  out.strayShare = static_cast<double>(a.excludedGrains) / static_cast<double>(world.BodyCount());
   // A gap of 1e9 radii links every grain: no exclusion at all.
   for (const double gap : {0.02, 0.05, 0.2, 0.5, 1.0e9}) {
     const PileAngles v = MeasurePileAngles(spheres, world.BodyCount(), gap);

@@ -18,6 +18,9 @@ std::int64_t ReposeGrainCount(const SceneFile& file);
 /// of grains, the floor and the tube lifting from settle_time. Throws InputError.
 dem::SceneDesc BuildReposeScene(const SceneFile& file);
 
+/// The fill in the tube in the world's state at settle_time (the tube not yet lifted).
+FillMeasure MeasureFillInTube(const dem::World& world, const ReposeSettings& settings);
+
 /// The angle and extent of the pile in the world's final state; with `outPileSvg`, its picture
 /// (report/pile_svg.h) titled `title`.
 PileMeasure MeasurePile(const dem::World& world, const ReposeSettings& settings, std::string* outPileSvg = nullptr,

@@ -33,6 +33,9 @@ struct PileMeasure {
   std::optional<double> alphaFitDeg;            ///< robust angle: fitted surface line (unit: deg)
   std::optional<double> alphaTopDeg;            ///< alpha with y_max to the top of the highest sphere (unit: deg)
   std::optional<double> alphaComDeg;            ///< alpha from the grains' centres of mass (unit: deg)
+  std::optional<double> pileTopHeight;          ///< mean of the highest grain tops near the pile's centre (unit: m)
+  std::optional<double> footprintDiameter;      ///< diameter of the pile's footprint on the floor (unit: m)
+  std::optional<double> strayShare;             ///< excludedGrains over all grains (unit: 1)
   /// The same angle under other stray rules: (pile_gap_ratio, alpha_deg, excluded grains), the
   /// last with no exclusion at all; shows how much the rule decides (docs/repose-test.md).
   struct GapVariant {
@@ -41,6 +44,14 @@ struct PileMeasure {
     std::int64_t excludedGrains;
   };
   std::vector<GapVariant> byGap;
+};
+
+/// The repose test's fill in the tube at settle_time, just before the lift (repose/repose_measures.h);
+/// all empty for other scenes and for a run resumed from a checkpoint taken after settle_time.
+struct FillMeasure {
+  std::optional<double> massKg;       ///< grains' mass inside the tube (unit: kg)
+  std::optional<double> heightM;      ///< mean height of the fill's top surface over the inner disc (unit: m)
+  std::optional<double> bulkDensity;  ///< massKg / (tube cross-section x heightM) (unit: kg/m^3)
 };
 
 struct RunReport {
@@ -76,6 +87,7 @@ struct RunReport {
   double kineticEnergy = 0.0;       ///< at the end (unit: J)
   bool stoppedAtRest = false;       ///< ended before the duration by simulation.rest_speed
   std::optional<double> restRmsSpeed;  ///< the grains' RMS speed at the last rest check (unit: m/s)
+  FillMeasure fill;
   PileMeasure pile;
   std::vector<std::string> files;   ///< files written in the output directory, by name
 };

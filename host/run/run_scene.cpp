@@ -206,6 +206,17 @@ RunReport RunScene(const SceneFile& file, const RunOptions& options) {
   };
   writeDueSnapshots();
 
+  // The repose test's fill is read at the first step at or after settle_time, the moment the tube
+  // starts to lift; a run resumed past that step has no reading.
+  std::optional<std::int64_t> fillStep;
+  if (file.repose) fillStep = stepAt(file.repose->settleTime);
+  const auto readFillIfDue = [&] {
+    if (!fillStep || world->StepCount() - firstStep != *fillStep) return;
+    report.fill = MeasureFillInTube(*world, *file.repose);
+    fillStep.reset();
+  };
+  readFillIfDue();
+
   // The repose test's tube is wall 1 (BuildReposeScene puts the floor and the tube first).
   std::optional<RestStop> rest;
   if (file.run.restSpeed) rest.emplace(file.run, report.dt, file.repose ? std::optional<int>(1) : std::nullopt, *world);
@@ -273,6 +284,7 @@ RunReport RunScene(const SceneFile& file, const RunOptions& options) {
     if (vtkNext < vtkSteps.size()) count = std::max<std::int64_t>(1, std::min(count, vtkSteps[vtkNext] - done));
     if (rest) count = std::min(count, rest->NextCheck() - done);
     if (checkpoints) count = std::min(count, checkpoints->Next() - done);
+    if (fillStep && *fillStep > done) count = std::min(count, *fillStep - done);
     count = std::min(count, watchdog.NextCheck() - done);
 
     const Clock::time_point chunkStart = Clock::now();
@@ -289,6 +301,7 @@ RunReport RunScene(const SceneFile& file, const RunOptions& options) {
     const bool outputDue =
         (vtkNext < vtkSteps.size() && now >= vtkSteps[vtkNext]) || (schedule && now == schedule->Next());
     if (watchdogStops(outputDue)) break;
+    readFillIfDue();
     writeDueSnapshots();
     if (schedule && world->StepCount() - firstStep == schedule->Next()) {
       writeTrace();

@@ -46,6 +46,12 @@ Table3Row RowOf(const SweepPoint& point, const CaseResult& r) {
   row.alphaFitDeg = r.alphaFitDeg;
   row.excludedGrains = r.excludedGrains;
   row.wallSeconds = r.wallSeconds;
+  row.bulkDensity = r.bulkDensity;
+  row.fillHeight = r.fillHeight;
+  row.fillMass = r.fillMass;
+  row.pileTopHeight = r.pileTopHeight;
+  row.footprintDiameter = r.footprintDiameter;
+  row.strayShare = r.strayShare;
   return row;
 }
 

@@ -8,6 +8,7 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstdlib>
+#include <iterator>
 
 #include "common/input_error.h"
 
@@ -62,6 +63,17 @@ std::string Table3CsvText(const std::vector<Table3Row>& rows) {
     if (row.excludedGrains) text += std::to_string(*row.excludedGrains);
     text += ',';
     if (row.wallSeconds) text += Number(*row.wallSeconds, "%.2f");
+    // The other measurements: density to 0.1 kg/m^3, lengths to a micrometre, mass to a milligram.
+    const auto add = [&text](const std::optional<double>& value, const char* format) {
+      text += ',';
+      if (value) text += Number(*value, format);
+    };
+    add(row.bulkDensity, "%.1f");
+    add(row.fillHeight, "%.6f");
+    add(row.fillMass, "%.6f");
+    add(row.pileTopHeight, "%.6f");
+    add(row.footprintDiameter, "%.6f");
+    add(row.strayShare, "%.4f");
     text += '\n';
   }
   return text;
@@ -110,6 +122,11 @@ std::vector<Table3Row> ParseTable3Csv(std::string_view text, std::string_view so
       row.excludedGrains = static_cast<std::int64_t>(ParseNumber(fields[7], where, header[7]));
     }
     if (fields.size() > 8 && !fields[8].empty()) row.wallSeconds = ParseNumber(fields[8], where, header[8]);
+    std::optional<double>* const others[] = {&row.bulkDensity,   &row.fillHeight,        &row.fillMass,
+                                             &row.pileTopHeight, &row.footprintDiameter, &row.strayShare};
+    for (std::size_t k = 0; k < std::size(others); ++k) {
+      if (fields.size() > 9 + k && !fields[9 + k].empty()) *others[k] = ParseNumber(fields[9 + k], where, header[9 + k]);
+    }
     rows.push_back(row);
   }
   return rows;

@@ -1,7 +1,9 @@
 #pragma once
 /// The rows of the paper's Table 3 and of our sweep, and table3.csv, their file form:
-///   d_mm,d_over_dmax,alpha_x_deg,alpha_z_deg,alpha_mean_deg,repetition[,alpha_fit_deg,excluded_grains,wall_s]
-/// The paper's table has the first six columns; the sweep writes all nine.
+///   d_mm,d_over_dmax,alpha_x_deg,alpha_z_deg,alpha_mean_deg,repetition[,alpha_fit_deg,excluded_grains,wall_s,
+///   bulk_density_kg_m3,fill_height_m,fill_mass_kg,pile_top_height_m,pile_footprint_diameter_m,stray_share]
+/// The paper's table has the first six columns; the sweep writes all fifteen (the last six are the
+/// run's other measurements, docs/repose-test.md, empty for a run without them).
 
 #include <cstdint>
 #include <optional>
@@ -22,17 +24,24 @@ struct Table3Row {
   std::optional<double> alphaFitDeg;          ///< fitted surface line (unit: deg); ours only
   std::optional<std::int64_t> excludedGrains; ///< strays left out of the pile; ours only
   std::optional<double> wallSeconds;          ///< stepping time of the run (unit: s); ours only
+  std::optional<double> bulkDensity;          ///< the fill's poured bulk density (unit: kg/m^3); ours only
+  std::optional<double> fillHeight;           ///< (unit: m); ours only
+  std::optional<double> fillMass;             ///< (unit: kg); ours only
+  std::optional<double> pileTopHeight;        ///< (unit: m); ours only
+  std::optional<double> footprintDiameter;    ///< (unit: m); ours only
+  std::optional<double> strayShare;           ///< excluded grains over all grains (unit: 1); ours only
 };
 
-/// The nine columns of the sweep's table3.csv.
+/// The fifteen columns of the sweep's table3.csv.
 inline constexpr std::string_view cTable3Header =
-    "d_mm,d_over_dmax,alpha_x_deg,alpha_z_deg,alpha_mean_deg,repetition,alpha_fit_deg,excluded_grains,wall_s";
+    "d_mm,d_over_dmax,alpha_x_deg,alpha_z_deg,alpha_mean_deg,repetition,alpha_fit_deg,excluded_grains,wall_s,"
+    "bulk_density_kg_m3,fill_height_m,fill_mass_kg,pile_top_height_m,pile_footprint_diameter_m,stray_share";
 
 /// table3.csv text of `rows` in their order, with the header line; empty optionals are empty fields.
 std::string Table3CsvText(const std::vector<Table3Row>& rows);
 
 /// Parses a Table 3 CSV with at least the first six columns, named as in the header above (in that
-/// order; the optional three may follow). `sourceName` prefixes errors. Throws InputError.
+/// order; the optional ones may follow, any leading number of them). `sourceName` prefixes errors. Throws InputError.
 std::vector<Table3Row> ParseTable3Csv(std::string_view text, std::string_view sourceName);
 
 /// Sorts by d, then repetition: the order of the paper's table.

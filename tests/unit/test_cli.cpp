@@ -93,6 +93,11 @@ TEST_CASE("repose run writes result.json with the stable keys", "[host]") {
   // Not a repose scene: the pile keys are there, and null.
   CHECK(result["alpha_deg"].is_null());
   CHECK(result["excluded_grains"].is_null());
+  for (const char* key : {"bulk_density_kg_m3", "fill_height_m", "fill_mass_kg", "pile_top_height_m",
+                          "pile_footprint_diameter_m", "stray_share"}) {
+    INFO("key " << key);
+    CHECK(result[key].is_null());
+  }
   CHECK(result["grains"] == 1);
   CHECK(result["spheres"] == 1);
   CHECK(result["threads"] == 1);

@@ -59,8 +59,10 @@ TEST_CASE("a reduced fidelity map writes consistent files, and a rerun runs noth
   // fidelity.csv: one row per run, each the case's own result.
   const auto rows = CsvRows(ReadText(out / "fidelity.csv"));
   REQUIRE(rows.size() == 7);
-  REQUIRE(rows[0].size() == 15);
+  REQUIRE(rows[0].size() == 21);
   CHECK(rows[0][0] == "variant");
+  CHECK(rows[0][15] == "bulk_density_kg_m3");
+  CHECK(rows[0][20] == "stray_share");
   std::map<std::string, double> sphereSteps;
   for (std::size_t r = 1; r < rows.size(); ++r) {
     const std::string name = rows[r][0] + "_d0_s" + rows[r][4];
@@ -69,6 +71,8 @@ TEST_CASE("a reduced fidelity map writes consistent files, and a rerun runs noth
     CHECK(result["threads"] == 1);
     CHECK(std::stod(rows[r][5]) == Approx(result["alpha_deg"].get<double>()).margin(1e-6));
     CHECK(std::stod(rows[r][13]) == Approx(result["sphere_steps"].get<double>()));
+    CHECK(std::stod(rows[r][15]) == Approx(result["bulk_density_kg_m3"].get<double>()).epsilon(1e-3));
+    CHECK(std::stod(rows[r][20]) == Approx(result["stray_share"].get<double>()).margin(1e-4));
     sphereSteps[rows[r][0]] += std::stod(rows[r][13]);
   }
   // The cost accounting: a grain 30x softer has a Rayleigh step sqrt(30)x longer.

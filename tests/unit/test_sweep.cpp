@@ -144,24 +144,44 @@ TEST_CASE("equal angles everywhere: a flat fit and no R^2", "[host][sweep]") {
   CHECK(fit.reason.find("SS_tot = 0") != std::string::npos);
 }
 
-TEST_CASE("table3.csv has the nine columns and reads back", "[host][sweep]") {
+TEST_CASE("table3.csv has the fifteen columns and reads back", "[host][sweep]") {
   std::vector<Table3Row> rows{Row(7.6, 1.0, 21.0, 2), Row(0.0, 0.0, 6.25, 1), Row(7.6, 1.0, 21.5, 1)};
   rows[1].alphaFitDeg = 7.5;
   rows[1].excludedGrains = 12;
   rows[1].wallSeconds = 301.25;
+  rows[1].bulkDensity = 612.34;
+  rows[1].fillHeight = 0.2575;
+  rows[1].fillMass = 5.56;
+  rows[1].pileTopHeight = 0.0301;
+  rows[1].footprintDiameter = 0.5123;
+  rows[1].strayShare = 0.0125;
   SortTable3Rows(rows);
   CHECK(rows[0].dMm == 0.0);
   CHECK(rows[1].repetition == 1);
   CHECK(rows[2].repetition == 2);
   const std::string text = Table3CsvText(rows);
   CHECK(text.rfind("d_mm,d_over_dmax,alpha_x_deg,alpha_z_deg,alpha_mean_deg,repetition,alpha_fit_deg,"
-                   "excluded_grains,wall_s\n0,0,6.150,6.350,6.250,1,7.500,12,301.25\n",
+                   "excluded_grains,wall_s,bulk_density_kg_m3,fill_height_m,fill_mass_kg,pile_top_height_m,"
+                   "pile_footprint_diameter_m,stray_share\n"
+                   "0,0,6.150,6.350,6.250,1,7.500,12,301.25,612.3,0.257500,5.560000,0.030100,0.512300,0.0125\n",
                    0) == 0);
-  CHECK(text.find("\n7.6,1,21.400,21.600,21.500,1,,,\n") != std::string::npos);
+  CHECK(text.find("\n7.6,1,21.400,21.600,21.500,1,,,,,,,,,\n") != std::string::npos);
   const std::vector<Table3Row> back = ParseTable3Csv(text, "table3.csv");
   REQUIRE(back.size() == 3);
   CHECK(back[0].excludedGrains == 12);
   CHECK(back[0].wallSeconds == 301.25);
+  CHECK(back[0].bulkDensity == Approx(612.3));
+  CHECK(back[0].footprintDiameter == Approx(0.5123));
+  CHECK(back[0].strayShare == Approx(0.0125));
+  CHECK_FALSE(back[1].bulkDensity.has_value());
+  // An older table of nine columns reads as before, without the other measurements.
+  const std::vector<Table3Row> old = ParseTable3Csv(
+      "d_mm,d_over_dmax,alpha_x_deg,alpha_z_deg,alpha_mean_deg,repetition,alpha_fit_deg,excluded_grains,wall_s\n"
+      "0,0,6.150,6.350,6.250,1,7.500,12,301.25\n",
+      "old.csv");
+  REQUIRE(old.size() == 1);
+  CHECK(old[0].wallSeconds == 301.25);
+  CHECK_FALSE(old[0].bulkDensity.has_value());
   CHECK_FALSE(back[1].alphaFitDeg.has_value());
   CHECK(back[2].alphaMeanDeg == 21.0);
 }
