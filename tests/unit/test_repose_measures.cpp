@@ -80,8 +80,10 @@ TEST_CASE("a cubic lattice fill reads its height and the lattice's density", "[h
   CHECK(f.grains == static_cast<std::int64_t>(fill.grains.size()));
   CHECK(f.massKg == Approx(m * static_cast<double>(fill.grains.size())));
   CHECK(f.heightM == Approx(2.0 * r * layers).epsilon(1e-12));
-  // Cells of 4 r over the disc of 0.8 R = 32 r: about pi 32^2 / 16 of them.
-  CHECK(f.cells == Approx(cPi * 32.0 * 32.0 / 16.0).epsilon(0.15));
+  // Cells of 4 r over the disc of 0.8 R = 32 r: pi 32^2 / 16 = 201 of them, and the part-cells
+  // the disc's rim cuts (about 50, half of whose area is outside).
+  CHECK(f.cells >= 190);
+  CHECK(f.cells <= 260);
   // Simple cubic packing is pi/6 solid; the columns stop one radius short of the wall.
   const double expected = rho * cPi / 6.0 * std::pow(1.0 - r / tubeRadius, 2);
   CHECK(f.bulkDensity == Approx(expected).epsilon(0.02));
@@ -132,12 +134,14 @@ TEST_CASE("a cone's top height and footprint come out of its construction", "[ho
   CHECK(p.topHeightM <= tops[0]);
   CHECK(p.topHeightM > tops[0] - 2.0 * step);
   // The bottom layer's rings reach K step; their centres cover the disc to (K + 1/2) step, and
-  // the grains' edge lies r further out.
+  // the grains' edge lies r further out. The 90% quantile falls on a ring, so the reading of the
+  // radius is off by at most half a ring over sqrt(0.9); without the sqrt(0.9) it would read
+  // 2.5 rings short at 15 deg, and the 90% quantile of all the pile's grains a fifth short.
   const double outer = (apex - r) / std::tan(alpha * cPi / 180.0);
   const double reach = std::floor(outer / step + 1e-9) * step;
   const double edge = reach + 0.5 * step + r;
   INFO("alpha " << alpha << ": footprint " << p.footprintDiameterM << ", expected about " << 2.0 * edge);
-  CHECK(p.footprintDiameterM == Approx(2.0 * edge).margin(step));
+  CHECK(0.5 * p.footprintDiameterM == Approx(edge).margin(0.5 * step / std::sqrt(0.9) + 1e-9));
   CHECK(p.bottomSpheres > 50);
   CHECK(p.centreX == Approx(0.0).margin(1e-9));
   CHECK(p.centreZ == Approx(0.0).margin(1e-9));
