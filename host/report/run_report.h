@@ -51,6 +51,7 @@ struct RunReport {
   double kineticEnergy = 0.0;       ///< at the end (unit: J)
   bool stoppedAtRest = false;       ///< ended before the duration by simulation.rest_speed
   std::optional<double> restRmsSpeed;  ///< the grains' RMS speed at the last rest check (unit: m/s)
+  FillMeasure fill;
   PileMeasure pile;
   std::vector<std::string> files;   ///< files written in the output directory, by name
 };

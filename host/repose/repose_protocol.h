@@ -20,6 +20,9 @@ std::int64_t ReposeGrainCount(const SceneFile& file);
 /// of grains, the floor and the tube lifting from settle_time. Throws InputError.
 dem::SceneDesc BuildReposeScene(const SceneFile& file);
 
+/// The fill in the tube in the world's state at settle_time (the tube not yet lifted).
+FillMeasure MeasureFillInTube(const dem::World& world, const ReposeSettings& settings);
+
 /// The pile as MeasurePile saw it: what pile.svg draws.
 struct MeasuredPile {
   std::vector<PileSphere> spheres;   ///< every sphere of the final state
