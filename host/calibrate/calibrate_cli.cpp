@@ -30,7 +30,9 @@ CLI::App* AddCalibrateCommand(CLI::App& app, CalibrateCommandLine& line) {
       ->type_name("LO,HI")
       ->required()
       ->allow_extra_args(false);
-  c->add_option("--seeds", line.seeds, "Fill seeds, comma-separated: each value runs with each")
+  c->add_option("--seeds", line.seeds,
+                "Fill seeds, comma-separated: the grid takes the first (--grid-seeds of them), a round at the scene's own "
+                "settings makes one run per seed given (each at a new seed beyond these), and the answer runs at these")
       ->type_name("LIST")
       ->capture_default_str();
   c->add_option("--tolerance", line.tolerance,
