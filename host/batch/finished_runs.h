@@ -3,7 +3,7 @@
 /// completed run of the very same scene (its scene.toml byte for byte, which holds the seed), made
 /// by a deterministic build of the same physics version, is the run the case would make, to the
 /// last bit. So a calibration that asks for a value a sweep or a fidelity map already ran, or a
-/// confirmation that repeats a cheap run's setting, costs nothing.
+/// resumed batch that finds its own runs, costs nothing.
 
 #include <filesystem>
 #include <map>

@@ -365,7 +365,7 @@ TEST_CASE("coarse graining: grains k times larger at the same rig, d scaled with
   const SceneFile paper = ParseSceneText(DefaultSceneText(), "paper");
   const std::vector<FidelityVariant> ladder = SingleKnobVariants(paper);
   for (const auto& [name, k] : {std::pair<const char*, double>{"cg1.25", 1.25}, {"cg1.5", 1.5}, {"cg2", 2.0}}) {
-    const std::string wanted = name;  // a structured binding cannot be captured before C++20's later compilers
+    const std::string wanted = name;  // clang 14 cannot capture a structured binding
     const auto v = std::find_if(ladder.begin(), ladder.end(), [&](const FidelityVariant& x) { return x.name == wanted; });
     REQUIRE(v != ladder.end());
     CHECK(v->knobs == std::vector<std::string>{"coarse"});
