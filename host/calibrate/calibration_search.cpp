@@ -24,25 +24,14 @@ namespace repose {
 
 namespace {
 
-/// The grid's values at one level, with their angles.
-struct GridValue {
-  double value = 0.0;
-  std::vector<double> angles;
-  double Mean() const {
-    double s = 0.0;
-    for (const double a : angles) s += a;
-    return s / static_cast<double>(angles.size());
-  }
-};
-
 /// Scatter pooled within values that have several runs, with a prior.
-ScatterPrior WithinScatter(const std::vector<GridValue>& values, ScatterPrior prior) {
+ScatterPrior WithinScatter(const std::vector<CalibrationPoint>& values, ScatterPrior prior) {
   double squares = prior.dof * prior.sd * prior.sd, dof = prior.dof;
-  for (const GridValue& g : values) {
-    if (g.angles.size() < 2) continue;
-    const double m = g.Mean();
-    for (const double a : g.angles) squares += (a - m) * (a - m);
-    dof += static_cast<double>(g.angles.size()) - 1.0;
+  for (const CalibrationPoint& g : values) {
+    if (g.anglesDeg.size() < 2) continue;
+    const double m = g.MeanDeg();
+    for (const double a : g.anglesDeg) squares += (a - m) * (a - m);
+    dof += static_cast<double>(g.anglesDeg.size()) - 1.0;
   }
   return {dof > 0.0 ? std::sqrt(squares / dof) : 0.0, dof};
 }
@@ -162,17 +151,18 @@ SearchStep CalibrationSearch::Next(const std::vector<SearchRun>& made) {
 // when it exceeds the 95% t bound of a difference; with the scatter unknown (one run a value and
 // no prior) every step against the trend is resolved by more seeds before it is judged.
 SearchStep CalibrationSearch::AfterGrid() {
-  std::vector<GridValue> grid;
+  std::vector<CalibrationPoint> grid;
   int broke = 0;
   for (const double v : mGridValues) {
-    GridValue g{v, {}};
+    CalibrationPoint g;
+    g.value = v;
     for (std::size_t i = mKnown; i < mHistory.size(); ++i) {
       const SearchRun& r = mHistory[i];
       if (r.fidelity != mGridLevel || r.value != v || r.phase != "grid") continue;
-      if (r.angleDeg) g.angles.push_back(*r.angleDeg);
+      if (r.angleDeg) g.anglesDeg.push_back(*r.angleDeg);
       else ++broke;
     }
-    if (!g.angles.empty()) grid.push_back(g);
+    if (!g.anglesDeg.empty()) grid.push_back(g);
   }
   if (grid.size() < 2) return Fail("fewer than two values of the grid gave an angle (the others broke)");
   const ScatterPrior scatter = WithinScatter(grid, mGridLevel == EFidelity::Full ? mSettings.priorFull : mSettings.priorCheap);
@@ -181,18 +171,18 @@ SearchStep CalibrationSearch::AfterGrid() {
   // user the whole search); the other judgements at 95%.
   const double t = known ? StudentTTwoSided(0.95, scatter.dof) : 0.0;
   const double t99 = known ? StudentTTwoSided(0.99, scatter.dof) : 0.0;
-  const auto bound = [&](const GridValue& a, const GridValue& b, double q) {
-    return q * scatter.sd * std::sqrt(1.0 / a.angles.size() + 1.0 / b.angles.size());
+  const auto bound = [&](const CalibrationPoint& a, const CalibrationPoint& b, double q) {
+    return q * scatter.sd * std::sqrt(1.0 / a.anglesDeg.size() + 1.0 / b.anglesDeg.size());
   };
-  const auto more = [&](std::vector<const GridValue*> at) -> std::optional<SearchStep> {
+  const auto more = [&](std::vector<const CalibrationPoint*> at) -> std::optional<SearchStep> {
     std::vector<double> values;
-    for (const GridValue* g : at)
-      if (static_cast<int>(g->angles.size()) < mSettings.maxGridSeeds) values.push_back(g->value);
+    for (const CalibrationPoint* g : at)
+      if (static_cast<int>(g->anglesDeg.size()) < mSettings.maxGridSeeds) values.push_back(g->value);
     if (values.empty()) return std::nullopt;
     return Evaluate(values, mGridLevel, 1, "grid");
   };
   const double target = mSettings.targetDeg;
-  const double rise = grid.back().Mean() - grid.front().Mean();
+  const double rise = grid.back().MeanDeg() - grid.front().MeanDeg();
   if (known && std::fabs(rise) <= bound(grid.front(), grid.back(), t)) {
     if (auto step = more({&grid.front(), &grid.back()})) return *step;
     return Fail("the parameter moves the angle too little over its range: " + Format("%.2f", rise) +
@@ -201,7 +191,7 @@ SearchStep CalibrationSearch::AfterGrid() {
   }
   const double trend = rise > 0.0 ? 1.0 : -1.0;
   for (std::size_t i = 0; i + 1 < grid.size(); ++i) {
-    const double step = grid[i + 1].Mean() - grid[i].Mean();
+    const double step = grid[i + 1].MeanDeg() - grid[i].MeanDeg();
     if (step * trend >= 0.0) continue;
     // Resolved by more seeds while the scatter is unknown or known too loosely to judge it
     // (fewer than 3 degrees of freedom), or while it exceeds the bound.
@@ -211,8 +201,8 @@ SearchStep CalibrationSearch::AfterGrid() {
       if (beyond) {
         return Fail("the angle is not monotonic in the parameter: its mean " + std::string(trend > 0 ? "falls" : "rises") +
                     " by " + Format("%.2f", std::fabs(step)) + " deg between " + FormatG(grid[i].value, 6) + " and " +
-                    FormatG(grid[i + 1].value, 6) + " (" + std::to_string(grid[i].angles.size()) + " and " +
-                    std::to_string(grid[i + 1].angles.size()) + " runs), beyond the 99% bound of the seed scatter (" +
+                    FormatG(grid[i + 1].value, 6) + " (" + std::to_string(grid[i].anglesDeg.size()) + " and " +
+                    std::to_string(grid[i + 1].anglesDeg.size()) + " runs), beyond the 99% bound of the seed scatter (" +
                     Format("%.2f", bound(grid[i], grid[i + 1], t99)) + " deg)");
       }
     }
@@ -221,25 +211,25 @@ SearchStep CalibrationSearch::AfterGrid() {
   // the root of a line through all the grid's means, or is nearest it.
   std::vector<std::size_t> crossings;
   for (std::size_t i = 0; i + 1 < grid.size(); ++i)
-    if ((grid[i].Mean() - target) * (grid[i + 1].Mean() - target) <= 0.0) crossings.push_back(i);
+    if ((grid[i].MeanDeg() - target) * (grid[i + 1].MeanDeg() - target) <= 0.0) crossings.push_back(i);
   if (crossings.empty()) {
-    const GridValue& end = std::fabs(grid.front().Mean() - target) < std::fabs(grid.back().Mean() - target) ? grid.front() : grid.back();
-    const double reach = known ? t * std::sqrt(scatter.sd * scatter.sd / end.angles.size() +
+    const CalibrationPoint& end = std::fabs(grid.front().MeanDeg() - target) < std::fabs(grid.back().MeanDeg() - target) ? grid.front() : grid.back();
+    const double reach = known ? t * std::sqrt(scatter.sd * scatter.sd / end.anglesDeg.size() +
                                                mSettings.targetSdDeg * mSettings.targetSdDeg)
                                : INFINITY;
-    if (std::fabs(end.Mean() - target) <= reach) {
+    if (std::fabs(end.MeanDeg() - target) <= reach) {
       if (auto step = more({&end})) return *step;
     }
     double lo = INFINITY, hi = -INFINITY;
-    for (const GridValue& g : grid) lo = std::min(lo, g.Mean()), hi = std::max(hi, g.Mean());
+    for (const CalibrationPoint& g : grid) lo = std::min(lo, g.MeanDeg()), hi = std::max(hi, g.MeanDeg());
     return Fail("the target " + Format("%.2f", target) + " deg lies outside the angles over the range (" + Format("%.2f", lo) +
                 " to " + Format("%.2f", hi) + " deg): widen --range");
   }
   std::size_t chosen = crossings.front();
   if (crossings.size() > 1) {
     std::vector<std::pair<double, double>> means;
-    for (const GridValue& g : grid)
-      for (const double a : g.angles) means.emplace_back(U(g.value), a);
+    for (const CalibrationPoint& g : grid)
+      for (const double a : g.anglesDeg) means.emplace_back(U(g.value), a);
     const ResponseFit line = FitResponse(means, {}, 1 << 30);
     const double root = line.Slope(0.0) != 0.0 ? line.centre + line.scale * (target - line.coef[0]) / line.coef[1] : 0.0;
     double best = INFINITY;

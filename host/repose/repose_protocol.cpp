@@ -31,6 +31,17 @@ double GrainVolume(double r, double d) {
   return 2.0 * sphere - std::numbers::pi * (4.0 * r + d) * (2.0 * r - d) * (2.0 * r - d) / 12.0;
 }
 
+/// Every sphere of the world's state, as the pile and fill readings take them.
+std::vector<PileSphere> SpheresOf(const dem::World& world) {
+  std::vector<PileSphere> spheres;
+  spheres.reserve(static_cast<std::size_t>(world.SphereCount()));
+  for (std::int64_t k = 0; k < world.SphereCount(); ++k) {
+    const dem::SphereState s = world.Sphere(k);
+    spheres.push_back({s.position.x, s.position.y, s.position.z, s.radius, s.body});
+  }
+  return spheres;
+}
+
 }  // namespace
 
 std::int64_t ReposeGrainCount(const SceneFile& file) {
@@ -72,12 +83,7 @@ dem::SceneDesc BuildReposeScene(const SceneFile& file) {
 }
 
 FillMeasure MeasureFillInTube(const dem::World& world, const ReposeSettings& settings) {
-  std::vector<PileSphere> spheres;
-  spheres.reserve(static_cast<std::size_t>(world.SphereCount()));
-  for (std::int64_t k = 0; k < world.SphereCount(); ++k) {
-    const dem::SphereState s = world.Sphere(k);
-    spheres.push_back({s.position.x, s.position.y, s.position.z, s.radius, s.body});
-  }
+  std::vector<PileSphere> spheres = SpheresOf(world);
   std::vector<GrainMass> grains;
   grains.reserve(static_cast<std::size_t>(world.BodyCount()));
   for (std::int64_t g = 0; g < world.BodyCount(); ++g) {
@@ -96,12 +102,7 @@ FillMeasure MeasureFillInTube(const dem::World& world, const ReposeSettings& set
 }
 
 PileMeasure MeasurePile(const dem::World& world, const ReposeSettings& settings, MeasuredPile* outPile) {
-  std::vector<PileSphere> spheres;
-  spheres.reserve(static_cast<std::size_t>(world.SphereCount()));
-  for (std::int64_t k = 0; k < world.SphereCount(); ++k) {
-    const dem::SphereState s = world.Sphere(k);
-    spheres.push_back({s.position.x, s.position.y, s.position.z, s.radius, s.body});
-  }
+  std::vector<PileSphere> spheres = SpheresOf(world);
   std::vector<GrainCentre> centres;
   centres.reserve(static_cast<std::size_t>(world.BodyCount()));
   for (std::int64_t g = 0; g < world.BodyCount(); ++g) {

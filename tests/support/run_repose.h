@@ -15,6 +15,12 @@ namespace repose::test {
 
 namespace fs = std::filesystem;
 
+/// A small repose rig for tests that run the binary: a tube of 50 mm x 100 mm, 190 grains of
+/// d = 3.8 mm, a lift that ends at 1.4 s; seconds a run in a release build.
+inline const std::string cSmallRig =
+    " --set repose.d=0.0038 --set repose.scale=0.25 --set repose.cylinder_height=0.4 --set repose.settle_time=0.25"
+    " --set simulation.duration=1.4";
+
 /// A fresh directory for one test, removed when the test ends.
 struct TempDir {
   fs::path path;

@@ -22,9 +22,6 @@ namespace {
 namespace fs = std::filesystem;
 using namespace repose::test;
 
-const std::string cSmallRig =
-    " --set repose.d=0.0038 --set repose.scale=0.25 --set repose.cylinder_height=0.4 --set repose.settle_time=0.25"
-    " --set simulation.duration=1.4";
 
 bool Has(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
 

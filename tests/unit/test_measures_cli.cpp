@@ -15,16 +15,13 @@ namespace {
 namespace fs = std::filesystem;
 using namespace repose::test;
 
-/// The calibration tests' small rig: a tube of 50 mm x 100 mm, 190 grains of d = 3.8 mm.
-const std::string cSmallRig =
-    " --set repose.d=0.0038 --set repose.scale=0.25 --set repose.cylinder_height=0.4 --set repose.settle_time=0.25"
-    " --set simulation.duration=1.4 --set simulation.threads=1";
+const std::string cOneThreadRig = cSmallRig + " --set simulation.threads=1";
 
 }  // namespace
 
 TEST_CASE("a small repose run writes the fill's density and the pile's extent", "[host][measures][rig]") {
   TempDir dir("measures");
-  const Outcome outcome = RunRepose("run" + cSmallRig + " --out " + Quote(dir.path / "out"), dir.path);
+  const Outcome outcome = RunRepose("run" + cOneThreadRig + " --out " + Quote(dir.path / "out"), dir.path);
   INFO("stderr: " << outcome.err);
   REQUIRE(outcome.exitCode == 0);
   const nlohmann::json result = nlohmann::json::parse(ReadText(dir.path / "out" / "result.json"));
