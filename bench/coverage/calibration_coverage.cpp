@@ -9,16 +9,16 @@
 #include <string>
 
 #include "calibrate/coverage_cases.h"
+#include "stats/proportion.h"
 
 namespace {
 
 /// The 95% Wilson interval of a proportion, as "lo-hi" in percent.
 std::string Wilson(int hits, int n) {
   if (n == 0) return "-";
-  const double z = 1.959964, p = static_cast<double>(hits) / n, d = 1.0 + z * z / n;
-  const double c = (p + z * z / (2.0 * n)) / d, h = z * std::sqrt(p * (1.0 - p) / n + z * z / (4.0 * n * n)) / d;
+  const auto [lo, hi] = repose::WilsonInterval95(hits, n);
   char text[64];
-  std::snprintf(text, sizeof text, "%.1f-%.1f", 100.0 * (c - h), 100.0 * (c + h));
+  std::snprintf(text, sizeof text, "%.1f-%.1f", 100.0 * lo, 100.0 * hi);
   return text;
 }
 

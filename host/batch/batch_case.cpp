@@ -114,6 +114,8 @@ std::optional<CaseResult> ReadCaseResult(const BatchCase& c, bool failedRunsCoun
   const auto rest = result.find("stopped_at_rest");
   out.stoppedAtRest = rest != result.end() && rest->is_boolean() && rest->get<bool>();
   out.reusedFrom = ReusedFrom(c.dir);
+  for (const auto& [key, value] : result.items())
+    if (value.is_number()) out.numbers[key] = value.get<double>();
   return out;
 }
 

@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -41,6 +42,7 @@ struct CaseResult {
   double simulatedSeconds = 0.0;       ///< (unit: s)
   bool stoppedAtRest = false;
   std::optional<std::string> reusedFrom;  ///< the finished run it was taken from (finished_runs.h), if any
+  std::map<std::string, double> numbers;  ///< every number at the top of result.json, by its key (a joint calibration's measurements)
 };
 
 /// A case that runs `repose run [scenePath] --set <overrides>... --out <casesDir/name> --no-progress`.

@@ -18,7 +18,9 @@
 #include "batch/batch_runner.h"
 #include "batch/case_lists.h"
 #include "batch/finished_runs.h"
+#include "calibrate/calibrate_params.h"
 #include "calibrate/calibration_outputs.h"
+#include "calibrate/joint_calibrate.h"
 #include "common/files.h"
 #include "common/input_error.h"
 #include "common/text_format.h"
@@ -30,21 +32,6 @@ namespace repose {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string Override(const std::string& key, double value) { return key + "=" + FormatG(value, 6); }
-
-/// "interactions.0.rolling_friction" -> "rolling_friction": for labels.
-std::string ShortKey(const std::string& key) {
-  const std::size_t dot = key.find_last_of('.');
-  return dot == std::string::npos ? key : key.substr(dot + 1);
-}
-
-/// A directory-safe form of a key: brackets become dots.
-std::string DirKey(std::string key) {
-  for (char& c : key)
-    if (c == '[' || c == ']' || c == '/' || c == ' ') c = '.';
-  return key;
-}
 
 std::optional<CheapFidelity> FromMap(const std::string& path, const std::vector<std::uint64_t>& seeds) {
   nlohmann::json map;
@@ -122,20 +109,6 @@ std::vector<std::string> RunOverrides(const CalibrateParam& p, double value, con
     own.push_back(Override(p.key, value));
   }
   return own;
-}
-
-/// "interactions.0.rolling_friction" -> "interactions[0].rolling_friction": a toml++ path.
-std::string TomlPath(const std::string& key) {
-  std::string path;
-  std::size_t begin = 0;
-  while (begin <= key.size()) {
-    const std::size_t dot = std::min(key.find('.', begin), key.size());
-    const std::string part = key.substr(begin, dot - begin);
-    const bool index = !part.empty() && part.find_first_not_of("0123456789") == std::string::npos;
-    path += index ? "[" + part + "]" : (path.empty() ? "" : ".") + part;
-    begin = dot + 1;
-  }
-  return path;
 }
 
 /// Finished runs under --reuse whose scene is this calibration's at some value of the parameter
@@ -356,22 +329,14 @@ CalibrateParam ParseRange(const std::string& key, const std::string& text, const
 }
 
 int RunCalibrate(const CalibrateOptions& options) {
+  if (options.targets.size() > 1) return RunJointCalibrate(options);
   CheckOptions(options);
   const SceneFile reference = ParseBatchScene(options.scenePath, options.overrides);
   if (!reference.repose) {
     throw InputError((options.scenePath.empty() ? std::string("scene") : options.scenePath) +
                      ": has no [repose] table; the calibration matches the repose test's angle");
   }
-  // Each parameter must be a scene key that takes both ends of its range (bad keys fail here).
-  for (const CalibrateParam& p : options.params) {
-    std::vector<std::string> lo = options.overrides, hi = options.overrides;
-    lo.push_back(Override(p.key, p.lo));
-    hi.push_back(Override(p.key, p.hi));
-    if (ParseBatchScene(options.scenePath, lo).effectiveToml == ParseBatchScene(options.scenePath, hi).effectiveToml) {
-      throw InputError("--param " + p.key + ": setting it to " + FormatG(p.lo, 6) + " and " + FormatG(p.hi, 6) +
-                       " gives the same scene; it is not a parameter of this scene");
-    }
-  }
+  CheckParamKeys(options);  // bad keys fail here, before any run
   const std::optional<CheapFidelity> cheap = ResolveFidelity(options, reference);
   if (cheap) {
     std::vector<std::string> withCheap = options.overrides;

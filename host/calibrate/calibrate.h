@@ -6,11 +6,13 @@
 /// With a second parameter it traces the iso-angle curve: the first parameter calibrated at each
 /// value of a grid of the second. Resumable and parallel exactly like `repose sweep`.
 
+#include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
 
 #include "batch/batch_options.h"
+#include "calibrate/joint_model.h"
 
 namespace repose {
 
@@ -24,6 +26,11 @@ struct CalibrateOptions : BatchOptions {
   CalibrateOptions() { outDir = "calibration"; }
   double targetDeg = 0.0;              ///< the measured angle (unit: deg)
   double targetSdDeg = 0.0;            ///< its standard uncertainty (unit: deg)
+  /// With two targets or more, every one (a result.json measurement, its value and uncertainty):
+  /// the joint calibration of two parameters (joint_calibrate.h).
+  std::vector<JointTarget> targets;
+  double toleranceShare = 0.05;        ///< the joint stop: the 95% half-width as a share of each range
+  std::array<int, 2> jointGrid{4, 4};  ///< the joint grid's values of each parameter
   std::vector<CalibrateParam> params;  ///< one (calibrated) or two (an iso-angle curve)
   std::vector<std::uint64_t> seeds{1, 2, 3};
   double toleranceDeg = 0.25;          ///< the stop: the 95% interval's half-width in angle (unit: deg; 0: not asked)

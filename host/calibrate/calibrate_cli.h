@@ -15,8 +15,9 @@ struct CalibrateCommandLine {
   std::vector<std::string> params;
   std::vector<std::string> ranges;
   std::string seeds = "1,2,3";
-  std::string target;     ///< "17" or "17+-0.5" (the lab value's standard uncertainty)
-  std::string tolerance = "0.25";  ///< "0.25" or "0.25deg" (angle), or "0.0002value" (the parameter's unit)
+  std::vector<std::string> targets;  ///< "17", "17+-0.5" or "NAME=VALUE[+-SD]" (the lab value's standard uncertainty)
+  std::string tolerance;  ///< "0.25" or "0.25deg" (angle), "0.0002value" (the parameter's unit), "5%" (several targets)
+  std::string grid;       ///< "5", or "N1,N2" with several targets
   CalibrateOptions options;
 };
 

@@ -135,4 +135,13 @@ std::string ResultJsonText(const RunReport& report, const SceneFile& file) {
   return result.dump(2) + "\n";
 }
 
+const std::vector<std::string>& ResultMeasurementKeys() {
+  static const std::vector<std::string> keys{"alpha_deg",         "alpha_x_deg",        "alpha_z_deg",
+                                             "alpha_fit_deg",     "alpha_top_deg",      "alpha_com_deg",
+                                             "pile_height_m",     "pile_top_height_m",  "pile_footprint_diameter_m",
+                                             "pile_radius_m",     "stray_share",        "bulk_density_kg_m3",
+                                             "fill_height_m",     "fill_mass_kg"};
+  return keys;
+}
+
 }  // namespace repose

@@ -1,0 +1,23 @@
+#pragma once
+/// The scene keys a calibration sets: their --set text, their short and directory-safe names, their
+/// toml++ path, and the check that each is a parameter of the scene.
+
+#include <string>
+#include <vector>
+
+#include "calibrate/calibrate.h"
+
+namespace repose {
+
+/// "KEY=VALUE" with 6 significant digits: the value searched is the value run.
+std::string Override(const std::string& key, double value);
+/// "interactions.0.rolling_friction" -> "rolling_friction": for labels.
+std::string ShortKey(const std::string& key);
+/// A directory-safe form of a key: brackets, slashes and spaces become dots.
+std::string DirKey(std::string key);
+/// "interactions.0.rolling_friction" -> "interactions[0].rolling_friction": a toml++ path.
+std::string TomlPath(const std::string& key);
+/// Each --param must be a scene key that takes both ends of its range. Throws InputError.
+void CheckParamKeys(const CalibrateOptions& o);
+
+}  // namespace repose

@@ -1,0 +1,241 @@
+// The joint calibration on the batch engine: the search (joint_search.h) asks for points of the
+// two parameters, each becomes one case per seed, the runner runs the cases not done yet and the
+// search reads their measurements. The plan only grows and the search is deterministic in the
+// measurements, so a resumed calibration replays the same points and finds their runs done.
+
+#include "calibrate/joint_calibrate.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+#include <toml++/toml.h>
+
+#include "batch/batch_case.h"
+#include "batch/batch_runner.h"
+#include "batch/finished_runs.h"
+#include "calibrate/calibrate_params.h"
+#include "calibrate/joint_outputs.h"
+#include "calibrate/joint_search.h"
+#include "calibrate/response_model.h"
+#include "common/input_error.h"
+#include "common/text_format.h"
+#include "report/result_json.h"
+#include "scene/scene_file.h"
+
+namespace repose {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+/// Each target's measurement from a run's result.json; none when the run broke or lacks one.
+std::optional<std::vector<double>> MeasuresOf(const CaseResult& r, const std::vector<JointTarget>& targets) {
+  if (r.failed) return std::nullopt;
+  std::vector<double> m;
+  for (const JointTarget& t : targets) {
+    const auto found = r.numbers.find(t.name);
+    if (found == r.numbers.end() || !std::isfinite(found->second)) return std::nullopt;
+    m.push_back(found->second);
+  }
+  return m;
+}
+
+void CheckJointOptions(const CalibrateOptions& o) {
+  if (o.params.size() != 2) {
+    throw InputError("--param: a calibration to " + std::to_string(o.targets.size()) + " targets takes two parameters, got " +
+                     std::to_string(o.params.size()));
+  }
+  if (o.params[0].key == o.params[1].key) throw InputError("--param: the two parameters are the same key");
+  const std::vector<std::string>& known = ResultMeasurementKeys();
+  for (std::size_t i = 0; i < o.targets.size(); ++i) {
+    const JointTarget& t = o.targets[i];
+    if (std::find(known.begin(), known.end(), t.name) == known.end()) {
+      std::string list;
+      for (const std::string& k : known) list += (list.empty() ? "" : ", ") + k;
+      throw InputError("--target " + t.name + ": not a measurement result.json reports; it reports " + list);
+    }
+    for (std::size_t j = 0; j < i; ++j)
+      if (o.targets[j].name == t.name) throw InputError("--target " + t.name + ": given twice");
+  }
+  if (!(o.toleranceShare > 0.0 && o.toleranceShare < 1.0)) {
+    throw InputError("--tolerance: the share of each range must be in (0%, 100%), got " + FormatG(100.0 * o.toleranceShare, 4) + "%");
+  }
+  if (o.maxRuns < 12) throw InputError("--max-runs: a joint calibration needs >= 12, got " + std::to_string(o.maxRuns));
+  if (o.maxCpuHours < 0.0) throw InputError("--max-cpu-hours: must be >= 0, got " + FormatG(o.maxCpuHours, 6));
+  if (o.seeds.empty()) throw InputError("--seeds: no seeds");
+  if (o.jobs < 1) throw InputError("--jobs: must be >= 1, got " + std::to_string(o.jobs));
+  for (const std::string& setting : o.overrides) {
+    if (setting.substr(0, setting.find('=')) == "simulation.seed") {
+      throw InputError("--set simulation.seed: the calibration sets the seed for each run; use --seeds");
+    }
+  }
+  for (const CalibrateParam& p : o.params) {
+    if (p.key == "simulation.seed") throw InputError("--param simulation.seed: the seed is not a parameter; use --seeds");
+  }
+}
+
+/// Finished runs under --reuse whose scene is this calibration's at some point of the two ranges
+/// and some seed (the same scene text, byte for byte): draws of the same measurements, so every fit
+/// takes them (phase "known").
+std::vector<JointRun> KnownJointRuns(const CalibrateOptions& o) {
+  std::vector<JointRun> known;
+  if (o.reuse.empty()) return known;
+  const FinishedRuns finished(std::vector<fs::path>(o.reuse.begin(), o.reuse.end()));
+  const std::string path0 = TomlPath(o.params[0].key), path1 = TomlPath(o.params[1].key);
+  for (const auto& [text, dir] : finished.Runs()) {
+    toml::table scene;
+    try {
+      scene = toml::parse(text);
+    } catch (const std::exception&) {
+      continue;
+    }
+    const std::optional<double> v0 = scene.at_path(path0).value<double>(), v1 = scene.at_path(path1).value<double>();
+    const std::optional<std::int64_t> seed = scene.at_path("simulation.seed").value<std::int64_t>();
+    if (!v0 || !v1 || !seed || *seed < 0) continue;
+    if (*v0 < o.params[0].lo || *v0 > o.params[0].hi || *v1 < o.params[1].lo || *v1 > o.params[1].hi) continue;
+    const std::vector<std::string> own{Override(o.params[0].key, *v0), Override(o.params[1].key, *v1),
+                                       "simulation.seed=" + std::to_string(*seed)};
+    if (ParseBatchScene(o.scenePath, CaseOverrides(o.overrides, own)).effectiveToml != text) continue;
+    BatchCase c;
+    c.dir = dir;
+    std::string why;
+    const std::optional<CaseResult> r = ReadCaseResult(c, /*failedRunsCount=*/true, why);
+    if (!r) continue;
+    known.push_back({{SnapValue(*v0), SnapValue(*v1)}, static_cast<std::uint64_t>(*seed), MeasuresOf(*r, o.targets), "known"});
+  }
+  return known;
+}
+
+class JointCalibration {
+ public:
+  JointCalibration(const CalibrateOptions& o, BatchRunner& runner, JointFiles& files) : mO(o), mRunner(runner), mFiles(files) {}
+
+  /// Runs the search to its end; false when stopped by a signal or when runs could not be made.
+  bool Search(JointSearch& search) {
+    JointStep step = search.Start();
+    bool budgetSaid = false;
+    while (step.kind == JointStep::EKind::Evaluate) {
+      const std::vector<std::size_t> cases = Plan(step);
+      mOutcome = mRunner.Run(mPlan, mWhat, mFiles, mState);
+      if (mOutcome.stopSignal != 0) return false;
+      std::vector<JointRun> made;
+      for (std::size_t k = 0; k < step.runs.size(); ++k) {
+        const std::optional<CaseResult>& r = mState.results[cases[k]];
+        if (!r) return false;  // a run could not be made: the batch's closing lines say which
+        made.push_back({step.runs[k].value, step.runs[k].seed, MeasuresOf(*r, mO.targets), step.phase});
+      }
+      step = search.Next(made);
+      if (step.kind == JointStep::EKind::Evaluate && step.phase != "answer" && mO.maxCpuHours > 0.0 && !budgetSaid &&
+          CpuSeconds() > 3600.0 * mO.maxCpuHours) {
+        budgetSaid = true;
+        step = search.Stop("the CPU budget (" + FormatG(mO.maxCpuHours, 3) + " h) ended before the 95% region reached the tolerance");
+      }
+      mFiles.Update(search, step.kind == JointStep::EKind::Error ? step.error : "");
+      mFiles.Write(mState);
+    }
+    return true;
+  }
+
+  const BatchOutcome& Outcome() const { return mOutcome; }
+  const BatchState& State() const { return mState; }
+
+ private:
+  double CpuSeconds() const {
+    double s = 0.0;
+    for (const std::optional<CaseResult>& r : mState.results)
+      if (r && !r->reusedFrom) s += r->cpuSeconds.value_or(0.0);
+    return s;
+  }
+
+  std::vector<std::size_t> Plan(const JointStep& step) {
+    std::vector<std::size_t> out;
+    const CalibrateParam &p = mO.params[0], &q = mO.params[1];
+    for (const JointStep::Run& run : step.runs) {
+      const std::vector<std::string> own{Override(p.key, run.value[0]), Override(q.key, run.value[1]),
+                                         "simulation.seed=" + std::to_string(run.seed)};
+      std::string name = "joint_" + DirKey(p.key) + "_" + FormatG(run.value[0], 6);
+      // Appended piece by piece: GCC 12 warns falsely (-Wrestrict) on "_" + std::string here.
+      name.append("_").append(DirKey(q.key)).append("_").append(FormatG(run.value[1], 6)).append("_s").append(std::to_string(run.seed));
+      const std::string label = ShortKey(p.key) + " " + FormatG(run.value[0], 6) + ", " + ShortKey(q.key) + " " +
+                                FormatG(run.value[1], 6) + ", seed " + std::to_string(run.seed) + ", " + step.phase;
+      const auto known = mIndex.find(name);
+      if (known != mIndex.end()) {
+        out.push_back(known->second);
+        continue;
+      }
+      mIndex[name] = mPlan.size();
+      out.push_back(mPlan.size());
+      mPlan.push_back(PlanRunCase(mO.scenePath, CaseOverrides(mO.overrides, own), fs::path(mO.outDir) / "cases", name, label));
+    }
+    mWhat = "a joint search of " + p.key + " and " + q.key;
+    return out;
+  }
+
+  const CalibrateOptions& mO;
+  BatchRunner& mRunner;
+  JointFiles& mFiles;
+  std::vector<BatchCase> mPlan;
+  std::map<std::string, std::size_t> mIndex;
+  BatchState mState;
+  BatchOutcome mOutcome;
+  std::string mWhat;
+};
+
+JointSettings SettingsOf(const CalibrateOptions& o) {
+  JointSettings s;
+  for (int a = 0; a < 2; ++a) s.lo[a] = o.params[a].lo, s.hi[a] = o.params[a].hi;
+  s.targets = o.targets;
+  s.toleranceShare = o.toleranceShare;
+  s.gridPoints = o.jointGrid;
+  s.gridSeeds = std::max(1, o.gridSeeds);
+  s.seeds = o.seeds;
+  s.maxRuns = o.maxRuns;
+  return s;
+}
+
+}  // namespace
+
+int RunJointCalibrate(const CalibrateOptions& options) {
+  CheckJointOptions(options);
+  const SceneFile reference = ParseBatchScene(options.scenePath, options.overrides);
+  if (!reference.repose) {
+    throw InputError((options.scenePath.empty() ? std::string("scene") : options.scenePath) +
+                     ": has no [repose] table; the calibration matches the repose test's measurements");
+  }
+  CheckParamKeys(options);
+  if (options.fidelity != "map" && options.fidelity != "none") {
+    SayLine(options.progress, "calibrate: a joint calibration makes every run at the scene's own settings; --fidelity " +
+                                  options.fidelity + " is not used");
+  }
+  BatchRunner runner(options, "calibration", /*failedRunsCount=*/true);
+  JointFiles files(options);
+  JointCalibration calibration(options, runner, files);
+  JointSearch search(SettingsOf(options));
+  const std::vector<JointRun> known = KnownJointRuns(options);
+  search.AddKnownRuns(known);
+  if (!known.empty()) SayLine(options.progress, "calibrate: " + std::to_string(known.size()) + " finished runs of this scene taken from --reuse");
+  const bool finished = calibration.Search(search);
+  files.Update(search, files.Error());
+  if (finished && search.Answer()) {
+    std::vector<std::string> set = options.overrides;
+    set.push_back(Override(options.params[0].key, search.Answer()->value[0]));
+    set.push_back(Override(options.params[1].key, search.Answer()->value[1]));
+    files.SetCalibratedToml(ParseBatchScene(options.scenePath, set).effectiveToml);
+  }
+  files.Write(calibration.State());
+  SayLine(options.progress, runner.DoneLine(calibration.Outcome(), calibration.State()));
+  const std::string dir = options.outDir + "/";
+  if (finished) {
+    if (!search.Answer()) {
+      SayLine(options.progress, "wrote  " + dir + "calibration.json, " + dir + "region.svg, " + dir + "maps.svg, " + dir + "report.md");
+      throw InputError("calibrate " + options.params[0].key + " and " + options.params[1].key + ": " + files.Error());
+    }
+    SayLine(options.progress, "calibrate: " + JointAnswerLine(options, *search.Answer()));
+    SayLine(options.progress, "wrote  " + dir + "calibration.json, " + dir + "calibrated.toml, " + dir + "region.svg, " + dir +
+                                  "maps.svg, " + dir + "report.md");
+  }
+  return runner.Finish(calibration.Outcome(), calibration.State());
+}
+
+}  // namespace repose

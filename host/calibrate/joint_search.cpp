@@ -1,0 +1,279 @@
+// The joint calibration's planning (joint_search.h).
+//
+// Why a window: over the paper's whole range of d the bulk density rises and falls again, which no
+// quadratic in d and log mu_r follows everywhere; about the estimate, three grid steps each way,
+// one does, and the rounds' runs sit inside it. Where the region is wider than the window (a band),
+// only the fit of every run can draw it, so that fit draws it.
+//
+// Seeds: the grid takes the seeds asked (a committed run of the same scene is then found and
+// reused); every round run takes a seed no run of the search has had; the answer's runs take the
+// seeds asked again.
+
+#include "calibrate/joint_search.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "calibrate/response_model.h"
+#include "common/text_format.h"
+#include "stats/student_t.h"
+
+namespace repose {
+
+namespace {
+
+constexpr double cWindowSteps = 1.5;  ///< the window's half-width in grid steps
+constexpr double cRoundSteps = 0.5;   ///< a round's offsets from the estimate in grid steps
+constexpr int cRoundRuns = 5;
+
+bool Inside(const Point2& u, const Point2& lo, const Point2& hi) {
+  for (int a = 0; a < 2; ++a) {
+    const double eps = 1e-9 * std::max(1.0, hi[a] - lo[a]);
+    if (u[a] < lo[a] - eps || u[a] > hi[a] + eps) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+bool JointLog(const JointSettings& s, int which) { return s.lo[which] > 0.0 && s.hi[which] >= 10.0 * s.lo[which]; }
+
+JointSearch::JointSearch(JointSettings settings) : mSettings(std::move(settings)) {
+  std::uint64_t top = 0;
+  for (const std::uint64_t s : mSettings.seeds) top = std::max(top, s);
+  mNextSeed = top + 1;
+  for (int a = 0; a < 2; ++a) {
+    mStep[a] = (U(a, mSettings.hi[a]) - U(a, mSettings.lo[a])) / std::max(1, mSettings.gridPoints[a] - 1);
+  }
+}
+
+double JointSearch::U(int which, double value) const { return JointLog(mSettings, which) ? std::log10(value) : value; }
+double JointSearch::FromU(int which, double u) const { return JointLog(mSettings, which) ? std::pow(10.0, u) : u; }
+
+void JointSearch::AddKnownRuns(const std::vector<JointRun>& runs) {
+  for (JointRun r : runs) {
+    r.phase = "known";
+    mHistory.push_back(r);
+  }
+  mKnown = mHistory.size();
+}
+
+JointModel JointSearch::ModelOf(const std::vector<JointRun>& runs) const {
+  std::vector<SurfacePoint> points;
+  for (const JointRun& r : runs)
+    if (r.measures && r.phase != "answer") points.push_back({U(r.value), *r.measures});
+  const int k = static_cast<int>(mSettings.targets.size());
+  return JointModel(FitSurfaceAuto(points, 6 + k + 2), mSettings.targets, U(mSettings.lo), U(mSettings.hi));
+}
+
+JointModel JointSearch::GlobalModel() const { return ModelOf(mHistory); }
+
+JointStep JointSearch::Start() {
+  JointStep step;
+  step.phase = "grid";
+  const int seeds = std::clamp<int>(mSettings.gridSeeds, 1, static_cast<int>(mSettings.seeds.size()));
+  for (int b = 0; b < mSettings.gridPoints[1]; ++b)
+    for (int a = 0; a < mSettings.gridPoints[0]; ++a) {
+      const Point2 u{U(0, mSettings.lo[0]) + mStep[0] * a, U(1, mSettings.lo[1]) + mStep[1] * b};
+      for (int s = 0; s < seeds; ++s) step.runs.push_back({{SnapValue(FromU(0, u[0])), SnapValue(FromU(1, u[1]))}, mSettings.seeds[s]});
+    }
+  mSearchRuns += static_cast<int>(step.runs.size());
+  return step;
+}
+
+JointStep JointSearch::Next(const std::vector<JointRun>& made) {
+  for (const JointRun& r : made) {
+    const auto knownEnd = mHistory.begin() + static_cast<std::ptrdiff_t>(mKnown);
+    const auto same = std::find_if(mHistory.begin(), knownEnd, [&](const JointRun& k) { return k.value == r.value && k.seed == r.seed; });
+    if (same != knownEnd) mHistory.erase(same), --mKnown;  // a known run of the very same scene counts once
+    mHistory.push_back(r);
+  }
+  switch (mPhase) {
+    case EPhase::Grid: return AfterGrid();
+    case EPhase::Rounds: ++mRounds; return Round();
+    case EPhase::Answer:
+      for (const JointRun& r : made) {
+        if (r.measures) mAnswer->own.push_back(*r.measures);
+        else ++mAnswer->ownBroke;
+      }
+      mPhase = EPhase::Done;
+      return {JointStep::EKind::Done, {}, "", ""};
+    case EPhase::Done: break;
+  }
+  return {JointStep::EKind::Done, {}, "", ""};
+}
+
+JointRegion JointSearch::CurrentRegion(std::string& fitOf, int& fitRuns, JointModel* used) const {
+  const Point2 boxLo = U(mSettings.lo), boxHi = U(mSettings.hi);
+  const JointModel global = GlobalModel();
+  const JointRegion whole = global.Region(
+      mSettings.lattice, mPhase == EPhase::Grid ? Point2{0.5 * (boxLo[0] + boxHi[0]), 0.5 * (boxLo[1] + boxHi[1])} : mEstimate);
+  // A band is a statement about the whole ranges, so the fit of every run judges it.
+  if (mPhase == EPhase::Rounds && mRounds > 0 && !whole.band) {
+    Point2 lo{}, hi{};
+    for (int a = 0; a < 2; ++a) {
+      const double half = cWindowSteps * mStep[a];
+      lo[a] = std::max(boxLo[a], std::min(mEstimate[a] - half, boxHi[a] - 2.0 * half));
+      hi[a] = std::min(boxHi[a], lo[a] + 2.0 * half);
+    }
+    std::vector<SurfacePoint> points;
+    for (const JointRun& r : mHistory)
+      if (r.measures && r.phase != "answer" && Inside(U(r.value), lo, hi)) points.push_back({U(r.value), *r.measures});
+    const int k = static_cast<int>(mSettings.targets.size());
+    const JointModel window(FitSurfaceAuto(points, 6 + k + 2), mSettings.targets, lo, hi);
+    if (window.Usable()) {
+      const JointRegion r = window.Region(mSettings.lattice, mEstimate);
+      // The window's fit holds inside the window only: it answers when its region ends inside it
+      // (or at the ranges' own ends).
+      bool contained = r.found;
+      for (int a = 0; a < 2 && contained; ++a) {
+        contained = (r.lo95Bounded[a] || lo[a] <= boxLo[a]) && (r.hi95Bounded[a] || hi[a] >= boxHi[a]);
+      }
+      if (contained) {
+        fitOf = "the runs within " + FormatG(cWindowSteps, 2) + " grid steps of the estimate";
+        fitRuns = static_cast<int>(points.size());
+        if (used) *used = window;
+        return r;
+      }
+    }
+  }
+  fitOf = "every run";
+  fitRuns = global.Fit().runs;
+  if (used) *used = global;
+  return whole;
+}
+
+double JointSearch::WidthShare(const JointRegion& r) const {
+  double worst = 0.0;
+  for (int a = 0; a < 2; ++a) {
+    if (!r.lo95Bounded[a] || !r.hi95Bounded[a]) return INFINITY;
+    const double range = U(a, mSettings.hi[a]) - U(a, mSettings.lo[a]);
+    worst = std::max(worst, 0.5 * (r.hi95[a] - r.lo95[a]) / (mSettings.toleranceShare * range));
+  }
+  return worst;
+}
+
+std::string JointSearch::Closest(const JointRegion& r) const {
+  const Point2 v = FromU(r.estimate);
+  std::string text = "the closest the fit comes is at (" + FormatG(v[0], 4) + ", " + FormatG(v[1], 4) + "), T = " +
+                     Format("%.1f", r.statistic) + " against the 95% bound " + Format("%.1f", r.critical95) + ":";
+  for (std::size_t i = 0; i < mSettings.targets.size() && i < r.predicted.size(); ++i) {
+    text += " " + mSettings.targets[i].name + " " + FormatG(r.predicted[i], 5) + " for " + FormatG(mSettings.targets[i].value, 5);
+  }
+  return text;
+}
+
+JointStep JointSearch::Fail(std::string error) const {
+  JointStep step;
+  step.kind = JointStep::EKind::Error;
+  step.error = std::move(error);
+  return step;
+}
+
+JointStep JointSearch::AfterGrid() {
+  std::string fitOf;
+  int fitRuns = 0;
+  JointModel model = GlobalModel();
+  const JointRegion r = CurrentRegion(fitOf, fitRuns, &model);
+  if (!model.Usable()) {
+    return Fail("the grid's " + std::to_string(model.Fit().runs) + " runs with every measurement cannot carry a fit of " +
+                std::to_string(mSettings.targets.size()) + " measurements (too few runs, or runs broke)");
+  }
+  if (!r.found) return Fail("no point of the two ranges gives the targets together within the runs' scatter; " + Closest(r));
+  mEstimate = r.estimate;
+  mPhase = EPhase::Rounds;
+  return Round();
+}
+
+JointStep JointSearch::Round() {
+  if (mRounds > 0) {
+    std::string fitOf;
+    int fitRuns = 0;
+    const JointRegion r = CurrentRegion(fitOf, fitRuns);
+    if (!r.found) return Fail("after " + std::to_string(mRounds) + " rounds no point gives the targets together; " + Closest(r));
+    mEstimate = r.estimate;
+    const double share = WidthShare(r);
+    if (mRounds >= mSettings.minRounds) {
+      if (r.band) {
+        return AnswerRuns("the 95% region is a band across the ranges: these measurements do not fix both parameters", false);
+      }
+      // The rounds the tolerance needs are planned once, from the scatter of the first rounds
+      // (Stein's two-stage idea): a stop at the first narrow region would favour the draws whose
+      // scatter came out low, and the regions would cover less than they say.
+      if (mPlannedRounds == 0) {
+        const double runsNeeded = fitRuns * share * share;
+        mPlannedRounds = mRounds + std::max(0, static_cast<int>(std::ceil((runsNeeded - fitRuns) / cRoundRuns)));
+      }
+      if (mRounds >= mPlannedRounds) {
+        return share <= 1.0 ? AnswerRuns("the 95% region is within the tolerance", true)
+                            : AnswerRuns("the planned rounds are done; the 95% region is " + Format("%.1f", share) +
+                                             " x the tolerance",
+                                         false);
+      }
+    }
+    if (mSearchRuns + cRoundRuns > mSettings.maxRuns) {
+      return AnswerRuns("the run budget (" + std::to_string(mSettings.maxRuns) + ") ended before the 95% region reached the tolerance",
+                        share <= 1.0);
+    }
+  }
+  JointStep step;
+  step.phase = "round";
+  const Point2 boxLo = U(mSettings.lo), boxHi = U(mSettings.hi);
+  const Point2 offsets[cRoundRuns] = {{0, 0}, {-1, 0}, {1, 0}, {0, -1}, {0, 1}};
+  for (const Point2& o : offsets) {
+    Point2 u{};
+    for (int a = 0; a < 2; ++a) {
+      const double d = cRoundSteps * mStep[a];
+      const double centre = std::clamp(mEstimate[a], boxLo[a] + d, boxHi[a] - d);
+      u[a] = centre + o[a] * d;
+    }
+    step.runs.push_back({{SnapValue(FromU(0, u[0])), SnapValue(FromU(1, u[1]))}, mNextSeed++});
+  }
+  mSearchRuns += cRoundRuns;
+  return step;
+}
+
+JointStep JointSearch::Stop(const std::string& reason) {
+  if (mPhase == EPhase::Answer || mPhase == EPhase::Done) return {JointStep::EKind::Done, {}, "", ""};
+  std::string fitOf;
+  int fitRuns = 0;
+  const JointRegion r = CurrentRegion(fitOf, fitRuns);
+  if (!r.found) return Fail(reason + "; no point gives the targets together yet");
+  mEstimate = r.estimate;
+  return AnswerRuns(reason, false);
+}
+
+JointStep JointSearch::AnswerRuns(std::string reason, bool converged) {
+  JointModel model = GlobalModel();
+  JointAnswer a;
+  a.region = CurrentRegion(a.fitOf, a.fitRuns, &model);
+  a.value = {SnapValue(FromU(0, a.region.estimate[0])), SnapValue(FromU(1, a.region.estimate[1]))};
+  for (int k = 0; k < 2; ++k) {
+    a.lo95[k] = FromU(k, a.region.lo95[k]), a.hi95[k] = FromU(k, a.region.hi95[k]);
+    a.lo68[k] = FromU(k, a.region.lo68[k]), a.hi68[k] = FromU(k, a.region.hi68[k]);
+  }
+  a.converged = converged;
+  a.stopReason = std::move(reason);
+  a.fit = model.Fit();
+  const SurfaceFit& fit = a.fit;
+  const int k = fit.responses;
+  a.meanSeeds = static_cast<int>(mSettings.seeds.size());
+  const double h = fit.Leverage(a.region.estimate);
+  const double t = StudentTTwoSided(0.95, fit.dof);
+  a.correlation.assign(k, std::vector<double>(k, 0.0));
+  for (int i = 0; i < k; ++i) {
+    a.runSd.push_back(fit.Sd(i));
+    for (int j = 0; j < k; ++j) a.correlation[i][j] = fit.covariance[i][j] / std::max(1e-300, fit.Sd(i) * fit.Sd(j));
+    const double half = t * std::sqrt(fit.covariance[i][i] * (h + 1.0 / a.meanSeeds));
+    a.meanLo.push_back(a.region.predicted[i] - half);
+    a.meanHi.push_back(a.region.predicted[i] + half);
+  }
+  mAnswer = a;
+  mPhase = EPhase::Answer;
+  JointStep step;
+  step.phase = "answer";
+  for (const std::uint64_t s : mSettings.seeds) step.runs.push_back({a.value, s});
+  return step;
+}
+
+}  // namespace repose
