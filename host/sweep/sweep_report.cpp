@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <map>
 #include <optional>
+#include <tuple>
 
 #include "report/markdown_table.h"
 #include "sweep/sweep_paper.h"
@@ -101,6 +102,45 @@ void Coefficients(std::string& md, const ReportInput& input) {
   }
 }
 
+/// Mean and sample standard deviation, as "m ± s (n)" in `format`; a dash with no values.
+std::string MeanSd(const std::vector<double>& v, const char* format) {
+  if (v.empty()) return "–";
+  double mean = 0.0, squares = 0.0;
+  for (const double x : v) mean += x / static_cast<double>(v.size());
+  for (const double x : v) squares += (x - mean) * (x - mean);
+  const std::string m = Format(format, mean);
+  return v.size() < 2 ? m : m + " ± " + Format(format, std::sqrt(squares / static_cast<double>(v.size() - 1)));
+}
+
+/// Each measurement's seed scatter at each d: its mean and one run's standard deviation.
+void Measurements(std::string& md, const ReportInput& input) {
+  struct PerD {
+    double dMm = 0.0;
+    std::vector<double> alpha, density, height, top, footprint, strays;
+  };
+  std::map<std::int64_t, PerD> byD;
+  for (const Table3Row& row : input.ours) {
+    PerD& e = byD[DKey(row.dMm)];
+    e.dMm = row.dMm;
+    e.alpha.push_back(row.alphaMeanDeg);
+    for (const auto& [value, into, scale] : {std::tuple{&row.bulkDensity, &e.density, 1.0}, std::tuple{&row.fillHeight, &e.height, 1000.0},
+                                             std::tuple{&row.pileTopHeight, &e.top, 1000.0},
+                                             std::tuple{&row.footprintDiameter, &e.footprint, 1000.0},
+                                             std::tuple{&row.strayShare, &e.strays, 100.0}}) {
+      if (*value) into->push_back(scale * **value);
+    }
+  }
+  std::vector<std::vector<std::string>> rows;
+  for (const auto& [key, e] : byD) {
+    rows.push_back({Format("%g", e.dMm), std::to_string(e.alpha.size()), MeanSd(e.alpha, "%.2f"), MeanSd(e.density, "%.1f"),
+                    MeanSd(e.height, "%.1f"), MeanSd(e.top, "%.1f"), MeanSd(e.footprint, "%.1f"), MeanSd(e.strays, "%.2f")});
+  }
+  md += MarkdownTable({"d [mm]", "runs", "alpha [deg]", "bulk density [kg/m³]", "fill height [mm]", "pile top [mm]",
+                       "footprint diameter [mm]", "strays [%]"},
+                      rows, "rrrrrrrr");
+  md += "\nMean ± one run's standard deviation over the seeds of each d (docs/repose-test.md defines each reading).\n";
+}
+
 void RunTable(std::string& md, const ReportInput& input) {
   std::vector<std::vector<std::string>> rows;
   for (const Table3Row& row : input.ours) {
@@ -142,6 +182,8 @@ std::string ReportMarkdownText(const ReportInput& input) {
   PointByPoint(md, input);
   md += "\n## Quadratic fit, alpha = a2 x² + a1 x + a0\n\n";
   Coefficients(md, input);
+  md += "\n## Every measurement, mean and seed scatter\n\n";
+  Measurements(md, input);
   md += "\n## Our runs\n\n";
   RunTable(md, input);
   md += "\nFiles: table3.csv (these runs), fit.json (both fits), plot.svg (both, drawn), cases/ (one directory "
