@@ -19,17 +19,18 @@ namespace repose {
 /// The checkpoint format this build writes and reads.
 inline constexpr std::uint32_t cCheckpointVersion = 1;
 
-/// The run loop's state besides the world's (run_scene.cpp).
+/// The run loop's state besides the world's: the loop's clock and each observer's part
+/// (run_observer.h), by the observer that saves it.
 struct RunLoopState {
   std::int64_t restNextCheck = 0;   ///< RestStop
   std::int64_t restQuietSince = -1; ///< RestStop: -1 when no quiet run is under way
   double restLastRms = 0.0;         ///< RestStop (unit: m/s)
-  std::int64_t watchdogChecks = 0;
-  double stepSeconds = 0.0;         ///< stepping wall time so far (unit: s)
-  double cpuSeconds = 0.0;          ///< CPU time so far (unit: s)
-  double watchdogSeconds = 0.0;     ///< (unit: s)
-  std::uint64_t traceBytes = 0;     ///< trace.csv's length at the checkpoint (0: no trace)
-  std::int64_t lastTraced = -1;     ///< step of the last trace rows
+  std::int64_t watchdogChecks = 0;  ///< WatchdogGuard
+  double stepSeconds = 0.0;         ///< the loop: stepping wall time so far (unit: s)
+  double cpuSeconds = 0.0;          ///< the loop: CPU time so far (unit: s)
+  double watchdogSeconds = 0.0;     ///< WatchdogGuard (unit: s)
+  std::uint64_t traceBytes = 0;     ///< TraceRows: trace.csv's length at the checkpoint (0: no trace)
+  std::int64_t lastTraced = -1;     ///< TraceRows: step of the last trace rows
 };
 
 /// FNV-1a, 64 bits: the scene hash and the checksum.

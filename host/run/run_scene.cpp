@@ -1,19 +1,20 @@
 // The run loop. The world lives in one block from std::aligned_alloc, sized by the kernel for the
 // scene's capacity; nothing is allocated while stepping. Steps go in chunks sized to take about
 // cChunkSeconds of wall time, so that Ctrl-C and the progress line respond quickly without a call
-// per step, and chunks end exactly on trace times.
+// per step; a chunk ends where the next observer (run_observer.h) acts, and after it the observers
+// act in their order until one of them ends the run.
 
 #include "run/run_scene.h"
 
 #include <algorithm>
 #include <chrono>
-#include <ctime>
-#include <cmath>
 #include <cstdio>
-#include <cstdlib>
+#include <ctime>
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <optional>
+#include <vector>
 
 #include "dem/capacity.h"
 #include "dem/world.h"
@@ -23,21 +24,26 @@
 #include "common/progress_line.h"
 #include "common/text_format.h"
 #include "repose/repose_protocol.h"
-#include "run/checkpoint.h"
-#include "run/owned_world.h"
-#include "run/rest_stop.h"
-#include "run/setup_checks.h"
-#include "run/watchdog.h"
 #include "report/pile_svg.h"
 #include "report/result_json.h"
-#include "report/trace_writer.h"
-#include "report/vtk_series.h"
+#include "run/checkpoint_writer.h"
+#include "run/owned_world.h"
+#include "run/fill_reading.h"
+#include "run/rest_stop.h"
+#include "run/run_observer.h"
+#include "run/setup_checks.h"
+#include "run/step_schedule.h"
+#include "run/trace_rows.h"
+#include "run/vtk_snapshots.h"
+#include "run/watchdog_guard.h"
 
 namespace repose {
 
 namespace {
 
+namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
+using Observers = std::vector<std::unique_ptr<RunObserver>>;
 
 /// Target wall time of one chunk of steps (unit: s).
 constexpr double cChunkSeconds = 0.05;
@@ -52,34 +58,145 @@ double ProcessCpuSeconds() {
   return static_cast<double>(now.tv_sec) + 1.0e-9 * static_cast<double>(now.tv_nsec);
 }
 
-/// When trace rows (or checkpoints) are due: the first step at or after each multiple of the
-/// interval, so that their spacing averages to the interval even when dt does not divide it (and
-/// an interval below dt gives every step).
-class IntervalSchedule {
- public:
-  IntervalSchedule(double interval, double dt) : mInterval(interval), mDt(dt) { Advance(0); }
-  /// Steps from the start of the run to the next row.
-  std::int64_t Next() const { return mNext; }
-  /// Moves the schedule past `done` steps.
-  void Advance(std::int64_t done) {
-    while (mNext <= done) mNext = StepsForDuration(static_cast<double>(++mIndex) * mInterval, mDt);
-  }
-
- private:
-  double mInterval;
-  double mDt;
-  std::int64_t mIndex = 0;
-  std::int64_t mNext = 0;
+/// The time the run has spent stepping, a resumed run's first part included.
+struct RunClock {
+  double stepSeconds = 0.0;  ///< wall time of the steps alone (unit: s)
+  double cpuStart = 0.0;     ///< ProcessCpuSeconds() at the run's start, as if it had never stopped (unit: s)
+  double CpuSeconds() const { return ProcessCpuSeconds() - cpuStart; }
 };
 
-std::filesystem::path PrepareOutDir(const std::string& outDir) {
+/// Creates the output directory and writes scene.toml there. Files of an earlier run in the same
+/// directory would pass for this run's if it dies before writing its own (or does not trace at
+/// all), so they go first; a resumed run keeps its trace (cut back to the checkpoint by TraceRows)
+/// and its snapshots.
+fs::path PrepareOutDir(const SceneFile& file, const RunOptions& options) {
+  const fs::path dir = options.outDir;
   std::error_code error;
-  std::filesystem::create_directories(outDir, error);
-  if (error || !std::filesystem::is_directory(outDir)) {
-    throw InputError("--out " + outDir + ": cannot create the output directory (" +
+  fs::create_directories(dir, error);
+  if (error || !fs::is_directory(dir)) {
+    throw InputError("--out " + options.outDir + ": cannot create the output directory (" +
                      (error ? error.message() : std::string("not a directory")) + ")");
   }
-  return outDir;
+  fs::remove(dir / "result.json", error);
+  if (!options.resume) fs::remove(dir / "trace.csv", error);
+  WriteFileAtomically(dir / "scene.toml", file.effectiveToml);
+  return dir;
+}
+
+/// The scene to build and its capacity, after the setup checks (docs/stability.md), all before
+/// the world's block exists: a repose fill is sized against the memory before it is made. A
+/// refusal is written down like a failure, so that a batch (a fidelity variant with too coarse a
+/// step) records it rather than trying it again; then it is empty.
+struct CheckedScene {
+  dem::SceneDesc scene;
+  dem::Capacity capacity;
+};
+std::optional<CheckedScene> CheckedSceneOf(const SceneFile& file, const fs::path& dir, RunReport& ioReport) {
+  CheckedScene checked;
+  try {
+    if (file.repose) CheckReposeMemory(file);
+    checked.scene = file.repose ? BuildReposeScene(file) : file.scene;
+    CheckContacts(checked.scene);
+    checked.capacity = dem::CapacityForScene(checked.scene);
+    if (!file.repose) CheckMemory(checked.scene, checked.capacity, 0, "bodies");
+  } catch (const InputError& error) {
+    ioReport.end = ERunEnd::Refused;
+    ioReport.failure = error.what();
+    ioReport.files = {"scene.toml", "result.json"};
+    WriteFileAtomically(dir / "result.json", ResultJsonText(ioReport, file));
+    return std::nullopt;
+  }
+  ioReport.files.push_back("scene.toml");
+  return checked;
+}
+
+/// Builds the world and notes its size and step in the report.
+WorldPtr MakeWorld(const CheckedScene& checked, const SceneFile& file, RunReport& ioReport) {
+  const Clock::time_point setupStart = Clock::now();
+  ioReport.capacity = checked.capacity;
+  WorldPtr world = CreateWorld(checked.scene, ioReport.capacity);
+  ioReport.setupSeconds = SecondsSince(setupStart);
+  ioReport.threads = world->Threads();
+  ioReport.grains = world->BodyCount();
+  ioReport.spheres = world->SphereCount();
+  ioReport.walls = static_cast<std::int64_t>(checked.scene.walls.size());
+  ioReport.arenaBytes = world->ArenaBytes();
+  ioReport.dt = world->Dt();
+  ioReport.plannedSteps = StepsForDuration(file.run.duration, ioReport.dt);
+  return world;
+}
+
+/// The observers the scene asks for, in the order they act: the watchdog first, so that no file
+/// gets a state it would refuse (a NaN, say); the checkpoint last, after every output of its step,
+/// so that a resumed run starts exactly past them. The watchdog takes its energy budget from the
+/// world, which must still be in its start state.
+Observers MakeObservers(const RunContext& run, const dem::SceneDesc& scene, Checkpoint& checkpoint,
+                        std::function<RunLoopState()> loopState) {
+  const SceneFile& file = run.file;
+  Observers observers;
+  observers.push_back(std::make_unique<WatchdogGuard>(run, scene));
+  if (file.output.traceInterval) observers.push_back(std::make_unique<TraceRows>(run, *file.output.traceInterval));
+  std::vector<std::int64_t> snapshots = SnapshotSteps(file.output, file.run.duration, run.report.dt);
+  if (!snapshots.empty()) observers.push_back(std::make_unique<VtkSnapshots>(run, std::move(snapshots), scene));
+  if (file.repose) observers.push_back(std::make_unique<FillReading>(run));
+  // The repose test's tube is wall 1 (BuildReposeScene puts the floor and the tube first).
+  if (file.run.restSpeed)
+    observers.push_back(std::make_unique<RestStop>(run, file.repose ? std::optional<int>(1) : std::nullopt));
+  observers.push_back(std::make_unique<CheckpointWriter>(run, checkpoint, std::move(loopState)));
+  return observers;
+}
+
+/// The next chunk's steps: aim at cChunkSeconds, but at most double, so that one slow chunk cannot
+/// start a runaway.
+std::int64_t NextChunk(std::int64_t chunk, std::int64_t count, double chunkSeconds) {
+  const double perStep = chunkSeconds / static_cast<double>(count);
+  const double wanted = perStep > 0.0 ? cChunkSeconds / perStep : static_cast<double>(2 * chunk);
+  return std::clamp<std::int64_t>(static_cast<std::int64_t>(wanted), 1, 2 * std::max(chunk, count));
+}
+
+/// After a chunk: every observer acts in turn, until one ends the run; true when one did.
+bool ObserversEndRun(const Observers& observers, std::int64_t done) {
+  const bool stateWritten =
+      std::any_of(observers.begin(), observers.end(), [&](const auto& o) { return o->WritesStateAt(done); });
+  for (const auto& o : observers) {
+    if (o->Act(done, stateWritten)) return true;
+  }
+  return false;
+}
+
+/// Steps to the planned end in chunks, until Ctrl-C, a failed step or an observer ends the run.
+void StepChunks(const RunContext& run, const Observers& observers, const InterruptGuard& interrupt, RunClock& ioClock,
+                bool showProgress) {
+  RunReport& report = run.report;
+  ProgressLine progress(showProgress);
+  std::int64_t chunk = 1;  // grows to about cChunkSeconds of work once the step rate is known
+  while (run.Done() < report.plannedSteps) {
+    if (interrupt.Requested()) {
+      report.end = ERunEnd::Interrupted;
+      report.stopSignal = interrupt.Signal();
+      for (const auto& o : observers) o->Interrupted();
+      break;
+    }
+    const std::int64_t done = run.Done();
+    std::int64_t count = std::min(chunk, report.plannedSteps - done);
+    for (const auto& o : observers) count = std::min(count, o->NextStep(done) - done);
+    count = std::max<std::int64_t>(1, count);
+
+    const Clock::time_point chunkStart = Clock::now();
+    const dem::StepStatus status = run.world.Step(count);
+    const double chunkSeconds = SecondsSince(chunkStart);
+    ioClock.stepSeconds += chunkSeconds;
+    if (!status.Ok()) {
+      // The world stops at the step that failed: name it and its time, as the watchdog does.
+      run.Fail("step", dem::Describe(status) + " at step " + std::to_string(run.Done()) + ", t = " +
+                           FormatG(run.world.Time(), 6) + " s");
+      break;
+    }
+    if (ObserversEndRun(observers, run.Done())) break;
+    chunk = NextChunk(chunk, count, chunkSeconds);
+    progress.Update(run.world.Time(), run.file.run.duration, run.Done(), report.plannedSteps, ioClock.stepSeconds);
+  }
+  progress.Finish();
 }
 
 std::uint64_t StateHash(const dem::World& world) {
@@ -93,6 +210,19 @@ std::uint64_t StateHash(const dem::World& world) {
   return hash;
 }
 
+/// The repose test's measures of a completed run's pile (report.pile) and DIR/pile.svg.
+void MeasureFinalPile(const RunContext& run) {
+  const dem::World& world = run.world;
+  const ReposeSettings& repose = *run.file.repose;
+  MeasuredPile pile;
+  char title[160];
+  std::snprintf(title, sizeof title, "The pile at t = %.3g s: d = %.3g mm, seed %llu", world.Time(), repose.d * 1000.0,
+                static_cast<unsigned long long>(run.file.run.seed));
+  run.report.pile = MeasurePile(world, repose, &pile);
+  WriteFileAtomically(run.dir / "pile.svg", PileSvgText(pile.spheres, pile.inPile, pile.angles, title));
+  run.report.files.push_back("pile.svg");
+}
+
 void FillEndState(const dem::World& world, RunReport& ioReport) {
   ioReport.stateHash = StateHash(world);
   ioReport.steps = world.StepCount();
@@ -104,257 +234,44 @@ void FillEndState(const dem::World& world, RunReport& ioReport) {
 
 }  // namespace
 
-std::int64_t StepsForDuration(double duration, double dt) {
-  // A relative slack of 1e-9 absorbs the rounding of duration / dt without ever skipping a real step.
-  const double exact = duration / dt;
-  return std::max<std::int64_t>(1, static_cast<std::int64_t>(std::ceil(exact * (1.0 - 1.0e-9))));
-}
-
 RunReport RunScene(const SceneFile& file, const RunOptions& options) {
-  const std::filesystem::path dir = PrepareOutDir(options.outDir);
-  // Files of an earlier run in the same directory would pass for this run's if it dies before
-  // writing its own (or does not trace at all), so they go first.
-  // A resumed run keeps its trace (cut back to the checkpoint below) and its snapshots.
-  std::error_code ignored;
-  std::filesystem::remove(dir / "result.json", ignored);
-  if (!options.resume) std::filesystem::remove(dir / "trace.csv", ignored);
-  WriteFileAtomically(dir / "scene.toml", file.effectiveToml);
-
+  const fs::path dir = PrepareOutDir(file, options);
   RunReport report;
-  // Setup checks (docs/stability.md), all before the world's block exists: a repose fill is sized
-  // against the memory before it is made. A refusal is written down like a failure, so that a
-  // batch (a fidelity variant with too coarse a step) records it rather than trying it again.
-  dem::SceneDesc scene;
-  dem::Capacity capacity;
-  try {
-    if (file.repose) CheckReposeMemory(file);
-    scene = file.repose ? BuildReposeScene(file) : file.scene;
-    CheckContacts(scene);
-    capacity = dem::CapacityForScene(scene);
-    if (!file.repose) CheckMemory(scene, capacity, 0, "bodies");
-  } catch (const InputError& error) {
-    report.end = ERunEnd::Refused;
-    report.failure = error.what();
-    report.files = {"scene.toml", "result.json"};
-    WriteFileAtomically(dir / "result.json", ResultJsonText(report, file));
-    return report;
-  }
-  report.files.push_back("scene.toml");
-  const Clock::time_point setupStart = Clock::now();
-  report.capacity = capacity;
-  WorldPtr world = CreateWorld(scene, report.capacity);
-  report.setupSeconds = SecondsSince(setupStart);
-  report.threads = world->Threads();
-  report.grains = world->BodyCount();
-  report.spheres = world->SphereCount();
-  report.walls = static_cast<std::int64_t>(scene.walls.size());
-  report.arenaBytes = world->ArenaBytes();
-  report.dt = world->Dt();
-  report.plannedSteps = StepsForDuration(file.run.duration, report.dt);
+  const std::optional<CheckedScene> checked = CheckedSceneOf(file, dir, report);
+  if (!checked) return report;
+  WorldPtr world = MakeWorld(*checked, file, report);
+  const RunContext run{*world, file, dir, report, world->StepCount()};
 
-  // The checkpoint's buffer, sized once for this world; a resumed run continues from its file here,
-  // after the watchdog below has taken its budget from the start state the world was made in.
+  RunClock clock;
+  Observers observers;
+  const auto loopState = [&] {
+    RunLoopState state;
+    for (const auto& o : observers) o->Save(state);
+    state.stepSeconds = clock.stepSeconds;
+    state.cpuSeconds = clock.CpuSeconds();
+    return state;
+  };
+  // The checkpoint's buffer is sized once for this world; a resumed run continues from its file
+  // after the watchdog has taken its budget from the start state the world was made in.
   Checkpoint checkpoint(*world, file.checkpointToml);
-  const std::int64_t firstStep = world->StepCount();
-  Watchdog watchdog(scene, *world);
+  observers = MakeObservers(run, checked->scene, checkpoint, loopState);
   std::optional<RunLoopState> resumed;
-  if (options.resume) resumed = checkpoint.Read(dir / "checkpoint.bin", *world);
-
-  std::optional<TraceWriter> trace;
-  std::optional<IntervalSchedule> schedule;
-  std::int64_t lastTraced = resumed ? resumed->lastTraced : -1;  // step of the last trace rows
-  const auto writeTrace = [&] {
-    trace->Write(*world);
-    lastTraced = world->StepCount();
-  };
-  if (file.output.traceInterval) {
-    report.files.push_back("trace.csv");
-    schedule.emplace(*file.output.traceInterval, report.dt);
-    if (resumed) {
-      trace.emplace(dir / "trace.csv", resumed->traceBytes);
-      schedule->Advance(world->StepCount() - firstStep);
-    } else {
-      trace.emplace(dir / "trace.csv");
-      writeTrace();  // t = 0
-    }
-  }
-
-  // VTK snapshots at the first step at or after each requested time.
-  // ParaView snapshots at the first step at or after each requested time and each interval.
-  std::vector<std::int64_t> vtkSteps;
-  const auto stepAt = [&](double t) { return t == 0.0 ? std::int64_t{0} : StepsForDuration(t, report.dt); };
-  for (const double t : file.output.vtkTimes) vtkSteps.push_back(stepAt(t));
-  if (file.output.vtkInterval) {
-    for (std::int64_t k = 0; static_cast<double>(k) * *file.output.vtkInterval <= file.run.duration * (1.0 + 1e-12); ++k)
-      vtkSteps.push_back(stepAt(static_cast<double>(k) * *file.output.vtkInterval));
-  }
-  std::sort(vtkSteps.begin(), vtkSteps.end());
-  vtkSteps.erase(std::unique(vtkSteps.begin(), vtkSteps.end()), vtkSteps.end());
-  std::optional<VtkSeries> vtk;
-  if (!vtkSteps.empty()) {
-    vtk.emplace(dir, scene);
-    report.files.push_back("run.pvd");
-  }
-  std::size_t vtkNext = 0;
-  if (resumed) {
-    // The snapshots up to the checkpoint were written by the run this one continues.
-    for (; vtkNext < vtkSteps.size() && vtkSteps[vtkNext] <= world->StepCount() - firstStep; ++vtkNext)
-      vtk->Adopt(static_cast<int>(vtkNext), static_cast<double>(firstStep + vtkSteps[vtkNext]) * report.dt);
-  }
-  const auto writeDueSnapshots = [&] {
-    for (; vtkNext < vtkSteps.size() && world->StepCount() - firstStep >= vtkSteps[vtkNext]; ++vtkNext) {
-      for (std::string& name : vtk->Write(static_cast<int>(vtkNext), *world)) report.files.push_back(std::move(name));
-    }
-  };
-  writeDueSnapshots();
-
-  // The repose test's fill is read at the first step at or after settle_time, the moment the tube
-  // starts to lift; a run resumed past that step has no reading.
-  std::optional<std::int64_t> fillStep;
-  if (file.repose) fillStep = stepAt(file.repose->settleTime);
-  const auto readFillIfDue = [&] {
-    if (!fillStep || world->StepCount() - firstStep != *fillStep) return;
-    report.fill = MeasureFillInTube(*world, *file.repose);
-    fillStep.reset();
-  };
-  readFillIfDue();
-
-  // The repose test's tube is wall 1 (BuildReposeScene puts the floor and the tube first).
-  std::optional<RestStop> rest;
-  if (file.run.restSpeed) rest.emplace(file.run, report.dt, file.repose ? std::optional<int>(1) : std::nullopt, *world);
-  if (resumed) {
-    if (rest) rest->Restore(*resumed);
-    watchdog.Resume(world->StepCount() - firstStep, resumed->watchdogChecks);
-    report.watchdogSeconds = resumed->watchdogSeconds;
+  if (options.resume) {
+    resumed = checkpoint.Read(dir / "checkpoint.bin", *world);
     report.resumedAtStep = world->StepCount();
   }
-  const auto fail = [&](std::string quantity, std::string text) {
-    report.end = ERunEnd::Failed;
-    report.failureQuantity = std::move(quantity);
-    report.failure = std::move(text);
-  };
-  // The watchdog at its regular steps and before any output is written, so no file gets a state it
-  // would refuse (a NaN, say). True when it stopped the run.
-  const auto watchdogStops = [&](bool outputDue) {
-    const std::int64_t done = world->StepCount() - firstStep;
-    if (done != watchdog.NextCheck() && !outputDue) return false;
-    const Clock::time_point checkStart = Clock::now();
-    std::optional<WatchdogFailure> failure = watchdog.Check(*world, done);
-    report.watchdogSeconds += SecondsSince(checkStart);
-    if (failure) fail(failure->quantity, failure->text);
-    return failure.has_value();
-  };
+  for (const auto& o : observers) o->Start(resumed ? &*resumed : nullptr);
 
   InterruptGuard interrupt;
-  const double cpuStart = ProcessCpuSeconds() - (resumed ? resumed->cpuSeconds : 0.0);
-  ProgressLine progress(options.progress);
-  std::int64_t chunk = 1;  // grows to about cChunkSeconds of work once the step rate is known
-  double stepSeconds = resumed ? resumed->stepSeconds : 0.0;
+  clock.stepSeconds = resumed ? resumed->stepSeconds : 0.0;
+  clock.cpuStart = ProcessCpuSeconds() - (resumed ? resumed->cpuSeconds : 0.0);
+  StepChunks(run, observers, interrupt, clock, options.progress);
+  for (const auto& o : observers) o->Finish();
 
-  // Checkpoints at their simulated and wall intervals, and when the run is stopped.
-  std::optional<IntervalSchedule> checkpoints;
-  if (file.output.checkpointInterval) {
-    checkpoints.emplace(*file.output.checkpointInterval, report.dt);
-    checkpoints->Advance(world->StepCount() - firstStep);
-  }
-  Clock::time_point lastCheckpoint = Clock::now();
-  const auto writeCheckpoint = [&] {
-    RunLoopState loop;
-    if (rest) rest->Save(loop);
-    loop.watchdogChecks = watchdog.Checks();
-    loop.stepSeconds = stepSeconds;
-    loop.cpuSeconds = ProcessCpuSeconds() - cpuStart;
-    loop.watchdogSeconds = report.watchdogSeconds;
-    loop.traceBytes = trace ? trace->FlushedBytes() : 0;
-    loop.lastTraced = lastTraced;
-    checkpoint.Write(dir, *world, loop);
-    ++report.checkpointsWritten;
-    report.checkpointSeconds += checkpoint.LastWriteSeconds();
-    lastCheckpoint = Clock::now();
-  };
-
-  while (world->StepCount() - firstStep < report.plannedSteps) {
-    if (interrupt.Requested()) {
-      report.end = ERunEnd::Interrupted;
-      report.stopSignal = interrupt.Signal();
-      writeCheckpoint();
-      break;
-    }
-    const std::int64_t done = world->StepCount() - firstStep;
-    std::int64_t count = std::min(chunk, report.plannedSteps - done);
-    if (schedule) count = std::min(count, schedule->Next() - done);
-    if (vtkNext < vtkSteps.size()) count = std::max<std::int64_t>(1, std::min(count, vtkSteps[vtkNext] - done));
-    if (rest) count = std::min(count, rest->NextCheck() - done);
-    if (checkpoints) count = std::min(count, checkpoints->Next() - done);
-    if (fillStep && *fillStep > done) count = std::min(count, *fillStep - done);
-    count = std::min(count, watchdog.NextCheck() - done);
-
-    const Clock::time_point chunkStart = Clock::now();
-    const dem::StepStatus status = world->Step(count);
-    const double chunkSeconds = SecondsSince(chunkStart);
-    stepSeconds += chunkSeconds;
-    if (!status.Ok()) {
-      // The world stops at the step that failed: name it and its time, as the watchdog does.
-      fail("step", dem::Describe(status) + " at step " + std::to_string(world->StepCount() - firstStep) + ", t = " +
-                       FormatG(world->Time(), 6) + " s");
-      break;
-    }
-    const std::int64_t now = world->StepCount() - firstStep;
-    const bool outputDue =
-        (vtkNext < vtkSteps.size() && now >= vtkSteps[vtkNext]) || (schedule && now == schedule->Next());
-    if (watchdogStops(outputDue)) break;
-    readFillIfDue();
-    writeDueSnapshots();
-    if (schedule && world->StepCount() - firstStep == schedule->Next()) {
-      writeTrace();
-      schedule->Advance(schedule->Next());
-    }
-    if (rest && world->StepCount() - firstStep == rest->NextCheck() && rest->Check(*world, rest->NextCheck())) {
-      report.stoppedAtRest = true;
-      break;
-    }
-    // After every output of this step, so that a resumed run starts exactly past them.
-    const bool checkpointDue = checkpoints && world->StepCount() - firstStep == checkpoints->Next();
-    if (checkpointDue) checkpoints->Advance(checkpoints->Next());
-    if (world->StepCount() - firstStep < report.plannedSteps &&
-        (checkpointDue || (file.output.checkpointWallInterval &&
-                           SecondsSince(lastCheckpoint) >= *file.output.checkpointWallInterval))) {
-      writeCheckpoint();
-    }
-
-    // Next chunk: aim at cChunkSeconds, but at most double, so one slow chunk cannot start a runaway.
-    const double perStep = chunkSeconds / static_cast<double>(count);
-    const double wanted = perStep > 0.0 ? cChunkSeconds / perStep : static_cast<double>(2 * chunk);
-    chunk = std::clamp<std::int64_t>(static_cast<std::int64_t>(wanted), 1, 2 * std::max(chunk, count));
-    progress.Update(world->Time(), file.run.duration, world->StepCount() - firstStep, report.plannedSteps, stepSeconds);
-  }
-  progress.Finish();
-  // A run that reached its end is checked there too, whatever the step count.
-  if (report.end == ERunEnd::Completed && world->StepCount() - firstStep != watchdog.NextCheck() - cWatchdogEvery)
-    watchdogStops(true);
-  report.watchdogChecks = watchdog.Checks();
-  // The last state is always traced: the end of the run, the moment of a failure or of Ctrl-C;
-  // unless it is not finite (trace.csv holds numbers only).
-  if (trace && lastTraced != world->StepCount() && Watchdog::StateFinite(*world)) writeTrace();
-  trace.reset();  // closes and flushes trace.csv before result.json says the run is done
-
-  // Only a stopped run can be continued; a finished or failed one leaves no checkpoint behind.
-  if (report.end != ERunEnd::Interrupted) std::filesystem::remove(dir / "checkpoint.bin", ignored);
-  else report.files.push_back("checkpoint.bin");
-  report.checkpointBytes = checkpoint.Bytes();
-  report.wallSeconds = stepSeconds;
-  report.cpuSeconds = ProcessCpuSeconds() - cpuStart;
-  if (rest) report.restRmsSpeed = rest->LastRmsSpeed();
+  report.wallSeconds = clock.stepSeconds;
+  report.cpuSeconds = clock.CpuSeconds();
   FillEndState(*world, report);
-  if (file.repose && report.end == ERunEnd::Completed) {
-    MeasuredPile pile;
-    char title[160];
-    std::snprintf(title, sizeof title, "The pile at t = %.3g s: d = %.3g mm, seed %llu", world->Time(),
-                  file.repose->d * 1000.0, static_cast<unsigned long long>(file.run.seed));
-    report.pile = MeasurePile(*world, *file.repose, &pile);
-    WriteFileAtomically(dir / "pile.svg", PileSvgText(pile.spheres, pile.inPile, pile.angles, title));
-    report.files.push_back("pile.svg");
-  }
+  if (file.repose && report.end == ERunEnd::Completed) MeasureFinalPile(run);
   report.files.push_back("result.json");
   WriteFileAtomically(dir / "result.json", ResultJsonText(report, file));
   return report;

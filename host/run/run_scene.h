@@ -1,8 +1,9 @@
 #pragma once
 /// One run of a scene: build the world in one aligned block, step it to the scene's duration in
-/// chunks, trace, report progress, stop cleanly on Ctrl-C, and write DIR/result.json.
+/// chunks with the observers the scene asks for (the watchdog, trace rows, snapshots, the repose
+/// test's fill reading, the rest stop, checkpoints: run_observer.h), report progress, stop cleanly on
+/// Ctrl-C, and write DIR/result.json.
 
-#include <cstdint>
 #include <string>
 
 #include "report/run_report.h"
@@ -19,9 +20,5 @@ struct RunOptions {
 /// Runs the scene and writes its files. Throws InputError for a scene the kernel rejects or an
 /// output directory that cannot be written; a failed step is reported in the result (end == Failed).
 RunReport RunScene(const SceneFile& file, const RunOptions& options);
-
-/// Steps needed to reach `duration` with step `dt`: the smallest n with n dt >= duration, forgiving
-/// rounding (2.5 s at dt = 2.5e-5 s is 100000 steps, not 100001).
-std::int64_t StepsForDuration(double duration, double dt);
 
 }  // namespace repose

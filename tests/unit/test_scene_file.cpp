@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "common/input_error.h"
-#include "run/run_scene.h"
+#include "run/step_schedule.h"
 #include "scene/model_presets.h"
 #include "scene/scene_file.h"
 
