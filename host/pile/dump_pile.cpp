@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "common/exit_codes.h"
 #include "common/input_error.h"
 #include "scene/scene_file.h"
 
@@ -68,10 +69,12 @@ std::vector<PileSphere> ReadDumpSpheres(const std::string& path, std::int64_t& o
   return spheres;
 }
 
-int RunPileCommand(const std::string& dumpPath, const std::string& scenePath, const std::vector<std::string>& overrides) {
-  const SceneFile file = scenePath.empty() ? ParseSceneText(DefaultSceneText(), "paper_repose.toml", overrides)
-                                           : LoadSceneFile(scenePath, overrides);
-  if (!file.repose) throw InputError(scenePath + ": has no [repose] table, which holds the pile rule's gap ratio");
+int RunPile(const PileOptions& options) {
+  const std::string& dumpPath = options.dumpPath;
+  const SceneFile file = options.scenePath.empty()
+                             ? ParseSceneText(DefaultSceneText(), "paper_repose.toml", options.overrides)
+                             : LoadSceneFile(options.scenePath, options.overrides);
+  if (!file.repose) throw InputError(options.scenePath + ": has no [repose] table, which holds the pile rule's gap ratio");
   std::int64_t grains = 0;
   const std::vector<PileSphere> spheres = ReadDumpSpheres(dumpPath, grains);
   const PileAngles a = MeasurePileAngles(spheres, grains, file.repose->pileGapRatio);
@@ -89,7 +92,7 @@ int RunPileCommand(const std::string& dumpPath, const std::string& scenePath, co
   out["pile_grains"] = a.pileGrains;
   out["excluded_grains"] = a.excludedGrains;
   std::printf("%s\n", out.dump(2).c_str());
-  return 0;
+  return cExitOk;
 }
 
 }  // namespace repose

@@ -15,8 +15,14 @@ namespace repose {
 /// Throws InputError naming the file and line of anything it cannot read.
 std::vector<PileSphere> ReadDumpSpheres(const std::string& path, std::int64_t& outGrains);
 
+struct PileOptions {
+  std::string dumpPath;
+  std::string scenePath;               ///< empty: the paper's scene
+  std::vector<std::string> overrides;  ///< --set KEY=VALUE on that scene
+};
+
 /// The command: measures DUMP with the pile gap ratio of the scene (the paper's, or SCENE with
 /// overrides) and prints the angles as one JSON object. Returns the exit code.
-int RunPileCommand(const std::string& dumpPath, const std::string& scenePath, const std::vector<std::string>& overrides);
+int RunPile(const PileOptions& options);
 
 }  // namespace repose
