@@ -74,7 +74,7 @@ dem::BodyDesc ReadBody(const toml::table& table, const std::string& path, const 
 dem::WallMotion ReadMotion(const toml::table& table, const std::string& path) {
   TableReader reader(table, path);
   dem::WallMotion motion;
-  motion.start = reader.Number("start").value_or(0.0);
+  motion.start = reader.Number("start").value_or(motion.start);
   CheckNonNegative(reader.KeyPath("start"), motion.start);
   motion.velocity = reader.RequiredVector("velocity");
   reader.RejectUnknown();

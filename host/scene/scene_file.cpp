@@ -33,6 +33,15 @@ constexpr std::string_view cSections[] = {"materials", "interactions", "simulati
 /// Largest thread count accepted; more is a typo, not a machine.
 constexpr std::int64_t cMaxThreads = 4096;
 
+/// A rolling_lever value ([model], or [simulation], which also takes it).
+dem::ERollingLever RollingLeverOf(const TableReader& reader, const std::string& lever) {
+  if (lever == "body") return dem::ERollingLever::Body;
+  if (lever != "sphere")
+    Fail(reader.KeyPath("rolling_lever"), "must be \"sphere\" or \"body\", got \"" + detail::EscapeControl(lever) + "\"");
+  return dem::ERollingLever::Sphere;
+}
+
+/// [simulation]. A key left out keeps the kernel's default (dem::SceneDesc), the one place it is written.
 void ReadSimulation(const toml::table& table, SceneFile& file) {
   TableReader reader(table, "simulation");
   dem::SceneDesc& scene = file.scene;
@@ -47,11 +56,11 @@ void ReadSimulation(const toml::table& table, SceneFile& file) {
     scene.dt = *dt;
   } else {
     scene.dt = 0.0;  // the kernel then uses the fraction of the Rayleigh step
-    scene.dtRayleighFraction = fraction.value_or(0.25);
+    if (fraction) scene.dtRayleighFraction = *fraction;
     CheckRange(reader.KeyPath("dt_rayleigh_fraction"), scene.dtRayleighFraction, 0.0, 1.0, "(]");
   }
 
-  scene.gravity = reader.Vector("gravity").value_or(dem::Vec3{0.0, -9.81, 0.0});
+  scene.gravity = reader.Vector("gravity").value_or(scene.gravity);
 
   const std::int64_t seed = reader.Integer("seed").value_or(1);
   if (seed < 0) Fail(reader.KeyPath("seed"), "must be >= 0, got " + std::to_string(seed));
@@ -65,13 +74,14 @@ void ReadSimulation(const toml::table& table, SceneFile& file) {
   file.run.threads = static_cast<int>(threads);
   scene.threads = file.run.threads;
 
-  scene.skin = reader.Number("skin").value_or(0.0);
+  scene.skin = reader.Number("skin").value_or(scene.skin);
   CheckNonNegative(reader.KeyPath("skin"), scene.skin);
 
-  const std::string precision = reader.String("precision").value_or("double");
-  if (precision == "float") scene.precision = dem::EPrecision::Float;
-  else if (precision != "double")
-    Fail(reader.KeyPath("precision"), "must be \"double\" or \"float\", got \"" + detail::EscapeControl(precision) + "\"");
+  if (const std::optional<std::string> precision = reader.String("precision")) {
+    if (*precision == "float") scene.precision = dem::EPrecision::Float;
+    else if (*precision == "double") scene.precision = dem::EPrecision::Double;
+    else Fail(reader.KeyPath("precision"), "must be \"double\" or \"float\", got \"" + detail::EscapeControl(*precision) + "\"");
+  }
 
   file.run.restSpeed = reader.Number("rest_speed");
   if (file.run.restSpeed) CheckPositive(reader.KeyPath("rest_speed"), *file.run.restSpeed);
@@ -87,10 +97,7 @@ void ReadSimulation(const toml::table& table, SceneFile& file) {
     file.run.allowInitialOverlap = allow->as_boolean()->get();
   }
 
-  const std::string lever = reader.String("rolling_lever").value_or("sphere");
-  if (lever == "body") scene.rollingLever = dem::ERollingLever::Body;
-  else if (lever != "sphere")
-    Fail(reader.KeyPath("rolling_lever"), "must be \"sphere\" or \"body\", got \"" + detail::EscapeControl(lever) + "\"");
+  if (const std::optional<std::string> lever = reader.String("rolling_lever")) scene.rollingLever = RollingLeverOf(reader, *lever);
   reader.RejectUnknown();
 }
 
@@ -98,10 +105,11 @@ void ReadSimulation(const toml::table& table, SceneFile& file) {
 /// read from [simulation] (one of the two, not both).
 void ReadModel(const toml::table& table, const toml::table& simulation, dem::SceneDesc& scene) {
   TableReader reader(table, "model");
-  const std::string rolling = reader.String("rolling").value_or("edem_cdt");
-  if (rolling == "liggghts_cdt") scene.rollingModel = dem::ERollingModel::RelativeSpin;
-  else if (rolling != "edem_cdt")
-    Fail(reader.KeyPath("rolling"), "must be \"edem_cdt\" or \"liggghts_cdt\", got \"" + detail::EscapeControl(rolling) + "\"");
+  if (const std::optional<std::string> rolling = reader.String("rolling")) {
+    if (*rolling == "liggghts_cdt") scene.rollingModel = dem::ERollingModel::RelativeSpin;
+    else if (*rolling == "edem_cdt") scene.rollingModel = dem::ERollingModel::OwnSpin;
+    else Fail(reader.KeyPath("rolling"), "must be \"edem_cdt\" or \"liggghts_cdt\", got \"" + detail::EscapeControl(*rolling) + "\"");
+  }
   const auto normalForce = [&](const char* key, dem::ENormalForce fallback) {
     const std::optional<std::string> value = reader.String(key);
     if (!value) return fallback;
@@ -110,19 +118,18 @@ void ReadModel(const toml::table& table, const toml::table& simulation, dem::Sce
     Fail(reader.KeyPath(key), "must be \"elastic\" (the Hertz part) or \"total\" (with the damping), got \"" +
                                   detail::EscapeControl(*value) + "\"");
   };
-  scene.rollingNormalForce = normalForce("rolling_normal_force", dem::ENormalForce::Elastic);
-  scene.coulombNormalForce = normalForce("coulomb_normal_force", dem::ENormalForce::Total);
-  const std::string damping = reader.String("damping_step").value_or("half_step");
-  if (damping == "end_of_step") scene.dampingStep = dem::EDampingStep::EndOfStep;
-  else if (damping != "half_step")
-    Fail(reader.KeyPath("damping_step"),
-         "must be \"half_step\" or \"end_of_step\", got \"" + detail::EscapeControl(damping) + "\"");
+  scene.rollingNormalForce = normalForce("rolling_normal_force", scene.rollingNormalForce);
+  scene.coulombNormalForce = normalForce("coulomb_normal_force", scene.coulombNormalForce);
+  if (const std::optional<std::string> damping = reader.String("damping_step")) {
+    if (*damping == "end_of_step") scene.dampingStep = dem::EDampingStep::EndOfStep;
+    else if (*damping == "half_step") scene.dampingStep = dem::EDampingStep::HalfStep;
+    else Fail(reader.KeyPath("damping_step"),
+              "must be \"half_step\" or \"end_of_step\", got \"" + detail::EscapeControl(*damping) + "\"");
+  }
   if (const std::optional<std::string> lever = reader.String("rolling_lever")) {
     if (simulation.contains("rolling_lever"))
       Fail(reader.KeyPath("rolling_lever"), "given twice: also as simulation.rolling_lever, its old key; keep one");
-    if (*lever == "body") scene.rollingLever = dem::ERollingLever::Body;
-    else if (*lever == "sphere") scene.rollingLever = dem::ERollingLever::Sphere;
-    else Fail(reader.KeyPath("rolling_lever"), "must be \"sphere\" or \"body\", got \"" + detail::EscapeControl(*lever) + "\"");
+    scene.rollingLever = RollingLeverOf(reader, *lever);
   }
   reader.RejectUnknown();
 }

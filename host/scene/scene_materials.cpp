@@ -101,7 +101,7 @@ void ReadInteractions(const toml::array* interactions, dem::SceneDesc& outScene)
     CheckRange(reader.KeyPath("restitution"), interaction.restitution, 0.0, 1.0, "(]");
     interaction.staticFriction = reader.RequiredNumber("static_friction");
     CheckNonNegative(reader.KeyPath("static_friction"), interaction.staticFriction);
-    interaction.rollingFriction = reader.Number("rolling_friction").value_or(0.0);
+    interaction.rollingFriction = reader.Number("rolling_friction").value_or(interaction.rollingFriction);
     CheckNonNegative(reader.KeyPath("rolling_friction"), interaction.rollingFriction);
     reader.RejectUnknown();
     outScene.interactions.push_back(interaction);
