@@ -9,6 +9,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdint>
 #include <cstdlib>
@@ -123,6 +124,164 @@ std::vector<std::string> ReadLines(const fs::path& path) {
   return lines;
 }
 
+/// The tasks of this DIR's arrays that squeue still lists, for the cases of `queue`: followed
+/// rather than submitted again. --no-submit may write a script where no Slurm answers (to copy to
+/// the cluster); then nothing is queued.
+std::vector<Tracked> FollowQueued(const std::vector<BatchCase>& plan, const std::vector<std::size_t>& queue,
+                                  const fs::path& slurmDir, const std::string& prefix, bool noSubmit,
+                                  std::FILE* progress) {
+  std::map<std::string, std::size_t> byName;
+  for (const std::size_t i : queue) byName[plan[i].name] = i;
+  std::optional<std::vector<QueueLine>> live = Queue();
+  if (!live && !noSubmit) throw InputError("squeue failed: is this a Slurm cluster (and SLURM_CONF set)? Use --launcher local");
+  if (!live) live.emplace();
+  std::vector<Tracked> tracked;
+  std::set<std::size_t> followed;
+  std::set<std::string> jobs;
+  for (const QueueLine& q : *live) {
+    if (q.name.rfind(prefix, 0) != 0) continue;
+    const std::vector<std::string> names = ReadLines(slurmDir / ("array_" + q.name.substr(prefix.size()) + ".cases"));
+    if (q.task < 0 || static_cast<std::size_t>(q.task) >= names.size()) continue;
+    const auto found = byName.find(names[static_cast<std::size_t>(q.task)]);
+    if (found == byName.end() || !followed.insert(found->second).second) continue;
+    Tracked t;
+    t.index = found->second;
+    t.job = q.job;
+    t.task = q.task;
+    tracked.push_back(t);
+    jobs.insert(q.job);
+  }
+  if (!tracked.empty()) {
+    std::string list;
+    for (const std::string& id : jobs) list += (list.empty() ? "" : ", ") + id;
+    SayLine(progress, "slurm: following " + std::to_string(tracked.size()) + " case(s) still queued or running in job(s) " + list);
+  }
+  return tracked;
+}
+
+/// How the task `t` of case `c` ended, once squeue no longer lists it, from the files it left in
+/// the case's directory; empty while its marker may still be on its way.
+std::optional<ChildExit> EndOfTask(const Tracked& t, const BatchCase& c, const fs::path& outDir) {
+  std::error_code error;
+  const std::string exitText = Trimmed(ReadWholeFile(c.dir / "slurm_exit"));
+  const bool marker = fs::exists(c.dir / "slurm_task", error);
+  const double waited = std::chrono::duration<double>(Clock::now() - *t.endedAt).count();
+  const std::string task = "task " + t.job + "_" + std::to_string(t.task);
+  ChildExit exit;
+  if (!exitText.empty()) {
+    exit.exited = true;
+    exit.code = std::atoi(exitText.c_str());
+  } else if (marker) {
+    exit.note = task + " ended without an exit status (cancelled, out of time, or its node failed)";
+  } else if (!t.seenRunning) {
+    exit.note = task + " left the queue without running (cancelled)";
+  } else if (waited < cMarkerGraceSeconds) {
+    return std::nullopt;
+  } else {
+    exit.note = task + " ran, but its marker " + (c.dir / "slurm_task").string() + " is not visible here: is " +
+                outDir.string() + " on a file system the nodes share?";
+  }
+  return exit;
+}
+
+/// Writes the array script of `cases` into DIR/slurm/ and submits it: the array's job id; empty
+/// with --no-submit, which writes the script alone.
+std::optional<std::string> SubmitArray(const std::vector<BatchCase>& plan, const std::vector<std::size_t>& cases,
+                                       const fs::path& slurmDir, const std::string& prefix,
+                                       const SlurmSettings& settings, const std::string& program, std::FILE* progress) {
+  std::error_code error;
+  std::vector<const BatchCase*> toSubmit;
+  for (const std::size_t i : cases) {
+    toSubmit.push_back(&plan[i]);
+    fs::create_directories(plan[i].dir, error);
+    fs::remove(plan[i].dir / "slurm_task", error);
+    fs::remove(plan[i].dir / "slurm_exit", error);
+  }
+  int number = 1;
+  while (fs::exists(slurmDir / ("array_" + std::to_string(number) + ".sh"))) ++number;
+  const std::string stem = "array_" + std::to_string(number);
+  const fs::path script = fs::absolute(slurmDir / (stem + ".sh"));
+  std::string names;
+  for (const BatchCase* c : toSubmit) names += c->name + "\n";
+  WriteFileAtomically(slurmDir / (stem + ".cases"), names);
+  WriteFileAtomically(script, SlurmArrayScript(settings, prefix + std::to_string(number), program, fs::current_path(),
+                                               fs::absolute(slurmDir / (stem + "_task_%a.txt")), toSubmit));
+  fs::permissions(script, fs::perms::owner_exec | fs::perms::group_exec, fs::perm_options::add, error);
+  if (settings.noSubmit) {
+    SayLine(progress, "slurm: wrote " + script.string() + " (" + std::to_string(toSubmit.size()) +
+                           " tasks); submit it with `sbatch " + script.string() +
+                           "`, then run this command again to follow and collect it");
+    return std::nullopt;
+  }
+  const Output submitted = Shell("sbatch --parsable " + ShellQuote(script.string()));
+  const std::string job = Trimmed(FirstLine(submitted.text)).substr(0, FirstLine(submitted.text).find(';'));
+  if (submitted.status != 0 || job.empty() || job.find_first_not_of("0123456789") != std::string::npos) {
+    throw InputError("sbatch failed for " + script.string() + ": " + Trimmed(submitted.text));
+  }
+  SayLine(progress, "slurm: submitted job " + job + " (" + std::to_string(toSubmit.size()) + " tasks): " +
+                         script.string());
+  return job;
+}
+
+/// Follows the tasks with squeue until each has ended and been reported to `events`; a signal
+/// stops the following (the tasks keep running) and is returned.
+int FollowToEnd(const std::vector<BatchCase>& plan, std::vector<Tracked>& tracked, LaunchEvents& events,
+                const SlurmSettings& settings, const fs::path& outDir, std::FILE* progress) {
+  StopSignals signals;
+  std::string lastCounts;
+  std::size_t done = 0, failed = 0;
+  while (done < tracked.size()) {
+    if (signals.First() != 0) {
+      std::string ids;
+      for (const Tracked& t : tracked) {
+        if (t.live && ids.find(t.job) == std::string::npos) ids += (ids.empty() ? "" : " ") + t.job;
+      }
+      SayLine(progress, "slurm: stopped following; job(s) " + ids + " keep running on the cluster: run the same command "
+                             "again to collect them, or scancel " + ids);
+      return signals.First();
+    }
+    const std::optional<std::vector<QueueLine>> now = Queue();
+    if (!now) {
+      SayLine(progress, "slurm: warning: squeue failed; trying again");
+      NapSeconds(settings.pollSeconds);
+      continue;
+    }
+    std::map<std::pair<std::string, int>, std::string> state;
+    for (const QueueLine& q : *now) state[{q.job, q.task}] = q.state;
+    std::size_t pending = 0, running = 0;
+    for (Tracked& t : tracked) {
+      if (!t.live && !t.endedAt) continue;  // reported already
+      const auto s = state.find({t.job, t.task});
+      if (s != state.end()) {
+        (s->second == "PENDING" || s->second == "CONFIGURING" ? pending : running) += 1;
+        if (s->second == "RUNNING" && !t.seenRunning) {
+          t.seenRunning = true;
+          t.start = Clock::now();
+        }
+        continue;
+      }
+      if (t.live) {
+        t.live = false;
+        t.endedAt = Clock::now();
+      }
+      const std::optional<ChildExit> exit = EndOfTask(t, plan[t.index], outDir);
+      if (!exit) continue;  // the marker may still be on its way through the shared file system
+      t.endedAt.reset();
+      ++done;
+      if (!(exit->exited && exit->code == cExitOk)) ++failed;
+      events.OnCaseEnded(t.index, *exit, std::chrono::duration<double>(Clock::now() - t.start).count(), false);
+    }
+    const std::string counts = std::to_string(pending) + " pending, " + std::to_string(running) + " running, " +
+                               std::to_string(done) + " ended (" + std::to_string(failed) + " not cleanly)";
+    if (counts != lastCounts) {
+      SayLine(progress, "slurm: " + counts);
+      lastCounts = counts;
+    }
+    if (done < tracked.size()) NapSeconds(settings.pollSeconds);
+  }
+  return 0;
+}
+
 }  // namespace
 
 std::string ShellQuote(const std::string& text) {
@@ -205,152 +364,27 @@ int SlurmLauncher::Run(const std::vector<BatchCase>& plan, const std::vector<std
   fs::create_directories(slurmDir, error);
   if (error) throw InputError(slurmDir.string() + ": cannot create (" + error.message() + ")");
   const std::string prefix = "repose-" + mNoun + "-" + DirTag(mOutDir) + "-";
-  std::map<std::string, std::size_t> byName;
-  for (const std::size_t i : queue) byName[plan[i].name] = i;
-
-  // Arrays of this DIR still in the queue: follow their cases rather than submit them again.
-  std::vector<Tracked> tracked;
-  std::set<std::size_t> followed;
-  std::set<std::string> jobs;
-  // --no-submit may write a script where no Slurm answers (to copy to the cluster); then nothing is queued.
-  std::optional<std::vector<QueueLine>> live = Queue();
-  if (!live && !mSettings.noSubmit) {
-    throw InputError("squeue failed: is this a Slurm cluster (and SLURM_CONF set)? Use --launcher local");
-  }
-  if (!live) live.emplace();
-  for (const QueueLine& q : *live) {
-    if (q.name.rfind(prefix, 0) != 0) continue;
-    const std::vector<std::string> names = ReadLines(slurmDir / ("array_" + q.name.substr(prefix.size()) + ".cases"));
-    if (q.task < 0 || static_cast<std::size_t>(q.task) >= names.size()) continue;
-    const auto found = byName.find(names[static_cast<std::size_t>(q.task)]);
-    if (found == byName.end() || !followed.insert(found->second).second) continue;
-    Tracked t;
-    t.index = found->second;
-    t.job = q.job;
-    t.task = q.task;
-    tracked.push_back(t);
-    jobs.insert(q.job);
-  }
-  if (!tracked.empty()) {
-    SayLine(mProgress, "slurm: following " + std::to_string(tracked.size()) + " case(s) still queued or running in job(s) " +
-                           [&] { std::string j; for (const auto& id : jobs) j += (j.empty() ? "" : ", ") + id; return j; }());
-  }
+  std::vector<Tracked> tracked = FollowQueued(plan, queue, slurmDir, prefix, mSettings.noSubmit, mProgress);
 
   // The rest: one new array.
-  std::vector<const BatchCase*> toSubmit;
-  std::vector<std::size_t> submitIndex;
+  std::vector<std::size_t> rest;
   for (const std::size_t i : queue) {
-    if (followed.count(i) != 0) continue;
-    toSubmit.push_back(&plan[i]);
-    submitIndex.push_back(i);
-    fs::create_directories(plan[i].dir, error);
-    fs::remove(plan[i].dir / "slurm_task", error);
-    fs::remove(plan[i].dir / "slurm_exit", error);
+    const bool followed =
+        std::any_of(tracked.begin(), tracked.end(), [&](const Tracked& t) { return t.index == i; });
+    if (!followed) rest.push_back(i);
   }
-  if (!toSubmit.empty()) {
-    int number = 1;
-    while (fs::exists(slurmDir / ("array_" + std::to_string(number) + ".sh"))) ++number;
-    const std::string stem = "array_" + std::to_string(number);
-    const fs::path script = fs::absolute(slurmDir / (stem + ".sh"));
-    std::string names;
-    for (const BatchCase* c : toSubmit) names += c->name + "\n";
-    WriteFileAtomically(slurmDir / (stem + ".cases"), names);
-    WriteFileAtomically(script, SlurmArrayScript(mSettings, prefix + std::to_string(number), mProgram, fs::current_path(),
-                                                 fs::absolute(slurmDir / (stem + "_task_%a.txt")), toSubmit));
-    fs::permissions(script, fs::perms::owner_exec | fs::perms::group_exec, fs::perm_options::add, error);
-    if (mSettings.noSubmit) {
-      SayLine(mProgress, "slurm: wrote " + script.string() + " (" + std::to_string(toSubmit.size()) +
-                             " tasks); submit it with `sbatch " + script.string() +
-                             "`, then run this command again to follow and collect it");
-      return 0;
-    }
-    const Output submitted = Shell("sbatch --parsable " + ShellQuote(script.string()));
-    const std::string job = Trimmed(FirstLine(submitted.text)).substr(0, FirstLine(submitted.text).find(';'));
-    if (submitted.status != 0 || job.empty() || job.find_first_not_of("0123456789") != std::string::npos) {
-      throw InputError("sbatch failed for " + script.string() + ": " + Trimmed(submitted.text));
-    }
-    SayLine(mProgress, "slurm: submitted job " + job + " (" + std::to_string(toSubmit.size()) + " tasks): " +
-                           script.string());
-    for (std::size_t k = 0; k < toSubmit.size(); ++k) {
+  if (!rest.empty()) {
+    const std::optional<std::string> job = SubmitArray(plan, rest, slurmDir, prefix, mSettings, mProgram, mProgress);
+    if (!job) return 0;  // --no-submit: the script is written, and the user submits it
+    for (std::size_t k = 0; k < rest.size(); ++k) {
       Tracked t;
-      t.index = submitIndex[k];
-      t.job = job;
+      t.index = rest[k];
+      t.job = *job;
       t.task = static_cast<int>(k);
       tracked.push_back(t);
     }
   }
-
-  StopSignals signals;
-  std::string lastCounts;
-  std::size_t done = 0, failed = 0;
-  while (done < tracked.size()) {
-    if (signals.First() != 0) {
-      std::string ids;
-      for (const Tracked& t : tracked) {
-        if (t.live && ids.find(t.job) == std::string::npos) ids += (ids.empty() ? "" : " ") + t.job;
-      }
-      SayLine(mProgress, "slurm: stopped following; job(s) " + ids + " keep running on the cluster: run the same command "
-                             "again to collect them, or scancel " + ids);
-      return signals.First();
-    }
-    const std::optional<std::vector<QueueLine>> now = Queue();
-    if (!now) {
-      SayLine(mProgress, "slurm: warning: squeue failed; trying again");
-      NapSeconds(mSettings.pollSeconds);
-      continue;
-    }
-    std::map<std::pair<std::string, int>, std::string> state;
-    for (const QueueLine& q : *now) state[{q.job, q.task}] = q.state;
-    std::size_t pending = 0, running = 0;
-    for (Tracked& t : tracked) {
-      if (!t.live && !t.endedAt) continue;  // reported already
-      const auto s = state.find({t.job, t.task});
-      if (s != state.end()) {
-        (s->second == "PENDING" || s->second == "CONFIGURING" ? pending : running) += 1;
-        if (s->second == "RUNNING" && !t.seenRunning) {
-          t.seenRunning = true;
-          t.start = Clock::now();
-        }
-        continue;
-      }
-      if (t.live) {
-        t.live = false;
-        t.endedAt = Clock::now();
-      }
-      const BatchCase& c = plan[t.index];
-      const std::string exitText = Trimmed(ReadWholeFile(c.dir / "slurm_exit"));
-      const bool marker = fs::exists(c.dir / "slurm_task", error);
-      const double waited = std::chrono::duration<double>(Clock::now() - *t.endedAt).count();
-      ChildExit exit;
-      if (!exitText.empty()) {
-        exit.exited = true;
-        exit.code = std::atoi(exitText.c_str());
-      } else if (marker) {
-        exit.note = "task " + t.job + "_" + std::to_string(t.task) +
-                    " ended without an exit status (cancelled, out of time, or its node failed)";
-      } else if (!t.seenRunning) {
-        exit.note = "task " + t.job + "_" + std::to_string(t.task) + " left the queue without running (cancelled)";
-      } else if (waited < cMarkerGraceSeconds) {
-        continue;  // the marker may still be on its way through the shared file system
-      } else {
-        exit.note = "task " + t.job + "_" + std::to_string(t.task) + " ran, but its marker " +
-                    (c.dir / "slurm_task").string() + " is not visible here: is " + mOutDir.string() +
-                    " on a file system the nodes share?";
-      }
-      t.endedAt.reset();
-      ++done;
-      if (!(exit.exited && exit.code == cExitOk)) ++failed;
-      events.OnCaseEnded(t.index, exit, std::chrono::duration<double>(Clock::now() - t.start).count(), false);
-    }
-    const std::string counts = std::to_string(pending) + " pending, " + std::to_string(running) + " running, " +
-                               std::to_string(done) + " ended (" + std::to_string(failed) + " not cleanly)";
-    if (counts != lastCounts) {
-      SayLine(mProgress, "slurm: " + counts);
-      lastCounts = counts;
-    }
-    if (done < tracked.size()) NapSeconds(mSettings.pollSeconds);
-  }
-  return 0;
+  return FollowToEnd(plan, tracked, events, mSettings, mOutDir, mProgress);
 }
 
 }  // namespace repose
