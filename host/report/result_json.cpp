@@ -49,11 +49,9 @@ json SceneEcho(const SceneFile& file) {
   }
 }
 
-}  // namespace
-
-std::string ResultJsonText(const RunReport& report, const SceneFile& file) {
+/// The repose test's readings of the pile and of the fill: null for other scenes.
+void AddPileKeys(const RunReport& report, json& result) {
   const PileMeasure& pile = report.pile;
-  json result;
   result["alpha_x_deg"] = OrNull(pile.alphaXDeg);
   result["alpha_z_deg"] = OrNull(pile.alphaZDeg);
   result["alpha_deg"] = OrNull(pile.alphaDeg);
@@ -78,6 +76,10 @@ std::string ResultJsonText(const RunReport& report, const SceneFile& file) {
   for (const PileMeasure::GapVariant& v : pile.byGap)
     byGap.push_back({{"pile_gap_ratio", v.gapRatio}, {"alpha_deg", v.alphaDeg}, {"excluded_grains", v.excludedGrains}});
   result["alpha_by_gap"] = pile.byGap.empty() ? json(nullptr) : byGap;
+}
+
+/// What ran and how fast.
+void AddRunKeys(const RunReport& report, const SceneFile& file, json& result) {
   result["grains"] = report.grains;
   result["spheres"] = report.spheres;
   result["walls"] = report.walls;
@@ -93,13 +95,21 @@ std::string ResultJsonText(const RunReport& report, const SceneFile& file) {
   result["sphere_steps_per_s"] =
       PerSecond(static_cast<double>(report.steps) * static_cast<double>(report.spheres), report.wallSeconds);
   result["threads"] = report.threads;
-  result["precision"] = file.scene.precision == dem::EPrecision::Float ? "float" : "double";
-  result["rolling_lever"] = file.scene.rollingLever == dem::ERollingLever::Body ? "body" : "sphere";
-  result["rolling_model"] = file.scene.rollingModel == dem::ERollingModel::RelativeSpin ? "liggghts_cdt" : "edem_cdt";
+}
+
+/// The model's choices, in the scene file's words.
+void AddModelKeys(const dem::SceneDesc& scene, json& result) {
+  result["precision"] = scene.precision == dem::EPrecision::Float ? "float" : "double";
+  result["rolling_lever"] = scene.rollingLever == dem::ERollingLever::Body ? "body" : "sphere";
+  result["rolling_model"] = scene.rollingModel == dem::ERollingModel::RelativeSpin ? "liggghts_cdt" : "edem_cdt";
   const auto normal = [](dem::ENormalForce f) { return f == dem::ENormalForce::Total ? "total" : "elastic"; };
-  result["rolling_normal_force"] = normal(file.scene.rollingNormalForce);
-  result["coulomb_normal_force"] = normal(file.scene.coulombNormalForce);
-  result["damping_step"] = file.scene.dampingStep == dem::EDampingStep::EndOfStep ? "end_of_step" : "half_step";
+  result["rolling_normal_force"] = normal(scene.rollingNormalForce);
+  result["coulomb_normal_force"] = normal(scene.coulombNormalForce);
+  result["damping_step"] = scene.dampingStep == dem::EDampingStep::EndOfStep ? "end_of_step" : "half_step";
+}
+
+/// The world's size and use, how the run ended, its watchdog, state hash and checkpoints.
+void AddEndKeys(const RunReport& report, json& result) {
   result["arena_bytes"] = report.arenaBytes;
   result["capacity"] = {{"max_spheres", report.capacity.maxSpheres}, {"max_bodies", report.capacity.maxBodies},
                         {"max_walls", report.capacity.maxWalls},     {"max_pairs", report.capacity.maxPairs},
@@ -126,6 +136,16 @@ std::string ResultJsonText(const RunReport& report, const SceneFile& file) {
   result["checkpoint_s"] = report.checkpointSeconds;
   result["checkpoint_bytes"] = report.checkpointBytes;
   result["stop_signal"] = report.stopSignal == 0 ? nlohmann::json(nullptr) : nlohmann::json(report.stopSignal);
+}
+
+}  // namespace
+
+std::string ResultJsonText(const RunReport& report, const SceneFile& file) {
+  json result;
+  AddPileKeys(report, result);
+  AddRunKeys(report, file, result);
+  AddModelKeys(file.scene, result);
+  AddEndKeys(report, result);
   result["build"] = dem::BuildConfigString();
   result["physics_version"] = dem::cPhysicsVersion;
   result["version"] = std::string(ReposeVersion());

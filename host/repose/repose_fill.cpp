@@ -115,6 +115,38 @@ double GrainVolume(const GrainShape& shape) {
   return volume;
 }
 
+/// Refuses a tube too small for one grain (`margin`: a sphere's radius and the clearance; `reach`:
+/// the grain's bounding radius), or for `count` grains of volume `solid` even once settled; what
+/// can fit once settled is placed, if need be in the column above the tube.
+void CheckTubeHolds(const FillRegion& region, double margin, double reach, double solid, std::int64_t count) {
+  if (region.radius - margin <= 0.0 || region.height - margin <= margin || 2.0 * reach > 2.0 * region.radius)
+    throw InputError("repose.cylinder_diameter: the tube is too small for one grain");
+  const double tubeVolume = std::numbers::pi * region.radius * region.radius * region.height;
+  const auto settledCapacity = static_cast<std::int64_t>(cSettledPacking * tubeVolume / solid);
+  if (count > settledCapacity) {
+    throw InputError("repose.total_mass: the tube holds only about " + std::to_string(settledCapacity) + " of the " +
+                     std::to_string(count) + " grains asked for even when settled (solid fraction " +
+                     FormatFraction(cSettledPacking) + "); lower repose.total_mass or repose.count, or raise "
+                     "repose.cylinder_height or repose.scale");
+  }
+}
+
+/// A grain of `shape` at `centre` in orientation `q`: a plain sphere when the shape is one sphere
+/// at its reference point, else a clump.
+dem::BodyDesc GrainBody(const GrainShape& shape, int material, const dem::Vec3& centre, const dem::Quat& q) {
+  dem::BodyDesc body;
+  body.material = material;
+  if (shape.spheres.size() == 1 && shape.spheres[0].offset.x == 0.0 && shape.spheres[0].offset.y == 0.0 &&
+      shape.spheres[0].offset.z == 0.0) {
+    body.radius = shape.spheres[0].radius;
+  } else {
+    body.spheres = shape.spheres;
+  }
+  body.position = centre;
+  body.orientation = q;
+  return body;
+}
+
 }  // namespace
 
 GrainShape TwoSphereGrain(double radius, double d) {
@@ -135,22 +167,11 @@ std::vector<dem::BodyDesc> FillCylinder(const GrainShape& shape, std::int64_t co
     reach = std::max(reach, std::hypot(s.offset.x, s.offset.y, s.offset.z) + s.radius);
     maxRadius = std::max(maxRadius, s.radius);
   }
-  const double solid = GrainVolume(shape);
   // Centres are drawn where a grain could fit in some orientation; each sphere is then checked
   // against the tube itself, so a long grain may lie close along the wall.
   const double margin = maxRadius + region.clearance;
   const double across = region.radius - margin;
-  if (across <= 0.0 || region.height - margin <= margin || 2.0 * reach > 2.0 * region.radius)
-    throw InputError("repose.cylinder_diameter: the tube is too small for one grain");
-  // What cannot fit once settled is refused at once; what can is placed, if need be in the column above.
-  const double tubeVolume = std::numbers::pi * region.radius * region.radius * region.height;
-  const auto settledCapacity = static_cast<std::int64_t>(cSettledPacking * tubeVolume / solid);
-  if (count > settledCapacity) {
-    throw InputError("repose.total_mass: the tube holds only about " + std::to_string(settledCapacity) + " of the " +
-                     std::to_string(count) + " grains asked for even when settled (solid fraction " +
-                     FormatFraction(cSettledPacking) + "); lower repose.total_mass or repose.count, or raise "
-                     "repose.cylinder_height or repose.scale");
-  }
+  CheckTubeHolds(region, margin, reach, GrainVolume(shape), count);
 
   SeededRandom random(seed);
   double columnTop = region.height;  // grows by a tube height each time random insertion stalls
@@ -192,17 +213,7 @@ std::vector<dem::BodyDesc> FillCylinder(const GrainShape& shape, std::int64_t co
         grid.Add(s);
         placedSpheres.push_back(s);
       }
-      dem::BodyDesc body;
-      body.material = material;
-      if (shape.spheres.size() == 1 && shape.spheres[0].offset.x == 0.0 && shape.spheres[0].offset.y == 0.0 &&
-          shape.spheres[0].offset.z == 0.0) {
-        body.radius = shape.spheres[0].radius;
-      } else {
-        body.spheres = shape.spheres;
-      }
-      body.position = centre;
-      body.orientation = q;
-      bodies.push_back(body);
+      bodies.push_back(GrainBody(shape, material, centre, q));
       done = true;
     }
     if (done) {
