@@ -115,6 +115,41 @@ void PredictionBound(double sdV, double dofV, double runsV, double sdRef, double
   p.boundDeg = std::fabs(p.errorDeg) + p.tFactor * p.predictionSdDeg;
 }
 
+namespace {
+
+/// A variant's figures at one d: its `values` (the finished runs' angles) and `failedRuns` against
+/// the reference's moments `ref` there, with the pooled seed sds of both.
+FidelityPoint PointAt(double d, const std::vector<double>& values, std::int64_t failedRuns, const MeanSd& ref,
+                      const Pooled& pooled, const Pooled& refPooled, int seedsUsed, bool isReference) {
+  FidelityPoint p;
+  p.dMm = d;
+  const MeanSd m = Moments(values);
+  p.runs = m.n;
+  p.failed = failedRuns;
+  p.meanDeg = m.mean;
+  p.sdDeg = m.sd;
+  p.errorDeg = m.mean - ref.mean;
+  // The single run farthest off, signed; the reference's against the mean of its other seeds.
+  for (const double a : values) {
+    double e = a - ref.mean;
+    if (isReference) {
+      if (ref.n < 2) continue;
+      e = (a - ref.mean) * static_cast<double>(ref.n) / static_cast<double>(ref.n - 1);  // a - mean of the others
+    }
+    if (std::fabs(e) > std::fabs(p.worstSingleDeg)) p.worstSingleDeg = e;
+  }
+  if (p.Broke() || p.runs == 0 || ref.n == 0) {
+    p.boundDeg = INFINITY;
+    p.tFactor = INFINITY;
+  } else {
+    PredictionBound(pooled.sd, pooled.dof, static_cast<double>(p.runs), refPooled.sd, refPooled.dof,
+                    static_cast<double>(ref.n), seedsUsed, isReference, p);
+  }
+  return p;
+}
+
+}  // namespace
+
 std::vector<VariantStats> SummariseFidelity(const std::vector<FidelityVariant>& variants,
                                             const std::vector<FidelityRun>& runs, const std::vector<double>& dMm,
                                             const std::vector<std::uint64_t>& seeds) {
@@ -159,32 +194,9 @@ std::vector<VariantStats> SummariseFidelity(const std::vector<FidelityVariant>& 
       const bool isReference = v == 0;
       std::int64_t finished = 0;
       for (const double d : dMm) {
-        FidelityPoint p;
-        p.dMm = d;
-        const std::vector<double>& values = angles[v][DKey(d)];
-        const MeanSd m = Moments(values), ref = refAt(d);
-        p.runs = m.n;
-        p.failed = failed[v][DKey(d)];
+        const FidelityPoint p = PointAt(d, angles[v][DKey(d)], failed[v][DKey(d)], refAt(d), pooled, refPooled,
+                                        seedsUsed, isReference);
         finished += p.runs + p.failed;
-        p.meanDeg = m.mean;
-        p.sdDeg = m.sd;
-        p.errorDeg = m.mean - ref.mean;
-        // The single run farthest off, signed; the reference's against the mean of its other seeds.
-        for (const double a : values) {
-          double e = a - ref.mean;
-          if (isReference) {
-            if (ref.n < 2) continue;
-            e = (a - ref.mean) * static_cast<double>(ref.n) / static_cast<double>(ref.n - 1);  // a - mean of the others
-          }
-          if (std::fabs(e) > std::fabs(p.worstSingleDeg)) p.worstSingleDeg = e;
-        }
-        if (p.Broke() || p.runs == 0 || ref.n == 0) {
-          p.boundDeg = INFINITY;
-          p.tFactor = INFINITY;
-        } else {
-          PredictionBound(pooled.sd, pooled.dof, static_cast<double>(p.runs), refPooled.sd, refPooled.dof,
-                          static_cast<double>(ref.n), seedsUsed, isReference, p);
-        }
         s.broke = s.broke || p.Broke();
         s.maxAbsErrorDeg = std::max(s.maxAbsErrorDeg, std::fabs(p.errorDeg));
         s.maxBoundDeg = std::max(s.maxBoundDeg, p.boundDeg);
