@@ -103,8 +103,8 @@ TEST_CASE("a reduced fidelity map writes consistent files, and a rerun runs noth
 
   const std::string svg = ReadText(out / "pareto.svg");
   CHECK(svg.find("</svg>") != std::string::npos);
-  CHECK(svg.find(">G1e6<") != std::string::npos);
-  CHECK(svg.find(">dt0.4<") != std::string::npos);
+  // The plot names the Pareto front's points (which variants make it depends on their CPU times).
+  for (const auto& name : json["front"]) CHECK(svg.find(">" + name.get<std::string>() + "<") != std::string::npos);
   const std::string report = ReadText(out / "report.md");
   CHECK(report.rfind("# Fidelity map: angle error against run time\n\n**", 0) == 0);  // the answer first
   CHECK(report.find("| G1e6 |") != std::string::npos);
