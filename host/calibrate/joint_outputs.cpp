@@ -51,8 +51,14 @@ double FromUOf(bool log, double u) { return log ? std::pow(10.0, u) : u; }
 json Finite(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
 
 std::string Range(double lo, double hi, bool loBounded, bool hiBounded) {
-  return (loBounded ? FormatG(lo, 4) : "(" + FormatG(lo, 4) + ", the range's end)") + " to " +
-         (hiBounded ? FormatG(hi, 4) : "(" + FormatG(hi, 4) + ", the range's end)");
+  // Appended piece by piece: GCC 12 warns falsely (-Wrestrict) on "(" + std::string here.
+  const auto end = [](double v, bool bounded) {
+    std::string text = bounded ? "" : "(";
+    text.append(FormatG(v, 4));
+    if (!bounded) text.append(", the range's end)");
+    return text;
+  };
+  return end(lo, loBounded).append(" to ").append(end(hi, hiBounded));
 }
 
 json JsonOf(const CalibrateOptions& o, const std::vector<JointRun>& runs, const std::optional<JointAnswer>& answer,
