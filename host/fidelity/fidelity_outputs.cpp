@@ -8,6 +8,8 @@
 
 #include "fidelity/fidelity_outputs.h"
 
+#include "fidelity/fidelity_measures.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -353,7 +355,9 @@ void FidelityFiles::Write(const BatchState& state) {
 
   WriteFileAtomically(dir / "fidelity.csv", FidelityCsvText(mVariants, runs));
 
-  const json j = FidelityJson(mOptions, mVariants, state, stats, front, pick, mMachine);
+  const std::vector<MeasureJudgement> judged = JudgeMeasures(mVariants, runs, mOptions.dMm, mOptions.seeds);
+  json j = FidelityJson(mOptions, mVariants, state, stats, front, pick, mMachine);
+  j["measurements"] = MeasuresJson(mVariants, judged);
   WriteFileAtomically(dir / "fidelity.json", j.dump(2) + "\n");
 
   std::string settings = "repose fidelity" + (mOptions.scenePath.empty() ? std::string() : " " + mOptions.scenePath) +
@@ -368,6 +372,7 @@ void FidelityFiles::Write(const BatchState& state) {
   md += KnobByKnob(mVariants, stats, mOptions.toleranceDeg);
   md += ReportRunsAndRule(mOptions, state);
   md += VariantTable(mOptions, mVariants, stats, front, pick);
+  md += MeasuresReport(mVariants, stats, mOptions.toleranceDeg, judged);
   md += ReportFrontAndGaps(mOptions, mVariants, runs, stats, front, state, mMachine);
   WriteFileAtomically(dir / "report.md", md);
 }

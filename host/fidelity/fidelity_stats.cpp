@@ -152,7 +152,7 @@ FidelityPoint PointAt(double d, const std::vector<double>& values, std::int64_t 
 
 std::vector<VariantStats> SummariseFidelity(const std::vector<FidelityVariant>& variants,
                                             const std::vector<FidelityRun>& runs, const std::vector<double>& dMm,
-                                            const std::vector<std::uint64_t>& seeds) {
+                                            const std::vector<std::uint64_t>& seeds, const std::string& measure) {
   // angles[variant][d] and costs per variant.
   std::vector<std::map<std::int64_t, std::vector<double>>> angles(variants.size());
   std::vector<std::map<std::int64_t, std::int64_t>> failed(variants.size());
@@ -164,8 +164,10 @@ std::vector<VariantStats> SummariseFidelity(const std::vector<FidelityVariant>& 
   for (const FidelityRun& run : runs) {
     if (run.result.failed) {
       ++failed[run.variant][DKey(run.dMm)];
-    } else {
+    } else if (measure == "alpha_deg") {
       angles[run.variant][DKey(run.dMm)].push_back(run.result.alphaDeg);
+    } else if (const auto found = run.result.numbers.find(measure); found != run.result.numbers.end()) {
+      angles[run.variant][DKey(run.dMm)].push_back(found->second);  // a run made before the reading existed has none
     }
     Cost& c = cost[run.variant];
     c.wall += run.result.wallSeconds.value_or(0.0);

@@ -94,10 +94,12 @@ void PredictionBound(double sdV, double dofV, double runsV, double sdRef, double
 
 /// Stats of every variant with runs (their full form, all seeds), then the one-seed form of each
 /// complete one ("x1": one run per d instead of all seeds; judged by the bound for n = 1). The
-/// reference is variants[0].
+/// reference is variants[0]. `measure` is the result.json reading judged: the angle by default, or
+/// another (fidelity_measures.h), whose figures the "Deg" fields then hold in its own unit; a run
+/// without that reading leaves its variant incomplete.
 std::vector<VariantStats> SummariseFidelity(const std::vector<FidelityVariant>& variants,
                                             const std::vector<FidelityRun>& runs, const std::vector<double>& dMm,
-                                            const std::vector<std::uint64_t>& seeds);
+                                            const std::vector<std::uint64_t>& seeds, const std::string& measure = "alpha_deg");
 
 /// Indices into `stats` of the complete, unbroken ones that no other beats in both cost (RunSeconds
 /// per evaluation) and error (maxBoundDeg), cheapest first.

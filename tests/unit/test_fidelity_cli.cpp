@@ -109,6 +109,13 @@ TEST_CASE("a reduced fidelity map writes consistent files, and a rerun runs noth
   CHECK(report.rfind("# Fidelity map: angle error against run time\n\n**", 0) == 0);  // the answer first
   CHECK(report.find("| G1e6 |") != std::string::npos);
   CHECK(report.find("## The Pareto front") != std::string::npos);
+  // Every reading is judged like the angle: the reference's bulk density has a bound of its own.
+  CHECK(report.find("## Every reading, not only the angle") != std::string::npos);
+  const nlohmann::json& density = json["measurements"]["bulk_density_kg_m3"];
+  CHECK(density["tolerance"].get<double>() > 0.0);
+  REQUIRE_FALSE(density["variants"].empty());
+  CHECK(density["variants"][0]["variant"] == "reference");
+  CHECK(density["variants"][0]["max_bound95"].is_number());
 
   const auto stamp = fs::last_write_time(out / "cases" / "reference_d0_s1" / "result.json");
   const Outcome second = RunRepose(args, dir.path);
