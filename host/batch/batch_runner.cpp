@@ -137,6 +137,13 @@ std::size_t BatchState::Done() const {
   return static_cast<std::size_t>(std::count_if(results.begin(), results.end(), [](const auto& r) { return r.has_value(); }));
 }
 
+double BatchState::CpuSecondsMade() const {
+  double s = 0.0;
+  for (const std::optional<CaseResult>& r : results)
+    if (r && !r->reusedFrom) s += r->cpuSeconds.value_or(0.0);
+  return s;
+}
+
 std::vector<std::string> BatchState::Unfinished() const {
   std::vector<std::string> lines;
   for (std::size_t i = 0; i < results.size(); ++i) {

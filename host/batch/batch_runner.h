@@ -29,6 +29,8 @@ struct BatchState {
   double seconds = 0.0;                            ///< wall time of this invocation so far (unit: s)
 
   std::size_t Done() const;
+  /// CPU seconds of the runs made (not taken from finished runs) so far (unit: s).
+  double CpuSecondsMade() const;
   /// "<label>: not run yet" or "<label>: failed (exit 3), log ..." for each case not done.
   std::vector<std::string> Unfinished() const;
 };

@@ -18,6 +18,7 @@
 #include "batch/batch_runner.h"
 #include "batch/case_lists.h"
 #include "batch/finished_runs.h"
+#include "batch/growing_plan.h"
 #include "calibrate/calibrate_params.h"
 #include "calibrate/calibration_outputs.h"
 #include "calibrate/joint_calibrate.h"
@@ -189,20 +190,10 @@ void CheckOptions(const CalibrateOptions& o) {
     throw InputError("--tolerance: give a half-width > 0, in deg or in the parameter's unit (0.25deg, 0.0002value)");
   }
   if (o.maxRuns < 6) throw InputError("--max-runs: must be >= 6, got " + std::to_string(o.maxRuns));
-  if (o.maxCpuHours < 0.0) throw InputError("--max-cpu-hours: must be >= 0, got " + FormatG(o.maxCpuHours, 6));
   if (o.targetSdDeg >= 30.0) throw InputError("--target: the standard uncertainty " + FormatG(o.targetSdDeg, 6) + " deg is not a measurement's");
-  if (o.seeds.empty()) throw InputError("--seeds: no seeds");
   if (o.gridPoints < 3) throw InputError("--grid: must be >= 3, got " + std::to_string(o.gridPoints));
   if (o.isoPoints < 2) throw InputError("--iso-points: must be >= 2, got " + std::to_string(o.isoPoints));
-  if (o.jobs < 1) throw InputError("--jobs: must be >= 1, got " + std::to_string(o.jobs));
-  for (const std::string& setting : o.overrides) {
-    if (setting.substr(0, setting.find('=')) == "simulation.seed") {
-      throw InputError("--set simulation.seed: the calibration sets the seed for each run; use --seeds");
-    }
-  }
-  for (const CalibrateParam& p : o.params) {
-    if (p.key == "simulation.seed") throw InputError("--param simulation.seed: the seed is not a parameter; use --seeds");
-  }
+  CheckRunOptions(o);
   if (o.params.size() == 2 && o.params[0].key == o.params[1].key) throw InputError("--param: the two parameters are the same key");
 }
 
@@ -219,7 +210,7 @@ class Calibration {
     bool budgetSaid = false;
     while (step.kind == SearchStep::EKind::Evaluate) {
       const std::vector<std::size_t> cases = Plan(curve, step);
-      mOutcome = mRunner.Run(mPlan, mWhat, mFiles, mState);
+      mOutcome = mRunner.Run(mPlan.Cases(), mWhat, mFiles, mState);
       if (mOutcome.stopSignal != 0) return false;
       std::vector<SearchRun> made;
       for (std::size_t k = 0; k < step.runs.size(); ++k) {
@@ -230,7 +221,7 @@ class Calibration {
       }
       step = search.Next(made);
       if (step.kind == SearchStep::EKind::Evaluate && step.phase != "answer" && mO.maxCpuHours > 0.0 && !budgetSaid &&
-          CpuSeconds() > 3600.0 * mO.maxCpuHours) {
+          mState.CpuSecondsMade() > 3600.0 * mO.maxCpuHours) {
         budgetSaid = true;
         step = search.Stop("the CPU budget (" + FormatG(mO.maxCpuHours, 3) + " h) ended before the 95% interval reached the tolerance");
       }
@@ -248,14 +239,6 @@ class Calibration {
   void SetWhat(std::string what) { mWhat = std::move(what); }
 
  private:
-  /// CPU seconds of the runs made (not reused) so far.
-  double CpuSeconds() const {
-    double s = 0.0;
-    for (const std::optional<CaseResult>& r : mState.results)
-      if (r && !r->reusedFrom) s += r->cpuSeconds.value_or(0.0);
-    return s;
-  }
-
   /// The plan indices of a step's runs, planning those not planned yet.
   std::vector<std::size_t> Plan(std::size_t curve, const SearchStep& step) {
     std::vector<std::size_t> out;
@@ -275,15 +258,9 @@ class Calibration {
       own.push_back("simulation.seed=" + std::to_string(run.seed));
       name += "_s" + std::to_string(run.seed);
       label += ", seed " + std::to_string(run.seed) + (cheap ? " (cheap: " + mCheap->name + ")" : "") + ", " + step.phase;
-      const auto known = mIndex.find(name);
-      if (known != mIndex.end()) {
-        out.push_back(known->second);
-        continue;
-      }
-      mIndex[name] = mPlan.size();
-      out.push_back(mPlan.size());
-      mPlan.push_back(PlanRunCase(mO.scenePath, CaseOverrides(mO.overrides, own), fs::path(mO.outDir) / "cases", name, label));
-      mFiles.Keys().push_back({curve, run.value, step.fidelity, run.seed, step.phase});
+      const std::size_t planned = mPlan.Cases().size();
+      out.push_back(mPlan.Add(mO.scenePath, CaseOverrides(mO.overrides, own), fs::path(mO.outDir) / "cases", name, label));
+      if (mPlan.Cases().size() > planned) mFiles.Keys().push_back({curve, run.value, step.fidelity, run.seed, step.phase});
     }
     return out;
   }
@@ -293,8 +270,7 @@ class Calibration {
   double mSceneD = 0.0;  ///< the scene's repose.d (m)
   BatchRunner& mRunner;
   CalibrationFiles& mFiles;
-  std::vector<BatchCase> mPlan;
-  std::map<std::string, std::size_t> mIndex;
+  GrowingPlan mPlan;
   BatchState mState;
   BatchOutcome mOutcome;
   std::string mWhat;

@@ -35,6 +35,20 @@ std::string TomlPath(const std::string& key) {
   return path;
 }
 
+void CheckRunOptions(const CalibrateOptions& o) {
+  if (o.maxCpuHours < 0.0) throw InputError("--max-cpu-hours: must be >= 0, got " + FormatG(o.maxCpuHours, 6));
+  if (o.seeds.empty()) throw InputError("--seeds: no seeds");
+  if (o.jobs < 1) throw InputError("--jobs: must be >= 1, got " + std::to_string(o.jobs));
+  for (const std::string& setting : o.overrides) {
+    if (setting.substr(0, setting.find('=')) == "simulation.seed") {
+      throw InputError("--set simulation.seed: the calibration sets the seed for each run; use --seeds");
+    }
+  }
+  for (const CalibrateParam& p : o.params) {
+    if (p.key == "simulation.seed") throw InputError("--param simulation.seed: the seed is not a parameter; use --seeds");
+  }
+}
+
 void CheckParamKeys(const CalibrateOptions& o) {
   for (const CalibrateParam& p : o.params) {
     std::vector<std::string> lo = o.overrides, hi = o.overrides;

@@ -17,6 +17,9 @@ std::string ShortKey(const std::string& key);
 std::string DirKey(std::string key);
 /// "interactions.0.rolling_friction" -> "interactions[0].rolling_friction": a toml++ path.
 std::string TomlPath(const std::string& key);
+/// The checks every calibration makes of its options: the CPU budget, the seeds, the jobs, and no
+/// seed set by --set or --param. Throws InputError.
+void CheckRunOptions(const CalibrateOptions& o);
 /// Each --param must be a scene key that takes both ends of its range. Throws InputError.
 void CheckParamKeys(const CalibrateOptions& o);
 

@@ -14,6 +14,7 @@
 #include "batch/batch_case.h"
 #include "batch/batch_runner.h"
 #include "batch/finished_runs.h"
+#include "batch/growing_plan.h"
 #include "calibrate/calibrate_params.h"
 #include "calibrate/joint_outputs.h"
 #include "calibrate/joint_search.h"
@@ -62,17 +63,7 @@ void CheckJointOptions(const CalibrateOptions& o) {
     throw InputError("--tolerance: the share of each range must be in (0%, 100%), got " + FormatG(100.0 * o.toleranceShare, 4) + "%");
   }
   if (o.maxRuns < 12) throw InputError("--max-runs: a joint calibration needs >= 12, got " + std::to_string(o.maxRuns));
-  if (o.maxCpuHours < 0.0) throw InputError("--max-cpu-hours: must be >= 0, got " + FormatG(o.maxCpuHours, 6));
-  if (o.seeds.empty()) throw InputError("--seeds: no seeds");
-  if (o.jobs < 1) throw InputError("--jobs: must be >= 1, got " + std::to_string(o.jobs));
-  for (const std::string& setting : o.overrides) {
-    if (setting.substr(0, setting.find('=')) == "simulation.seed") {
-      throw InputError("--set simulation.seed: the calibration sets the seed for each run; use --seeds");
-    }
-  }
-  for (const CalibrateParam& p : o.params) {
-    if (p.key == "simulation.seed") throw InputError("--param simulation.seed: the seed is not a parameter; use --seeds");
-  }
+  CheckRunOptions(o);
 }
 
 /// Finished runs under --reuse whose scene is this calibration's at some point of the two ranges
@@ -117,7 +108,7 @@ class JointCalibration {
     bool budgetSaid = false;
     while (step.kind == JointStep::EKind::Evaluate) {
       const std::vector<std::size_t> cases = Plan(step);
-      mOutcome = mRunner.Run(mPlan, mWhat, mFiles, mState);
+      mOutcome = mRunner.Run(mPlan.Cases(), mWhat, mFiles, mState);
       if (mOutcome.stopSignal != 0) return false;
       std::vector<JointRun> made;
       for (std::size_t k = 0; k < step.runs.size(); ++k) {
@@ -127,7 +118,7 @@ class JointCalibration {
       }
       step = search.Next(made);
       if (step.kind == JointStep::EKind::Evaluate && step.phase != "answer" && mO.maxCpuHours > 0.0 && !budgetSaid &&
-          CpuSeconds() > 3600.0 * mO.maxCpuHours) {
+          mState.CpuSecondsMade() > 3600.0 * mO.maxCpuHours) {
         budgetSaid = true;
         step = search.Stop("the CPU budget (" + FormatG(mO.maxCpuHours, 3) + " h) ended before the 95% region reached the tolerance");
       }
@@ -141,13 +132,6 @@ class JointCalibration {
   const BatchState& State() const { return mState; }
 
  private:
-  double CpuSeconds() const {
-    double s = 0.0;
-    for (const std::optional<CaseResult>& r : mState.results)
-      if (r && !r->reusedFrom) s += r->cpuSeconds.value_or(0.0);
-    return s;
-  }
-
   std::vector<std::size_t> Plan(const JointStep& step) {
     std::vector<std::size_t> out;
     const CalibrateParam &p = mO.params[0], &q = mO.params[1];
@@ -159,14 +143,7 @@ class JointCalibration {
       name.append("_").append(DirKey(q.key)).append("_").append(FormatG(run.value[1], 6)).append("_s").append(std::to_string(run.seed));
       const std::string label = ShortKey(p.key) + " " + FormatG(run.value[0], 6) + ", " + ShortKey(q.key) + " " +
                                 FormatG(run.value[1], 6) + ", seed " + std::to_string(run.seed) + ", " + step.phase;
-      const auto known = mIndex.find(name);
-      if (known != mIndex.end()) {
-        out.push_back(known->second);
-        continue;
-      }
-      mIndex[name] = mPlan.size();
-      out.push_back(mPlan.size());
-      mPlan.push_back(PlanRunCase(mO.scenePath, CaseOverrides(mO.overrides, own), fs::path(mO.outDir) / "cases", name, label));
+      out.push_back(mPlan.Add(mO.scenePath, CaseOverrides(mO.overrides, own), fs::path(mO.outDir) / "cases", name, label));
     }
     mWhat = "a joint search of " + p.key + " and " + q.key;
     return out;
@@ -175,8 +152,7 @@ class JointCalibration {
   const CalibrateOptions& mO;
   BatchRunner& mRunner;
   JointFiles& mFiles;
-  std::vector<BatchCase> mPlan;
-  std::map<std::string, std::size_t> mIndex;
+  GrowingPlan mPlan;
   BatchState mState;
   BatchOutcome mOutcome;
   std::string mWhat;

@@ -26,6 +26,12 @@ constexpr double cWindowSteps = 1.5;  ///< the window's half-width in grid steps
 constexpr double cRoundSteps = 0.5;   ///< a round's offsets from the estimate in grid steps
 constexpr int cRoundRuns = 5;
 
+/// A quadratic once its covariance would have k + 1 degrees of freedom, the fewest with which
+/// Hotelling's bound for k measurements is finite and usable: a plane through a response that
+/// turns inside the ranges (the bulk density over d) leaves residuals far larger than the runs'
+/// scatter, which the quadratic's wider bound costs less than.
+int QuadraticFrom(int k) { return 6 + k + 1; }
+
 bool Inside(const Point2& u, const Point2& lo, const Point2& hi) {
   for (int a = 0; a < 2; ++a) {
     const double eps = 1e-9 * std::max(1.0, hi[a] - lo[a]);
@@ -63,7 +69,7 @@ JointModel JointSearch::ModelOf(const std::vector<JointRun>& runs) const {
   for (const JointRun& r : runs)
     if (r.measures && r.phase != "answer") points.push_back({U(r.value), *r.measures});
   const int k = static_cast<int>(mSettings.targets.size());
-  return JointModel(FitSurfaceAuto(points, 6 + k + 2), mSettings.targets, U(mSettings.lo), U(mSettings.hi));
+  return JointModel(FitSurfaceAuto(points, QuadraticFrom(k)), mSettings.targets, U(mSettings.lo), U(mSettings.hi));
 }
 
 JointModel JointSearch::GlobalModel() const { return ModelOf(mHistory); }
@@ -120,7 +126,7 @@ JointRegion JointSearch::CurrentRegion(std::string& fitOf, int& fitRuns, JointMo
     for (const JointRun& r : mHistory)
       if (r.measures && r.phase != "answer" && Inside(U(r.value), lo, hi)) points.push_back({U(r.value), *r.measures});
     const int k = static_cast<int>(mSettings.targets.size());
-    const JointModel window(FitSurfaceAuto(points, 6 + k + 2), mSettings.targets, lo, hi);
+    const JointModel window(FitSurfaceAuto(points, QuadraticFrom(k)), mSettings.targets, lo, hi);
     if (window.Usable()) {
       const JointRegion r = window.Region(mSettings.lattice, mEstimate);
       // The window's fit holds inside the window only: it answers when its region ends inside it
