@@ -105,6 +105,34 @@ Reach ReachAlong(const JointModel& m, int a, const Point2& estimate, double crit
 
 }  // namespace
 
+JointSeparation SeparationOf(const std::vector<std::array<double, 2>>& gradient, const std::vector<std::vector<double>>& covariance,
+                             const Point2& range, int labRuns) {
+  JointSeparation out;
+  const int k = static_cast<int>(gradient.size());
+  out.condition = cInf, out.halfWidth95 = {cInf, cInf};
+  if (k < 2) return out;
+  Eigen::MatrixXd unit(k, 2), j(k, 2), sigma(k, k);
+  for (int i = 0; i < k; ++i) {
+    const double g0 = gradient[i][0] * range[0], g1 = gradient[i][1] * range[1], n = std::hypot(g0, g1);
+    unit(i, 0) = n > 0.0 ? g0 / n : 0.0, unit(i, 1) = n > 0.0 ? g1 / n : 0.0;
+    j(i, 0) = gradient[i][0], j(i, 1) = gradient[i][1];
+    for (int b = 0; b < k; ++b) sigma(i, b) = covariance[i][b] / labRuns;
+  }
+  const double cosine = std::fabs(unit(0, 0) * unit(1, 0) + unit(0, 1) * unit(1, 1));
+  out.angleDeg = std::acos(std::min(1.0, cosine)) * 180.0 / std::acos(-1.0);
+  const Eigen::VectorXd sv = Eigen::JacobiSVD<Eigen::MatrixXd>(unit).singularValues();
+  if (sv(1) > 1e-12) out.condition = sv(0) / sv(1);
+  const Eigen::LDLT<Eigen::MatrixXd> ldlt(sigma);
+  if (ldlt.info() == Eigen::Success && ldlt.vectorD().minCoeff() > 0.0) {
+    const Eigen::Matrix2d information = j.transpose() * ldlt.solve(j);
+    if (std::fabs(information.determinant()) > 1e-300) {
+      const Eigen::Matrix2d cov = information.inverse();
+      if (cov(0, 0) > 0.0 && cov(1, 1) > 0.0) out.halfWidth95 = {1.959964 * std::sqrt(cov(0, 0)), 1.959964 * std::sqrt(cov(1, 1))};
+    }
+  }
+  return out;
+}
+
 JointModel::JointModel(SurfaceFit fit, std::vector<JointTarget> targets, Point2 boxLo, Point2 boxHi)
     : mFit(std::move(fit)), mTargets(std::move(targets)), mLo(boxLo), mHi(boxHi) {}
 
@@ -192,18 +220,13 @@ JointRegion JointModel::Region(int lattice, const Point2& near) const {
   }
   // The Jacobian scaled by one run's sd and the box: how many sds each measurement moves over it.
   const int k = static_cast<int>(mTargets.size());
-  Eigen::MatrixXd j(k, 2), scaled(k, 2), s(k, k);
+  Eigen::MatrixXd j(k, 2), s(k, k);
   const double h = mFit.Leverage(best);
   for (int i = 0; i < k; ++i) {
-    for (int a = 0; a < 2; ++a) {
-      j(i, a) = region.jacobian[i][a];
-      scaled(i, a) = j(i, a) * (mHi[a] - mLo[a]) / std::max(mFit.Sd(i), 1e-300);
-    }
+    for (int a = 0; a < 2; ++a) j(i, a) = region.jacobian[i][a];
     for (int b = 0; b < k; ++b) s(i, b) = h * mFit.covariance[i][b] + (i == b ? mTargets[i].sd * mTargets[i].sd : 0.0);
   }
-  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(scaled);
-  const Eigen::VectorXd sv = svd.singularValues();
-  region.condition = sv.size() < 2 || !(sv(1) > 0.0) ? cInf : sv(0) / sv(1);
+  region.condition = SeparationOf(region.jacobian, mFit.covariance, {mHi[0] - mLo[0], mHi[1] - mLo[1]}, 1).condition;
   const Eigen::Matrix2d information = j.transpose() * s.ldlt().solve(j);
   region.linearHalfWidth95 = {cInf, cInf};
   if (std::fabs(information.determinant()) > 1e-300) {

@@ -40,13 +40,23 @@ struct JointRegion {
   bool band = false;         ///< the part reaches the box's edge at two places far apart: the targets do not fix both
   std::vector<double> predicted;                 ///< m_hat at the estimate
   std::vector<std::array<double, 2>> jacobian;   ///< d m_i / d u_j at the estimate
-  double condition = 0.0;    ///< of the Jacobian scaled by one run's sd and the box (inf: singular)
+  double condition = 0.0;    ///< JointSeparation's at the estimate (inf: the measurements move together)
   Point2 linearHalfWidth95{};  ///< of u from the Jacobian and S at the estimate (inf: singular)
   double linearCorrelation = 0.0;
   Point2 boxLo{}, boxHi{};
   int lattice = 0;
   std::vector<double> statistics;  ///< T on the lattice, row by row in u2 (lattice x lattice)
 };
+
+/// How well the measurements tell the two parameters apart near a point, from their gradients
+/// (d m_i / d u_j) and one run's covariance, over ranges of u.
+struct JointSeparation {
+  double angleDeg = 0.0;     ///< between the first two measurements' gradients, each u scaled by its range (90: independent)
+  double condition = 0.0;    ///< of the gradients scaled by the ranges, each row to unit length (1: orthogonal; inf: parallel)
+  Point2 halfWidth95{};      ///< of u from an n-run mean of the lab, the fit's own error aside (inf: not fixed)
+};
+JointSeparation SeparationOf(const std::vector<std::array<double, 2>>& gradient, const std::vector<std::vector<double>>& covariance,
+                             const Point2& range, int labRuns);
 
 class JointModel {
  public:

@@ -21,6 +21,8 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
+constexpr int cLabRuns = 3;  ///< the lab mean the sensitivity's half-widths are for
+
 /// "per mm" style units of a parameter's u: per unit of the value, or per decade in log.
 std::string PerU(const CalibrateParam& p, bool log) { return log ? "per decade of " + ShortKey(p.key) : "per unit of " + ShortKey(p.key); }
 
@@ -30,19 +32,13 @@ JointSensitivity SensitivityOf(const JointModel& m, const Point2& at) {
   if (f.degree == 0) return s;
   s.fitted = true, s.at = at;
   s.perU = f.Gradient(at);
-  const int k = f.responses;
-  Eigen::MatrixXd scaled(k, 2);
-  for (int i = 0; i < k; ++i) {
+  for (int i = 0; i < f.responses; ++i) {
     s.sd.push_back(f.Sd(i));
     std::array<double, 2> row{};
-    for (int a = 0; a < 2; ++a) {
-      row[a] = s.perU[i][a] * 2.0 * f.scale[a] / std::max(f.Sd(i), 1e-300);
-      scaled(i, a) = row[a];
-    }
+    for (int a = 0; a < 2; ++a) row[a] = s.perU[i][a] * 2.0 * f.scale[a] / std::max(f.Sd(i), 1e-300);
     s.scaled.push_back(row);
   }
-  const Eigen::VectorXd sv = Eigen::JacobiSVD<Eigen::MatrixXd>(scaled).singularValues();
-  s.condition = sv.size() < 2 || !(sv(1) > 0.0) ? INFINITY : sv(0) / sv(1);
+  s.separation = SeparationOf(s.perU, f.covariance, {2.0 * f.scale[0], 2.0 * f.scale[1]}, cLabRuns);
   return s;
 }
 
@@ -116,7 +112,10 @@ json JsonOf(const CalibrateOptions& o, const std::vector<JointRun>& runs, const 
       js["run_sd"][o.targets[i].name] = sens.sd[i];
     }
     js["u"] = {log[0] ? "log10" : "value", log[1] ? "log10" : "value"};
-    js["condition"] = Finite(sens.condition);
+    js["angle_between_deg"] = sens.separation.angleDeg;
+    js["condition"] = Finite(sens.separation.condition);
+    js["lab_runs"] = cLabRuns;
+    js["half_width95_u"] = {Finite(sens.separation.halfWidth95[0]), Finite(sens.separation.halfWidth95[1])};
     j["sensitivity"] = js;
   }
   j["runs"] = json::array();
@@ -172,11 +171,17 @@ std::string ReportOf(const CalibrateOptions& o, const std::vector<JointRun>& run
     md += MarkdownTable({"measurement", "one run's sd", "d/d " + ShortKey(o.params[0].key) + " (" + PerU(o.params[0], log[0]) + ")",
                          "d/d " + ShortKey(o.params[1].key) + " (" + PerU(o.params[1], log[1]) + ")",
                          "sds over " + ShortKey(o.params[0].key) + "'s range", "sds over " + ShortKey(o.params[1].key) + "'s range"},
-                        rows, "lrrrrr") +
-          "\nCondition number of that scaled Jacobian: " +
-          (std::isfinite(sens.condition) ? Format("%.1f", sens.condition) : std::string("infinite")) +
-          " (1: each measurement moves with its own parameter; large: they move together, and the pair is fixed only along one "
-          "direction).\n\n";
+                        rows, "lrrrrr");
+    const JointSeparation& sep = sens.separation;
+    const auto half = [&](int a) {
+      if (!std::isfinite(sep.halfWidth95[a])) return std::string("not fixed");
+      return log[a] ? "a factor of " + Format("%.2f", std::pow(10.0, sep.halfWidth95[a])) : "+-" + FormatG(sep.halfWidth95[a], 3);
+    };
+    md += "\nThe first two measurements' gradients, each parameter scaled by its range, lie " + Format("%.0f", sep.angleDeg) +
+          " deg apart (90: each moves with its own parameter; 0: they move together and fix the pair along one direction only); "
+          "condition number " + (std::isfinite(sep.condition) ? Format("%.1f", sep.condition) : std::string("infinite")) +
+          ". A lab mean of " + std::to_string(cLabRuns) + " runs would fix `" + o.params[0].key + "` to " + half(0) + " and `" +
+          o.params[1].key + "` to " + half(1) + " (95%, linearised here, the fit's own error aside).\n\n";
   }
   md += "Machine: " + machine + ", build `" + dem::BuildConfigString() + "`. Every run: `cases/<name>/`; every figure: calibration.json.\n";
   return md;

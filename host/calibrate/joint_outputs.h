@@ -20,7 +20,7 @@ struct JointSensitivity {
   std::vector<double> sd;                   ///< one run's sd of each measurement
   std::vector<std::array<double, 2>> perU;  ///< d m_i / d u_j
   std::vector<std::array<double, 2>> scaled;  ///< ... x the range of u_j / sd_i: sds over the range
-  double condition = 0.0;
+  JointSeparation separation;               ///< of the first two measurements, for a 3-run lab mean
 };
 
 class JointFiles final : public BatchReport {
