@@ -119,7 +119,7 @@ template <bool kWide, bool kFloat, bool kAlike = false>
 void PairKernel(benchmark::State& state) {
   Bed bed;
   BuildBed(state.range(0), kAlike, bed);
-  const ContactFeatures features{.rolling = true, .floatPairs = kFloat, .alikeSpheres = kAlike};
+  const ContactFeatures features{.model = {.rolling = RollingLever::kSphere}, .floatPairs = kFloat, .alikeSpheres = kAlike};
   for (auto _ : state) {
     if constexpr (kWide && kFloat) ComputePairForcesFloatWide(bed.store, bed.pairs, bed.materials, cDt, features);
     else if constexpr (kWide) ComputePairForcesWide(bed.store, bed.pairs, bed.materials, cDt, features);

@@ -20,7 +20,7 @@
 //  - every output is finite;
 //  - the store's forces sum to zero (Newton's third law) and so does the angular momentum balance
 //    sum of x_i x F_i + tau_i (each pair's force acts at one contact point);
-//  - per contact, through HertzMindlin<double> itself: |F_t| <= mu_s |F_n + F_nd|; the damping
+//  - per contact, through the contact model's Force<double> itself: |F_t| <= mu_s |F_n + F_nd|; the damping
 //    forces, the law's result minus the same call with dampFactor 0, take energy out of the pair:
 //    normal part . v_n >= 0 and tangential part . v_t >= 0 on body i (vRel = v_j - v_i) whenever
 //    neither call slides; after sliding, the stored spring points along the friction force.
@@ -37,7 +37,7 @@
 #include <vector>
 
 #include "contact/contact_pass.h"
-#include "contact/hertz_mindlin.h"
+#include "contact/contact_model.h"
 #include "contact/material_table.h"
 #include "contact/pair_list.h"
 #include "contact/pair_pass_float.h"
@@ -147,17 +147,18 @@ Case Decode(fuzz::ByteReader& in) {
   }
   c.dt = in.Log8(1.0e-7, 1.0e-4);
   const std::uint8_t features = in.U8();
-  c.features.rolling = (features & 1u) != 0;
+  const bool rolling = (features & 1u) != 0;
   c.features.recordContacts = (features & 2u) != 0;
   c.features.floatPairs = (features & 4u) != 0;
   // The body lever exists for double rolling scenes only (the scene check refuses the rest).
-  c.features.bodyLever = (features & 8u) != 0 && c.features.rolling && !c.features.floatPairs;
+  const bool bodyLever = (features & 8u) != 0 && rolling && !c.features.floatPairs;
+  c.features.model.rolling = !rolling ? RollingLever::kNone : bodyLever ? RollingLever::kBody : RollingLever::kSphere;
   // Alike spheres: sphere 0's radius and material for all (their overlaps change with it).
   c.features.alikeSpheres = (features & 16u) != 0;
   if (c.features.alikeSpheres)
     for (SphereSpec& s : c.spheres) s.radius = c.spheres[0].radius, s.material = c.spheres[0].material;
   // The end-of-step damper exists for the double law only (the scene check refuses the rest).
-  c.features.normal.dampEndOfStep = (features & 32u) != 0 && !c.features.floatPairs;
+  if ((features & 32u) != 0 && !c.features.floatPairs) c.features.model.damping = EDampingStep::EndOfStep;
   // The stability map's corners (docs/stability.md), from one more byte, 0 (the cases above) when
   // an input ends before it: bit 1 takes every speed and spin to 5 x (impacts up to 50 m/s); bit 2
   // replaces dt by 0.05-1.5 Rayleigh steps of the smallest sphere of the stiffest material.
@@ -309,8 +310,8 @@ void CheckLaw(const Fixture& before, double dt) {
     const ContactLaw<double> law{pp.eStar, pp.gStar, pp.dampFactor, pp.shearRatio, pp.muS};
     const ContactLaw<double> undamped{pp.eStar, pp.gStar, 0.0, pp.shearRatio, pp.muS};
     const V3<double> history{before.pairs.histX[p], before.pairs.histY[p], before.pairs.histZ[p]};
-    const ContactForce<double> c = HertzMindlin(f.n, f.dn, f.vRel, f.rStar, f.mStar, law, history, dt);
-    const ContactForce<double> c0 = HertzMindlin(f.n, f.dn, f.vRel, f.rStar, f.mStar, undamped, history, dt);
+    const ContactForce<double> c = HertzMindlinModel<>{}.Force(f.n, f.dn, f.vRel, f.rStar, f.mStar, law, history, dt);
+    const ContactForce<double> c0 = HertzMindlinModel<>{}.Force(f.n, f.dn, f.vRel, f.rStar, f.mStar, undamped, history, dt);
 
     for (const ContactForce<double>* r : {&c, &c0}) {
       const double values[] = {r->force.x,   r->force.y,   r->force.z,      r->tangential.x, r->tangential.y,
@@ -418,7 +419,7 @@ void CheckPass(const Fixture& before, const Fixture& after, const ContactFeature
     const PairParams& pp = before.materials.Pair(s0.material[i], s0.material[j]);
     const ContactLaw<double> law{pp.eStar, pp.gStar, pp.dampFactor, pp.shearRatio, pp.muS};
     const V3<double> history{before.pairs.histX[p], before.pairs.histY[p], before.pairs.histZ[p]};
-    const double magnitude = Norm(HertzMindlin(f.n, f.dn, f.vRel, f.rStar, f.mStar, law, history, dt).force);
+    const double magnitude = Norm(HertzMindlinModel<>{}.Force(f.n, f.dn, f.vRel, f.rStar, f.mStar, law, history, dt).force);
     forceScale += magnitude;
     momentScale += (Norm(offset(i)) + Norm(offset(j)) + s0.radius[i] + s0.radius[j]) * magnitude;
   }
@@ -467,8 +468,8 @@ void CheckPass(const Fixture& before, const Fixture& after, const ContactFeature
 
 void Print(const Case& c) {
   std::fprintf(stderr, "case: dt %.17g s, rolling %d, record %d, float %d, body lever %d, alike %d, end-of-step damper %d\n",
-               c.dt, c.features.rolling, c.features.recordContacts, c.features.floatPairs, c.features.bodyLever,
-               c.features.alikeSpheres, c.features.normal.dampEndOfStep);
+               c.dt, c.features.Rolling(), c.features.recordContacts, c.features.floatPairs, c.features.BodyLever(),
+               c.features.alikeSpheres, c.features.model.damping == EDampingStep::EndOfStep);
   for (std::size_t m = 0; m < c.scene.materials.size(); ++m) {
     const MaterialDesc& d = c.scene.materials[m];
     std::fprintf(stderr, "  material %zu: G %.17g Pa, nu %.17g, rho %.17g kg/m^3\n", m, d.shearModulus, d.poisson, d.density);

@@ -271,6 +271,23 @@ void ComputeWide(Fixture& f, ContactFeatures features, bool inRows) {
   else ComputePairForcesWide(f.store, f.pairs, f.materials, cDt, features);
 }
 
+/// The features of a test case: model 0 EDEM's rolling with the sphere lever, 1 with the body
+/// lever, 2 LIGGGHTS's relative spin, 3 the sphere lever with the other normal forces (rolling
+/// from the total, Coulomb from the elastic part, the end-of-step damper); no rolling code at all
+/// without `rolling`.
+ContactFeatures FeaturesOf(bool rolling, bool record, bool floatPairs, int model, bool alike) {
+  using L = RollingLever;
+  ContactFeatures f;
+  f.model.rolling = !rolling ? L::kNone : model == 1 ? L::kBody : model == 2 ? L::kRelative : L::kSphere;
+  if (model == 3) {
+    f.model.rollingNormal = ENormalForce::Total;
+    f.model.coulombNormal = ENormalForce::Elastic;
+    f.model.damping = EDampingStep::EndOfStep;
+  }
+  f.recordContacts = record, f.floatPairs = floatPairs, f.alikeSpheres = alike;
+  return f;
+}
+
 }  // namespace
 
 #if defined(DEM_DETERMINISTIC)
@@ -285,7 +302,6 @@ TEST_CASE("wide pair pass equals the scalar pass bitwise on 1e5 random pairs", "
   const int model = GENERATE(0, 1, 2, 3);
   const bool alike = GENERATE(false, true);
   const std::uint64_t seed = GENERATE(20240611u, 7u);
-  const bool bodyLever = model == 1, relativeSpin = model == 2, otherNormals = model == 3;
   CAPTURE(cSimdName, cLanes, floatPairs, rolling, record, model, alike, seed);
   if (model != 0 && (floatPairs || !rolling)) return;  // a double rolling-scene variant only
   if (model >= 2 && seed != 20240611u) return;       // one seed is enough for the later models
@@ -296,7 +312,7 @@ TEST_CASE("wide pair pass equals the scalar pass bitwise on 1e5 random pairs", "
   Build(seed, 14, 69375, alike, wide);
   REQUIRE(ref.pairs.count == 100003);
   REQUIRE(SpheresAlike(ref.store) == alike);
-  const ContactFeatures features{rolling, record, floatPairs, bodyLever, alike, relativeSpin, {otherNormals, otherNormals, otherNormals}};
+  const ContactFeatures features = FeaturesOf(rolling, record, floatPairs, model, alike);
 
   // The scene covers what it should: both sides of the range test, and the rounding case where
   // a pair is in range (dist2 < sumR^2) with dn == 0, which the scalar pass still scatters.
@@ -334,7 +350,7 @@ TEST_CASE("wide pair pass equals the scalar pass bitwise on 1e5 random pairs", "
       const PairParams& law = ref.materials.Pair(ref.store.material[i], ref.store.material[j]);
       const double ri = ref.store.radius[i], rj = ref.store.radius[j], dn = ref.pairs.overlap[p];
       const double elastic = 4.0 / 3.0 * law.eStar * std::sqrt(ri * rj / (ri + rj) * dn) * dn;
-      const double fn = otherNormals ? elastic : ref.pairs.normalForce[p], ft = ref.pairs.tangentialForce[p];
+      const double fn = model == 3 ? elastic : ref.pairs.normalForce[p], ft = ref.pairs.tangentialForce[p];
       if (!(dn > 0.0) || !(fn > 0.0)) continue;
       // float results carry a few float roundings of |Ft| = mu |Fn|
       const double tolerance = floatPairs ? 1e-5 : 1e-9;
@@ -351,8 +367,7 @@ TEST_CASE("wide pair pass equals the scalar pass bitwise for every tail length",
   const bool floatPairs = GENERATE(false, true);
   const bool rolling = GENERATE(false, true);
   const bool record = GENERATE(false, true);
-  const int model = GENERATE(0, 1, 2, 3);  // as above
-  const bool bodyLever = model == 1, relativeSpin = model == 2, otherNormals = model == 3;
+  const int model = GENERATE(0, 1, 2, 3);  // as FeaturesOf
   const bool alike = GENERATE(false, true);
   const bool inRows = GENERATE(false, true);
   CAPTURE(cSimdName, cLanes, floatPairs, rolling, record, model, alike, inRows);
@@ -365,7 +380,7 @@ TEST_CASE("wide pair pass equals the scalar pass bitwise for every tail length",
     Build(99u + static_cast<std::uint64_t>(count), 3, 40, alike, ref);
     Build(99u + static_cast<std::uint64_t>(count), 3, 40, alike, wide);
     ref.pairs.count = wide.pairs.count = count;
-    const ContactFeatures features{rolling, record, floatPairs, bodyLever, alike, relativeSpin, {otherNormals, otherNormals, otherNormals}};
+    const ContactFeatures features = FeaturesOf(rolling, record, floatPairs, model, alike);
     ComputePairForcesScalar(ref.store, ref.pairs, ref.materials, cDt, features);
     ComputeWide(wide, features, inRows);
     RequireSameResults(ref, wide, record);

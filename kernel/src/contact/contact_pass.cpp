@@ -1,31 +1,33 @@
 // The scalar sphere-sphere reference pass and the entry that picks the wide pass.
 //
 // Data flow per contact: gather the two bodies' kinematics, build the contact frame (normal n
-// from i to j, overlap, lever arms R - dn/2 to the contact point on the line of centres), call
-// the contact law of hertz_mindlin.h, store the new tangential history, scatter force, torque and
-// rolling-friction magnitude onto the bodies. No physics constants live here.
+// from i to j, overlap, lever arms R - dn/2 to the contact point on the line of centres), hand it
+// to the contact model (contact_model.h, the wide passes' own), store the new tangential history,
+// scatter force, torque and rolling-friction magnitude onto the bodies. No physics constants live
+// here.
 //
 // Determinism: contacts are visited in pair-list order (fixed by the cell sort) and walls in
 // scene order, and each sphere's sums are taken in that order, so the same state gives the same
-// bits. The rolling torque is not applied here: its size is summed in rollSum and the integrator
-// applies it along the body's spin with the no-reversal limit (see integrate.cpp).
+// bits. The own-spin rolling torque is not applied here: its size is summed in rollSum and the
+// integrator applies it along the body's spin with the no-reversal limit (see integrate.cpp).
 #include "contact/contact_pass.h"
 
+#include <array>
 #include <cmath>
+#include <type_traits>
 
-#include "contact/hertz_mindlin.h"
+#include "contact/contact_model.h"
 #include "contact/pair_params_gather.h"
 #include "contact/sphere_scatter.h"
 #include "contact/pair_pass_float.h"
 #include "contact/pair_pass_wide.h"
-#include "contact/rolling_lever.h"
 
 namespace dem {
 
 namespace {
 
-template <RollingLever kLever, bool kRecord>
-void PairPass(ParticleStore& s, PairList& pairs, const MaterialTable& materials, double dt, NormalForceChoice normal) {
+template <class Model, bool kRecord>
+void PairPass(ParticleStore& s, PairList& pairs, const MaterialTable& materials, double dt, const Model& model) {
   for (std::int64_t p = 0; p < pairs.count; ++p) {
     const std::int32_t i = pairs.a[p], j = pairs.b[p];
     const V3<double> d{s.posX[j] - s.posX[i], s.posY[j] - s.posY[i], s.posZ[j] - s.posZ[i]};
@@ -47,45 +49,49 @@ void PairPass(ParticleStore& s, PairList& pairs, const MaterialTable& materials,
     const double rStar = s.radius[i] * s.radius[j] / sumR;
     const double mStar = 1.0 / (s.invMass[i] + s.invMass[j]);
     const PairParams& law = materials.Pair(s.material[i], s.material[j]);
-    const ContactForce<double> c = HertzMindlin(n, dn, vRel, rStar, mStar, LawOf<double>(law),
-                                                V3<double>{pairs.histX[p], pairs.histY[p], pairs.histZ[p]}, dt, normal);
-    pairs.histX[p] = c.history.x, pairs.histY[p] = c.history.y, pairs.histZ[p] = c.history.z;
-    const V3<double> nCrossFt = Cross(n, c.tangential);
-    V3<double> torqueI = armI * nCrossFt, torqueJ = armJ * nCrossFt;
-    const double rollingNormal = normal.rollingTotal ? c.normalTotal : c.normalElastic;
-    if constexpr (kLever == RollingLever::kRelative) {
-      const V3<double> rolling = RelativeSpinTorque(wi, wj, n, law.muR * rollingNormal * rStar);
-      torqueI = torqueI - rolling, torqueJ = torqueJ + rolling;
-    }
-    ApplyToSphere(s, i, 1.0, c.force, torqueI);
-    ApplyToSphere(s, j, -1.0, c.force, torqueJ);
-    if constexpr (SumsRolling(kLever)) {
-      const double rolling = law.muR * rollingNormal;
-      double leverI = armI, leverJ = armJ;
-      if constexpr (kLever == RollingLever::kBody) {
-        const V3<double> zero{0.0, 0.0, 0.0};
-        leverI = LeverFromCentreOfMass(V3<double>{s.comOffX[i], s.comOffY[i], s.comOffZ[i]}, armI * n);
-        leverJ = LeverFromCentreOfMass(V3<double>{s.comOffX[j], s.comOffY[j], s.comOffZ[j]}, zero - armJ * n);
-      }
-      s.rollSum[i] += rolling * leverI;
-      s.rollSum[j] += rolling * leverJ;
+    const ContactFrame<double> frame{n, dn, vRel, rStar, mStar, LawOf<double>(law),
+                                     V3<double>{pairs.histX[p], pairs.histY[p], pairs.histZ[p]}};
+    const auto offsets = [&] {
+      return std::array<V3<double>, 2>{V3<double>{s.comOffX[i], s.comOffY[i], s.comOffZ[i]},
+                                       V3<double>{s.comOffX[j], s.comOffY[j], s.comOffZ[j]}};
+    };
+    const PairOutcome<double> o = SphereSphereContact(model, frame, dt, armI, armJ, wi, wj, law.muR, offsets);
+    pairs.histX[p] = o.c.history.x, pairs.histY[p] = o.c.history.y, pairs.histZ[p] = o.c.history.z;
+    ApplyToSphere(s, i, 1.0, o.c.force, o.torqueI);
+    ApplyToSphere(s, j, -1.0, o.c.force, o.torqueJ);
+    if constexpr (Model::RollingModel::cSums) {
+      s.rollSum[i] += o.rollI;
+      s.rollSum[j] += o.rollJ;
     }
     if constexpr (kRecord) {
       pairs.overlap[p] = dn;
-      pairs.normalForce[p] = c.normalTotal;
-      pairs.tangentialForce[p] = std::sqrt(Dot(c.tangential, c.tangential));
+      pairs.normalForce[p] = o.c.normalTotal;
+      pairs.tangentialForce[p] = std::sqrt(Dot(o.c.tangential, o.c.tangential));
     }
   }
 }
 
 }  // namespace
 
+ContactFeatures ContactFeaturesOf(const SceneDesc& scene, bool hasClumps) {
+  bool rolling = false;
+  for (const InteractionDesc& it : scene.interactions) rolling |= it.rollingFriction > 0.0;
+  using L = RollingLever;
+  L lever = L::kNone;
+  if (rolling && scene.rollingModel == ERollingModel::RelativeSpin) lever = L::kRelative;
+  else if (rolling) lever = hasClumps && scene.rollingLever == ERollingLever::Body ? L::kBody : L::kSphere;
+  ContactFeatures features;
+  features.model = {lever, scene.rollingNormalForce, scene.coulombNormalForce, scene.dampingStep};
+  features.recordContacts = scene.recordContacts;
+  features.floatPairs = scene.precision == EPrecision::Float;
+  return features;
+}
+
 void ComputePairForcesScalar(ParticleStore& ioStore, PairList& ioPairs, const MaterialTable& materials,
                              double dt, ContactFeatures features) {
   if (features.floatPairs) return ComputePairForcesFloatScalar(ioStore, ioPairs, materials, dt, features);
-  WithFeatures(features, [&](auto lever, auto record, auto /*alike: the reference reads each contact's own values*/,
-                             auto normal) {
-    PairPass<decltype(lever)::value, decltype(record)::value>(ioStore, ioPairs, materials, dt, normal);
+  WithModel(features, [&](const auto& model, auto record, auto /*alike: the reference reads each contact's own values*/) {
+    PairPass<std::decay_t<decltype(model)>, decltype(record)::value>(ioStore, ioPairs, materials, dt, model);
   });
 }
 

@@ -4,73 +4,38 @@
 /// reset to gravity first. Each pass is instantiated per feature set, so a scene without rolling
 /// friction or contact recording runs code without either.
 
-#include <type_traits>
-
 #include "contact/material_table.h"
-#include "contact/normal_force_choice.h"
+#include "contact/contact_choice.h"
 #include "contact/pair_list.h"
 #include "contact/sphere_sums.h"
 #include "contact/wall_candidates.h"
+#include "dem/scene_desc.h"
 #include "store/particle_store.h"
 #include "store/wall_store.h"
 
 namespace dem {
 
-/// The rolling-friction torque as the passes compile it: EDEM's own-spin model with its lever R_i
-/// (the passes sum mu_r |F_n| R_i into rollSum and the integrator applies it), or LIGGGHTS's
-/// relative-spin model (the passes add the torque itself; rolling_lever.h).
-enum class RollingLever {
-  kNone,      ///< no pair has mu_r > 0: no rolling code
-  kSphere,    ///< own spin; contact point to the sphere's centre, R_i - dn/2 (docs/design.md section 1)
-  kBody,      ///< own spin; contact point to the body's centre of mass (EDEM's R_i; reads ParticleStore::comOff*)
-  kRelative,  ///< relative spin, R* (LIGGGHTS 3.8 `rolling_friction cdt`; ERollingModel::RelativeSpin)
-};
-
-/// Whether the passes sum rolling sizes into rollSum for the integrator (the own-spin model).
-constexpr bool SumsRolling(RollingLever lever) { return lever == RollingLever::kSphere || lever == RollingLever::kBody; }
-
+/// What a force pass compiles and reads: the contact model's choices (one value per sub-model;
+/// contact_model.h turns them into the law) and the pass's own options.
 struct ContactFeatures {
-  bool rolling = false;         ///< some pair has mu_r > 0
+  ContactChoice model = {};     ///< the double law's sub-models (the float law: rolling only)
   bool recordContacts = false;  ///< keep force magnitudes for World::Contacts
   bool floatPairs = false;      ///< sphere-sphere law in float (pair_pass_float.h)
-  bool bodyLever = false;       ///< rolling lever from the body's centre of mass (clump scenes, double)
   /// Every sphere has the same radius, mass and material (SpheresAlike), so the double passes
   /// take R*, m* and the material-pair constants once per pass instead of per contact.
   bool alikeSpheres = false;
-  bool relativeSpin = false;  ///< LIGGGHTS's relative-spin rolling model (double; ERollingModel::RelativeSpin)
-  NormalForceChoice normal = {};  ///< the law's run-time choices (double only)
 
-  RollingLever Lever() const {
-    if (!rolling) return RollingLever::kNone;
-    return relativeSpin ? RollingLever::kRelative : bodyLever ? RollingLever::kBody : RollingLever::kSphere;
-  }
+  /// Whether some pair has mu_r > 0.
+  bool Rolling() const { return model.rolling != RollingLever::kNone; }
   /// Whether the passes sum into ParticleStore::rollSum (so the store has it).
-  bool SumsRolling() const { return dem::SumsRolling(Lever()); }
+  bool SumsRolling() const { return dem::SumsRolling(model.rolling); }
+  /// Whether the passes read the spheres' offsets from their bodies' centres (ParticleStore::comOff*).
+  bool BodyLever() const { return model.rolling == RollingLever::kBody; }
 };
 
-/// Calls run(lever, record, alike, normal) with the features' rolling lever, recordContacts and
-/// alikeSpheres as std::integral_constant arguments, so each pass picks its compiled variant in
-/// one place (a pass that has no use for one of them ignores it and compiles one variant less),
-/// and features.normal as it is.
-template <class Run>
-void WithFeatures(ContactFeatures features, Run&& run) {
-  const NormalForceChoice normal = features.normal;
-  const auto withAlike = [&](auto lever, auto record) {
-    if (features.alikeSpheres) run(lever, record, std::true_type{}, normal);
-    else run(lever, record, std::false_type{}, normal);
-  };
-  const auto withRecord = [&](auto lever) {
-    if (features.recordContacts) withAlike(lever, std::true_type{});
-    else withAlike(lever, std::false_type{});
-  };
-  using L = RollingLever;
-  switch (features.Lever()) {
-    case L::kNone: return withRecord(std::integral_constant<L, L::kNone>{});
-    case L::kSphere: return withRecord(std::integral_constant<L, L::kSphere>{});
-    case L::kBody: return withRecord(std::integral_constant<L, L::kBody>{});
-    case L::kRelative: return withRecord(std::integral_constant<L, L::kRelative>{});
-  }
-}
+/// The features of a scene (alikeSpheres aside, which needs the spheres): its rolling choices
+/// come to one RollingLever here, the body lever only where there are bodies to have it.
+ContactFeatures ContactFeaturesOf(const SceneDesc& scene, bool hasClumps);
 
 /// Sphere-sphere contact forces for every pair of the list, scattered in pair order: the wide
 /// pass of this build's SIMD backend (pair_pass_wide.h, or pair_pass_float.h for floatPairs),

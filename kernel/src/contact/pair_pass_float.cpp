@@ -1,6 +1,6 @@
 // The float sphere-sphere pair pass.
 //
-// What is float: the contact frame and the contact law (hertz_mindlin.h for float lanes). What
+// What is float: the contact frame and the contact law (contact_model.h for float lanes). What
 // stays double: positions, velocities, the per-sphere sums, the tangential history between
 // steps (stored in double, holding float values), the range test, the walls and the integrator.
 // Two quantities are formed in double before they are rounded, because in float they would keep
@@ -16,11 +16,13 @@
 // so the two give the same bits (tests/property).
 #include "contact/pair_pass_float.h"
 
+#include <array>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <type_traits>
 
-#include "contact/hertz_mindlin.h"
+#include "contact/contact_model.h"
 #include "contact/live_pairs.h"
 #include "contact/pair_params_gather.h"
 #include "contact/sphere_scatter.h"
@@ -65,18 +67,22 @@ inline PairResults<T> SpherePairContact(const PairInputs<T>& in, const T& dt) {
   const V3<T> vRel = (in.vj - armJ * Cross(in.wj, n)) - (in.vi + armI * Cross(in.wi, n));
   const T rStar = in.ri * in.rj / sumR;
   const T mStar = one / (in.invMi + in.invMj);
-  const ContactForce<T> c = HertzMindlin(n, dn, vRel, rStar, mStar, in.law, in.history, dt);
-  const V3<T> nCrossFt = Cross(n, c.tangential);
+  // The double law's model with the defaults (the scene check refuses the other choices and the
+  // levers but the sphere's with the float law).
+  const HertzMindlinModel<kRolling ? RollingLever::kSphere : RollingLever::kNone> model{};
+  const ContactFrame<T> frame{n, dn, vRel, rStar, mStar, in.law, in.history};
+  const auto noOffsets = [] { return std::array<V3<T>, 2>{}; };
+  const PairOutcome<T> o = SphereSphereContact(model, frame, dt, armI, armJ, in.wi, in.wj, in.muR, noOffsets);
   PairResults<T> out;
-  out.force = c.force;
-  out.torqueI = armI * nCrossFt;
-  out.torqueJ = armJ * nCrossFt;
-  out.tangential = c.tangential;
-  out.history = c.history;
-  out.rollI = kRolling ? in.muR * c.normalElastic * armI : T(0.0f);
-  out.rollJ = kRolling ? in.muR * c.normalElastic * armJ : T(0.0f);
+  out.force = o.c.force;
+  out.torqueI = o.torqueI;
+  out.torqueJ = o.torqueJ;
+  out.tangential = o.c.tangential;
+  out.history = o.c.history;
+  out.rollI = o.rollI;
+  out.rollJ = o.rollJ;
   out.overlap = dn;
-  out.normalTotal = c.normalTotal;
+  out.normalTotal = o.c.normalTotal;
   return out;
 }
 
@@ -208,14 +214,14 @@ void PairPassFloatWide(ParticleStore& s, PairList& pairs, const MaterialTable& m
   });
 }
 
-/// The float passes' variants through WithFeatures; the float law has no body lever (the scene
-/// check refuses it), so any rolling lever compiles the sphere's.
+/// The float passes' variants through WithModel; the float law has no body lever and no
+/// relative spin (the scene check refuses both), so the own-spin levers compile the sphere's and
+/// the relative spin compiles as none.
 template <bool kWide>
 void Dispatch(ParticleStore& s, PairList& pairs, const MaterialTable& materials, double dt, ContactFeatures f) {
   // The normal-force choices are refused with the float law (scene_check.cpp): it compiles the defaults.
-  WithFeatures(f, [&](auto lever, auto record, auto /*alike: the float law gathers per contact*/, auto /*normal*/) {
-    // The relative-spin model is refused with the float law (scene_check.cpp): it compiles as none.
-    constexpr bool kRolling = SumsRolling(decltype(lever)::value);
+  WithModel(f, [&](const auto& model, auto record, auto /*alike: the float law gathers per contact*/) {
+    constexpr bool kRolling = std::decay_t<decltype(model)>::RollingModel::cSums;
     if constexpr (kWide) PairPassFloatWide<kRolling, decltype(record)::value>(s, pairs, materials, dt);
     else PairPassFloatScalar<kRolling, decltype(record)::value>(s, pairs, materials, dt);
   });

@@ -6,10 +6,11 @@
 // listed, load both spheres' velocities and spins from the store's motion rows
 // (kinematic_rows.h; so the rows must be packed), gather the material-pair constants
 // (pair_params_gather.h), build the contact frame with the expressions of the scalar PairPass in
-// contact_pass.cpp (same operations, same order), call HertzMindlin for DoubleW, store the new
-// history, then add force, torque and rollSum onto the spheres over the lanes in order: onto the
-// store's arrays one lane at a time (OntoSpheres), or onto each sphere's 64-byte row
-// (OntoSumRows, sphere_sums.h), or into per-pair rows for the threads (IntoRows).
+// contact_pass.cpp (same operations, same order), hand it to the contact model the scalar pass
+// uses (contact_model.h: SphereSphereContact for DoubleW), store the new history, then add
+// force, torque and rollSum onto the spheres over the lanes in order: onto the store's arrays one
+// lane at a time (OntoSpheres), or onto each sphere's 64-byte row (OntoSumRows, sphere_sums.h),
+// or into per-pair rows for the threads (IntoRows).
 //
 // Why the bits equal the scalar pass:
 // - every lane evaluates the scalar expressions with exact IEEE operations only (simd/*.h has
@@ -26,14 +27,15 @@
 #include "contact/pair_pass_wide.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstddef>
+#include <type_traits>
 
-#include "contact/hertz_mindlin.h"
+#include "contact/contact_model.h"
 #include "contact/live_pairs.h"
 #include "contact/pair_params_gather.h"
 #include "contact/pair_results.h"
-#include "contact/rolling_lever.h"
 #include "contact/sphere_scatter.h"
 #include "contact/sphere_sums.h"
 #include "simd/simd.h"
@@ -165,103 +167,37 @@ struct IntoRows {
   }
 };
 
-/// The pairs of live[0 .. lanes) (cLanes entries readable; the padding lanes repeat real pairs and
-/// TailMaskW drops them), with their slots, distances and histories as the range test left them.
-template <RollingLever kLever, bool kRecord, bool kAlike, class Sink>
-inline void Batch(ParticleStore& s, PairList& pairs, const MaterialTable& materials, const AlikePair& alike,
-                  DoubleW dt, NormalForceChoice normal, const LiveRun& live, int lanes, Sink& sink) {
-  constexpr bool kRolling = SumsRolling(kLever);
-  constexpr bool kRelative = kLever == RollingLever::kRelative;
-  const IntW ia = LoadIntW(live.a), ib = LoadIntW(live.b);
-  const V3W d{LoadW(live.dx), LoadW(live.dy), LoadW(live.dz)};
-  const DoubleW ri = kAlike ? alike.radius : GatherW(s.radius, ia);
-  const DoubleW rj = kAlike ? alike.radius : GatherW(s.radius, ib);
-  const DoubleW sumR = kAlike ? alike.sumR : ri + rj;
-  const DoubleW dist2 = LoadW(live.dist2);
-  const MaskW inRange = (dist2 < sumR * sumR) & TailMaskW(lanes);
-  const DoubleW zero(0.0);
-  const auto drop = [&](std::int32_t p) {
-    pairs.histX[p] = pairs.histY[p] = pairs.histZ[p] = 0.0;
-    if constexpr (kRecord) pairs.overlap[p] = 0.0;
-  };
-  if (AllZeroW(inRange)) {
-    for (int k = 0; k < lanes; ++k) drop(live.pair[k]);
-    return;
-  }
-
-  // Contact frame, as the scalar pass: n from i to j, overlap, lever arms R - dn/2.
-  const DoubleW one(1.0);
-  const DoubleW dist = Sqrt(Select(inRange, dist2, one));
-  const V3W n = (one / dist) * d;
-  const DoubleW dn = sumR - dist;
-  const DoubleW half(0.5);
-  const DoubleW armI = ri - half * dn, armJ = rj - half * dn;
-  const V3W vi = LoadRowsV3(s.motionRows, cMotionRow, live.a), vj = LoadRowsV3(s.motionRows, cMotionRow, live.b);
-  const V3W wi = LoadRowsV3(s.motionRows + 4, cMotionRow, live.a);
-  const V3W wj = LoadRowsV3(s.motionRows + 4, cMotionRow, live.b);
-  // Contact-point velocities: r_i = armI n from i, r_j = -armJ n from j.
-  const V3W vRel = (vj - armJ * Cross(wj, n)) - (vi + armI * Cross(wi, n));
-  DoubleW rStar, mStar, muR;
-  ContactLaw<DoubleW> law;
-  if constexpr (kAlike) {
-    rStar = alike.rStar, mStar = alike.mStar, muR = alike.muR, law = alike.law;
-  } else {
-    rStar = ri * rj / sumR;
-    mStar = one / (GatherW(s.invMass, ia) + GatherW(s.invMass, ib));
-    const IntW param = ParamRowW(materials, GatherIntW(s.material, ia), GatherIntW(s.material, ib));
-    law = GatherLawW(materials, param);
-    if constexpr (kLever != RollingLever::kNone) muR = GatherParamW(materials, offsetof(PairParams, muR), param);
-  }
-  const V3W history{LoadW(live.histX), LoadW(live.histY), LoadW(live.histZ)};
-  const ContactForce<DoubleW> c = HertzMindlin(n, dn, vRel, rStar, mStar, law, history, dt, normal);
-  const DoubleW rollingNormal = normal.rollingTotal ? c.normalTotal : c.normalElastic;
-
-  // Per-lane results for the scatter.
-  alignas(64) double newHistory[3][cLanes];
-  [[maybe_unused]] alignas(64) double force[3][cLanes], torqueI[3][cLanes], torqueJ[3][cLanes];
-  StoreW(newHistory[0], c.history.x), StoreW(newHistory[1], c.history.y), StoreW(newHistory[2], c.history.z);
-  const V3W nCrossFt = Cross(n, c.tangential);
-  V3W tI = armI * nCrossFt, tJ = armJ * nCrossFt;
-  if constexpr (kRelative) {
-    const V3W rolling = RelativeSpinTorque(wi, wj, n, muR * rollingNormal * rStar);
-    tI = tI - rolling, tJ = tJ + rolling;
-  }
-  DoubleW rollingI = zero, rollingJ = zero;
-  if constexpr (kRolling) {
-    const DoubleW rolling = muR * rollingNormal;
-    DoubleW leverI = armI, leverJ = armJ;
-    if constexpr (kLever == RollingLever::kBody) {
-      const V3W zero3{zero, zero, zero};
-      leverI = LeverFromCentreOfMass(GatherV3W(s.comOffX, s.comOffY, s.comOffZ, ia), armI * n);
-      leverJ = LeverFromCentreOfMass(GatherV3W(s.comOffX, s.comOffY, s.comOffZ, ib), zero3 - armJ * n);
-    }
-    rollingI = rolling * leverI, rollingJ = rolling * leverJ;
-  }
+/// A batch's results after the law: its histories into the list, the touching lanes onto the
+/// sink, and (kRecord) the contact's magnitudes, in pair order, skipping the lanes the scalar
+/// pass skips (their history and overlap are zeroed).
+template <bool kRolling, bool kRecord, class Sink>
+DEM_ALWAYS_INLINE void Deliver(PairList& pairs, const LiveRun& live, int lanes, unsigned touching, const DoubleW& dn,
+                               const PairOutcome<DoubleW>& o, Sink& sink) {
   constexpr bool kBatches = TakesBatches<Sink>();
-  const unsigned touching = MaskBitsW(inRange);
-  if constexpr (kBatches) sink.AddBatch(live, lanes, touching, c.force, tI, tJ, rollingI, rollingJ);
+  if constexpr (kBatches) sink.AddBatch(live, lanes, touching, o.c.force, o.torqueI, o.torqueJ, o.rollI, o.rollJ);
+  alignas(64) double newHistory[3][cLanes];
+  StoreW(newHistory[0], o.c.history.x), StoreW(newHistory[1], o.c.history.y), StoreW(newHistory[2], o.c.history.z);
+  [[maybe_unused]] alignas(64) double force[3][cLanes], torqueI[3][cLanes], torqueJ[3][cLanes];
   [[maybe_unused]] alignas(64) double rollI[cLanes], rollJ[cLanes];
   if constexpr (!kBatches) {
-    StoreW(force[0], c.force.x), StoreW(force[1], c.force.y), StoreW(force[2], c.force.z);
-    StoreW(torqueI[0], tI.x), StoreW(torqueI[1], tI.y), StoreW(torqueI[2], tI.z);
-    StoreW(torqueJ[0], tJ.x), StoreW(torqueJ[1], tJ.y), StoreW(torqueJ[2], tJ.z);
-    if constexpr (kRolling) StoreW(rollI, rollingI), StoreW(rollJ, rollingJ);
+    StoreW(force[0], o.c.force.x), StoreW(force[1], o.c.force.y), StoreW(force[2], o.c.force.z);
+    StoreW(torqueI[0], o.torqueI.x), StoreW(torqueI[1], o.torqueI.y), StoreW(torqueI[2], o.torqueI.z);
+    StoreW(torqueJ[0], o.torqueJ.x), StoreW(torqueJ[1], o.torqueJ.y), StoreW(torqueJ[2], o.torqueJ.z);
+    if constexpr (kRolling) StoreW(rollI, o.rollI), StoreW(rollJ, o.rollJ);
   }
   [[maybe_unused]] alignas(64) double overlap[cLanes], normalTotal[cLanes], tangential[3][cLanes];
   if constexpr (kRecord) {
     StoreW(overlap, dn);
-    StoreW(normalTotal, c.normalTotal);
-    StoreW(tangential[0], c.tangential.x), StoreW(tangential[1], c.tangential.y);
-    StoreW(tangential[2], c.tangential.z);
+    StoreW(normalTotal, o.c.normalTotal);
+    StoreW(tangential[0], o.c.tangential.x), StoreW(tangential[1], o.c.tangential.y);
+    StoreW(tangential[2], o.c.tangential.z);
   }
-
-  // Histories (and, for a lane-by-lane sink, the scatter) in pair order, skipping the lanes the
-  // scalar pass skips.
   double *const histX = pairs.histX, *const histY = pairs.histY, *const histZ = pairs.histZ;
   for (int k = 0; k < lanes; ++k) {
     const std::int32_t p = live.pair[k];
     if (!(touching >> k & 1u)) {
-      drop(p);
+      histX[p] = histY[p] = histZ[p] = 0.0;
+      if constexpr (kRecord) pairs.overlap[p] = 0.0;
       continue;
     }
     histX[p] = newHistory[0][k], histY[p] = newHistory[1][k], histZ[p] = newHistory[2][k];
@@ -281,16 +217,69 @@ inline void Batch(ParticleStore& s, PairList& pairs, const MaterialTable& materi
   }
 }
 
-template <RollingLever kLever, bool kRecord, bool kAlike, class Sink>
+/// The pairs of live[0 .. lanes) (cLanes entries readable; the padding lanes repeat real pairs and
+/// TailMaskW drops them), with their slots, distances and histories as the range test left them.
+template <class Model, bool kRecord, bool kAlike, class Sink>
+inline void Batch(ParticleStore& s, PairList& pairs, const MaterialTable& materials, const AlikePair& alike,
+                  DoubleW dt, const Model& model, const LiveRun& live, int lanes, Sink& sink) {
+  using Rolling = typename Model::RollingModel;
+  const IntW ia = LoadIntW(live.a), ib = LoadIntW(live.b);
+  const V3W d{LoadW(live.dx), LoadW(live.dy), LoadW(live.dz)};
+  const DoubleW ri = kAlike ? alike.radius : GatherW(s.radius, ia);
+  const DoubleW rj = kAlike ? alike.radius : GatherW(s.radius, ib);
+  const DoubleW sumR = kAlike ? alike.sumR : ri + rj;
+  const DoubleW dist2 = LoadW(live.dist2);
+  const MaskW inRange = (dist2 < sumR * sumR) & TailMaskW(lanes);
+  if (AllZeroW(inRange)) {
+    for (int k = 0; k < lanes; ++k) {
+      const std::int32_t p = live.pair[k];
+      pairs.histX[p] = pairs.histY[p] = pairs.histZ[p] = 0.0;
+      if constexpr (kRecord) pairs.overlap[p] = 0.0;
+    }
+    return;
+  }
+
+  // Contact frame, as the scalar pass: n from i to j, overlap, lever arms R - dn/2.
+  const DoubleW one(1.0);
+  const DoubleW dist = Sqrt(Select(inRange, dist2, one));
+  const V3W n = (one / dist) * d;
+  const DoubleW dn = sumR - dist;
+  const DoubleW half(0.5);
+  const DoubleW armI = ri - half * dn, armJ = rj - half * dn;
+  const V3W vi = LoadRowsV3(s.motionRows, cMotionRow, live.a), vj = LoadRowsV3(s.motionRows, cMotionRow, live.b);
+  const V3W wi = LoadRowsV3(s.motionRows + 4, cMotionRow, live.a);
+  const V3W wj = LoadRowsV3(s.motionRows + 4, cMotionRow, live.b);
+  // Contact-point velocities: r_i = armI n from i, r_j = -armJ n from j.
+  const V3W vRel = (vj - armJ * Cross(wj, n)) - (vi + armI * Cross(wi, n));
+  ContactFrame<DoubleW> frame{n, dn, vRel, {}, {}, {}, V3W{LoadW(live.histX), LoadW(live.histY), LoadW(live.histZ)}};
+  DoubleW muR;
+  if constexpr (kAlike) {
+    frame.rStar = alike.rStar, frame.mStar = alike.mStar, muR = alike.muR, frame.law = alike.law;
+  } else {
+    frame.rStar = ri * rj / sumR;
+    frame.mStar = one / (GatherW(s.invMass, ia) + GatherW(s.invMass, ib));
+    const IntW param = ParamRowW(materials, GatherIntW(s.material, ia), GatherIntW(s.material, ib));
+    frame.law = GatherLawW(materials, param);
+    if constexpr (Rolling::cAny) muR = GatherParamW(materials, offsetof(PairParams, muR), param);
+  }
+  const auto offsets = [&] {
+    return std::array<V3W, 2>{GatherV3W(s.comOffX, s.comOffY, s.comOffZ, ia),
+                              GatherV3W(s.comOffX, s.comOffY, s.comOffZ, ib)};
+  };
+  const PairOutcome<DoubleW> o = SphereSphereContact(model, frame, dt, armI, armJ, wi, wj, muR, offsets);
+  Deliver<Rolling::cSums, kRecord>(pairs, live, lanes, MaskBitsW(inRange), dn, o, sink);
+}
+
+template <class Model, bool kRecord, bool kAlike, class Sink>
 void PairPassWide(ParticleStore& ioStore, PairList& ioPairs, const MaterialTable& materials, double dt,
-                  NormalForceChoice normal, Sink& sink) {
+                  const Model& model, Sink& sink) {
   ParticleStore& s = ioStore;
   PairList& pairs = ioPairs;
   const DoubleW dtW(dt);
   AlikePair alike;
   if constexpr (kAlike) alike = AlikePair(s, materials);
   ForEachLiveBatch<cLanes, kRecord, kAlike>(s, pairs, [&](const LiveRun& live, int lanes) {
-    Batch<kLever, kRecord, kAlike>(s, pairs, materials, alike, dtW, normal, live, lanes, sink);
+    Batch<Model, kRecord, kAlike>(s, pairs, materials, alike, dtW, model, live, lanes, sink);
   });
 }
 
@@ -298,21 +287,21 @@ void PairPassWide(ParticleStore& ioStore, PairList& ioPairs, const MaterialTable
 
 void ComputePairForcesWide(ParticleStore& ioStore, PairList& ioPairs, const MaterialTable& materials,
                            double dt, ContactFeatures features) {
-  WithFeatures(features, [&](auto lever, auto record, auto alike, auto normal) {
+  WithModel(features, [&](const auto& model, auto record, auto alike) {
+    using Model = std::decay_t<decltype(model)>;
     // Its RunScatter writes the last run's sums when the sink goes out of scope.
-    OntoSpheres<SumsRolling(decltype(lever)::value)> sink(ioStore);
-    PairPassWide<decltype(lever)::value, decltype(record)::value, decltype(alike)::value>(ioStore, ioPairs, materials,
-                                                                                          dt, normal, sink);
+    OntoSpheres<Model::RollingModel::cSums> sink(ioStore);
+    PairPassWide<Model, decltype(record)::value, decltype(alike)::value>(ioStore, ioPairs, materials, dt, model, sink);
   });
 }
 
 void ComputePairForcesWideInRows(ParticleStore& ioStore, PairList& ioPairs, const MaterialTable& materials, double dt,
                                  ContactFeatures features, SphereSums& ioSums) {
-  WithFeatures(features, [&](auto lever, auto record, auto alike, auto normal) {
+  WithModel(features, [&](const auto& model, auto record, auto alike) {
+    using Model = std::decay_t<decltype(model)>;
     // Its held row is written back when the sink goes out of scope.
     OntoSumRows sink(ioSums);
-    PairPassWide<decltype(lever)::value, decltype(record)::value, decltype(alike)::value>(ioStore, ioPairs, materials,
-                                                                                          dt, normal, sink);
+    PairPassWide<Model, decltype(record)::value, decltype(alike)::value>(ioStore, ioPairs, materials, dt, model, sink);
   });
 }
 
@@ -320,10 +309,10 @@ void ComputePairResultsWide(ParticleStore& ioStore, PairList& ioPairs, const Mat
                             ContactFeatures features, PairRows& outRows) {
   DEM_ASSERT(!features.floatPairs && outRows.capacity >= ioPairs.count);
   for (std::int64_t p = 0; p < ioPairs.count; ++p) outRows.touching[p] = 0;
-  WithFeatures(features, [&](auto lever, auto record, auto alike, auto normal) {
+  WithModel(features, [&](const auto& model, auto record, auto alike) {
+    using Model = std::decay_t<decltype(model)>;
     IntoRows sink{outRows};
-    PairPassWide<decltype(lever)::value, decltype(record)::value, decltype(alike)::value>(ioStore, ioPairs, materials,
-                                                                                          dt, normal, sink);
+    PairPassWide<Model, decltype(record)::value, decltype(alike)::value>(ioStore, ioPairs, materials, dt, model, sink);
   });
 }
 

@@ -1,6 +1,6 @@
 #pragma once
 /// The wide sphere-sphere pair pass: the pair list in batches of cLanes pairs through the same
-/// contact law (hertz_mindlin.h instantiated for DoubleW), bitwise equal to the scalar reference
+/// contact model (contact_model.h instantiated for DoubleW), bitwise equal to the scalar reference
 /// ComputePairForcesScalar in DEM_DETERMINISTIC builds, whatever the backend.
 
 #include "contact/contact_pass.h"

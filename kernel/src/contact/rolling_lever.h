@@ -1,6 +1,6 @@
 #pragma once
-/// The pieces of the rolling-friction torque that the scalar and wide passes share, for any lane
-/// type T (one expression each, so they keep the same bits): the lever of EDEM's model from the
+/// The rolling sub-model of the contact law (RollingResistance, a policy of ContactModel in
+/// contact_model.h) and its pieces, for any lane type T: the lever of EDEM's model from the
 /// body's centre of mass (RollingLever::kBody), and the torque of LIGGGHTS's relative-spin model
 /// (RollingLever::kRelative).
 ///
@@ -10,6 +10,8 @@
 /// |o + c|, o the sphere's centre minus the body's centre of mass and c the contact point from
 /// the sphere's centre. For a lone sphere o = 0 and the two agree.
 
+#include "contact/contact_choice.h"
+#include "core/base.h"
 #include "simd/lane_math.h"
 
 namespace dem {
@@ -33,5 +35,23 @@ inline V3<T> RelativeSpinTorque(const V3<T>& wi, const V3<T>& wj, const V3<T>& n
   const V3<T> m = scale * w;
   return m - Dot(m, n) * n;
 }
+
+/// The rolling sub-model, compiled per RollingLever (it decides what the passes load and store):
+/// the size mu_r |F| of its torque, |F| the Hertz part F_n or (`normal` Total) |F_n + F_nd|.
+template <RollingLever kLever>
+struct RollingResistance {
+  static constexpr RollingLever cLever = kLever;
+  static constexpr bool cAny = kLever != RollingLever::kNone;       ///< some pair has mu_r > 0
+  static constexpr bool cSums = SumsRolling(kLever);                 ///< own spin: sizes into rollSum
+  static constexpr bool cRelative = kLever == RollingLever::kRelative;  ///< relative spin: a torque
+  static constexpr bool cBodyLever = kLever == RollingLever::kBody;  ///< the lever from the body's centre of mass
+  ENormalForce normal = ENormalForce::Elastic;
+
+  /// mu_r |F| of a contact whose law gave `elastic` (F_n) and `total` (|F_n + F_nd|).
+  template <class T>
+  DEM_ALWAYS_INLINE T Size(const T& muR, const T& elastic, const T& total) const {
+    return muR * (normal == ENormalForce::Total ? total : elastic);
+  }
+};
 
 }  // namespace dem

@@ -1,18 +1,20 @@
-// The sphere-wall pass: one wall's candidate spheres (wall_candidates.h, or a part of them) cLanes at a time
-// through the contact query of wall_geometry.h and HertzMindlin for DoubleW, then each touching
-// lane's force, torque and rolling size onto its sphere's sums row (sphere_sums.h). A sphere appears once per wall, walls
-// go in scene order and candidates in slot order, so each sphere's sums are taken in the order
-// of the one-sphere loop this replaced, with the same operations per touching lane (exact IEEE
-// only): the same bits. Padding lanes repeat the batch's first sphere and are dropped.
+// The sphere-wall pass: one wall's candidate spheres (wall_candidates.h, or a part of them)
+// cLanes at a time through the contact query of wall_geometry.h and the pair passes' contact
+// model (contact_model.h: SphereWallContact for DoubleW), then each touching lane's force, torque
+// and rolling size onto its sphere's sums row (sphere_sums.h). A sphere appears once per wall,
+// walls go in scene order and candidates in slot order, so each sphere's sums are taken in one
+// fixed order, with the same operations per touching lane (exact IEEE only) whatever the lane
+// width: the same bits in every build. Padding lanes repeat the batch's first sphere and are
+// dropped.
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <type_traits>
 
+#include "contact/contact_model.h"
 #include "contact/contact_pass.h"
-#include "contact/hertz_mindlin.h"
 #include "contact/pair_params_gather.h"
-#include "contact/rolling_lever.h"
 #include "contact/sphere_sums.h"
 #include "contact/wall_geometry.h"
 #include "simd/simd.h"
@@ -38,14 +40,51 @@ struct AlikeWall {
   }
 };
 
+/// A batch's wall histories (zero where a lane does not touch) and, kRecord, its magnitudes.
+template <bool kRecord, bool kDense>
+DEM_ALWAYS_INLINE void StoreWallHistory(ParticleStore& s, int w, const std::int32_t (&slot)[cLanes], int lanes,
+                                        unsigned touching, const MaskW& touches, const DoubleW& dn,
+                                        const ContactForce<DoubleW>& c) {
+  double* hx = s.wallHistX[w];
+  double* hy = s.wallHistY[w];
+  double* hz = s.wallHistZ[w];
+  if constexpr (kDense) {
+    // Lane k is slot[0] + k: a lane that does not touch gets zero history.
+    const DoubleW zero(0.0);
+    StoreW(hx + slot[0], Select(touches, c.history.x, zero)), StoreW(hy + slot[0], Select(touches, c.history.y, zero));
+    StoreW(hz + slot[0], Select(touches, c.history.z, zero));
+  } else {
+    alignas(64) double history[3][cLanes], overlap[cLanes], normalTotal[cLanes], ft[3][cLanes];
+    StoreW(history[0], c.history.x), StoreW(history[1], c.history.y), StoreW(history[2], c.history.z);
+    if constexpr (kRecord) {
+      StoreW(overlap, dn), StoreW(normalTotal, c.normalTotal);
+      StoreW(ft[0], c.tangential.x), StoreW(ft[1], c.tangential.y), StoreW(ft[2], c.tangential.z);
+    }
+    for (int k = 0; k < lanes; ++k) {
+      const std::int32_t i = slot[k];
+      const bool on = touching >> k & 1u;
+      hx[i] = on ? history[0][k] : 0.0, hy[i] = on ? history[1][k] : 0.0;
+      hz[i] = on ? history[2][k] : 0.0;
+      if constexpr (kRecord) {
+        s.wallOverlap[w][i] = on ? overlap[k] : 0.0;
+        if (!on) continue;
+        const V3<double> t{ft[0][k], ft[1][k], ft[2][k]};
+        s.wallNormalForce[w][i] = normalTotal[k];
+        s.wallTangentialForce[w][i] = std::sqrt(Dot(t, t));
+      }
+    }
+  }
+}
+
 /// kDense: the batch's cLanes slots are consecutive (a bed's floor layer, which the cell order
 /// stores first), so every per-sphere array is one plain load and the histories go back with
 /// plain stores. The kinematics come from the rows (the spheres' state within a call: the arrays
 /// lag behind them, WorldImpl::rowsAreState).
-template <RollingLever kLever, bool kRecord, bool kAlike, bool kDense>
+template <class Model, bool kRecord, bool kAlike, bool kDense>
 void WallBatch(ParticleStore& s, SphereSums& sums, const Wall& wall, int w, const MaterialTable& materials,
-               const AlikeWall& alike, DoubleW dt, NormalForceChoice normal, const std::int32_t* listed, int lanes) {
+               const AlikeWall& alike, DoubleW dt, const Model& model, const std::int32_t* listed, int lanes) {
   static_assert(!(kDense && kRecord), "recording scenes take the lane loop");
+  using Rolling = typename Model::RollingModel;
   alignas(64) std::int32_t slot[cLanes];
   for (int k = 0; k < cLanes; ++k) slot[k] = listed[k < lanes ? k : 0];
   const IntW index = LoadIntW(slot);
@@ -56,9 +95,6 @@ void WallBatch(ParticleStore& s, SphereSums& sums, const Wall& wall, int w, cons
   const auto gather3 = [&](const double* x, const double* y, const double* z) {
     return V3W{gather(x), gather(y), gather(z)};
   };
-  double* hx = s.wallHistX[w];
-  double* hy = s.wallHistY[w];
-  double* hz = s.wallHistZ[w];
   const DoubleW radius = kAlike ? alike.radius : gather(s.radius);
   // The kinematic rows (kinematic_rows.h; packed before the forces): a load per row and a
   // transpose where scattered slots would take three gathers per vector.
@@ -67,7 +103,7 @@ void WallBatch(ParticleStore& s, SphereSums& sums, const Wall& wall, int w, cons
   const unsigned touching = MaskBitsW(touch.touching & TailMaskW(lanes));
   if (touching == 0) {
     for (int k = 0; k < lanes; ++k) {
-      hx[slot[k]] = hy[slot[k]] = hz[slot[k]] = 0.0;
+      s.wallHistX[w][slot[k]] = s.wallHistY[w][slot[k]] = s.wallHistZ[w][slot[k]] = 0.0;
       if constexpr (kRecord) s.wallOverlap[w][slot[k]] = 0.0;
     }
     return;
@@ -79,62 +115,24 @@ void WallBatch(ParticleStore& s, SphereSums& sums, const Wall& wall, int w, cons
   const V3W spin = LoadRowsV3(s.motionRows + 4, cMotionRow, slot);
   const V3W velocity = LoadRowsV3(s.motionRows, cMotionRow, slot);
   const V3W vRel = wallVel - (velocity + arm * Cross(spin, n));
-  constexpr bool kRolling = SumsRolling(kLever);
-  DoubleW mass, muR;
-  ContactLaw<DoubleW> law;
-  if constexpr (kAlike) {
-    mass = alike.mass, muR = alike.muR, law = alike.law;
-  } else {
-    mass = gather(s.mass);
-    const IntW param = ParamRowW(materials, GatherIntW(s.material, index), IntW(wall.material));
-    law = GatherLawW(materials, param);
-    if constexpr (kLever != RollingLever::kNone) muR = GatherParamW(materials, offsetof(PairParams, muR), param);
-  }
   // A wall has infinite radius and mass: R* = R_i, m* = m_i.
-  const ContactForce<DoubleW> c =
-      HertzMindlin(n, dn, vRel, radius, mass, law, gather3(hx, hy, hz), dt, normal);
-  const DoubleW rollingNormal = normal.rollingTotal ? c.normalTotal : c.normalElastic;
-  V3W torque = arm * Cross(n, c.tangential);
-  if constexpr (kLever == RollingLever::kRelative) {
-    // A wall does not spin; LIGGGHTS's lever there is the contact radius R_i - dn/2.
-    const DoubleW zero(0.0);
-    torque = torque - RelativeSpinTorque(spin, V3W{zero, zero, zero}, n, muR * rollingNormal * arm);
-  }
-
-  DoubleW lever = arm;
-  if constexpr (kLever == RollingLever::kBody)
-    lever = LeverFromCentreOfMass(gather3(s.comOffX, s.comOffY, s.comOffZ), arm * n);
-  const DoubleW zero(0.0);
-  const DoubleW rolling = kRolling ? muR * rollingNormal * lever : zero;
-  if constexpr (kDense) {
-    // Lane k is slot[0] + k: a lane that does not touch gets zero history.
-    const MaskW m = touch.touching;
-    StoreW(hx + slot[0], Select(m, c.history.x, zero)), StoreW(hy + slot[0], Select(m, c.history.y, zero));
-    StoreW(hz + slot[0], Select(m, c.history.z, zero));
+  ContactFrame<DoubleW> frame{n, dn, vRel, radius, {}, {}, gather3(s.wallHistX[w], s.wallHistY[w], s.wallHistZ[w])};
+  DoubleW muR;
+  if constexpr (kAlike) {
+    frame.mStar = alike.mass, muR = alike.muR, frame.law = alike.law;
   } else {
-    alignas(64) double history[3][cLanes], overlap[cLanes], normalTotal[cLanes], ft[3][cLanes];
-    StoreW(history[0], c.history.x), StoreW(history[1], c.history.y), StoreW(history[2], c.history.z);
-    if constexpr (kRecord) {
-      StoreW(overlap, dn), StoreW(normalTotal, c.normalTotal);
-      StoreW(ft[0], c.tangential.x), StoreW(ft[1], c.tangential.y), StoreW(ft[2], c.tangential.z);
-    }
-    for (int k = 0; k < lanes; ++k) {
-      const std::int32_t i = slot[k];
-      const bool touches = touching >> k & 1u;
-      hx[i] = touches ? history[0][k] : 0.0, hy[i] = touches ? history[1][k] : 0.0;
-      hz[i] = touches ? history[2][k] : 0.0;
-      if constexpr (kRecord) {
-        s.wallOverlap[w][i] = touches ? overlap[k] : 0.0;
-        if (!touches) continue;
-        const V3<double> t{ft[0][k], ft[1][k], ft[2][k]};
-        s.wallNormalForce[w][i] = normalTotal[k];
-        s.wallTangentialForce[w][i] = std::sqrt(Dot(t, t));
-      }
-    }
+    frame.mStar = gather(s.mass);
+    const IntW param = ParamRowW(materials, GatherIntW(s.material, index), IntW(wall.material));
+    frame.law = GatherLawW(materials, param);
+    if constexpr (Rolling::cAny) muR = GatherParamW(materials, offsetof(PairParams, muR), param);
   }
+  const auto offset = [&] { return gather3(s.comOffX, s.comOffY, s.comOffZ); };
+  const WallOutcome<DoubleW> o = SphereWallContact(model, frame, dt, arm, spin, muR, offset);
+  StoreWallHistory<kRecord, kDense>(s, w, slot, lanes, touching, touch.touching, dn, o.c);
   // The touching lanes' force, torque and rolling size onto their spheres' sums rows, as the
   // pair pass left them (sphere_sums.h): element by element the additions ApplyToSphere made.
-  const DoubleW onSphere[8] = {c.force.x, c.force.y, c.force.z, torque.x, torque.y, torque.z, rolling, zero};
+  const DoubleW zero(0.0);
+  const DoubleW onSphere[8] = {o.c.force.x, o.c.force.y, o.c.force.z, o.torque.x, o.torque.y, o.torque.z, o.roll, zero};
   Row8 rows[cLanes];
   ColumnsToRows8(onSphere, rows);
   double* const sumRows = sums.rows;
@@ -145,9 +143,9 @@ void WallBatch(ParticleStore& s, SphereSums& sums, const Wall& wall, int w, cons
   }
 }
 
-template <RollingLever kLever, bool kRecord, bool kAlike>
+template <class Model, bool kRecord, bool kAlike>
 void WallPass(ParticleStore& s, SphereSums& sums, const WallStore& walls, const WallCandidates& candidates,
-              const MaterialTable& materials, double dt, NormalForceChoice normal, int w, std::int64_t slotBegin,
+              const MaterialTable& materials, double dt, const Model& model, int w, std::int64_t slotBegin,
               std::int64_t slotEnd) {
   const DoubleW dtW(dt);
   const std::int32_t* listed = candidates.slots + static_cast<std::int64_t>(w) * candidates.stride;
@@ -162,11 +160,11 @@ void WallPass(ParticleStore& s, SphereSums& sums, const WallStore& walls, const 
     // Ascending distinct slots: cLanes of them span cLanes - 1 only when consecutive.
     const bool dense = !kRecord && lanes == cLanes && listed[k + cLanes - 1] - listed[k] == cLanes - 1;
     if (dense) {
-      WallBatch<kLever, false, kAlike, true>(s, sums, walls.walls[w], w, materials, alike, dtW, normal, listed + k,
-                                             lanes);
+      WallBatch<Model, false, kAlike, true>(s, sums, walls.walls[w], w, materials, alike, dtW, model, listed + k,
+                                            lanes);
     } else {
-      WallBatch<kLever, kRecord, kAlike, false>(s, sums, walls.walls[w], w, materials, alike, dtW, normal, listed + k,
-                                                lanes);
+      WallBatch<Model, kRecord, kAlike, false>(s, sums, walls.walls[w], w, materials, alike, dtW, model, listed + k,
+                                               lanes);
     }
   }
 }
@@ -176,9 +174,9 @@ void WallPass(ParticleStore& s, SphereSums& sums, const WallStore& walls, const 
 void ComputeWallForces(ParticleStore& ioStore, const WallStore& walls, const WallCandidates& candidates,
                        const MaterialTable& materials, double dt, ContactFeatures features, int wall,
                        std::int64_t slotBegin, std::int64_t slotEnd, SphereSums& ioSums) {
-  WithFeatures(features, [&](auto lever, auto record, auto alike, auto normal) {
-    WallPass<decltype(lever)::value, decltype(record)::value, decltype(alike)::value>(
-        ioStore, ioSums, walls, candidates, materials, dt, normal, wall, slotBegin, slotEnd);
+  WithModel(features, [&](const auto& model, auto record, auto alike) {
+    WallPass<std::decay_t<decltype(model)>, decltype(record)::value, decltype(alike)::value>(
+        ioStore, ioSums, walls, candidates, materials, dt, model, wall, slotBegin, slotEnd);
   });
 }
 

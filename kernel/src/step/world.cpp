@@ -48,10 +48,6 @@ namespace dem {
 
 void WorldImpl::Layout(Arena& arena, const SceneDesc& scene, const Capacity& cap) {
   stateBegin = arena.Used();
-  features.rolling = false;
-  for (const InteractionDesc& it : scene.interactions) features.rolling |= it.rollingFriction > 0.0;
-  features.recordContacts = scene.recordContacts;
-  features.floatPairs = scene.precision == EPrecision::Float;
   const int wallCount = static_cast<int>(scene.walls.size());
   hasClumps = false;
   std::int64_t spheres = 0;
@@ -59,13 +55,10 @@ void WorldImpl::Layout(Arena& arena, const SceneDesc& scene, const Capacity& cap
     hasClumps |= !b.spheres.empty();
     spheres += b.spheres.empty() ? 1 : static_cast<std::int64_t>(b.spheres.size());
   }
-  features.bodyLever = features.rolling && hasClumps && scene.rollingLever == ERollingLever::Body;
+  features = ContactFeaturesOf(scene, hasClumps);
   rowsAreState = !features.floatPairs;
-  features.relativeSpin = scene.rollingModel == ERollingModel::RelativeSpin;
-  features.normal = {scene.rollingNormalForce == ENormalForce::Total, scene.coulombNormalForce == ENormalForce::Elastic,
-                     scene.dampingStep == EDampingStep::EndOfStep};
   LayoutParticleStore(arena, cap.maxSpheres, wallCount, features.SumsRolling(), features.recordContacts, hasClumps,
-                      store, features.bodyLever);
+                      store, features.BodyLever());
   store.count = spheres;
   if (hasClumps) LayoutClumpStore(arena, cap.maxBodies, clumps);
   clumps.count = hasClumps ? static_cast<std::int64_t>(scene.bodies.size()) : 0;
