@@ -7,8 +7,10 @@
 // for both pairs; 1-6 bodies (spheres of 1-10 x a base radius of 0.1-10 mm, or two-sphere grains of
 // such spheres 0-2 R apart) stacked in a column over the floor, each a few steps of travel above the
 // one below (or sunk into it), moving at up to 0.01-50 m/s with spin; a step of 0.05-1.5 Rayleigh
-// steps (as a fraction or as an explicit dt), double or float, gravity or none, and optionally a
-// ceiling coming down at up to 5 m/s. The run is cSteps steps.
+// steps (as a fraction or as an explicit dt), double or float, gravity or none, optionally a
+// ceiling coming down at up to 5 m/s with as much again along the floor (a closing wall that
+// squeezes the column and throws what it hits), and optionally the floor rising at up to 2 m/s,
+// sliding likewise (a wall that throws grains up). The run is cSteps steps.
 //
 // The guards, in the order a run meets them: the scene file's checks (ParseSceneText: the Rayleigh
 // step, initial overlaps), the setup checks (CheckContacts: steps per contact, contact depth), the
@@ -17,10 +19,8 @@
 //
 // Checked (the guards' property, docs/stability.md): a run no guard stops keeps every state finite and within the
 // energy bound, both evaluated at *every* step (Watchdog::StateFinite, Watchdog::CheckEnergy),
-// not only where the watchdog looks. A violation names the step and the decoded scene.
-// The energy bound is not asserted when a wall moves: its allowance for the walls' work (lifting
-// every body at the wall speed and one throw) is no bound for a body squeezed by a closing wall,
-// which takes real work without limit (docs/stability.md); the overlap guard stops the crush.
+// not only where the watchdog looks. A violation names the step and the decoded scene. The bound
+// holds with moving walls too: it counts the work they do as the kernel sums it (World::WallWork).
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -92,7 +92,7 @@ std::string Decode(dem::fuzz::ByteReader& in) {
   const double fraction = in.Log8(0.05, 1.5);
   const std::uint8_t flags = in.U8();
   const bool explicitDt = (flags & 1u) != 0, useFloat = (flags & 2u) != 0, gravity = (flags & 4u) == 0;
-  const bool ceiling = (flags & 8u) != 0, allowOverlap = (flags & 16u) != 0;
+  const bool ceiling = (flags & 8u) != 0, allowOverlap = (flags & 16u) != 0, risingFloor = (flags & 32u) != 0;
 
   const int bodies = 1 + in.Below(6);
   double smallest = INFINITY;
@@ -136,11 +136,16 @@ std::string Decode(dem::fuzz::ByteReader& in) {
     text += "velocity = " + Vector(s.vx, s.vy, s.vz) + "\nangular_velocity = " + Vector(s.wx, s.wy, s.wz) + "\n\n";
     top = y + s.r;
   }
-  text += "[[walls]]\ntype = \"plane\"\nmaterial = \"floor\"\nnormal = [0.0, 1.0, 0.0]\n\n";
+  text += "[[walls]]\ntype = \"plane\"\nmaterial = \"floor\"\nnormal = [0.0, 1.0, 0.0]\n";
+  if (risingFloor) {
+    const double wallSpeed = in.Log8(1.0e-2, 2.0), slide = wallSpeed * in.Signed8();
+    text += "motion = { start = " + Number(dt * in.Below(100)) + ", velocity = " + Vector(slide, wallSpeed, 0.0) + " }\n";
+  }
+  text += "\n";
   if (ceiling) {
-    const double wallSpeed = in.Log8(1.0e-2, 5.0);
+    const double wallSpeed = in.Log8(1.0e-2, 5.0), slide = wallSpeed * in.Signed8();
     text += "[[walls]]\ntype = \"plane\"\nmaterial = \"floor\"\npoint = " + Vector(0.0, top + speed * dt * 10.0, 0.0) +
-            "\nnormal = [0.0, -1.0, 0.0]\nmotion = { start = 0.0, velocity = " + Vector(0.0, -wallSpeed, 0.0) + " }\n";
+            "\nnormal = [0.0, -1.0, 0.0]\nmotion = { start = 0.0, velocity = " + Vector(slide, -wallSpeed, 0.0) + " }\n";
   }
   return text;
 }
@@ -164,15 +169,14 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   }
 
   repose::Watchdog watchdog(file.scene, *world);
-  const bool wallMoves = std::any_of(file.scene.walls.begin(), file.scene.walls.end(), [](const dem::WallDesc& w) { return w.moving; });
   std::optional<std::string> missed;  // the first bad state no guard has stopped yet
   for (std::int64_t done = 1; done <= cSteps; ++done) {
     if (!world->Step(1).Ok()) return 0;  // the kernel stopped it (left the domain, a capacity)
     if (!missed) {
       if (!repose::Watchdog::StateFinite(*world)) {
         missed = "a non-finite state at step " + std::to_string(done);
-      } else if (!wallMoves) {
-        if (const std::optional<repose::WatchdogFailure> energy = watchdog.CheckEnergy(*world, done)) missed = energy->text;
+      } else if (const std::optional<repose::WatchdogFailure> energy = watchdog.CheckEnergy(*world, done)) {
+        missed = energy->text;
       }
     }
     if (done == watchdog.NextCheck() || done == cSteps) {

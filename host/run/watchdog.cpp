@@ -15,10 +15,11 @@
 //   hit and twice a wall's speed off a moving wall; 4 x allows a chain of two such hits beyond the
 //   bound, while unstable runs (docs/stability.md) go 100 to 400 times too fast.
 // - Energy, +50% of the budget: kinetic + gravity potential never rises in this model except by
-//   the work of the moving walls, which is bounded by lifting every body at the wall speed and
-//   throwing it at twice that speed, and by the spring energy of the contacts the scene starts
-//   with (World::ElasticEnergy), which the first steps release. A step that makes energy makes it
-//   exponentially, so a wide margin delays a catch by a few checks at most.
+//   the work of the moving walls, which the kernel sums as it steps (World::WallWork: F . v_wall
+//   over their contacts, so a bed squeezed by a closing wall is paid for what the wall put in),
+//   and by the spring energy of the contacts the scene starts with (World::ElasticEnergy), which
+//   the first steps release. A step that makes energy makes it exponentially, so a wide margin
+//   delays a catch by a few checks at most.
 
 #include "run/watchdog.h"
 
@@ -75,16 +76,6 @@ double Watchdog::PotentialEnergy(const dem::World& world) const {
   return energy;
 }
 
-double Watchdog::WallWorkBound(double t) const {
-  double work = 0.0;
-  for (const dem::WallDesc& w : mScene.walls) {
-    if (!w.moving) continue;
-    const double speed = Length(w.motion.velocity);
-    work += mTotalMass * (mGravity * speed * std::max(0.0, t - w.motion.start) + 2.0 * speed * speed);
-  }
-  return work;
-}
-
 bool Watchdog::StateFinite(const dem::World& world) {
   for (std::int64_t b = 0; b < world.BodyCount(); ++b) {
     const dem::BodyState s = world.Body(b);
@@ -130,12 +121,14 @@ std::optional<WatchdogFailure> Watchdog::Check(const dem::World& world, std::int
 
 std::optional<WatchdogFailure> Watchdog::CheckEnergy(const dem::World& world, std::int64_t done) const {
   const double energy = world.KineticEnergy() + PotentialEnergy(world);
-  const double walls = WallWorkBound(world.Time());
-  const double allowed = mStartElastic + walls + cEnergyMargin * (mBudget + walls) + mRounding;
+  // The walls' work as it was done, signed (a wall that gives way takes energy out); the margin
+  // grows with its size, as the integration error of what it moved does.
+  const double walls = world.WallWork();
+  const double allowed = mStartElastic + walls + cEnergyMargin * (mBudget + std::abs(walls)) + mRounding;
   if (!(energy - mStartEnergy <= allowed)) {
     return WatchdogFailure{"energy", "watchdog: total energy (kinetic + gravity) rose by " + FormatG(energy - mStartEnergy, 4) +
                                          " J since the start, above the " + FormatG(allowed, 4) +
-                                         " J the start state and the moving walls can put in (" + FormatG(walls, 4) +
+                                         " J the start state and the moving walls put in (" + FormatG(walls, 4) +
                                          " J of wall work, " + FormatG(mStartElastic, 4) +
                                          " J in the contacts at the start and a margin of " + FormatG(cEnergyMargin, 3) +
                                          " x the budget)" + Where(world, done)};

@@ -3,7 +3,7 @@
 /// output, and at the end, it reads the world (never writes it, so the bits of a run do not change)
 /// and stops a run whose physics has gone wrong: a contact deeper than cMaxOverlapRatio of its
 /// radius, a body faster than a ceiling derived from the scene, a non-finite value, or a total
-/// energy that rose above what the start state and the moving walls can put in. Checks fall on
+/// energy that rose above what the start state and the moving walls' work (World::WallWork) put in. Checks fall on
 /// fixed step numbers, so where a run stops depends on the scene alone. It allocates nothing.
 
 #include <cstdint>
@@ -22,7 +22,7 @@ inline constexpr std::int64_t cWatchdogEvery = 200;
 inline constexpr double cSpeedCeilingFactor = 4.0;
 /// Least speed ceiling, for scenes that start at rest without gravity (unit: m/s).
 inline constexpr double cMinSpeedCeiling = 1.0;
-/// Energy rise allowed beyond the walls' work, as a fraction of the scene's energy budget.
+/// Energy rise allowed beyond the walls' work, as a fraction of the scene's energy budget and that work.
 inline constexpr double cEnergyMargin = 0.5;
 
 /// What stopped a run, for result.json and the summary.
@@ -60,8 +60,6 @@ class Watchdog {
   std::int64_t Checks() const { return mChecks; }
 
  private:
-  /// Work the moving walls can have done on the bodies by time t (unit: J).
-  double WallWorkBound(double t) const;
   double PotentialEnergy(const dem::World& world) const;
 
   const dem::SceneDesc& mScene;

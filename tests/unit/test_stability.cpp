@@ -4,8 +4,14 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
 #include <initializer_list>
+#include <optional>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -241,6 +247,128 @@ TEST_CASE("energy made by a step far too long for the contact stops the run on t
   REQUIRE(failure);
   CHECK(failure->quantity == "energy");
   CHECK(Has(failure->text, "watchdog: total energy (kinetic + gravity) rose by"));
+}
+
+namespace {
+
+/// A plane of the grain material through `point` facing `normal`, moving at `velocity` from t = 0
+/// (standing when velocity is zero).
+dem::WallDesc Plane(dem::Vec3 point, dem::Vec3 normal, dem::Vec3 velocity) {
+  dem::WallDesc w;
+  w.material = 0;
+  w.point = point;
+  w.normal = normal;
+  w.moving = velocity.x != 0.0 || velocity.y != 0.0 || velocity.z != 0.0;
+  w.motion.velocity = velocity;
+  return w;
+}
+
+double GravityPotential(const dem::SceneDesc& scene, const dem::World& world) {
+  double energy = 0.0;
+  for (std::int64_t b = 0; b < world.BodyCount(); ++b) {
+    const dem::BodyState s = world.Body(b);
+    energy -= s.mass * (scene.gravity.x * s.position.x + scene.gravity.y * s.position.y + scene.gravity.z * s.position.z);
+  }
+  return energy;
+}
+
+/// Kinetic, gravity and normal spring energy (unit: J).
+double TotalEnergy(const dem::SceneDesc& scene, const dem::World& world) {
+  return world.KineticEnergy() + GravityPotential(scene, world) + world.ElasticEnergy();
+}
+
+/// What the watchdog's allowance for the walls was before the kernel summed their work: lifting
+/// every body at the wall speed for time t and throwing it once at twice that speed (unit: J).
+double LiftAndThrow(const dem::SceneDesc& scene, const dem::World& world, double speed) {
+  double mass = 0.0;
+  for (std::int64_t b = 0; b < world.BodyCount(); ++b) mass += world.Body(b).mass;
+  const double g = std::sqrt(scene.gravity.x * scene.gravity.x + scene.gravity.y * scene.gravity.y +
+                             scene.gravity.z * scene.gravity.z);
+  return mass * (g * speed * world.Time() + 2.0 * speed * speed);
+}
+
+}  // namespace
+
+TEST_CASE("a closing wall that throws a grain against the floor: the wall's work is what the grain gains", "[host][stability]") {
+  // Elastic and frictionless, without gravity: a grain at rest between the floor and a ceiling
+  // closing at 0.5 m/s. Each throw off the ceiling adds twice its speed (the grain leaves at 2 m/s
+  // by the end), far above the lift-and-throw allowance, and all of it is the wall's work.
+  dem::SceneDesc scene = GrainsAt({{0.0, 0.006, 0.0}}, 1.0);
+  scene.gravity = {0.0, 0.0, 0.0};
+  const double speed = 0.5;
+  scene.walls.push_back(Plane({0.0, 0.0, 0.0}, {0.0, 1.0, 0.0}, {0.0, 0.0, 0.0}));
+  scene.walls.push_back(Plane({0.0, 0.012, 0.0}, {0.0, -1.0, 0.0}, {0.0, -speed, 0.0}));
+  const repose::WorldPtr world = repose::CreateWorld(scene, dem::CapacityForScene(scene));
+  const double start = TotalEnergy(scene, *world);
+  CHECK(world->WallWork() == 0.0);
+  repose::Watchdog watchdog(scene, *world);
+  // Until the free space has closed from 4 mm to 0.4 mm: the second throw leaves at 2 m/s (the
+  // speed guard's ceiling, 4 x the wall's speed; a third throw would pass it).
+  const auto steps = static_cast<std::int64_t>(0.0036 / speed / world->Dt());
+  double fastest = 0.0;  // the largest kinetic energy of the run (unit: J)
+  for (std::int64_t done = 1; done <= steps; ++done) {
+    REQUIRE(world->Step(1).Ok());
+    const std::optional<repose::WatchdogFailure> failure = watchdog.CheckEnergy(*world, done);
+    INFO(failure.value_or(repose::WatchdogFailure{}).text);
+    REQUIRE(!failure);
+    fastest = std::max(fastest, world->KineticEnergy());
+  }
+  const double gained = TotalEnergy(scene, *world) - start, work = world->WallWork();
+  const double allowance = (1.0 + repose::cEnergyMargin) * LiftAndThrow(scene, *world, speed);
+  INFO("gained " << gained << " J, wall work " << work << " J, largest kinetic " << fastest << " J, lift and throw "
+                 << allowance << " J with its margin");
+  CHECK(fastest > allowance);  // the lift-and-throw allowance would have stopped this sound run
+  CHECK(work > 0.0);
+  CHECK(std::abs(gained - work) <= 0.02 * work);
+}
+
+TEST_CASE("a bed squeezed by a closing wall passes the energy guard, which counts the wall's work", "[host][stability]") {
+  // A column of four grains on the floor under gravity, damped and with friction, and a ceiling
+  // closing on it at 0.05 m/s from touching its top: the wall's work goes into the springs (a
+  // hundred times the lift-and-throw allowance) and the damping, never more than it put in.
+  dem::SceneDesc scene = GrainsAt({{0.0, 0.004, 0.0}, {0.0, 0.012, 0.0}, {0.0, 0.020, 0.0}, {0.0, 0.028, 0.0}}, 0.3);
+  scene.interactions[0].staticFriction = 0.3;
+  const double speed = 0.05;
+  scene.walls.push_back(Plane({0.0, 0.0, 0.0}, {0.0, 1.0, 0.0}, {0.0, 0.0, 0.0}));
+  scene.walls.push_back(Plane({0.0, 0.032, 0.0}, {0.0, -1.0, 0.0}, {0.0, -speed, 0.0}));
+  const repose::WorldPtr world = repose::CreateWorld(scene, dem::CapacityForScene(scene));
+  const double start = TotalEnergy(scene, *world);
+  repose::Watchdog watchdog(scene, *world);
+  // Until the ceiling has come down 1.6 mm: about 0.3 mm = 0.08 R of overlap at each of the five contacts.
+  const auto steps = static_cast<std::int64_t>(0.0016 / speed / world->Dt());
+  for (std::int64_t done = 1; done <= steps; ++done) {
+    REQUIRE(world->Step(1).Ok());
+    const std::optional<repose::WatchdogFailure> failure =
+        done == watchdog.NextCheck() ? watchdog.Check(*world, done) : watchdog.CheckEnergy(*world, done);
+    INFO(failure.value_or(repose::WatchdogFailure{}).text);
+    REQUIRE(!failure);
+  }
+  const double gained = TotalEnergy(scene, *world) - start, work = world->WallWork();
+  INFO("gained " << gained << " J, wall work " << work << " J, lift and throw " << LiftAndThrow(scene, *world, speed) << " J");
+  CHECK(work > 100.0 * LiftAndThrow(scene, *world, speed));
+  CHECK(gained <= work);
+  CHECK(gained >= 0.9 * work);
+}
+
+TEST_CASE("the walls' work is the same on two threads and continues across a checkpoint", "[host][stability]") {
+  dem::SceneDesc scene = GrainsAt({{0.0, 0.004, 0.0}, {0.0, 0.012, 0.0}, {0.0, 0.020, 0.0}, {0.0, 0.028, 0.0}}, 0.3);
+  scene.walls.push_back(Plane({0.0, 0.0, 0.0}, {0.0, 1.0, 0.0}, {0.0, 0.0, 0.0}));
+  scene.walls.push_back(Plane({0.0, 0.032, 0.0}, {0.0, -1.0, 0.0}, {0.001, -0.05, 0.0}));
+  const repose::WorldPtr one = repose::CreateWorld(scene, dem::CapacityForScene(scene));
+  REQUIRE(one->Step(1000).Ok());
+  const double work = one->WallWork();
+  CHECK(work > 0.0);
+  scene.threads = 2;
+  const repose::WorldPtr two = repose::CreateWorld(scene, dem::CapacityForScene(scene));
+  REQUIRE(two->Step(400).Ok());
+  std::vector<std::byte> image(two->StateBytes());
+  two->SaveState(image.data(), image.size());
+  const repose::WorldPtr resumed = repose::CreateWorld(scene, dem::CapacityForScene(scene));
+  resumed->RestoreState(image.data(), image.size());
+  REQUIRE(two->Step(600).Ok());
+  REQUIRE(resumed->Step(600).Ok());
+  CHECK(two->WallWork() == work);
+  CHECK(resumed->WallWork() == work);
 }
 
 TEST_CASE("a repose fill too large for the memory is a setup error naming the count and the bytes", "[host][stability]") {

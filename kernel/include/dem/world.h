@@ -112,6 +112,13 @@ class World {
   /// what a start state with overlaps can release. Reads only, as DeepestOverlap.
   double ElasticEnergy() const;
 
+  /// Work the moving walls have done on the spheres since Create (unit: J): over each step, dt times
+  /// the mean of the power sum F . v_wall of its start and end forces (F on the sphere, v_wall the
+  /// wall's velocity), summed by the wall pass for moving walls only. Negative where the spheres
+  /// push a wall that gives way. Zero in a scene whose walls all stand. Kept in the state image, so a
+  /// restored world continues it; the same bits on any thread count.
+  double WallWork() const;
+
   /// Checkpoints: the whole dynamic state (every store, list and contact history, the time and the
   /// counters) as an image in a caller-given buffer, which RestoreState puts back into a world made
   /// from the same scene and capacity on any thread count: stepping on then gives the same bits as

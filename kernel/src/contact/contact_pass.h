@@ -67,8 +67,13 @@ void ComputePairForcesScalar(ParticleStore& ioStore, PairList& ioPairs, const Ma
 /// contacts all lie in the lowest block: a thread then writes the forces of the spheres it kicks;
 /// equal shares of the candidates would have the other core write them, which measures slower
 /// (docs/performance.md). The spheres' kinematics come from their rows (kinematic_rows.h).
+///
+/// A moving wall also adds the power it puts into these contacts, the sum of F . v_wall over them
+/// in slot order (F the force on the sphere), onto ioWallPower (unit: W): the energy guard's
+/// account of the walls' work (World::WallWork). A standing wall compiles without it and leaves
+/// ioWallPower as it is.
 void ComputeWallForces(ParticleStore& ioStore, const WallStore& walls, const WallCandidates& candidates,
                        const MaterialTable& materials, double dt, ContactFeatures features, int wall,
-                       std::int64_t slotBegin, std::int64_t slotEnd, SphereSums& ioSums);
+                       std::int64_t slotBegin, std::int64_t slotEnd, SphereSums& ioSums, double& ioWallPower);
 
 }  // namespace dem

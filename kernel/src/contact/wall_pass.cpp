@@ -5,7 +5,8 @@
 // walls go in scene order and candidates in slot order, so each sphere's sums are taken in one
 // fixed order, with the same operations per touching lane (exact IEEE only) whatever the lane
 // width: the same bits in every build. Padding lanes repeat the batch's first sphere and are
-// dropped.
+// dropped. A moving wall's pass also sums the power it puts in (ComputeWallForces), outside the
+// state the step reads, so the bits are those of a pass without it.
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
@@ -80,9 +81,23 @@ DEM_ALWAYS_INLINE void StoreWallHistory(ParticleStore& s, int w, const std::int3
 /// stores first), so every per-sphere array is one plain load and the histories go back with
 /// plain stores. The kinematics come from the rows (the spheres' state within a call: the arrays
 /// lag behind them, WorldImpl::rowsAreState).
-template <class Model, bool kRecord, bool kAlike, bool kDense>
+/// The power F . v_wall of a batch's touching lanes, added onto ioPower lane by lane: in slot
+/// order, as the candidates come, so the sum does not depend on the lane width.
+DEM_ALWAYS_INLINE void AddWallPower(const V3W& force, const V3W& wallVel, int lanes, unsigned touching,
+                                    double& ioPower) {
+  alignas(64) double power[cLanes];
+  StoreW(power, Dot(force, wallVel));
+  double sum = ioPower;
+  for (int k = 0; k < lanes; ++k)
+    if (touching >> k & 1u) sum += power[k];
+  ioPower = sum;
+}
+
+/// kMoving: the wall moves, and the batch adds its power onto ioPower (AddWallPower).
+template <class Model, bool kRecord, bool kAlike, bool kDense, bool kMoving>
 void WallBatch(ParticleStore& s, SphereSums& sums, const Wall& wall, int w, const MaterialTable& materials,
-               const AlikeWall& alike, DoubleW dt, const Model& model, const std::int32_t* listed, int lanes) {
+               const AlikeWall& alike, DoubleW dt, const Model& model, const std::int32_t* listed, int lanes,
+               double& ioPower) {
   static_assert(!(kDense && kRecord), "recording scenes take the lane loop");
   using Rolling = typename Model::RollingModel;
   alignas(64) std::int32_t slot[cLanes];
@@ -129,6 +144,7 @@ void WallBatch(ParticleStore& s, SphereSums& sums, const Wall& wall, int w, cons
   const auto offset = [&] { return gather3(s.comOffX, s.comOffY, s.comOffZ); };
   const WallOutcome<DoubleW> o = SphereWallContact(model, frame, dt, arm, spin, muR, offset);
   StoreWallHistory<kRecord, kDense>(s, w, slot, lanes, touching, touch.touching, dn, o.c);
+  if constexpr (kMoving) AddWallPower(o.c.force, wallVel, lanes, touching, ioPower);
   // The touching lanes' force, torque and rolling size onto their spheres' sums rows, as the
   // pair pass left them (sphere_sums.h): element by element the additions ApplyToSphere made.
   const DoubleW zero(0.0);
@@ -143,10 +159,10 @@ void WallBatch(ParticleStore& s, SphereSums& sums, const Wall& wall, int w, cons
   }
 }
 
-template <class Model, bool kRecord, bool kAlike>
+template <class Model, bool kRecord, bool kAlike, bool kMoving>
 void WallPass(ParticleStore& s, SphereSums& sums, const WallStore& walls, const WallCandidates& candidates,
               const MaterialTable& materials, double dt, const Model& model, int w, std::int64_t slotBegin,
-              std::int64_t slotEnd) {
+              std::int64_t slotEnd, double& ioPower) {
   const DoubleW dtW(dt);
   const std::int32_t* listed = candidates.slots + static_cast<std::int64_t>(w) * candidates.stride;
   const std::int32_t* listEnd = listed + candidates.count[w];
@@ -160,11 +176,11 @@ void WallPass(ParticleStore& s, SphereSums& sums, const WallStore& walls, const 
     // Ascending distinct slots: cLanes of them span cLanes - 1 only when consecutive.
     const bool dense = !kRecord && lanes == cLanes && listed[k + cLanes - 1] - listed[k] == cLanes - 1;
     if (dense) {
-      WallBatch<Model, false, kAlike, true>(s, sums, walls.walls[w], w, materials, alike, dtW, model, listed + k,
-                                            lanes);
+      WallBatch<Model, false, kAlike, true, kMoving>(s, sums, walls.walls[w], w, materials, alike, dtW, model,
+                                                     listed + k, lanes, ioPower);
     } else {
-      WallBatch<Model, kRecord, kAlike, false>(s, sums, walls.walls[w], w, materials, alike, dtW, model, listed + k,
-                                               lanes);
+      WallBatch<Model, kRecord, kAlike, false, kMoving>(s, sums, walls.walls[w], w, materials, alike, dtW, model,
+                                                        listed + k, lanes, ioPower);
     }
   }
 }
@@ -173,10 +189,18 @@ void WallPass(ParticleStore& s, SphereSums& sums, const WallStore& walls, const 
 
 void ComputeWallForces(ParticleStore& ioStore, const WallStore& walls, const WallCandidates& candidates,
                        const MaterialTable& materials, double dt, ContactFeatures features, int wall,
-                       std::int64_t slotBegin, std::int64_t slotEnd, SphereSums& ioSums) {
+                       std::int64_t slotBegin, std::int64_t slotEnd, SphereSums& ioSums, double& ioWallPower) {
   WithModel(features, [&](const auto& model, auto record, auto alike) {
-    WallPass<std::decay_t<decltype(model)>, decltype(record)::value, decltype(alike)::value>(
-        ioStore, ioSums, walls, candidates, materials, dt, model, wall, slotBegin, slotEnd);
+    using Model = std::decay_t<decltype(model)>;
+    constexpr bool kRecord = decltype(record)::value, kAlike = decltype(alike)::value;
+    // A flag of the pass, not a branch per contact: a standing wall runs code without the power.
+    if (walls.walls[wall].moving) {
+      WallPass<Model, kRecord, kAlike, true>(ioStore, ioSums, walls, candidates, materials, dt, model, wall, slotBegin,
+                                             slotEnd, ioWallPower);
+    } else {
+      WallPass<Model, kRecord, kAlike, false>(ioStore, ioSums, walls, candidates, materials, dt, model, wall,
+                                              slotBegin, slotEnd, ioWallPower);
+    }
   });
 }
 

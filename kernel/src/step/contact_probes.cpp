@@ -1,7 +1,8 @@
-// World::DeepestOverlap and World::ElasticEnergy: probes for the host's watchdog, outside the step.
-// They read the current positions, the neighbour pairs and the wall candidate lists (which together
-// hold every contact there can be until the next rebuild), and never write, so calling them changes
-// no bits.
+// World::DeepestOverlap, World::ElasticEnergy and World::WallWork: probes for the host's watchdog,
+// outside the step. The first two read the current positions, the neighbour pairs and the wall
+// candidate lists (which together hold every contact there can be until the next rebuild); the
+// third reads the moving walls' work, which the wall pass sums beside the forces. None writes, so
+// calling them changes no bits.
 
 #include <cmath>
 
@@ -83,5 +84,14 @@ double World::ElasticEnergy() const {
   }
   return energy;
 }
+
+void WorldImpl::TakeWallWork() {
+  double power = 0.0;
+  for (double& block : blockWallPower) power += block, block = 0.0;
+  if (steps > 0) wallWork += 0.5 * dt * (wallPower + power);
+  wallPower = power;
+}
+
+double World::WallWork() const { return mImpl->wallWork; }
 
 }  // namespace dem

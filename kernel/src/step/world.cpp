@@ -107,6 +107,7 @@ StepStatus WorldImpl::Initialise(const SceneDesc& scene) {
   StepStatus status = RebuildNeighbours();
   if (status.Ok()) {
     ComputeForces();
+    if (walls.anyMoving) TakeWallWork();
     // The first half kick reads a sphere scene's sums in the store.
     if (!hasClumps) StoreSphereSums(sphereSums, features.SumsRolling(), 0, store.count, store);
   }
@@ -442,7 +443,7 @@ void SumsTail(WorldImpl& w, int block) {
   }
   for (int wall = 0; wall < w.walls.count; ++wall)
     ComputeWallForces(w.store, w.walls, w.wallCandidates, w.materials, w.dt, w.features, wall, begin, end,
-                      w.sphereSums);
+                      w.sphereSums, w.blockWallPower[block]);
 }
 
 void SumsTailBlock(void* context, int block) { SumsTail(*static_cast<WorldImpl*>(context), block); }
@@ -574,6 +575,7 @@ StepStatus WorldImpl::Advance(std::int64_t count) {
     if (hasClumps) pool.Run(next ? ClumpStepEndBlock<true> : ClumpStepEndBlock<false>, this);
     else pool.Run(next ? SphereStepEndBlock<true> : SphereStepEndBlock<false>, this);
     sumsRestarted = true;
+    if (walls.anyMoving) TakeWallWork();
     if (next) continue;
     return status;  // the state between calls has its arrays: the step end unpacked them
   }

@@ -57,6 +57,14 @@ class WorldImpl {
   bool sumsRestarted = false;
   PairWorkPlan<cWorkBlocks> pairWork;  ///< this step's, from pairSegmentEnd (not state: any thread count)
   double blockMoved2[cWorkBlocks] = {};
+  /// Each block's sum of F . v_wall over its spheres' contacts with the moving walls, this step's
+  /// force pass (scratch: TakeWallWork takes it and restarts it).
+  double blockWallPower[cWorkBlocks] = {};
+  /// The moving walls' work on the spheres since Create (World::WallWork) and the power of the last
+  /// force pass, which the next step's trapezoid starts from. Scalars of the state image, not read
+  /// by the step: they change no bits of the motion.
+  double wallWork = 0.0;   ///< (unit: J)
+  double wallPower = 0.0;  ///< (unit: W)
   /// A rebuild on more than one thread: each block's range of cells and the pairs it found.
   std::int64_t cellSplit[cWorkBlocks + 1] = {};
   std::int64_t blockFound[cWorkBlocks] = {};
@@ -111,6 +119,10 @@ class WorldImpl {
   /// the walls' forces).
   StepStatus ForcesOfNextStep();
   double LargestMove2() const;
+  /// After a force pass of a scene with moving walls: the blocks' power summed in block order (so
+  /// any thread count gives the same bits), and after a step its work by the trapezoid rule,
+  /// dt (P_start + P_end) / 2, added to wallWork.
+  void TakeWallWork();
   void InitialiseSpheres(const SceneDesc& scene, double& outMinRadius, double& outMaxRadius);
   void InitialiseClumps(const SceneDesc& scene, double& outMinRadius, double& outMaxRadius);
 };

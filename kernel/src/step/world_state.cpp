@@ -38,6 +38,7 @@ void VisitScalars(Impl& w, F&& f) {
   f(w.pairs.count);
   f(w.sphereBlock), f(w.bodyBlock), f(w.pairSegmentEnd), f(w.cellSplit), f(w.blockFound), f(w.blockMoved2);
   f(w.dt), f(w.skin), f(w.time), f(w.steps), f(w.bodyCount), f(w.rebuilds), f(w.peak.pairs), f(w.peak.cells);
+  f(w.wallWork), f(w.wallPower);
 }
 
 std::size_t ScalarBytes(const WorldImpl& w) {
