@@ -121,7 +121,7 @@ std::optional<WatchdogFailure> Watchdog::Check(const dem::World& world, std::int
 
 std::optional<WatchdogFailure> Watchdog::CheckEnergy(const dem::World& world, std::int64_t done) const {
   const double energy = world.KineticEnergy() + PotentialEnergy(world);
-  // The walls' work as it was done, signed (a wall that gives way takes energy out); the margin
+  // The walls' work as the kernel sums it, signed (a wall that gives way takes energy out); the margin
   // grows with its size, as the integration error of what it moved does.
   const double walls = world.WallWork();
   const double allowed = mStartElastic + walls + cEnergyMargin * (mBudget + std::abs(walls)) + mRounding;

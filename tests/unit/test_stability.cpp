@@ -277,8 +277,8 @@ double TotalEnergy(const dem::SceneDesc& scene, const dem::World& world) {
   return world.KineticEnergy() + GravityPotential(scene, world) + world.ElasticEnergy();
 }
 
-/// What the watchdog's allowance for the walls was before the kernel summed their work: lifting
-/// every body at the wall speed for time t and throwing it once at twice that speed (unit: J).
+/// The lift-and-throw bound on the walls' work, which a squeeze exceeds: lifting every body at the
+/// wall speed for time t and throwing it once at twice that speed (unit: J).
 double LiftAndThrow(const dem::SceneDesc& scene, const dem::World& world, double speed) {
   double mass = 0.0;
   for (std::int64_t b = 0; b < world.BodyCount(); ++b) mass += world.Body(b).mass;
@@ -317,7 +317,7 @@ TEST_CASE("a closing wall that throws a grain against the floor: the wall's work
   const double allowance = (1.0 + repose::cEnergyMargin) * LiftAndThrow(scene, *world, speed);
   INFO("gained " << gained << " J, wall work " << work << " J, largest kinetic " << fastest << " J, lift and throw "
                  << allowance << " J with its margin");
-  CHECK(fastest > allowance);  // the lift-and-throw allowance would have stopped this sound run
+  CHECK(fastest > allowance);  // a guard on the lift-and-throw bound stops this sound run
   CHECK(work > 0.0);
   CHECK(std::abs(gained - work) <= 0.02 * work);
 }
