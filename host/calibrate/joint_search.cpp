@@ -206,11 +206,13 @@ JointStep JointSearch::Round() {
       // The rounds the tolerance needs are planned once, from the scatter of the first rounds
       // (Stein's two-stage idea): a stop at the first narrow region would favour the draws whose
       // scatter came out low, and the regions would cover less than they say.
-      if (mPlannedRounds == 0) {
-        const double runsNeeded = fitRuns * share * share;
-        mPlannedRounds = mRounds + std::max(0, static_cast<int>(std::ceil((runsNeeded - fitRuns) / cRoundRuns)));
+      // A region that still runs to one end of a range (not a band) has no width to plan from
+      // yet: the rounds go on until it has one, or the budget ends.
+      if (mPlannedRounds == 0 && std::isfinite(share)) {
+        const double more = std::ceil((fitRuns * share * share - fitRuns) / cRoundRuns);
+        mPlannedRounds = mRounds + static_cast<int>(std::clamp(more, 0.0, 1000.0));
       }
-      if (mRounds >= mPlannedRounds) {
+      if (mPlannedRounds > 0 && mRounds >= mPlannedRounds) {
         return share <= 1.0 ? AnswerRuns("the 95% region is within the tolerance", true)
                             : AnswerRuns("the planned rounds are done; the 95% region is " + Format("%.1f", share) +
                                              " x the tolerance",
