@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "common/files.h"
 #include "common/input_error.h"
 #include "common/text_format.h"
 #include "scene/scene_file.h"
@@ -52,6 +53,7 @@ Table3Row RowOf(const SweepPoint& point, const CaseResult& r) {
   row.pileTopHeight = r.pileTopHeight;
   row.footprintDiameter = r.footprintDiameter;
   row.strayShare = r.strayShare;
+  if (const auto top = r.numbers.find("alpha_top_deg"); top != r.numbers.end()) row.alphaTopDeg = top->second;
   return row;
 }
 
@@ -59,7 +61,13 @@ Table3Row RowOf(const SweepPoint& point, const CaseResult& r) {
 class SweepFiles final : public BatchReport {
  public:
   SweepFiles(const SweepOptions& options, const std::vector<SweepPoint>& points, fs::path dir)
-      : mPoints(points), mDir(std::move(dir)), mSettings(SettingsLine(options)), mMachine(MachineDescription()) {}
+      : mPoints(points), mDir(std::move(dir)), mSettings(SettingsLine(options)), mMachine(MachineDescription()),
+        mBaselineName(options.comparePath) {
+    if (options.comparePath.empty()) return;
+    std::error_code error;
+    if (!fs::is_regular_file(options.comparePath, error)) throw InputError("--compare " + options.comparePath + ": no such file");
+    mBaseline = ParseTable3Csv(ReadWholeFile(options.comparePath), "--compare " + options.comparePath);
+  }
 
   std::vector<Table3Row> Rows(const BatchState& state) const {
     std::vector<Table3Row> rows;
@@ -77,6 +85,8 @@ class SweepFiles final : public BatchReport {
     input.machine = mMachine;
     input.rows = Rows(state);
     input.unfinished = state.Unfinished();
+    input.baseline = mBaseline;
+    input.baselineName = mBaselineName;
     WriteSweepOutputs(mDir, input);
   }
 
@@ -85,6 +95,8 @@ class SweepFiles final : public BatchReport {
   const fs::path mDir;
   const std::string mSettings;
   const std::string mMachine;
+  const std::string mBaselineName;
+  std::vector<Table3Row> mBaseline;
 };
 
 }  // namespace
@@ -116,8 +128,8 @@ int RunSweep(const SweepOptions& options) {
     }
   }
 
+  SweepFiles files(options, points, outDir);  // reads --compare's table before anything runs
   BatchRunner runner(options, "sweep");
-  SweepFiles files(options, points, outDir);
   BatchState state;
   const std::string what = std::to_string(options.dMm.size()) + " d x " + std::to_string(options.seeds.size()) + " " +
                            Plural(options.seeds.size(), "seed", "seeds");

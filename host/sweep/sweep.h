@@ -18,6 +18,7 @@ struct SweepOptions : BatchOptions {
   SweepOptions() { outDir = "sweep"; }
   std::vector<double> dMm;              ///< centre distances (unit: mm); the paper's nine by default
   std::vector<std::uint64_t> seeds;     ///< fill seeds (the repetitions); 1, 2, 3 by default
+  std::string comparePath;              ///< another sweep's table3.csv for the report to compare against; may be empty
 };
 
 /// The paper's d values: 0, 1, ..., 7 mm and 7.6 mm (unit: mm).

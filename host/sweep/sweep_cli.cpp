@@ -18,6 +18,10 @@ CLI::App* AddSweepCommand(CLI::App& app, SweepCommandLine& line) {
   sweep->add_option("--seeds", line.seeds, "Fill seeds, comma-separated: the repetitions of each d")
       ->type_name("LIST")
       ->capture_default_str();
+  sweep->add_option("--compare", line.options.comparePath,
+                    "Another sweep's table3.csv: report.md then sets this sweep beside it per d, by both readings of "
+                    "the angle, each difference with its 95% interval (e.g. a model choice against the defaults)")
+      ->type_name("FILE");
   AddBatchOptions(*sweep, line.options,
                   "Override a scene key for every case (as for run, in SI units: repose.scale=0.2); "
                   "repose.d and simulation.seed are the sweep's (use --d, --seeds); repeatable");

@@ -48,18 +48,22 @@ std::string Note(const std::string& settings) {
 
 }  // namespace
 
-QuadraticFit FitRows(const std::vector<Table3Row>& rows) {
+QuadraticFit FitRows(const std::vector<Table3Row>& rows, EAngleReading reading) {
   std::vector<double> x, y;
   for (const Table3Row& row : rows) {
+    const std::optional<double> angle = AngleOf(row, reading);
+    if (!angle) continue;
     x.push_back(row.dOverDmax);
-    y.push_back(row.alphaMeanDeg);
+    y.push_back(*angle);
   }
   return FitQuadratic(x, y);
 }
 
-std::string FitJsonText(const QuadraticFit& ours, const QuadraticFit& paper) {
+std::string FitJsonText(const QuadraticFit& ours, const QuadraticFit& oursTop, const QuadraticFit& paper) {
   json out = FitJson(ours);
   out["model"] = "alpha_deg = a2 x^2 + a1 x + a0, x = d / d_max, d_max = 2 x sphere_radius; least squares over all runs";
+  out["top_of_grain"] = FitJson(oursTop);
+  out["top_of_grain"]["reading"] = "alpha_top_deg: the pile's height to the top of the highest grain (y_max + its radius)";
   out["paper"] = FitJson(paper);
   out["paper_printed"] = {{"a2", PaperPrintedFit::a2}, {"a1", PaperPrintedFit::a1}, {"a0", PaperPrintedFit::a0},
                           {"r2", PaperPrintedFit::r2}, {"n", 27}};
@@ -70,14 +74,16 @@ void WriteSweepOutputs(const std::filesystem::path& dir, const SweepOutputsInput
   std::vector<Table3Row> rows = input.rows;
   SortTable3Rows(rows);
   const QuadraticFit ours = FitRows(rows);
+  const QuadraticFit oursTop = FitRows(rows, EAngleReading::TopOfGrain);
   const QuadraticFit paper = FitRows(PaperTable3Rows());
 
   WriteFileAtomically(dir / "table3.csv", Table3CsvText(rows));
-  WriteFileAtomically(dir / "fit.json", FitJsonText(ours, paper));
+  WriteFileAtomically(dir / "fit.json", FitJsonText(ours, oursTop, paper));
 
   PlotInput plot;
   plot.ours = rows;
   plot.ourFit = ours;
+  plot.ourTopFit = oursTop;
   plot.paper = PaperTable3Rows();
   plot.paperFit = PrintedFit();
   plot.note = Note(input.settings);
@@ -86,6 +92,9 @@ void WriteSweepOutputs(const std::filesystem::path& dir, const SweepOutputsInput
   ReportInput report;
   report.ours = rows;
   report.ourFit = ours;
+  report.ourTopFit = oursTop;
+  report.baseline = input.baseline;
+  report.baselineName = input.baselineName;
   report.paper = PaperTable3Rows();
   report.paperFit = paper;
   report.settings = input.settings;

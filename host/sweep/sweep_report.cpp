@@ -12,6 +12,7 @@
 #include <tuple>
 
 #include "report/markdown_table.h"
+#include "sweep/sweep_compare.h"
 #include "sweep/sweep_paper.h"
 #include "common/text_format.h"
 
@@ -82,16 +83,18 @@ void PointByPoint(std::string& md, const ReportInput& input) {
 
 void Coefficients(std::string& md, const ReportInput& input) {
   std::vector<std::vector<std::string>> rows;
-  const auto row = [&](const char* name, const std::optional<double>& ours, const std::optional<double>& paper,
-                       double printed, const char* format) {
-    rows.push_back({name, OrDash(ours, format), OrDash(paper, format), Format(format, printed)});
+  const auto row = [&](const char* name, const std::optional<double>& ours, const std::optional<double>& oursTop,
+                       const std::optional<double>& paper, double printed, const char* format) {
+    rows.push_back({name, OrDash(ours, format), OrDash(oursTop, format), OrDash(paper, format), Format(format, printed)});
   };
-  row("a2 [deg]", input.ourFit.a2, input.paperFit.a2, PaperPrintedFit::a2, "%.4f");
-  row("a1 [deg]", input.ourFit.a1, input.paperFit.a1, PaperPrintedFit::a1, "%.4f");
-  row("a0 [deg]", input.ourFit.a0, input.paperFit.a0, PaperPrintedFit::a0, "%.4f");
-  row("R²", input.ourFit.r2, input.paperFit.r2, PaperPrintedFit::r2, "%.5f");
-  rows.push_back({"runs fitted", std::to_string(input.ourFit.n), std::to_string(input.paperFit.n), "27"});
-  md += MarkdownTable({"", "this sweep", "paper (refitted here)", "paper (printed)"}, rows, "lrrr");
+  row("a2 [deg]", input.ourFit.a2, input.ourTopFit.a2, input.paperFit.a2, PaperPrintedFit::a2, "%.4f");
+  row("a1 [deg]", input.ourFit.a1, input.ourTopFit.a1, input.paperFit.a1, PaperPrintedFit::a1, "%.4f");
+  row("a0 [deg]", input.ourFit.a0, input.ourTopFit.a0, input.paperFit.a0, PaperPrintedFit::a0, "%.4f");
+  row("R²", input.ourFit.r2, input.ourTopFit.r2, input.paperFit.r2, PaperPrintedFit::r2, "%.5f");
+  rows.push_back({"runs fitted", std::to_string(input.ourFit.n), std::to_string(input.ourTopFit.n),
+                  std::to_string(input.paperFit.n), "27"});
+  md += MarkdownTable({"", "this sweep", "this sweep, top of grain", "paper (refitted here)", "paper (printed)"}, rows,
+                      "lrrrr");
   if (!input.ourFit.reason.empty()) md += "\nOur fit: " + input.ourFit.reason + ".\n";
   if (input.ourFit.HasCurve()) {
     md += "\nOur fit at x = 0, 0.5, 1: " + Format("%.3f", input.ourFit.At(0.0)) + ", " +
@@ -180,6 +183,12 @@ std::string ReportMarkdownText(const ReportInput& input) {
   }
   md += "## Point by point\n\n";
   PointByPoint(md, input);
+  md += "\n## Two readings beside the paper\n\n";
+  TwoReadingsSection(md, input);
+  if (!input.baseline.empty()) {
+    md += "\n## Against another sweep\n\n";
+    BaselineSection(md, input);
+  }
   md += "\n## Quadratic fit, alpha = a2 x² + a1 x + a0\n\n";
   Coefficients(md, input);
   md += "\n## Every measurement, mean and seed scatter\n\n";

@@ -74,6 +74,7 @@ std::string Table3CsvText(const std::vector<Table3Row>& rows) {
     add(row.pileTopHeight, "%.6f");
     add(row.footprintDiameter, "%.6f");
     add(row.strayShare, "%.4f");
+    add(row.alphaTopDeg, "%.3f");
     text += '\n';
   }
   return text;
@@ -122,8 +123,8 @@ std::vector<Table3Row> ParseTable3Csv(std::string_view text, std::string_view so
       row.excludedGrains = static_cast<std::int64_t>(ParseNumber(fields[7], where, header[7]));
     }
     if (fields.size() > 8 && !fields[8].empty()) row.wallSeconds = ParseNumber(fields[8], where, header[8]);
-    std::optional<double>* const others[] = {&row.bulkDensity,   &row.fillHeight,        &row.fillMass,
-                                             &row.pileTopHeight, &row.footprintDiameter, &row.strayShare};
+    std::optional<double>* const others[] = {&row.bulkDensity,       &row.fillHeight, &row.fillMass,   &row.pileTopHeight,
+                                             &row.footprintDiameter, &row.strayShare, &row.alphaTopDeg};
     for (std::size_t k = 0; k < std::size(others); ++k) {
       if (fields.size() > 9 + k && !fields[9 + k].empty()) *others[k] = ParseNumber(fields[9 + k], where, header[9 + k]);
     }

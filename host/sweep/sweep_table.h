@@ -1,8 +1,9 @@
 #pragma once
 /// The rows of the paper's Table 3 and of our sweep, and table3.csv, their file form:
 ///   d_mm,d_over_dmax,alpha_x_deg,alpha_z_deg,alpha_mean_deg,repetition[,alpha_fit_deg,excluded_grains,wall_s,
-///   bulk_density_kg_m3,fill_height_m,fill_mass_kg,pile_top_height_m,pile_footprint_diameter_m,stray_share]
-/// The paper's table has the first six columns; the sweep writes all fifteen (the last six are the
+///   bulk_density_kg_m3,fill_height_m,fill_mass_kg,pile_top_height_m,pile_footprint_diameter_m,stray_share,
+///   alpha_top_deg]
+/// The paper's table has the first six columns; the sweep writes all sixteen (the last seven are the
 /// run's other measurements, docs/repose-test.md, empty for a run without them).
 
 #include <cstdint>
@@ -30,12 +31,23 @@ struct Table3Row {
   std::optional<double> pileTopHeight;        ///< (unit: m); ours only
   std::optional<double> footprintDiameter;    ///< (unit: m); ours only
   std::optional<double> strayShare;           ///< excluded grains over all grains (unit: 1); ours only
+  std::optional<double> alphaTopDeg;          ///< the angle with the height to the top of the highest grain (unit: deg); ours only
 };
 
-/// The fifteen columns of the sweep's table3.csv.
+/// The two readings of a pile's angle the sweep tabulates: the paper's rule (the heights from the
+/// sphere centres, alphaMeanDeg) and the height to the top of the highest grain (alphaTopDeg).
+enum class EAngleReading { Centre, TopOfGrain };
+
+/// The row's angle by `reading` (unit: deg); empty for a top-of-grain reading the run does not have.
+inline std::optional<double> AngleOf(const Table3Row& row, EAngleReading reading) {
+  return reading == EAngleReading::Centre ? std::optional<double>(row.alphaMeanDeg) : row.alphaTopDeg;
+}
+
+/// The sixteen columns of the sweep's table3.csv.
 inline constexpr std::string_view cTable3Header =
     "d_mm,d_over_dmax,alpha_x_deg,alpha_z_deg,alpha_mean_deg,repetition,alpha_fit_deg,excluded_grains,wall_s,"
-    "bulk_density_kg_m3,fill_height_m,fill_mass_kg,pile_top_height_m,pile_footprint_diameter_m,stray_share";
+    "bulk_density_kg_m3,fill_height_m,fill_mass_kg,pile_top_height_m,pile_footprint_diameter_m,stray_share,"
+    "alpha_top_deg";
 
 /// table3.csv text of `rows` in their order, with the header line; empty optionals are empty fields.
 std::string Table3CsvText(const std::vector<Table3Row>& rows);

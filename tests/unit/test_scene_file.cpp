@@ -376,7 +376,7 @@ TEST_CASE("the [model] table picks the rolling model and lever, and --model sets
   CHECK(ParseSceneText(cGoodScene, "scene.toml", edem).scene.rollingLever == dem::ERollingLever::Body);
   edem.push_back("model.rolling_lever=sphere");  // a --set after the preset wins
   CHECK(ParseSceneText(cGoodScene, "scene.toml", edem).scene.rollingLever == dem::ERollingLever::Sphere);
-  CHECK_THROWS_WITH(repose::ModelPresetOverrides("yade"), Catch::Contains("--model: must be edem or liggghts"));
+  CHECK_THROWS_WITH(repose::ModelPresetOverrides("yade"), Catch::Contains("--model: must be edem, edem27 or liggghts"));
 
   const auto withModel = [](const std::string& lines) {
     return GoodSceneWith("[materials.grain]", "[model]\n" + lines + "\n\n[materials.grain]");
@@ -393,6 +393,12 @@ TEST_CASE("the [model] table picks the rolling model and lever, and --model sets
   CHECK(edemFile.scene.rollingNormalForce == dem::ENormalForce::Elastic);
   CHECK(plain.scene.coulombNormalForce == dem::ENormalForce::Total);
   CHECK(plain.scene.dampingStep == dem::EDampingStep::HalfStep);
+  // edem27 is the defaults with the one choice the paper's EDEM 2.7 runs differ in.
+  const SceneFile paperFile = ParseSceneText(cGoodScene, "scene.toml", repose::ModelPresetOverrides("edem27"));
+  CHECK(paperFile.scene.rollingLever == dem::ERollingLever::Body);
+  CHECK(paperFile.scene.rollingModel == plain.scene.rollingModel);
+  CHECK(paperFile.scene.coulombNormalForce == plain.scene.coulombNormalForce);
+  CHECK(paperFile.scene.rollingNormalForce == plain.scene.rollingNormalForce);
   CHECK(ParseSceneText(withModel("damping_step = \"end_of_step\""), "scene.toml", {}).scene.dampingStep ==
         dem::EDampingStep::EndOfStep);
   CheckOneLineNaming(ErrorOf(withModel("damping_step = \"full\"")),

@@ -123,7 +123,7 @@ TEST_CASE("fewer than 3 distinct x give no coefficients and say why", "[host][sw
   CHECK(none.n == 0);
 
   // fit.json carries the nulls and the reason.
-  const nlohmann::json json = nlohmann::json::parse(FitJsonText(two, FitRows(PaperTable3Rows())));
+  const nlohmann::json json = nlohmann::json::parse(FitJsonText(two, none, FitRows(PaperTable3Rows())));
   CHECK(json["a2"].is_null());
   CHECK(json["a1"].is_null());
   CHECK(json["a0"].is_null());
@@ -133,6 +133,23 @@ TEST_CASE("fewer than 3 distinct x give no coefficients and say why", "[host][sw
   CHECK(json["paper"]["a2"].get<double>() == Approx(-12.213).margin(5e-4));
   CHECK(json["paper"]["n"] == 27);
   CHECK(json["paper_printed"]["a1"] == 28.052);
+  CHECK(json["top_of_grain"]["a2"].is_null());
+  CHECK(json["top_of_grain"]["n"] == 0);
+}
+
+TEST_CASE("the top-of-grain reading is fitted over the runs that have it", "[host][sweep]") {
+  std::vector<Table3Row> rows = {Row(0.0, 0.0, 5.0, 1), Row(3.8, 0.5, 15.0, 1), Row(7.6, 1.0, 19.0, 1), Row(7.6, 1.0, 19.5, 2)};
+  // On the parabola 6 + 20 x - 6 x^2, exactly; the fourth run has no top reading.
+  rows[0].alphaTopDeg = 6.0;
+  rows[1].alphaTopDeg = 14.5;
+  rows[2].alphaTopDeg = 20.0;
+  const QuadraticFit top = FitRows(rows, EAngleReading::TopOfGrain);
+  REQUIRE(top.HasCurve());
+  CHECK(top.n == 3);
+  CHECK(*top.a2 == Approx(-6.0));
+  CHECK(*top.a1 == Approx(20.0));
+  CHECK(*top.a0 == Approx(6.0));
+  CHECK(FitRows(rows).n == 4);
 }
 
 TEST_CASE("equal angles everywhere: a flat fit and no R^2", "[host][sweep]") {
@@ -155,6 +172,7 @@ TEST_CASE("table3.csv has the fifteen columns and reads back", "[host][sweep]") 
   rows[1].pileTopHeight = 0.0301;
   rows[1].footprintDiameter = 0.5123;
   rows[1].strayShare = 0.0125;
+  rows[1].alphaTopDeg = 6.875;
   SortTable3Rows(rows);
   CHECK(rows[0].dMm == 0.0);
   CHECK(rows[1].repetition == 1);
@@ -162,10 +180,10 @@ TEST_CASE("table3.csv has the fifteen columns and reads back", "[host][sweep]") 
   const std::string text = Table3CsvText(rows);
   CHECK(text.rfind("d_mm,d_over_dmax,alpha_x_deg,alpha_z_deg,alpha_mean_deg,repetition,alpha_fit_deg,"
                    "excluded_grains,wall_s,bulk_density_kg_m3,fill_height_m,fill_mass_kg,pile_top_height_m,"
-                   "pile_footprint_diameter_m,stray_share\n"
-                   "0,0,6.150,6.350,6.250,1,7.500,12,301.25,612.3,0.257500,5.560000,0.030100,0.512300,0.0125\n",
+                   "pile_footprint_diameter_m,stray_share,alpha_top_deg\n"
+                   "0,0,6.150,6.350,6.250,1,7.500,12,301.25,612.3,0.257500,5.560000,0.030100,0.512300,0.0125,6.875\n",
                    0) == 0);
-  CHECK(text.find("\n7.6,1,21.400,21.600,21.500,1,,,,,,,,,\n") != std::string::npos);
+  CHECK(text.find("\n7.6,1,21.400,21.600,21.500,1,,,,,,,,,,\n") != std::string::npos);
   const std::vector<Table3Row> back = ParseTable3Csv(text, "table3.csv");
   REQUIRE(back.size() == 3);
   CHECK(back[0].excludedGrains == 12);
@@ -173,6 +191,8 @@ TEST_CASE("table3.csv has the fifteen columns and reads back", "[host][sweep]") 
   CHECK(back[0].bulkDensity == Approx(612.3));
   CHECK(back[0].footprintDiameter == Approx(0.5123));
   CHECK(back[0].strayShare == Approx(0.0125));
+  CHECK(back[0].alphaTopDeg == Approx(6.875));
+  CHECK_FALSE(back[2].alphaTopDeg.has_value());
   CHECK_FALSE(back[1].bulkDensity.has_value());
   // An older table of nine columns reads as before, without the other measurements.
   const std::vector<Table3Row> old = ParseTable3Csv(
@@ -233,6 +253,15 @@ TEST_CASE("the plot has axes, labels, both data sets, both curves and a legend",
   const std::string noFit = PlotSvgText(input);
   CHECK(Count(noFit, "<polyline") == 1);
   CHECK(noFit.find("our fit: none (a quadratic needs at least 3 distinct") != std::string::npos);
+
+  // The top-of-grain reading: a ring per run that has it, its curve and two more legend rows.
+  for (Table3Row& row : input.ours) row.alphaTopDeg = row.alphaMeanDeg + 0.7;
+  input.ourFit = FitRows(input.ours);
+  input.ourTopFit = FitRows(input.ours, EAngleReading::TopOfGrain);
+  const std::string withTop = PlotSvgText(input);
+  CHECK(Count(withTop, "<circle") == 3 + 1 + 3 + 1);
+  CHECK(Count(withTop, "<polyline") == 3);
+  CHECK(withTop.find("height to the top of the highest grain") != std::string::npos);
 }
 
 TEST_CASE("the report compares per d, with the fits, machine and build", "[host][sweep]") {
@@ -255,9 +284,37 @@ TEST_CASE("the report compares per d, with the fits, machine and build", "[host]
   CHECK(md.find("Runs finished: 3 of 4 (a partial sweep") != std::string::npos);
   CHECK(md.find("d = 7.6 mm, seed 2: failed (exit 3)") != std::string::npos);
   CHECK(md.find("Our fit: a quadratic needs at least 3 distinct") != std::string::npos);
-  CHECK(md.find("| a2 [deg] | – | -12.2127 | -12.2140 |") != std::string::npos);
+  CHECK(md.find("| a2 [deg] | – | – | -12.2127 | -12.2140 |") != std::string::npos);
   CHECK(md.find("- Machine: " + input.machine) != std::string::npos);
   CHECK(md.find("- Build: simd=test") != std::string::npos);
   CHECK(md.find("1 min 30 s of stepping") != std::string::npos);
   CHECK_FALSE(input.machine.empty());
+}
+
+TEST_CASE("the report sets both readings beside the paper with their uncertainty", "[host][sweep]") {
+  ReportInput input;
+  input.ours = {Row(0.0, 0.0, 6.0, 1), Row(0.0, 0.0, 7.0, 2), Row(7.6, 1.0, 20.0, 1)};
+  input.ours[0].alphaTopDeg = 6.3;
+  input.ours[1].alphaTopDeg = 7.4;
+  input.ours[2].alphaTopDeg = 21.2;
+  input.paper = PaperTable3Rows();
+  input.casesPlanned = 3;
+  // d = 7.6: the paper's fills 21.002, 21.833, 21.708 (mean 21.5143, se 0.25870, 2 dof, t = 4.30265);
+  // our one run has no scatter of its own, so the half-width is the paper's alone: 1.113.
+  const std::string md = ReportMarkdownText(input);
+  CHECK(md.find("| 7.6 | 1 | 20.000 | 21.200 | 21.514 (21.002–21.833) | -1.514 ± 1.113 | -0.314 ± 1.113 | no / yes | 1.200 |") !=
+        std::string::npos);
+  // d = 0: 6.5 ± 0.5 and 6.85 ± 0.55; top - rule 0.3 and 0.4 over the same runs: 0.35 ± 0.05.
+  CHECK(md.find("| 0 | 2 | 6.500 ± 0.500 | 6.850 ± 0.550 | 6.236 (6.079–6.464) |") != std::string::npos);
+  CHECK(md.find("| no / no | 0.350 ± 0.050 |") != std::string::npos);
+  CHECK(md.find("Inside the range of the paper's fills: 0 of 2 d by the paper's rule, 1 of 2 by the top of grain.") !=
+        std::string::npos);
+  CHECK(md.find("## Against another sweep") == std::string::npos);
+
+  // Against a baseline of two runs at d = 7.6 (19.0 and 19.4: mean 19.2, se 0.2, 1 dof, t = 12.7062).
+  input.baseline = {Row(7.6, 1.0, 19.0, 1), Row(7.6, 1.0, 19.4, 2)};
+  input.baselineName = "sweep/table3.csv";
+  const std::string against = ReportMarkdownText(input);
+  CHECK(against.find("This sweep against sweep/table3.csv") != std::string::npos);
+  CHECK(against.find("| 7.6 | 1 / 2 | 19.200 ± 0.200 | +0.800 ± 2.541 | – | – | +2.000 ± 2.541 |") != std::string::npos);
 }
