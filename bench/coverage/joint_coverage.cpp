@@ -1,7 +1,9 @@
 // joint_coverage [TRIALS] [SEED]: runs TRIALS (default 1000) whole joint calibrations of every
 // synthetic case (synthetic_joint.h) and prints, as a markdown table, how often the nominal 95% and
 // 68% regions held the true pair of parameters, how often each called its region a band, and what
-// the runs cost. docs/results/calibration/joint/coverage.md is its output.
+// the runs cost; then, for the cases whose grid is made twice, how often the lack-of-fit test
+// doubted the fit (a quadratic that holds, and a cubic response no quadratic follows).
+// docs/results/calibration/joint/coverage.md is its output.
 
 #include <cstdio>
 #include <cstdlib>
@@ -13,6 +15,7 @@
 namespace {
 
 std::string Percent(int hits, int n) {
+  if (n == 0) return "–";
   char text[64];
   const auto [lo, hi] = repose::WilsonInterval95(hits, n);
   std::snprintf(text, sizeof text, "%.1f%% (%.1f-%.1f)", n ? 100.0 * hits / n : 0.0, 100.0 * lo, 100.0 * hi);
@@ -37,5 +40,14 @@ int main(int argc, char** argv) {
     if (!t.firstError.empty()) std::fprintf(stderr, "%s: first error: %s\n", c.name.c_str(), t.firstError.c_str());
   }
   std::printf("| **all cases** | | %d | %s | %s | | | |\n", all, Percent(all95, all).c_str(), Percent(all68, all).c_str());
+
+  std::printf("\n| case (grid made twice) | answered | 95%% covered (95%% CI) | fit tested | fit doubted (95%% CI) | covered when not doubted | runs |\n");
+  std::printf("| --- | ---: | ---: | ---: | ---: | ---: | ---: |\n");
+  for (const repose::SyntheticJoint& c : repose::LackOfFitCases()) {
+    const repose::JointTally t = repose::RunJointCoverage(c, trials, seed);
+    const int n = t.answered;
+    std::printf("| %s | %d/%d | %s | %d | %s | %s | %.1f |\n", c.name.c_str(), n, t.trials, Percent(t.covered95, n).c_str(),
+                t.lackOfFitTested, Percent(t.fitDoubted, n).c_str(), Percent(t.coveredTrusted95, n - t.fitDoubted).c_str(), t.runs);
+  }
   return 0;
 }

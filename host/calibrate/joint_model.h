@@ -65,6 +65,8 @@ class JointModel {
 
   const SurfaceFit& Fit() const { return mFit; }
   const std::vector<JointTarget>& Targets() const { return mTargets; }
+  const Point2& BoxLo() const { return mLo; }
+  const Point2& BoxHi() const { return mHi; }
   bool Usable() const;  ///< a fit with enough degrees of freedom for the test
   double Statistic(const Point2& u) const;
   double Critical(double level) const;

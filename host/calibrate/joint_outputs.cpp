@@ -57,6 +57,49 @@ std::string Range(double lo, double hi, bool loBounded, bool hiBounded) {
   return end(lo, loBounded).append(" to ").append(end(hi, hiBounded));
 }
 
+/// calibration.json's answer.lack_of_fit: per measurement, the test of the fit against its replicate runs.
+json LackOfFitJson(const CalibrateOptions& o, const JointAnswer& a) {
+  json out = json::object();
+  for (std::size_t i = 0; i < o.targets.size() && i < a.lackOfFit.size(); ++i) {
+    const LackOfFit& t = a.lackOfFit[i];
+    out[o.targets[i].name] = t.tested ? json{{"f", Finite(t.f)}, {"dof_lack_of_fit", t.dofLackOfFit}, {"dof_pure", t.dofPure},
+                                             {"p", t.p}, {"pure_sd", t.pureSd}, {"fit_sd", t.fitSd}}
+                                      : json{{"tested", false}, {"dof_pure", t.dofPure}};
+  }
+  return out;
+}
+
+/// The report's paragraph on whether the fit's shape holds against the runs' own scatter.
+std::string LackOfFitText(const CalibrateOptions& o, const JointAnswer& a) {
+  std::string tested, untested;
+  for (std::size_t i = 0; i < o.targets.size() && i < a.lackOfFit.size(); ++i) {
+    const LackOfFit& t = a.lackOfFit[i];
+    if (!t.tested) {
+      untested += (untested.empty() ? "" : ", ") + o.targets[i].name;
+      continue;
+    }
+    tested += "\n| " + o.targets[i].name + " | " + FormatG(t.fitSd, 3) + " | " + FormatG(t.pureSd, 3) + " (" + FormatG(t.dofPure, 3) +
+              " dof) | " + (std::isfinite(t.f) ? Format("%.2f", t.f) : std::string("inf")) + " on " + FormatG(t.dofLackOfFit, 3) +
+              " and " + FormatG(t.dofPure, 3) + " dof | " + FormatG(t.p, 2) + " |";
+  }
+  std::string md;
+  if (!tested.empty()) {
+    md += a.fitHolds ? "The fit's shape holds against the runs' own scatter (replicate runs, lack-of-fit F test at " +
+                           FormatG(100.0 * LackOfFitLevel(static_cast<int>(o.targets.size())), 2) + "% each):\n\n"
+                     : "**The fit does not hold**: its residuals scatter more than replicate runs do (lack-of-fit F test at " +
+                           FormatG(100.0 * LackOfFitLevel(static_cast<int>(o.targets.size())), 2) +
+                           "% each), so the region covers less than it says. A finer grid (`--grid`) or narrower ranges "
+                           "give a fit that holds.\n\n";
+    md += "| measurement | one run's sd, fit | one run's sd, replicates | F | p |\n| --- | ---: | ---: | ---: | ---: |" + tested + "\n\n";
+  }
+  if (!untested.empty()) {
+    md += "Lack of fit not tested for " + untested +
+          ": the fit's runs hold no replicates (`--grid-seeds 2` makes every grid point twice), so nothing says "
+          "whether the fitted shape follows the response.\n\n";
+  }
+  return md;
+}
+
 json JsonOf(const CalibrateOptions& o, const std::vector<JointRun>& runs, const std::optional<JointAnswer>& answer,
             const JointSensitivity& sens, const std::string& error, const std::string& machine, const std::array<bool, 2>& log) {
   json j;
@@ -100,6 +143,8 @@ json JsonOf(const CalibrateOptions& o, const std::vector<JointRun>& runs, const 
     ja["mean_seeds"] = a.meanSeeds;
     ja["own_runs"] = a.own;
     ja["own_broke"] = a.ownBroke;
+    ja["lack_of_fit"] = LackOfFitJson(o, a);
+    ja["fit_holds"] = a.fitHolds;
     j["answer"] = ja;
   }
   j["sensitivity"] = nullptr;
@@ -160,6 +205,7 @@ std::string ReportOf(const CalibrateOptions& o, const std::vector<JointRun>& run
                         rows, "lrrrr") +
           "\n";
     if (o.targets.size() >= 2) md += "Correlation of one run's first two measurements: " + Format("%.2f", a.correlation[0][1]) + ".\n\n";
+    md += LackOfFitText(o, a);
   }
   if (sens.fitted) {
     md += "## Sensitivity (the fit of every run" + std::string(answer ? ", at the answer" : ", at the ranges' centre") + ")\n\n";

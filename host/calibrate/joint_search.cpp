@@ -64,10 +64,24 @@ void JointSearch::AddKnownRuns(const std::vector<JointRun>& runs) {
   mKnown = mHistory.size();
 }
 
-JointModel JointSearch::ModelOf(const std::vector<JointRun>& runs) const {
+double LackOfFitLevel(int k) { return 0.05 / std::max(1, k); }
+
+std::vector<SurfacePoint> JointSearch::PointsOf(const std::vector<JointRun>& runs) const {
   std::vector<SurfacePoint> points;
   for (const JointRun& r : runs)
     if (r.measures && r.phase != "answer") points.push_back({U(r.value), *r.measures});
+  return points;
+}
+
+std::vector<SurfacePoint> JointSearch::PointsIn(const Point2& lo, const Point2& hi) const {
+  std::vector<SurfacePoint> points = PointsOf(mHistory);
+  points.erase(std::remove_if(points.begin(), points.end(), [&](const SurfacePoint& p) { return !Inside(p.u, lo, hi); }),
+               points.end());
+  return points;
+}
+
+JointModel JointSearch::ModelOf(const std::vector<JointRun>& runs) const {
+  const std::vector<SurfacePoint> points = PointsOf(runs);
   const int k = static_cast<int>(mSettings.targets.size());
   return JointModel(FitSurfaceAuto(points, QuadraticFrom(k)), mSettings.targets, U(mSettings.lo), U(mSettings.hi));
 }
@@ -122,9 +136,7 @@ JointRegion JointSearch::CurrentRegion(std::string& fitOf, int& fitRuns, JointMo
       lo[a] = std::max(boxLo[a], std::min(mEstimate[a] - half, boxHi[a] - 2.0 * half));
       hi[a] = std::min(boxHi[a], lo[a] + 2.0 * half);
     }
-    std::vector<SurfacePoint> points;
-    for (const JointRun& r : mHistory)
-      if (r.measures && r.phase != "answer" && Inside(U(r.value), lo, hi)) points.push_back({U(r.value), *r.measures});
+    const std::vector<SurfacePoint> points = PointsIn(lo, hi);
     const int k = static_cast<int>(mSettings.targets.size());
     const JointModel window(FitSurfaceAuto(points, QuadraticFrom(k)), mSettings.targets, lo, hi);
     if (window.Usable()) {
@@ -275,6 +287,13 @@ JointStep JointSearch::AnswerRuns(std::string reason, bool converged) {
     const double half = t * std::sqrt(fit.covariance[i][i] * (h + 1.0 / a.meanSeeds));
     a.meanLo.push_back(a.region.predicted[i] - half);
     a.meanHi.push_back(a.region.predicted[i] + half);
+  }
+  // The test needs the very runs of the fit: every run, or the window's.
+  const std::vector<SurfacePoint> points =
+      fit.runs == GlobalModel().Fit().runs ? PointsOf(mHistory) : PointsIn(model.BoxLo(), model.BoxHi());
+  for (int i = 0; i < k; ++i) {
+    a.lackOfFit.push_back(LackOfFitTest(points, fit, i));
+    if (a.lackOfFit.back().tested && a.lackOfFit.back().p < LackOfFitLevel(k)) a.fitHolds = false;
   }
   mAnswer = a;
   mPhase = EPhase::Answer;

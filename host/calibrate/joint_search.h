@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "calibrate/joint_model.h"
+#include "stats/lack_of_fit.h"
 
 namespace repose {
 
@@ -74,7 +75,13 @@ struct JointAnswer {
   std::vector<double> meanLo, meanHi;  ///< 95% prediction of each measurement's meanSeeds-run mean at the estimate
   std::vector<std::vector<double>> own;  ///< the answer's runs' measurements
   int ownBroke = 0;
+  std::vector<LackOfFit> lackOfFit;    ///< of the fit against its replicate runs, per measurement
+  bool fitHolds = true;                ///< no measurement's lack of fit at the 5% level shared over the measurements
 };
+
+/// The level at which one of k lack-of-fit tests says the fit does not hold: 5% shared over the k
+/// measurements (Bonferroni), so that a fit that holds is doubted in at most 5% of calibrations.
+double LackOfFitLevel(int k);
 
 class JointSearch {
  public:
@@ -98,6 +105,10 @@ class JointSearch {
 
  private:
   JointModel ModelOf(const std::vector<JointRun>& runs) const;
+  /// The runs a fit takes (the answer's aside, and broken runs), in u.
+  std::vector<SurfacePoint> PointsOf(const std::vector<JointRun>& runs) const;
+  /// Those of every run inside lo..hi (a window's).
+  std::vector<SurfacePoint> PointsIn(const Point2& lo, const Point2& hi) const;
   JointStep AfterGrid();
   JointStep Round();
   JointStep AnswerRuns(std::string reason, bool converged);

@@ -23,6 +23,7 @@ JointTally RunJointCoverage(const SyntheticJoint& response, int trials, std::uin
       double z = i == 0 ? z0 : (i == 1 ? response.rho * z0 + std::sqrt(1.0 - response.rho * response.rho) * z1 : normal(random));
       m[i] = response.settings.targets[i].value + g[0] * d1 + g[1] * d2 + c[0] * d1 * d1 + c[1] * d1 * d2 + c[2] * d2 * d2 +
              response.sigma[i] * z;
+      if (i < response.cubic.size()) m[i] += response.cubic[i][0] * d1 * d1 * d1 + response.cubic[i][1] * d2 * d2 * d2;
     }
     return m;
   };
@@ -51,11 +52,16 @@ JointTally RunJointCoverage(const SyntheticJoint& response, int trials, std::uin
     ++tally.answered;
     tally.converged += a.converged;
     tally.bands += a.region.band;
+    bool tested = false;
+    for (const LackOfFit& l : a.lackOfFit) tested = tested || l.tested;
+    tally.lackOfFitTested += tested;
+    tally.fitDoubted += !a.fitHolds;
     const JointModel model(a.fit, settings.targets, a.region.boxLo, a.region.boxHi);
     const bool inBox = uStar[0] >= a.region.boxLo[0] && uStar[0] <= a.region.boxHi[0] && uStar[1] >= a.region.boxLo[1] &&
                        uStar[1] <= a.region.boxHi[1];
     const double t = inBox ? model.Statistic(uStar) : INFINITY;
     tally.covered95 += t <= a.region.critical95;
+    tally.coveredTrusted95 += a.fitHolds && t <= a.region.critical95;
     tally.covered68 += t <= a.region.critical68;
   }
   tally.runs /= std::max(1, tally.trials);
@@ -75,7 +81,7 @@ std::vector<SyntheticJoint> JointCoverageCases() {
   const Point2 truth{4.3, 0.013};
   const auto make = [&](std::string name, std::vector<std::array<double, 2>> g, std::vector<std::array<double, 3>> c,
                         std::vector<double> sigma, double rho, std::vector<double> lab, bool band) {
-    return SyntheticJoint{std::move(name), truth, std::move(g), std::move(c), std::move(sigma), rho, std::move(lab), band, base};
+    return SyntheticJoint{std::move(name), truth, std::move(g), std::move(c), {}, std::move(sigma), rho, std::move(lab), band, base};
   };
   const std::array<double, 3> flat{0.0, 0.0, 0.0};
   return {
@@ -88,6 +94,32 @@ std::vector<SyntheticJoint> JointCoverageCases() {
       make("band: density flat", {{2.0, 4.0}, {0.0, 0.0}}, {flat, flat}, {0.2, 4.0}, 0.0, {}, true),
       make("band: density parallel", {{2.0, 4.0}, {-10.0, -20.0}}, {flat, flat}, {0.2, 4.0}, 0.0, {}, true),
   };
+}
+
+std::vector<SyntheticJoint> LackOfFitCases() {
+  std::vector<SyntheticJoint> cases;
+  for (const SyntheticJoint& c : JointCoverageCases()) {
+    if (c.name == "quadratics" || c.name == "planes, separated" || c.name == "band: density flat") cases.push_back(c);
+  }
+  // The density of the paper's grains rises and falls again over d (703, 739, 665 kg/m^3 at d =
+  // 0, 3.8, 7.6 mm): here a cubic in d of 0.4 kg/m^3 per mm^3, 17 kg/m^3 at the range's far end
+  // from the truth, against a run's 4.
+  SyntheticJoint turning = cases.front();
+  turning.name = "quadratics, a cubic density";
+  turning.cubic = {{0.0, 0.0}, {0.4, 0.0}};
+  cases.push_back(turning);
+  // A band judged by the fit of every run, with an angle that steepens as a cubic in d (0.05 deg
+  // per mm^3, 1.8 deg at the far end against a run's 0.2): the quadratic's misfit over the whole
+  // grid moves the band off the truth.
+  SyntheticJoint bent = cases[2];
+  bent.name = "band: density flat, a cubic angle";
+  bent.cubic = {{0.05, 0.0}, {0.0, 0.0}};
+  cases.push_back(bent);
+  for (SyntheticJoint& c : cases) {
+    c.name += ", grid twice";
+    c.settings.gridSeeds = 2;
+  }
+  return cases;
 }
 
 }  // namespace repose

@@ -17,6 +17,7 @@
 #include "common/exit_codes.h"
 #include "common/input_error.h"
 #include "stats/f_distribution.h"
+#include "stats/lack_of_fit.h"
 #include "stats/student_t.h"
 #include "stats/surface_fit.h"
 #include "support/run_repose.h"
@@ -99,6 +100,63 @@ TEST_CASE("the joint regions cover the truth near their nominal levels and tell 
   CHECK(p95 <= 98.5);
   CHECK(p68 >= 58.0);
   CHECK(p68 <= 76.0);
+}
+
+TEST_CASE("the lack-of-fit test: a plane through a parabola fails against its replicates, a quadratic holds",
+          "[calibrate][joint]") {
+  // y = u1^2 on a 3 x 3 grid, every place twice as y + e and y - e. The plane's fit is 2 u1 - 1/3
+  // (by symmetry, no u2), its residuals at u1 = 0, 1, 2 are 1/3, -2/3, 1/3 on 6 runs each:
+  // SS_lof = 6 (1 + 4 + 1) / 9 = 4 on 18 - 3 - 9 = 6 dof; SS_pe = 9 x 2 e^2 on 9 dof; so
+  // F = (4 / 6) / (2 e^2) = 1 / (3 e^2). P(F_{6,9} > 4/3) = 0.3348 (by quadrature of the density).
+  const auto points = [](double e) {
+    std::vector<repose::SurfacePoint> p;
+    for (int a = 0; a < 3; ++a)
+      for (int b = 0; b < 3; ++b)
+        for (const double sign : {1.0, -1.0}) p.push_back({{double(a), double(b)}, {a * a + sign * e}});
+    return p;
+  };
+  const repose::LackOfFit coarse = repose::LackOfFitTest(points(0.5), repose::FitSurface(points(0.5), 1), 0);
+  REQUIRE(coarse.tested);
+  CHECK(coarse.dofLackOfFit == 6.0);
+  CHECK(coarse.dofPure == 9.0);
+  CHECK(coarse.f == Approx(4.0 / 3.0).epsilon(1e-9));
+  CHECK(coarse.p == Approx(0.33483).epsilon(1e-4));
+  CHECK(coarse.pureSd == Approx(0.5 * std::sqrt(2.0)).epsilon(1e-9));
+  const repose::LackOfFit fine = repose::LackOfFitTest(points(0.1), repose::FitSurface(points(0.1), 1), 0);
+  CHECK(fine.f == Approx(100.0 / 3.0).epsilon(1e-9));
+  CHECK(fine.p < 1e-4);
+  // The quadratic follows the parabola: nothing left for the replicates to explain.
+  const repose::LackOfFit quadratic = repose::LackOfFitTest(points(0.1), repose::FitSurface(points(0.1), 2), 0);
+  REQUIRE(quadratic.tested);
+  CHECK(quadratic.dofLackOfFit == 3.0);
+  CHECK(quadratic.f == Approx(0.0).margin(1e-9));
+  CHECK(quadratic.p == Approx(1.0).margin(1e-6));
+  // Without replicates there is nothing to test against.
+  std::vector<repose::SurfacePoint> once = points(0.1);
+  for (std::size_t i = 1; i < once.size(); i += 2) once[i].u[1] += 0.5;
+  CHECK_FALSE(repose::LackOfFitTest(once, repose::FitSurface(once, 1), 0).tested);
+}
+
+TEST_CASE("the lack-of-fit test doubts a fit that holds at its own level and finds a cubic the quadratic misses",
+          "[calibrate][joint][coverage]") {
+  // docs/results/calibration/joint/coverage.md's second table at 30 trials a case.
+  int holding = 0, doubted = 0;
+  for (const repose::SyntheticJoint& c : repose::LackOfFitCases()) {
+    const repose::JointTally t = repose::RunJointCoverage(c, 30, 5);
+    INFO(c.name << ": doubted " << t.fitDoubted << " of " << t.answered << "; " << t.firstError);
+    REQUIRE(t.answered == t.trials);
+    CHECK(t.lackOfFitTested == t.answered);
+    if (c.cubic.empty()) {
+      holding += t.answered, doubted += t.fitDoubted;
+    } else if (c.name.find("cubic angle") != std::string::npos) {
+      CHECK(t.fitDoubted >= 24);  // 100% of 400 in the bench
+    } else {
+      CHECK(t.fitDoubted >= 8);   // 58% of 400 in the bench
+    }
+  }
+  // At most 5% when the fit holds (the bench: 3-4%); 11 of 90 is far beyond what 5% gives.
+  INFO("doubted " << doubted << " of " << holding << " fits that hold");
+  CHECK(doubted <= 11);
 }
 
 TEST_CASE("the joint command line: named targets, a share for the stop, and errors that name the fault", "[calibrate][joint][cli]") {
