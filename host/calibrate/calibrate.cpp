@@ -16,7 +16,6 @@
 
 #include "batch/batch_case.h"
 #include "batch/batch_runner.h"
-#include "batch/case_lists.h"
 #include "batch/finished_runs.h"
 #include "batch/growing_plan.h"
 #include "calibrate/calibrate_params.h"
@@ -292,17 +291,6 @@ std::string AnswerLine(const CalibrateOptions& o, const CurveSearch& c) {
 }
 
 }  // namespace
-
-CalibrateParam ParseRange(const std::string& key, const std::string& text, const std::string& option) {
-  std::vector<double> numbers;
-  const std::string what = " (give LO,HI for --param " + key + ")";
-  for (const std::string& item : SplitCommaList(text, option, "0.002,0.05")) {
-    numbers.push_back(ParseFiniteNumber(item, option, what.c_str()));
-  }
-  if (numbers.size() != 2) throw InputError(option + ": give LO,HI (two numbers), got \"" + text + "\"");
-  if (!(numbers[0] < numbers[1])) throw InputError(option + ": LO must be below HI, got \"" + text + "\"");
-  return {key, numbers[0], numbers[1]};
-}
 
 int RunCalibrate(const CalibrateOptions& options) {
   if (options.targets.size() > 1) return RunJointCalibrate(options);

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "calibrate/calibrate.h"
+#include "calibrate/calibrate_options.h"
 
 namespace repose {
 

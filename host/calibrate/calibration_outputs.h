@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "batch/batch_runner.h"
-#include "calibrate/calibrate.h"
+#include "calibrate/calibrate_options.h"
 #include "calibrate/calibration_search.h"
 
 namespace repose {
