@@ -10,8 +10,6 @@
 #include <fstream>
 #include <map>
 
-#include <toml++/toml.h>
-
 #include <nlohmann/json.hpp>
 
 #include "batch/batch_case.h"
@@ -121,23 +119,16 @@ std::vector<SearchRun> KnownRuns(const CalibrateOptions& o, const std::optional<
   if (o.reuse.empty()) return known;
   std::vector<fs::path> dirs(o.reuse.begin(), o.reuse.end());
   const FinishedRuns finished(dirs);
-  const std::string path = TomlPath(o.params[0].key);
   for (const auto& [text, dir] : finished.Runs()) {
-    toml::table scene;
-    try {
-      scene = toml::parse(text);
-    } catch (const std::exception&) {
-      continue;
-    }
-    const std::optional<double> value = scene.at_path(path).value<double>();
-    const std::optional<std::int64_t> seed = scene.at_path("simulation.seed").value<std::int64_t>();
-    if (!value || !seed || *seed < 0 || *value < o.params[0].lo || *value > o.params[0].hi) continue;
+    const std::optional<ReusedPoint> point = ReadReusedPoint(text, {o.params[0]});
+    if (!point) continue;
+    const double value = point->values[0];
     for (const EFidelity level : {EFidelity::Full, EFidelity::Cheap}) {
       if (level == EFidelity::Cheap && !cheap) continue;
-      const double at = level == EFidelity::Cheap && o.params[0].key == "repose.d" ? *value / cheap->dScale : *value;
+      const double at = level == EFidelity::Cheap && o.params[0].key == "repose.d" ? value / cheap->dScale : value;
       std::vector<std::string> own = RunOverrides(o.params[0], at, level == EFidelity::Cheap ? &*cheap : nullptr, sceneD);
       if (secondary) own.push_back(Override(o.params[1].key, *secondary));
-      own.push_back("simulation.seed=" + std::to_string(*seed));
+      own.push_back("simulation.seed=" + std::to_string(point->seed));
       if (ParseBatchScene(o.scenePath, CaseOverrides(o.overrides, own)).effectiveToml != text) continue;
       nlohmann::json result;
       try {
@@ -146,7 +137,7 @@ std::vector<SearchRun> KnownRuns(const CalibrateOptions& o, const std::optional<
         break;
       }
       if (result.value("failed", false) || !result["alpha_deg"].is_number()) break;
-      known.push_back({CalibrationSearch::Snap(at), level, static_cast<std::uint64_t>(*seed), result["alpha_deg"].get<double>(), "known"});
+      known.push_back({CalibrationSearch::Snap(at), level, point->seed, result["alpha_deg"].get<double>(), "known"});
       break;
     }
   }

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include <toml++/toml.h>
+
 #include "batch/batch_case.h"
 #include "common/input_error.h"
 #include "common/text_format.h"
@@ -59,6 +61,25 @@ void CheckParamKeys(const CalibrateOptions& o) {
                        " gives the same scene; it is not a parameter of this scene");
     }
   }
+}
+
+std::optional<ReusedPoint> ReadReusedPoint(const std::string& sceneText, const std::vector<CalibrateParam>& params) {
+  toml::table scene;
+  try {
+    scene = toml::parse(sceneText);
+  } catch (const std::exception&) {
+    return std::nullopt;
+  }
+  const std::optional<std::int64_t> seed = scene.at_path("simulation.seed").value<std::int64_t>();
+  if (!seed || *seed < 0) return std::nullopt;
+  ReusedPoint point;
+  point.seed = static_cast<std::uint64_t>(*seed);
+  for (const CalibrateParam& p : params) {
+    const std::optional<double> value = scene.at_path(TomlPath(p.key)).value<double>();
+    if (!value || *value < p.lo || *value > p.hi) return std::nullopt;
+    point.values.push_back(*value);
+  }
+  return point;
 }
 
 }  // namespace repose
