@@ -5,24 +5,19 @@
 
 #include "calibrate/calibrate.h"
 
-#include <algorithm>
 #include <cmath>
-#include <fstream>
-#include <map>
-
-#include <nlohmann/json.hpp>
+#include <filesystem>
 
 #include "batch/batch_case.h"
 #include "batch/batch_runner.h"
-#include "batch/finished_runs.h"
 #include "batch/growing_plan.h"
 #include "calibrate/calibrate_params.h"
 #include "calibrate/calibration_outputs.h"
+#include "calibrate/calibration_runs.h"
+#include "calibrate/cheap_fidelity.h"
 #include "calibrate/joint_calibrate.h"
-#include "common/files.h"
 #include "common/input_error.h"
 #include "common/text_format.h"
-#include "fidelity/fidelity_plan.h"
 #include "scene/scene_file.h"
 
 namespace repose {
@@ -30,145 +25,6 @@ namespace repose {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::optional<CheapFidelity> FromMap(const std::string& path, const std::vector<std::uint64_t>& seeds) {
-  nlohmann::json map;
-  try {
-    map = nlohmann::json::parse(ReadWholeFile(path));
-  } catch (const std::exception& error) {
-    throw InputError("--fidelity " + path + ": not a fidelity map's fidelity.json (" + error.what() + ")");
-  }
-  const nlohmann::json& pick = map["pick"];
-  if (!pick.is_object() || !pick["sets"].is_array()) {
-    throw InputError("--fidelity " + path + ": the fidelity map has no pick yet (see its report.md)");
-  }
-  CheapFidelity cheap;
-  cheap.name = pick.value("variant", std::string("pick"));
-  for (const nlohmann::json& set : pick["sets"]) cheap.sets.push_back(set.get<std::string>());
-  const std::size_t perD = pick.value("seeds_per_d", seeds.size());
-  cheap.seeds.assign(seeds.begin(), seeds.begin() + static_cast<std::ptrdiff_t>(std::min(perD, seeds.size())));
-  cheap.source = "the pick of the fidelity map " + path;
-  cheap.dScale = pick.value("d_scale", 1.0);
-  if (cheap.sets.empty() && cheap.seeds.size() == seeds.size()) return std::nullopt;  // the reference itself
-  return cheap;
-}
-
-/// The cheap setting --fidelity names, or none.
-std::optional<CheapFidelity> ResolveFidelity(const CalibrateOptions& o, const SceneFile& reference) {
-  if (o.fidelity == "none") return std::nullopt;
-  if (o.fidelity == "map") {
-    if (!fs::exists(o.fidelityMap)) {
-      SayLine(o.progress, "calibrate: no fidelity map at " + o.fidelityMap + "; every run at the scene's own settings");
-      return std::nullopt;
-    }
-    return FromMap(o.fidelityMap, o.seeds);
-  }
-  if (o.fidelity.size() > 5 && o.fidelity.substr(o.fidelity.size() - 5) == ".json") return FromMap(o.fidelity, o.seeds);
-  // A ladder variant, or several joined by '+', optionally " x1".
-  std::string name = o.fidelity;
-  bool oneSeed = false;
-  if (name.size() > 3 && name.substr(name.size() - 3) == " x1") oneSeed = true, name.resize(name.size() - 3);
-  const std::vector<FidelityVariant> ladder = SingleKnobVariants(reference);
-  CheapFidelity cheap;
-  cheap.name = o.fidelity;
-  std::size_t begin = 0;
-  while (begin <= name.size()) {
-    const std::size_t plus = std::min(name.find('+', begin), name.size());
-    const std::string part = name.substr(begin, plus - begin);
-    begin = plus + 1;
-    if (part == "reference") continue;
-    const auto found = std::find_if(ladder.begin(), ladder.end(), [&](const FidelityVariant& v) { return v.name == part; });
-    if (found == ladder.end()) {
-      std::string known;
-      for (std::size_t i = 1; i < ladder.size(); ++i) known += (i > 1 ? ", " : "") + ladder[i].name;
-      throw InputError("--fidelity: no variant \"" + part + "\" in the fidelity ladder of this scene; it has " + known +
-                       " (join with +, add \" x1\" for one seed), or give none, map or a fidelity.json");
-    }
-    cheap.sets.insert(cheap.sets.end(), found->sets.begin(), found->sets.end());
-    cheap.dScale *= found->dScale;
-  }
-  cheap.seeds = o.seeds;
-  if (oneSeed) cheap.seeds.resize(1);
-  cheap.source = "--fidelity " + o.fidelity;
-  if (cheap.sets.empty() && cheap.seeds.size() == o.seeds.size()) return std::nullopt;
-  return cheap;
-}
-
-/// The overrides of one run at `value` of the parameter: the cheap setting's (a coarse-grained
-/// one scales the grain's d with its radius, whether d is the parameter or the scene's), then the
-/// value.
-std::vector<std::string> RunOverrides(const CalibrateParam& p, double value, const CheapFidelity* cheap, double sceneD) {
-  std::vector<std::string> own = cheap ? cheap->sets : std::vector<std::string>{};
-  const double scale = cheap ? cheap->dScale : 1.0;
-  if (p.key == "repose.d") {
-    own.push_back(Override(p.key, value * scale));
-  } else {
-    if (scale != 1.0) own.push_back(Override("repose.d", sceneD * scale));
-    own.push_back(Override(p.key, value));
-  }
-  return own;
-}
-
-/// Finished runs under --reuse whose scene is this calibration's at some value of the parameter
-/// and some seed (the same scene text, byte for byte, at either level): every such run is a draw
-/// of the same response, so the fits take it (phase "known"; a grid or round run of the very same
-/// scene replaces it).
-std::vector<SearchRun> KnownRuns(const CalibrateOptions& o, const std::optional<CheapFidelity>& cheap,
-                                 const std::optional<double>& secondary, double sceneD) {
-  std::vector<SearchRun> known;
-  if (o.reuse.empty()) return known;
-  std::vector<fs::path> dirs(o.reuse.begin(), o.reuse.end());
-  const FinishedRuns finished(dirs);
-  for (const auto& [text, dir] : finished.Runs()) {
-    const std::optional<ReusedPoint> point = ReadReusedPoint(text, {o.params[0]});
-    if (!point) continue;
-    const double value = point->values[0];
-    for (const EFidelity level : {EFidelity::Full, EFidelity::Cheap}) {
-      if (level == EFidelity::Cheap && !cheap) continue;
-      const double at = level == EFidelity::Cheap && o.params[0].key == "repose.d" ? value / cheap->dScale : value;
-      std::vector<std::string> own = RunOverrides(o.params[0], at, level == EFidelity::Cheap ? &*cheap : nullptr, sceneD);
-      if (secondary) own.push_back(Override(o.params[1].key, *secondary));
-      own.push_back("simulation.seed=" + std::to_string(point->seed));
-      if (ParseBatchScene(o.scenePath, CaseOverrides(o.overrides, own)).effectiveToml != text) continue;
-      nlohmann::json result;
-      try {
-        result = nlohmann::json::parse(ReadWholeFile((dir / "result.json").string()));
-      } catch (const std::exception&) {
-        break;
-      }
-      if (result.value("failed", false) || !result["alpha_deg"].is_number()) break;
-      known.push_back({CalibrationSearch::Snap(at), level, point->seed, result["alpha_deg"].get<double>(), "known"});
-      break;
-    }
-  }
-  return known;
-}
-
-/// The fidelity map's scatter of one run at the scene's own settings, as a prior, where the map
-/// ran this very scene (its overrides but d) at this d: the reference's sd at that d with its
-/// degrees of freedom. None when the parameter is d itself, or the map is elsewhere.
-ScatterPrior MapScatter(const CalibrateOptions& o, const SceneFile& reference) {
-  if (!fs::exists(o.fidelityMap) || o.params[0].key == "repose.d" || !reference.repose) return {};
-  nlohmann::json map;
-  try {
-    map = nlohmann::json::parse(ReadWholeFile(o.fidelityMap));
-  } catch (const std::exception&) {
-    return {};
-  }
-  std::vector<std::string> others;
-  for (const std::string& s : o.overrides)
-    if (s.rfind("repose.d=", 0) != 0) others.push_back(s);
-  if (!map["overrides"].is_array() || map["overrides"].get<std::vector<std::string>>() != others) return {};
-  if (map.value("scene", std::string()) != (o.scenePath.empty() ? std::string("the paper's scene") : o.scenePath)) return {};
-  if (!map["variants"].is_array() || map["variants"].empty()) return {};
-  const double dMm = reference.repose->d * 1000.0;
-  for (const nlohmann::json& point : map["variants"][0]["by_d"]) {
-    if (std::fabs(point.value("d_mm", -1.0) - dMm) > 1e-6) continue;
-    const double runs = point.value("runs", 0.0);
-    if (runs >= 2.0) return {point.value("sd_deg", 0.0), runs - 1.0};
-  }
-  return {};
-}
 
 void CheckOptions(const CalibrateOptions& o) {
   if (o.params.empty()) throw InputError("--param: give the scene key to calibrate (e.g. --param interactions.0.rolling_friction)");
@@ -281,6 +137,77 @@ std::string AnswerLine(const CalibrateOptions& o, const CurveSearch& c) {
   return line;
 }
 
+/// The cheap setting's keys must suit this scene; says where the early runs go.
+void CheckCheap(const CalibrateOptions& o, const CheapFidelity& cheap) {
+  std::vector<std::string> withCheap = o.overrides;
+  withCheap.insert(withCheap.end(), cheap.sets.begin(), cheap.sets.end());
+  ParseBatchScene(o.scenePath, withCheap);
+  SayLine(o.progress, "calibrate: early runs at " + cheap.name + " (" + cheap.source + "), " + std::to_string(cheap.seeds.size()) +
+                          " seed(s) a grid value; the answer rests on runs at the scene's own settings");
+}
+
+/// The settings of every search of the calibration.
+SearchSettings SearchSettingsOf(const CalibrateOptions& o, const std::optional<CheapFidelity>& cheap, const SceneFile& reference) {
+  SearchSettings settings;
+  settings.lo = o.params[0].lo, settings.hi = o.params[0].hi;
+  settings.targetDeg = o.targetDeg;
+  settings.targetSdDeg = o.targetSdDeg;
+  settings.toleranceDeg = o.toleranceDeg;
+  settings.toleranceValue = o.toleranceValue;
+  settings.gridPoints = o.gridPoints;
+  settings.seeds = o.seeds;
+  settings.maxRuns = o.maxRuns;
+  // A cheap setting that only takes fewer seeds ("reference x1") is the scene's own: its runs are
+  // full runs, one a grid value.
+  settings.cheap = cheap && !cheap->sets.empty();
+  settings.gridSeeds = o.gridSeeds > 0 ? o.gridSeeds : (cheap ? static_cast<int>(cheap->seeds.size()) : 1);
+  settings.priorFull = MapScatter(o, reference);
+  if (settings.priorFull.dof > 0.0) {
+    SayLine(o.progress, "calibrate: one run's scatter at the scene's own settings from " + o.fidelityMap + ": " +
+                            Format("%.2f", settings.priorFull.sd) + " deg (" + FormatG(settings.priorFull.dof, 2) +
+                            " degrees of freedom), pooled with the calibration's own");
+  }
+  return settings;
+}
+
+/// The second parameter's values, one a search, spaced as the search spaces the first; one search
+/// (no value) with one parameter.
+std::vector<std::optional<double>> SecondaryValues(const CalibrateOptions& o) {
+  if (o.params.size() != 2) return {std::nullopt};
+  const CalibrateParam& q = o.params[1];
+  SearchSettings grid;
+  grid.lo = q.lo, grid.hi = q.hi;
+  const bool log = LogScale(grid);
+  const double a = log ? std::log10(q.lo) : q.lo, b = log ? std::log10(q.hi) : q.hi;
+  std::vector<std::optional<double>> secondaries;
+  for (int i = 0; i < o.isoPoints; ++i) {
+    const double u = a + (b - a) * i / (o.isoPoints - 1);
+    secondaries.push_back(CalibrationSearch::Snap(log ? std::pow(10.0, u) : u));
+  }
+  return secondaries;
+}
+
+/// The closing lines of a calibration that ran to its end: the answer, or the iso curve's count,
+/// and the files written. Throws InputError when the one parameter gave no value.
+void SayFinished(const CalibrateOptions& o, const std::vector<CurveSearch>& curves) {
+  const std::string dir = o.outDir + "/";
+  if (o.params.size() == 1) {
+    const CurveSearch& first = curves.front();
+    if (!first.answer) {
+      SayLine(o.progress, "wrote  " + dir + "calibration.json, " + dir + "curve.svg, " + dir + "report.md");
+      throw InputError("calibrate " + o.params[0].key + ": " + first.error);
+    }
+    SayLine(o.progress, "calibrate: " + AnswerLine(o, first));
+    SayLine(o.progress, "wrote  " + dir + "calibration.json, " + dir + "calibrated.toml, " + dir + "curve.svg, " + dir + "report.md");
+    return;
+  }
+  std::size_t found = 0;
+  for (const CurveSearch& c : curves) found += c.answer ? 1 : 0;
+  SayLine(o.progress, "calibrate: the " + Format("%.2f", o.targetDeg) + " deg curve has " + std::to_string(found) + " of " +
+                          std::to_string(curves.size()) + " points in range (report.md)");
+  SayLine(o.progress, "wrote  " + dir + "calibration.json, " + dir + "curve.svg, " + dir + "iso.svg, " + dir + "report.md");
+}
+
 }  // namespace
 
 int RunCalibrate(const CalibrateOptions& options) {
@@ -293,54 +220,16 @@ int RunCalibrate(const CalibrateOptions& options) {
   }
   CheckParamKeys(options);  // bad keys fail here, before any run
   const std::optional<CheapFidelity> cheap = ResolveFidelity(options, reference);
-  if (cheap) {
-    std::vector<std::string> withCheap = options.overrides;
-    withCheap.insert(withCheap.end(), cheap->sets.begin(), cheap->sets.end());
-    ParseBatchScene(options.scenePath, withCheap);  // its keys must suit this scene
-    SayLine(options.progress, "calibrate: early runs at " + cheap->name + " (" + cheap->source + "), " +
-                                  std::to_string(cheap->seeds.size()) + " seed(s) a grid value; the answer rests on runs at the scene's own settings");
-  }
+  if (cheap) CheckCheap(options, *cheap);
 
   BatchRunner runner(options, "calibration", /*failedRunsCount=*/true);
   const std::optional<CheapFidelity> cheapLevel = cheap && !cheap->sets.empty() ? cheap : std::nullopt;
   CalibrationFiles files(options, cheapLevel, "");
   const double sceneD = reference.repose->d;
   Calibration calibration(options, cheapLevel, sceneD, runner, files);
+  const SearchSettings settings = SearchSettingsOf(options, cheap, reference);
 
-  SearchSettings settings;
-  settings.lo = options.params[0].lo, settings.hi = options.params[0].hi;
-  settings.targetDeg = options.targetDeg;
-  settings.targetSdDeg = options.targetSdDeg;
-  settings.toleranceDeg = options.toleranceDeg;
-  settings.toleranceValue = options.toleranceValue;
-  settings.gridPoints = options.gridPoints;
-  settings.seeds = options.seeds;
-  settings.maxRuns = options.maxRuns;
-  // A cheap setting that only takes fewer seeds ("reference x1") is the scene's own: its runs are
-  // full runs, one a grid value.
-  settings.cheap = cheap && !cheap->sets.empty();
-  settings.gridSeeds = options.gridSeeds > 0 ? options.gridSeeds : (cheap ? static_cast<int>(cheap->seeds.size()) : 1);
-  settings.priorFull = MapScatter(options, reference);
-  if (settings.priorFull.dof > 0.0) {
-    SayLine(options.progress, "calibrate: one run's scatter at the scene's own settings from " + options.fidelityMap + ": " +
-                                  Format("%.2f", settings.priorFull.sd) + " deg (" + FormatG(settings.priorFull.dof, 2) +
-                                  " degrees of freedom), pooled with the calibration's own");
-  }
-
-  std::vector<std::optional<double>> secondaries{std::nullopt};
-  if (options.params.size() == 2) {
-    // The second parameter's grid, spaced as the search spaces the first.
-    const CalibrateParam& q = options.params[1];
-    SearchSettings grid;
-    grid.lo = q.lo, grid.hi = q.hi;
-    const bool log = LogScale(grid);
-    const double a = log ? std::log10(q.lo) : q.lo, b = log ? std::log10(q.hi) : q.hi;
-    secondaries.clear();
-    for (int i = 0; i < options.isoPoints; ++i) {
-      const double u = a + (b - a) * i / (options.isoPoints - 1);
-      secondaries.push_back(CalibrationSearch::Snap(log ? std::pow(10.0, u) : u));
-    }
-  }
+  const std::vector<std::optional<double>> secondaries = SecondaryValues(options);
   for (const std::optional<double>& w : secondaries) files.Curves().push_back({w, {}, std::nullopt, "", options.targetDeg});
   calibration.SetWhat("a search of " + options.params[0].key +
                       (secondaries.size() > 1 ? " at " + std::to_string(secondaries.size()) + " values of " + options.params[1].key : ""));
@@ -358,24 +247,7 @@ int RunCalibrate(const CalibrateOptions& options) {
   }
   files.Write(calibration.State());
   SayLine(options.progress, runner.DoneLine(calibration.Outcome(), calibration.State()));
-  const std::string dir = options.outDir + "/";
-  if (finished) {
-    if (options.params.size() == 1) {
-      if (!first.answer) {
-        SayLine(options.progress, "wrote  " + dir + "calibration.json, " + dir + "curve.svg, " + dir + "report.md");
-        throw InputError("calibrate " + options.params[0].key + ": " + first.error);
-      }
-      SayLine(options.progress, "calibrate: " + AnswerLine(options, first));
-      SayLine(options.progress, "wrote  " + dir + "calibration.json, " + dir + "calibrated.toml, " + dir + "curve.svg, " + dir +
-                                    "report.md");
-    } else {
-      std::size_t found = 0;
-      for (const CurveSearch& c : files.Curves()) found += c.answer ? 1 : 0;
-      SayLine(options.progress, "calibrate: the " + Format("%.2f", options.targetDeg) + " deg curve has " + std::to_string(found) +
-                                    " of " + std::to_string(files.Curves().size()) + " points in range (report.md)");
-      SayLine(options.progress, "wrote  " + dir + "calibration.json, " + dir + "curve.svg, " + dir + "iso.svg, " + dir + "report.md");
-    }
-  }
+  if (finished) SayFinished(options, files.Curves());
   return runner.Finish(calibration.Outcome(), calibration.State());
 }
 

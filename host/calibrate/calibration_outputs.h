@@ -11,17 +11,9 @@
 #include "batch/batch_runner.h"
 #include "calibrate/calibrate_options.h"
 #include "calibrate/calibration_search.h"
+#include "calibrate/cheap_fidelity.h"
 
 namespace repose {
-
-/// The cheap setting of the early runs, as resolved from --fidelity.
-struct CheapFidelity {
-  std::string name;                  ///< "G3e6+dt0.4", "reference x1"
-  std::vector<std::string> sets;     ///< its --set overrides
-  std::vector<std::uint64_t> seeds;  ///< the seeds it runs (a prefix of --seeds)
-  std::string source;                ///< where it came from: "the fidelity map docs/.../fidelity.json"
-  double dScale = 1.0;               ///< coarse graining: its runs take repose.d x dScale too
-};
 
 /// One planned run of the calibration.
 struct CalibrationRunKey {
