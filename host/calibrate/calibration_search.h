@@ -18,6 +18,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "calibrate/response_model.h"
@@ -88,10 +89,18 @@ class CalibrationSearch {
  private:
   double U(double value) const;  ///< the search coordinate: the value or its log10
   double FromU(double u) const;
-  SearchStep Grid();
+  // The grid's judgement and its bracket of the target (calibration_grid.cpp).
+  struct GridScatter;
   SearchStep AfterGrid();
+  std::vector<CalibrationPoint> GridPoints() const;  ///< the grid's values that gave an angle
+  std::optional<SearchStep> MoreGridSeeds(const std::vector<const CalibrationPoint*>& at);
+  std::optional<SearchStep> JudgeGridTrend(const std::vector<CalibrationPoint>& grid, const GridScatter& s);
+  SearchStep BracketTarget(const std::vector<CalibrationPoint>& grid, const GridScatter& s);
+  // The runs near the root (calibration_rounds.cpp).
   SearchStep Locate();
   SearchStep Round();
+  std::optional<SearchStep> StopOrPlan(const ResponseModel& model, double mid, std::optional<CalibrationAnswer>& answer);
+  std::pair<double, double> RoundCentre(const ResponseModel& model, double mid, const std::optional<CalibrationAnswer>& answer) const;
   SearchStep AnswerRuns(std::string reason, bool converged, bool planScatter);
   SearchStep Fail(std::string error) const;
   SearchStep Evaluate(std::vector<double> values, EFidelity level, int seedsEach, std::string phase);
