@@ -3,7 +3,6 @@
 // 68% intervals held the true value, what the runs cost and how wide the intervals were.
 // docs/results/calibration/coverage.md is its output.
 
-#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
@@ -13,14 +12,8 @@
 
 namespace {
 
-/// The 95% Wilson interval of a proportion, as "lo-hi" in percent.
-std::string Wilson(int hits, int n) {
-  if (n == 0) return "-";
-  const auto [lo, hi] = repose::WilsonInterval95(hits, n);
-  char text[64];
-  std::snprintf(text, sizeof text, "%.1f-%.1f", 100.0 * lo, 100.0 * hi);
-  return text;
-}
+/// The 95% Wilson interval of a proportion, as "lo-hi" in percent; "-" with no answers.
+std::string Wilson(int hits, int n) { return n == 0 ? std::string("-") : repose::WilsonPercentText95(hits, n); }
 
 }  // namespace
 

@@ -12,11 +12,11 @@
 
 namespace {
 
+/// A proportion in percent with its 95% Wilson interval: "94.2% (92.6-95.5)".
 std::string Percent(int hits, int n) {
-  char text[64];
-  const auto [lo, hi] = repose::WilsonInterval95(hits, n);
-  std::snprintf(text, sizeof text, "%.1f%% (%.1f-%.1f)", n ? 100.0 * hits / n : 0.0, 100.0 * lo, 100.0 * hi);
-  return text;
+  char text[32];
+  std::snprintf(text, sizeof text, "%.1f%% (", n ? 100.0 * hits / n : 0.0);
+  return text + repose::WilsonPercentText95(hits, n) + ")";
 }
 
 }  // namespace
