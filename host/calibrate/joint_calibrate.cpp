@@ -7,9 +7,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <map>
-
-#include <toml++/toml.h>
 
 #include "batch/batch_case.h"
 #include "batch/batch_runner.h"
@@ -73,27 +70,19 @@ std::vector<JointRun> KnownJointRuns(const CalibrateOptions& o) {
   std::vector<JointRun> known;
   if (o.reuse.empty()) return known;
   const FinishedRuns finished(std::vector<fs::path>(o.reuse.begin(), o.reuse.end()));
-  const std::string path0 = TomlPath(o.params[0].key), path1 = TomlPath(o.params[1].key);
   for (const auto& [text, dir] : finished.Runs()) {
-    toml::table scene;
-    try {
-      scene = toml::parse(text);
-    } catch (const std::exception&) {
-      continue;
-    }
-    const std::optional<double> v0 = scene.at_path(path0).value<double>(), v1 = scene.at_path(path1).value<double>();
-    const std::optional<std::int64_t> seed = scene.at_path("simulation.seed").value<std::int64_t>();
-    if (!v0 || !v1 || !seed || *seed < 0) continue;
-    if (*v0 < o.params[0].lo || *v0 > o.params[0].hi || *v1 < o.params[1].lo || *v1 > o.params[1].hi) continue;
-    const std::vector<std::string> own{Override(o.params[0].key, *v0), Override(o.params[1].key, *v1),
-                                       "simulation.seed=" + std::to_string(*seed)};
+    const std::optional<ReusedPoint> point = ReadReusedPoint(text, o.params);
+    if (!point) continue;
+    const double v0 = point->values[0], v1 = point->values[1];
+    const std::vector<std::string> own{Override(o.params[0].key, v0), Override(o.params[1].key, v1),
+                                       "simulation.seed=" + std::to_string(point->seed)};
     if (ParseBatchScene(o.scenePath, CaseOverrides(o.overrides, own)).effectiveToml != text) continue;
     BatchCase c;
     c.dir = dir;
     std::string why;
     const std::optional<CaseResult> r = ReadCaseResult(c, /*failedRunsCount=*/true, why);
     if (!r) continue;
-    known.push_back({{SnapValue(*v0), SnapValue(*v1)}, static_cast<std::uint64_t>(*seed), MeasuresOf(*r, o.targets), "known"});
+    known.push_back({{SnapValue(v0), SnapValue(v1)}, point->seed, MeasuresOf(*r, o.targets), "known"});
   }
   return known;
 }

@@ -7,7 +7,7 @@
 /// Resumable and parallel like every batch command; --reuse takes finished runs of the same scene
 /// at any values of the two parameters.
 
-#include "calibrate/calibrate.h"
+#include "calibrate/calibrate_options.h"
 
 namespace repose {
 

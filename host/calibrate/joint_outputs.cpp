@@ -1,7 +1,6 @@
 #include "calibrate/joint_outputs.h"
 
 #include <cmath>
-#include <map>
 
 #include <Eigen/Dense>
 #include <nlohmann/json.hpp>

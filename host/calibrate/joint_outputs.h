@@ -7,7 +7,7 @@
 #include <string>
 
 #include "batch/batch_runner.h"
-#include "calibrate/calibrate.h"
+#include "calibrate/calibrate_options.h"
 #include "calibrate/joint_search.h"
 
 namespace repose {

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "calibrate/calibrate.h"
+#include "calibrate/calibrate_options.h"
 #include "calibrate/joint_search.h"
 
 namespace repose {
