@@ -46,7 +46,7 @@ std::string MeanSe(const SampleStats& s) {
 
 /// MeanSe, with its count when it has fewer runs than the row (runs without that reading).
 std::string MeanSeOf(const SampleStats& s, std::int64_t rowRuns) {
-  return s.n > 0 && s.n != rowRuns ? MeanSe(s) + " (" + std::to_string(s.n) + " runs)" : MeanSe(s);
+  return s.n > 0 && s.n != rowRuns ? MeanSe(s) + " (" + std::to_string(s.n) + (s.n == 1 ? " run)" : " runs)") : MeanSe(s);
 }
 
 /// "+0.55 ± 0.41": the difference and its 95% half-width; without scatter on either side, the number alone.
