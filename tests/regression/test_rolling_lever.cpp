@@ -84,5 +84,5 @@ TEST_CASE("The body lever is refused for the float contact law, naming the key",
                                      {0.0, -cG, 0.0}, 0.0);
   scene.rollingLever = ERollingLever::Body;
   scene.precision = EPrecision::Float;
-  CHECK_THROWS_WITH(OwnedWorld(scene), Catch::Contains("model.rolling_lever"));
+  CHECK_THROWS_WITH(OwnedWorld(scene), Catch::Contains("SceneDesc::rollingLever"));
 }
