@@ -27,15 +27,6 @@ void DriftClumps(ClumpStore& ioBodies, double dt, std::int64_t begin, std::int64
 void GatherKickKickDriftClumps(ClumpStore& ioBodies, const ParticleStore& spheres, SphereSums& ioSums,
                                const Vec3& gravity, double dt, std::int64_t begin, std::int64_t end);
 
-/// Places the component spheres in slots [begin, end) from their bodies' pose rows (written by
-/// DriftClumps or RefreshClumpFrames) with the bodies' rigid velocity, into their kinematic rows
-/// and, with `arrays`, into the store's position, velocity and spin arrays (else they keep older
-/// values until UnpackKinematicRows); in body-lever rolling scenes keeps each one's offset from
-/// the centre of mass in comOff*. Returns the largest squared distance of a sphere from its
-/// last-build position.
-double PlaceClumpSpheres(ParticleStore& ioSpheres, const ClumpStore& bodies, bool arrays, std::int64_t begin,
-                         std::int64_t end);
-
 /// Sums the spheres' contact forces, torques (about the centre of mass) and rolling sizes onto
 /// each body, component by component in id order, and adds M g. Reads the sums from their rows
 /// (sphere_sums.h, final after the walls) and the positions from the place rows, and restarts

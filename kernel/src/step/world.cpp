@@ -39,6 +39,7 @@
 #include "step/scene_check.h"
 #include "clump/mass_properties.h"
 #include "step/clump_motion.h"
+#include "step/clump_place.h"
 #include "step/integrate.h"
 #include "step/lane_loop.h"
 #include "step/world_impl.h"
