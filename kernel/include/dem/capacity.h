@@ -16,6 +16,12 @@ struct Capacity {
   std::int64_t maxCells = 0;    ///< occupied cells of the cell list
 };
 
+/// High-water marks since Create, to size a Capacity.
+struct PeakUsage {
+  std::int64_t pairs = 0;
+  std::int64_t cells = 0;
+};
+
 /// A capacity that fits the scene: exact counts for spheres, bodies and walls; for pairs and cells
 /// a bound for a dense random packing with the scene's skin (pairsPerSphere each).
 Capacity CapacityForScene(const SceneDesc& scene, double pairsPerSphere = 8.0);

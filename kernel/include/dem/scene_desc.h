@@ -4,6 +4,7 @@
 /// setup only: World::Create copies what it needs into its own arena.
 
 #include <cstdint>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -102,6 +103,12 @@ enum class EDampingStep {
               ///< v_end = (v_n + dt F_n / (2 m*)) / (1 + c dt / (2 m*)); a binary impact rebounds at
               ///< e to a term second order in dt (1.3% at 10 steps per contact), averaged over
               ///< where in a step the contact begins
+};
+
+/// A scene the kernel cannot build; what() names the field at fault (e.g. "SceneDesc::bodies[3].radius").
+class SceneError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
 };
 
 /// Everything the kernel needs to build a world.

@@ -10,7 +10,6 @@
 
 #include <cstddef>
 #include <cstdint>
-#include <stdexcept>
 
 #include "dem/capacity.h"
 #include "dem/scene_desc.h"
@@ -18,12 +17,6 @@
 #include "dem/vec3.h"
 
 namespace dem {
-
-/// A scene the kernel cannot build; what() names the field at fault (e.g. "bodies[3].radius").
-class SceneError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
 
 /// State of one rigid body, world frame.
 struct BodyState {
@@ -58,12 +51,6 @@ struct DeepestContact {
   std::int64_t bodyB = -1;   ///< stable body id, or -1 - wall index for a wall
   double overlap = 0.0;      ///< delta_n (unit: m)
   double radius = 0.0;       ///< the smaller sphere radius of the two; the sphere's own for a wall (unit: m)
-};
-
-/// High-water marks since Create, to size a Capacity.
-struct PeakUsage {
-  std::int64_t pairs = 0;
-  std::int64_t cells = 0;
 };
 
 class WorldImpl;

@@ -7,7 +7,7 @@
 #include <cmath>
 
 #include "dem/world.h"
-#include "step/world_impl.h"
+#include "step/worldimpl.h"
 
 namespace dem {
 
@@ -83,13 +83,6 @@ double World::ElasticEnergy() const {
     }
   }
   return energy;
-}
-
-void WorldImpl::TakeWallWork() {
-  double power = 0.0;
-  for (double& block : blockWallPower) power += block, block = 0.0;
-  if (steps > 0) wallWork += 0.5 * dt * (wallPower + power);
-  wallPower = power;
 }
 
 double World::WallWork() const { return mImpl->wallWork; }

@@ -6,7 +6,7 @@
 #include <cmath>
 #include <string>
 
-#include "dem/world.h"
+#include "dem/scene_desc.h"
 
 namespace dem {
 

@@ -38,18 +38,18 @@ WorkerPool::~WorkerPool() {
     if (mWorkers[w].joinable()) mWorkers[w].join();
 }
 
-void WorkerPool::Run(Task task, void* context) {
+void WorkerPool::Run(WorldImpl& world, EStage stage) {
   if (mThreads == 1) {
-    for (int block = 0; block < cWorkBlocks; ++block) task(context, block);
+    for (int block = 0; block < cWorkBlocks; ++block) RunStageBlock(world, stage, block);
     return;
   }
-  mTask = task;
-  mContext = context;
+  mWorld = &world;
+  mStage = stage;
   mPending.store(mThreads - 1);
   mGeneration.fetch_add(1, std::memory_order_release);
   mGeneration.notify_all();
   for (int block = 0; block < cWorkBlocks; ++block)
-    if (Owns(0, mThreads, block)) task(context, block);
+    if (Owns(0, mThreads, block)) RunStageBlock(world, stage, block);
   SpinUntil([&] { return mPending.load(std::memory_order_acquire) == 0; });
   for (int left = mPending.load(std::memory_order_acquire); left != 0; left = mPending.load(std::memory_order_acquire))
     mPending.wait(left);
@@ -63,7 +63,7 @@ void WorkerPool::WorkerLoop(int worker) {
     seen = mGeneration.load(std::memory_order_acquire);
     if (mStop.load()) return;
     for (int block = 0; block < cWorkBlocks; ++block)
-      if (Owns(worker, mThreads, block)) mTask(mContext, block);
+      if (Owns(worker, mThreads, block)) RunStageBlock(*mWorld, mStage, block);
     if (mPending.fetch_sub(1, std::memory_order_acq_rel) == 1) mPending.notify_one();
   }
 }

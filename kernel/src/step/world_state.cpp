@@ -14,7 +14,7 @@
 #include <cstring>
 
 #include "dem/world.h"
-#include "step/world_impl.h"
+#include "step/worldimpl.h"
 
 namespace dem {
 

@@ -1,5 +1,8 @@
 #pragma once
-/// The world's state: every store and list, carved from the one block in World::Create.
+/// The world's state: every store and list, carved from the one block in World::Create, and the
+/// lists of stages its steps run (stage.h). Its jobs live in their own files: the setup
+/// (world_setup.h), the neighbour rebuild (neighbour_rebuild.h), the step's stages
+/// (step_stages.cpp) and their order (step_pipeline.h); World's methods read it (world.cpp).
 
 #include <cstdint>
 
@@ -58,7 +61,7 @@ class WorldImpl {
   PairWorkPlan<cWorkBlocks> pairWork;  ///< this step's, from pairSegmentEnd (not state: any thread count)
   double blockMoved2[cWorkBlocks] = {};
   /// Each block's sum of F . v_wall over its spheres' contacts with the moving walls, this step's
-  /// force pass (scratch: TakeWallWork takes it and restarts it).
+  /// force pass (scratch: the WallWork stage takes it and restarts it).
   double blockWallPower[cWorkBlocks] = {};
   /// The moving walls' work on the spheres since Create (World::WallWork) and the power of the last
   /// force pass, which the next step's trapezoid starts from. Scalars of the state image, not read
@@ -86,45 +89,23 @@ class WorldImpl {
   std::size_t stateBegin = 0, stateEnd = 0;
   PeakUsage peak;
 
-  /// Carves every array for this scene and capacity (a measuring arena only counts).
-  void Layout(Arena& arena, const SceneDesc& scene, const Capacity& cap);
-  /// Copies the bodies into the store and builds the first neighbour list and forces.
-  StepStatus Initialise(const SceneDesc& scene);
-  /// `count` steps (World::Step).
-  StepStatus Advance(std::int64_t count);
+  /// The stages of this scene's steps, chosen once when it is set up (PlanSteps).
+  StepPlan plan;
+
   /// Pair segment k < cWorkBlocks (pairs inside block k) or cWorkBlocks (pairs across blocks).
-  PairList PairSegmentOf(int segment) const;
-  /// Whether pairs run on every thread through rows (crossingRows): the pairs across blocks, and
-  /// the balance of the blocks' own pairs.
+  PairList PairSegmentOf(int segment) const {
+    return PairSegment(pairs, segment == 0 ? 0 : pairSegmentEnd[segment - 1], pairSegmentEnd[segment]);
+  }
   /// Where each step's sums of a sphere start: m g, or zero in a clump scene (a sphere's mass is
   /// its body's there, so gravity goes onto the bodies).
   Vec3 SumsStart() const { return hasClumps ? Vec3{0.0, 0.0, 0.0} : gravity; }
+  /// Whether pairs run on every thread through rows (crossingRows): the pairs across blocks, and
+  /// the balance of the blocks' own pairs.
   bool CrossingInParallel() const { return crossingRows.capacity > 0 && pool.Threads() > 1; }
   /// Stable id of the body that owns the sphere in `slot`.
   std::int64_t BodyIdOfSlot(std::int32_t slot) const {
     return hasClumps ? clumps.id[store.owner[slot]] : store.id[slot];
   }
-
- private:
-  StepStatus RebuildNeighbours();
-  /// FindPairs into `pairs` and PartitionPairs (pairSegmentEnd), its cell ranges on every thread;
-  /// returns the pairs found in all.
-  std::int64_t FindNeighbourPairs();
-  /// The pair forces into the sums rows (the walls and the kick follow in the step's end).
-  void ComputePairs();
-  /// Every force of the state: the pairs, the walls and in a clump scene the bodies' gather.
-  void ComputeForces();
-  /// A step after its first half kick and drift, up to its second half kick: the clumps' spheres
-  /// placed, the walls moved, the neighbours rebuilt if due, the pair forces (and in a clump scene
-  /// the walls' forces).
-  StepStatus ForcesOfNextStep();
-  double LargestMove2() const;
-  /// After a force pass of a scene with moving walls: the blocks' power summed in block order (so
-  /// any thread count gives the same bits), and after a step its work by the trapezoid rule,
-  /// dt (P_start + P_end) / 2, added to wallWork.
-  void TakeWallWork();
-  void InitialiseSpheres(const SceneDesc& scene, double& outMinRadius, double& outMaxRadius);
-  void InitialiseClumps(const SceneDesc& scene, double& outMinRadius, double& outMaxRadius);
 };
 
 }  // namespace dem

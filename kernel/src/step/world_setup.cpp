@@ -1,0 +1,194 @@
+// A world's setup: the layout of its arrays in the caller's block, the bodies copied in, the stages
+// of its steps chosen, and the first neighbour list and forces.
+#include "step/world_setup.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "clump/mass_properties.h"
+#include "step/clump_motion.h"
+#include "step/clump_place.h"
+#include "step/neighbour_rebuild.h"
+#include "step/quaternion.h"
+#include "step/step_pipeline.h"
+#include "step/worldimpl.h"
+#include "store/kinematic_rows.h"
+
+namespace dem {
+
+void LayoutWorld(WorldImpl& w, Arena& arena, const SceneDesc& scene, const Capacity& cap) {
+  w.stateBegin = arena.Used();
+  const int wallCount = static_cast<int>(scene.walls.size());
+  w.hasClumps = false;
+  std::int64_t spheres = 0;
+  for (const BodyDesc& b : scene.bodies) {
+    w.hasClumps |= !b.spheres.empty();
+    spheres += b.spheres.empty() ? 1 : static_cast<std::int64_t>(b.spheres.size());
+  }
+  w.features = ContactFeaturesOf(scene, w.hasClumps);
+  w.rowsAreState = !w.features.floatPairs;
+  LayoutParticleStore(arena, cap.maxSpheres, wallCount, w.features.SumsRolling(), w.features.recordContacts,
+                      w.hasClumps, w.store, w.features.BodyLever());
+  w.store.count = spheres;
+  if (w.hasClumps) LayoutClumpStore(arena, cap.maxBodies, w.clumps);
+  w.clumps.count = w.hasClumps ? static_cast<std::int64_t>(scene.bodies.size()) : 0;
+  LayoutWallStore(arena, scene, w.walls);
+  LayoutWallCandidates(arena, wallCount, cap.maxSpheres, w.wallCandidates);
+  LayoutMaterialTable(arena, scene, w.materials);
+  LayoutCellList(arena, cap.maxSpheres, cap.maxCells, w.cells);
+  LayoutPairList(arena, cap.maxPairs, w.features.recordContacts, w.pairs);
+  // Everything above is the state a checkpoint holds (world_state.cpp); what follows is scratch
+  // of a step: the force passes' sums rows, the rebuild's history carry, and the crossing rows
+  // only on more than one thread.
+  w.stateEnd = arena.Used();
+  LayoutSphereSums(arena, cap.maxSpheres, w.sphereSums);
+  LayoutHistoryCarry(arena, cap.maxSpheres, cap.maxPairs, cWorkBlocks, w.historyCarry);
+  if (scene.threads > 1 && !w.features.floatPairs) LayoutPairRows(arena, cap.maxPairs, w.crossingRows);
+  w.permuteScratch = arena.Allocate<std::uint64_t>(w.store.capacity * cWorkBlocks);
+  w.wallPartCount = arena.Allocate<std::int64_t>(static_cast<std::int64_t>(wallCount) * cWorkBlocks);
+  if (w.hasClumps) w.bodyOrder = arena.Allocate<std::int32_t>(PadToLanes(cap.maxBodies));
+}
+
+namespace {
+
+void InitialiseSpheres(WorldImpl& w, const SceneDesc& scene, double& minRadius, double& maxRadius) {
+  ParticleStore& store = w.store;
+  for (std::int64_t i = 0; i < w.bodyCount; ++i) {
+    const BodyDesc& b = scene.bodies[static_cast<std::size_t>(i)];
+    const double density = scene.materials[static_cast<std::size_t>(b.material)].density;
+    const double mass = density * 4.0 / 3.0 * std::numbers::pi * b.radius * b.radius * b.radius;
+    store.posX[i] = b.position.x, store.posY[i] = b.position.y, store.posZ[i] = b.position.z;
+    store.velX[i] = b.velocity.x, store.velY[i] = b.velocity.y, store.velZ[i] = b.velocity.z;
+    store.angX[i] = b.angularVelocity.x, store.angY[i] = b.angularVelocity.y;
+    store.angZ[i] = b.angularVelocity.z;
+    store.radius[i] = b.radius;
+    store.mass[i] = mass;
+    store.invMass[i] = 1.0 / mass;
+    store.invInertia[i] = 1.0 / (0.4 * mass * b.radius * b.radius);
+    store.material[i] = b.material;
+    store.id[i] = static_cast<std::int32_t>(i);
+    store.slotOf[i] = static_cast<std::int32_t>(i);
+    minRadius = std::fmin(minRadius, b.radius);
+    maxRadius = std::fmax(maxRadius, b.radius);
+  }
+}
+
+/// The component spheres of body b (its principal frame: props) from sphere slot `first` on;
+/// returns the body's bounding radius about its centre of mass.
+double InitialiseClumpSpheres(WorldImpl& w, const std::vector<ClumpSphere>& shape, const MassProperties& props,
+                              int material, std::int64_t b, std::int32_t first, double& minRadius, double& maxRadius) {
+  ParticleStore& store = w.store;
+  const Quat toPrincipal = Conjugate(props.principalToInput);
+  double bound = 0.0;
+  std::int32_t sphere = first;
+  for (const ClumpSphere& c : shape) {
+    const Vec3 off =
+        Rotate(toPrincipal, {c.offset.x - props.centre.x, c.offset.y - props.centre.y, c.offset.z - props.centre.z});
+    store.offX[sphere] = off.x, store.offY[sphere] = off.y, store.offZ[sphere] = off.z;
+    store.radius[sphere] = c.radius;
+    // Contacts see the body's mass (m* of docs/design.md section 1); inertia lives on the body.
+    store.mass[sphere] = props.mass;
+    store.invMass[sphere] = 1.0 / props.mass;
+    store.invInertia[sphere] = 0.0;
+    store.material[sphere] = material;
+    store.id[sphere] = sphere;
+    store.slotOf[sphere] = sphere;
+    store.owner[sphere] = static_cast<std::int32_t>(b);
+    bound = std::fmax(bound, std::sqrt(off.x * off.x + off.y * off.y + off.z * off.z) + c.radius);
+    minRadius = std::fmin(minRadius, c.radius);
+    maxRadius = std::fmax(maxRadius, c.radius);
+    ++sphere;
+  }
+  return bound;
+}
+
+/// Body b's pose, velocities and mass properties in its principal frame.
+void InitialiseClumpBody(ClumpStore& clumps, const BodyDesc& desc, const MassProperties& props, std::int64_t b) {
+  // Principal frame: world orientation q = q_scene * q_principal; centre of mass in the world.
+  const Quat sceneQ = Normalised(desc.orientation);
+  const Quat q = Normalised(Multiply(sceneQ, props.principalToInput));
+  const Vec3 com = Rotate(sceneQ, props.centre);
+  clumps.posX[b] = desc.position.x + com.x, clumps.posY[b] = desc.position.y + com.y;
+  clumps.posZ[b] = desc.position.z + com.z;
+  clumps.velX[b] = desc.velocity.x, clumps.velY[b] = desc.velocity.y, clumps.velZ[b] = desc.velocity.z;
+  clumps.qW[b] = q.w, clumps.qX[b] = q.x, clumps.qY[b] = q.y, clumps.qZ[b] = q.z;
+  clumps.frameW[b] = props.principalToInput.w, clumps.frameX[b] = props.principalToInput.x;
+  clumps.frameY[b] = props.principalToInput.y, clumps.frameZ[b] = props.principalToInput.z;
+  clumps.mass[b] = props.mass;
+  clumps.invMass[b] = 1.0 / props.mass;
+  clumps.invIx[b] = 1.0 / props.inertia[0];
+  clumps.invIy[b] = 1.0 / props.inertia[1];
+  clumps.invIz[b] = 1.0 / props.inertia[2];
+  // L_body = I (R^T omega_world).
+  const Vec3 wBody = Rotate(Conjugate(q), desc.angularVelocity);
+  clumps.momX[b] = props.inertia[0] * wBody.x, clumps.momY[b] = props.inertia[1] * wBody.y;
+  clumps.momZ[b] = props.inertia[2] * wBody.z;
+  clumps.angX[b] = desc.angularVelocity.x, clumps.angY[b] = desc.angularVelocity.y;
+  clumps.angZ[b] = desc.angularVelocity.z;
+  clumps.id[b] = static_cast<std::int32_t>(b);
+  clumps.slotOf[b] = static_cast<std::int32_t>(b);
+}
+
+bool SameShape(const std::vector<ClumpSphere>& a, const std::vector<ClumpSphere>& b) {
+  return a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin(), [](const ClumpSphere& p, const ClumpSphere& q) {
+           return p.radius == q.radius && p.offset.x == q.offset.x && p.offset.y == q.offset.y && p.offset.z == q.offset.z;
+         });
+}
+
+void InitialiseClumps(WorldImpl& w, const SceneDesc& scene, double& minRadius, double& maxRadius) {
+  // Bodies of one shape share their mass properties: compute each distinct shape once (a fill
+  // of ten thousand identical grains costs one evaluation).
+  const std::vector<ClumpSphere>* lastShape = nullptr;
+  int lastMaterial = -1;
+  MassProperties props;
+  std::int32_t sphere = 0;
+  for (std::int64_t b = 0; b < w.bodyCount; ++b) {
+    const BodyDesc& desc = scene.bodies[static_cast<std::size_t>(b)];
+    const std::vector<ClumpSphere> single{{{0.0, 0.0, 0.0}, desc.radius}};
+    const std::vector<ClumpSphere>& shape = desc.spheres.empty() ? single : desc.spheres;
+    if (!(lastShape != nullptr && lastMaterial == desc.material && SameShape(shape, *lastShape))) {
+      props = UnionMassProperties(shape, scene.materials[static_cast<std::size_t>(desc.material)].density);
+      lastShape = desc.spheres.empty() ? nullptr : &desc.spheres;
+      lastMaterial = desc.material;
+    }
+    InitialiseClumpBody(w.clumps, desc, props, b);
+    w.clumps.firstSphere[b] = sphere;
+    w.clumps.sphereCount[b] = static_cast<std::int32_t>(shape.size());
+    w.clumps.boundRadius[b] = InitialiseClumpSpheres(w, shape, props, desc.material, b, sphere, minRadius, maxRadius);
+    sphere += static_cast<std::int32_t>(shape.size());
+  }
+}
+
+}  // namespace
+
+StepStatus InitialiseWorld(WorldImpl& w, const SceneDesc& scene) {
+  w.bodyCount = static_cast<std::int64_t>(scene.bodies.size());
+  double minRadius = INFINITY, maxRadius = 0.0;
+  if (w.hasClumps) InitialiseClumps(w, scene, minRadius, maxRadius);
+  else InitialiseSpheres(w, scene, minRadius, maxRadius);
+  w.features.alikeSpheres = SpheresAlike(w.store);
+  w.gravity = scene.gravity;
+  w.dt = SceneTimeStep(scene);
+  w.skin = scene.skin > 0.0 ? scene.skin : (w.bodyCount > 0 ? 0.2 * minRadius : 0.0);
+  w.cells.cellSize = w.bodyCount > 0 ? 2.0 * maxRadius + w.skin : 1.0;
+  w.resortEvery = scene.resortEvery > 0 ? scene.resortEvery : 1;
+  w.time = 0.0;
+  w.steps = 0;
+  for (int k = 0; k <= cWorkBlocks; ++k) {
+    w.sphereBlock[k] = w.store.count * k / cWorkBlocks;
+    w.bodyBlock[k] = w.clumps.count * k / cWorkBlocks;
+  }
+  w.pool.Start(scene.threads);
+  w.plan = PlanSteps(w);
+  if (w.hasClumps) {
+    RefreshClumpFrames(w.clumps);
+    PlaceClumpSpheres(w.store, w.clumps, true, 0, w.store.count);
+  }
+  PackKinematicRows(w.store, 0, w.store.count);
+  StepStatus status = RebuildNeighbours(w);
+  if (status.Ok()) RunStages(w, w.plan.firstForces);
+  return status;
+}
+
+}  // namespace dem
