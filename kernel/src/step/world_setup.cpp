@@ -2,11 +2,10 @@
 // of its steps chosen, and the first neighbour list and forces.
 #include "step/world_setup.h"
 
-#include <algorithm>
 #include <cmath>
 #include <numbers>
 
-#include "clump/mass_properties.h"
+#include "clump/clump_templates.h"
 #include "step/clump_motion.h"
 #include "step/clump_place.h"
 #include "step/neighbour_rebuild.h"
@@ -130,28 +129,15 @@ void InitialiseClumpBody(ClumpStore& clumps, const BodyDesc& desc, const MassPro
   clumps.slotOf[b] = static_cast<std::int32_t>(b);
 }
 
-bool SameShape(const std::vector<ClumpSphere>& a, const std::vector<ClumpSphere>& b) {
-  return a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin(), [](const ClumpSphere& p, const ClumpSphere& q) {
-           return p.radius == q.radius && p.offset.x == q.offset.x && p.offset.y == q.offset.y && p.offset.z == q.offset.z;
-         });
-}
-
 void InitialiseClumps(WorldImpl& w, const SceneDesc& scene, double& minRadius, double& maxRadius) {
-  // Bodies of one shape share their mass properties: compute each distinct shape once (a fill
-  // of ten thousand identical grains costs one evaluation).
-  const std::vector<ClumpSphere>* lastShape = nullptr;
-  int lastMaterial = -1;
-  MassProperties props;
+  ClumpTemplates templates;
   std::int32_t sphere = 0;
   for (std::int64_t b = 0; b < w.bodyCount; ++b) {
     const BodyDesc& desc = scene.bodies[static_cast<std::size_t>(b)];
     const std::vector<ClumpSphere> single{{{0.0, 0.0, 0.0}, desc.radius}};
     const std::vector<ClumpSphere>& shape = desc.spheres.empty() ? single : desc.spheres;
-    if (!(lastShape != nullptr && lastMaterial == desc.material && SameShape(shape, *lastShape))) {
-      props = UnionMassProperties(shape, scene.materials[static_cast<std::size_t>(desc.material)].density);
-      lastShape = desc.spheres.empty() ? nullptr : &desc.spheres;
-      lastMaterial = desc.material;
-    }
+    const double density = scene.materials[static_cast<std::size_t>(desc.material)].density;
+    const MassProperties& props = templates[templates.Register(shape, desc.material, density)].props;
     InitialiseClumpBody(w.clumps, desc, props, b);
     w.clumps.firstSphere[b] = sphere;
     w.clumps.sphereCount[b] = static_cast<std::int32_t>(shape.size());
