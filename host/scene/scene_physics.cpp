@@ -128,9 +128,27 @@ void CheckInitialOverlaps(const SceneFile& file) {
            " x (set simulation.allow_initial_overlap = true to start so on purpose)");
 }
 
+/// The [model] choices the float contact law does not have, and the pair that does not go
+/// together, named by their keys (the kernel's own check names its SceneDesc fields).
+void CheckModelChoices(const SceneFile& file) {
+  const dem::SceneDesc& s = file.scene;
+  if (s.rollingModel == dem::ERollingModel::RelativeSpin && s.rollingLever == dem::ERollingLever::Body)
+    Fail("model.rolling_lever", "\"body\" belongs to model.rolling = \"edem_cdt\" (\"liggghts_cdt\" takes R*)");
+  if (s.precision != dem::EPrecision::Float) return;
+  const auto need = [](const char* key, bool asked, const char* value) {
+    if (asked) Fail(key, std::string(value) + " needs simulation.precision = \"double\" (the float law has the defaults only)");
+  };
+  need("model.rolling_lever", s.rollingLever == dem::ERollingLever::Body, "\"body\"");
+  need("model.rolling", s.rollingModel == dem::ERollingModel::RelativeSpin, "\"liggghts_cdt\"");
+  need("model.rolling_normal_force", s.rollingNormalForce != dem::ENormalForce::Elastic, "\"total\"");
+  need("model.coulomb_normal_force", s.coulombNormalForce != dem::ENormalForce::Total, "\"elastic\"");
+  need("model.damping_step", s.dampingStep != dem::EDampingStep::HalfStep, "\"end_of_step\"");
+}
+
 }  // namespace
 
 void CheckScenePhysics(const SceneFile& file) {
+  CheckModelChoices(file);
   CheckExplicitStep(file);
   CheckInitialOverlaps(file);
 }

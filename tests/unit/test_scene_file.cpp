@@ -245,10 +245,11 @@ TEST_CASE("overrides set values before the scene is converted", "[host]") {
                                          "simulation.gravity=[0,-1.62,0]", "bodies[0].radius=0.002",
                                          "bodies.1.position[0]=0.07", "walls[1].motion.start=0.25",
                                          "output.trace_interval=0.01", "simulation.seed=11",
-                                         "simulation.precision=float", "simulation.rolling_lever=body"});
+                                         "simulation.precision=float"});
   CHECK(file.run.threads == 2);
   CHECK(file.scene.precision == dem::EPrecision::Float);
-  CHECK(file.scene.rollingLever == dem::ERollingLever::Body);
+  CHECK(ParseSceneText(cGoodScene, "scene.toml", {"simulation.rolling_lever=body"}).scene.rollingLever ==
+        dem::ERollingLever::Body);
   CHECK(file.scene.threads == 2);
   CHECK(file.scene.materials[0].density == 1200.0);
   CHECK(file.scene.gravity.y == -1.62);
@@ -393,6 +394,13 @@ TEST_CASE("the [model] table picks the rolling model and lever, and --model sets
   CHECK(edemFile.scene.rollingNormalForce == dem::ENormalForce::Elastic);
   CHECK(plain.scene.coulombNormalForce == dem::ENormalForce::Total);
   CHECK(plain.scene.dampingStep == dem::EDampingStep::HalfStep);
+  // The float law has the defaults only: a choice it lacks is refused by its key.
+  CheckOneLineNaming(ErrorOf(cGoodScene, {"simulation.precision=float", "model.rolling_lever=body"}),
+                     "model.rolling_lever: \"body\" needs simulation.precision = \"double\"");
+  CheckOneLineNaming(ErrorOf(cGoodScene, {"simulation.precision=float", "model.damping_step=end_of_step"}),
+                     "model.damping_step: \"end_of_step\" needs simulation.precision = \"double\"");
+  CheckOneLineNaming(ErrorOf(cGoodScene, {"model.rolling=liggghts_cdt", "model.rolling_lever=body"}),
+                     "model.rolling_lever: \"body\" belongs to model.rolling = \"edem_cdt\"");
   // edem27 is the defaults with the one choice the paper's EDEM 2.7 runs differ in.
   const SceneFile paperFile = ParseSceneText(cGoodScene, "scene.toml", repose::ModelPresetOverrides("edem27"));
   CHECK(paperFile.scene.rollingLever == dem::ERollingLever::Body);
