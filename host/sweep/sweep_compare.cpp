@@ -49,11 +49,13 @@ std::string MeanSeOf(const SampleStats& s, std::int64_t rowRuns) {
   return s.n > 0 && s.n != rowRuns ? MeanSe(s) + " (" + std::to_string(s.n) + (s.n == 1 ? " run)" : " runs)") : MeanSe(s);
 }
 
-/// "+0.55 ± 0.41": the difference and its 95% half-width; without scatter on either side, the number alone.
+/// "+0.550 ± 0.410 (se 0.095)": the difference, its 95% half-width and its standard error; without
+/// scatter on either side, the number alone.
 std::string DiffCell(const SampleStats& a, const SampleStats& b) {
   if (a.n == 0 || b.n == 0) return "–";
   const MeanDifference d = Difference(a, b);
-  return d.HasInterval() ? Format("%+.3f", d.value) + " ± " + Format("%.3f", d.HalfWidth95()) : Format("%+.3f", d.value);
+  if (!d.HasInterval()) return Format("%+.3f", d.value);
+  return Format("%+.3f", d.value) + " ± " + Format("%.3f", d.HalfWidth95()) + " (se " + Format("%.3f", d.se) + ")";
 }
 
 /// Whether `ours`' mean lies inside the range of the paper's repetitions.
@@ -92,7 +94,8 @@ void TwoReadingsSection(std::string& md, const ReportInput& input) {
                        "rule − paper", "top − paper", "inside the paper's range (rule / top)", "top − rule, same runs"},
                       rows, "rrrrrrrlr");
   md += "\nMeans ± their standard error over the seeds; a difference ± the half-width of its 95% interval "
-        "(Student's t, Welch-Satterthwaite degrees of freedom from our runs and the paper's three fills). "
+        "(Student's t, Welch-Satterthwaite degrees of freedom from our runs and the paper's three fills), "
+        "then its standard error. "
         "The paper's rule takes the pile's height from the sphere centres (docs/repose-test.md), the top of "
         "grain to the top of the highest grain (result.json alpha_top_deg), both from the same runs.\n\n";
   md += "Inside the range of the paper's fills: " + std::to_string(centreInside) + " of " + std::to_string(withPaper) +
@@ -120,7 +123,7 @@ void BaselineSection(std::string& md, const ReportInput& input) {
   md += MarkdownTable({"d [mm]", "runs (here / there)", "there, paper's rule [deg]", "rule: here − there", "there, top of grain [deg]",
                        "top: here − there", "here top − there rule"},
                       rows, "rrrrrrr");
-  md += "\nA difference ± the half-width of its 95% interval (Welch). \"here top − there rule\" is the "
+  md += "\nA difference ± the half-width of its 95% interval (Welch), then its standard error. \"here top − there rule\" is the "
         "change of setting and of reading together.\n";
 }
 

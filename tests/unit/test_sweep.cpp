@@ -302,7 +302,7 @@ TEST_CASE("the report sets both readings beside the paper with their uncertainty
   // d = 7.6: the paper's fills 21.002, 21.833, 21.708 (mean 21.5143, se 0.25870, 2 dof, t = 4.30265);
   // our one run has no scatter of its own, so the half-width is the paper's alone: 1.113.
   const std::string md = ReportMarkdownText(input);
-  CHECK(md.find("| 7.6 | 1 | 20.000 | 21.200 | 21.514 (21.002–21.833) | -1.514 ± 1.113 | -0.314 ± 1.113 | no / yes | 1.200 |") !=
+  CHECK(md.find("| 7.6 | 1 | 20.000 | 21.200 | 21.514 (21.002–21.833) | -1.514 ± 1.113 (se 0.259) | -0.314 ± 1.113 (se 0.259) | no / yes | 1.200 |") !=
         std::string::npos);
   // d = 0: 6.5 ± 0.5 and 6.85 ± 0.55; top - rule 0.3 and 0.4 over the same runs: 0.35 ± 0.05.
   CHECK(md.find("| 0 | 2 | 6.500 ± 0.500 | 6.850 ± 0.550 | 6.236 (6.079–6.464) |") != std::string::npos);
@@ -316,5 +316,5 @@ TEST_CASE("the report sets both readings beside the paper with their uncertainty
   input.baselineName = "sweep/table3.csv";
   const std::string against = ReportMarkdownText(input);
   CHECK(against.find("This sweep against sweep/table3.csv") != std::string::npos);
-  CHECK(against.find("| 7.6 | 1 / 2 | 19.200 ± 0.200 | +0.800 ± 2.541 | – | – | +2.000 ± 2.541 |") != std::string::npos);
+  CHECK(against.find("| 7.6 | 1 / 2 | 19.200 ± 0.200 | +0.800 ± 2.541 (se 0.200) | – | – | +2.000 ± 2.541 (se 0.200) |") != std::string::npos);
 }
