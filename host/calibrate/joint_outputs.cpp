@@ -1,5 +1,6 @@
 #include "calibrate/joint_outputs.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include <Eigen/Dense>
@@ -143,7 +144,9 @@ json JsonOf(const CalibrateOptions& o, const std::vector<JointRun>& runs, const 
     ja["own_runs"] = a.own;
     ja["own_broke"] = a.ownBroke;
     ja["lack_of_fit"] = LackOfFitJson(o, a);
-    ja["fit_holds"] = a.fitHolds;
+    // Null when no measurement could be tested: an untested fit is not a fit that holds.
+    const bool tested = std::any_of(a.lackOfFit.begin(), a.lackOfFit.end(), [](const LackOfFit& t) { return t.tested; });
+    ja["fit_holds"] = tested ? json(a.fitHolds) : json(nullptr);
     j["answer"] = ja;
   }
   j["sensitivity"] = nullptr;

@@ -196,6 +196,9 @@ TEST_CASE("a small joint calibration runs, writes its files and a rerun runs not
   REQUIRE(json["answer"].is_object());
   CHECK(json["runs"].size() == 15);  // the 3 x 3 grid, one round of five, the answer's run
   CHECK(json["sensitivity"]["per_u"]["bulk_density_kg_m3"].size() == 2);
+  // One seed a grid point: no replicates, so the fit's shape is untested, not "holds".
+  CHECK(json["answer"]["fit_holds"].is_null());
+  CHECK(json["answer"]["lack_of_fit"]["alpha_deg"]["tested"] == false);
   for (const char* file : {"region.svg", "maps.svg", "report.md", "calibrated.toml"}) CHECK(std::filesystem::exists(out / file));
   const Outcome again = RunRepose(args, dir.path);
   CHECK(again.exitCode == repose::cExitOk);
