@@ -4,7 +4,6 @@
 
 #include "sweep/sweep_report.h"
 
-#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -13,6 +12,7 @@
 
 #include "report/markdown_table.h"
 #include "sweep/sweep_compare.h"
+#include "stats/sample_stats.h"
 #include "sweep/sweep_paper.h"
 #include "common/text_format.h"
 
@@ -27,23 +27,6 @@ std::string OrDash(const std::optional<double>& value, const char* format) {
 /// Rows of one d. Keyed by d rounded to 1 um: ours come from the command line, the paper's from
 /// its table, and both say "7.6".
 std::int64_t DKey(double dMm) { return std::llround(dMm * 1000.0); }
-
-struct Stats {
-  std::int64_t n = 0;
-  double mean = 0.0, spread = 0.0;  ///< (unit: deg)
-};
-
-Stats MeanAndSpread(const std::vector<double>& values) {
-  Stats stats;
-  stats.n = static_cast<std::int64_t>(values.size());
-  if (values.empty()) return stats;
-  double sum = 0.0;
-  for (const double v : values) sum += v;
-  stats.mean = sum / static_cast<double>(values.size());
-  const auto [lo, hi] = std::minmax_element(values.begin(), values.end());
-  stats.spread = *hi - *lo;
-  return stats;
-}
 
 void PointByPoint(std::string& md, const ReportInput& input) {
   struct PerD {
@@ -67,11 +50,11 @@ void PointByPoint(std::string& md, const ReportInput& input) {
   }
   std::vector<std::vector<std::string>> rows;
   for (const auto& [key, entry] : byD) {
-    const Stats ours = MeanAndSpread(entry.ours);
-    const Stats paper = MeanAndSpread(entry.paper);
+    const SampleStats ours = Summarise(entry.ours);
+    const SampleStats paper = Summarise(entry.paper);
     rows.push_back({Format("%g", entry.dMm), Format("%.3f", entry.dOverDmax), std::to_string(ours.n),
-                    ours.n ? Format("%.3f", ours.mean) : "–", ours.n ? Format("%.3f", ours.spread) : "–",
-                    paper.n ? Format("%.3f", paper.mean) : "–", paper.n ? Format("%.3f", paper.spread) : "–",
+                    ours.n ? Format("%.3f", ours.mean) : "–", ours.n ? Format("%.3f", ours.max - ours.min) : "–",
+                    paper.n ? Format("%.3f", paper.mean) : "–", paper.n ? Format("%.3f", paper.max - paper.min) : "–",
                     ours.n && paper.n ? Format("%+.3f", ours.mean - paper.mean) : "–"});
   }
   md += MarkdownTable({"d [mm]", "d/d_max", "our runs", "our mean [deg]", "our spread [deg]", "paper mean [deg]",
@@ -105,14 +88,12 @@ void Coefficients(std::string& md, const ReportInput& input) {
   }
 }
 
-/// Mean and sample standard deviation, as "m ± s (n)" in `format`; a dash with no values.
+/// Mean and sample standard deviation, as "m ± s" in `format`; a dash with no values.
 std::string MeanSd(const std::vector<double>& v, const char* format) {
   if (v.empty()) return "–";
-  double mean = 0.0, squares = 0.0;
-  for (const double x : v) mean += x / static_cast<double>(v.size());
-  for (const double x : v) squares += (x - mean) * (x - mean);
-  const std::string m = Format(format, mean);
-  return v.size() < 2 ? m : m + " ± " + Format(format, std::sqrt(squares / static_cast<double>(v.size() - 1)));
+  const SampleStats s = Summarise(v);
+  const std::string m = Format(format, s.mean);
+  return s.n < 2 ? m : m + " ± " + Format(format, s.sd);
 }
 
 /// Each measurement's seed scatter at each d: its mean and one run's standard deviation.
