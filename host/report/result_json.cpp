@@ -72,6 +72,10 @@ void AddPileKeys(const RunReport& report, json& result) {
   result["fill_mass_kg"] = OrNull(report.fill.massKg);
   result["fill_height_m"] = OrNull(report.fill.heightM);
   result["bulk_density_kg_m3"] = OrNull(report.fill.bulkDensity);
+  result["spread_half_time_s"] = OrNull(report.front.halfTimeS);
+  json front = json::array();
+  for (std::size_t k = 0; k < report.front.timeS.size(); ++k) front.push_back({report.front.timeS[k], report.front.radiusM[k]});
+  result["front_radius_by_time"] = report.front.timeS.empty() ? json(nullptr) : front;
   json byGap = json::array();
   for (const PileMeasure::GapVariant& v : pile.byGap)
     byGap.push_back({{"pile_gap_ratio", v.gapRatio}, {"alpha_deg", v.alphaDeg}, {"excluded_grains", v.excludedGrains}});
@@ -160,7 +164,7 @@ const std::vector<std::string>& ResultMeasurementKeys() {
                                              "alpha_fit_deg",     "alpha_top_deg",      "alpha_com_deg",
                                              "pile_height_m",     "pile_top_height_m",  "pile_footprint_diameter_m",
                                              "pile_radius_m",     "stray_share",        "bulk_density_kg_m3",
-                                             "fill_height_m",     "fill_mass_kg"};
+                                             "fill_height_m",     "fill_mass_kg",       "spread_half_time_s"};
   return keys;
 }
 

@@ -52,6 +52,7 @@ struct RunReport {
   bool stoppedAtRest = false;       ///< ended before the duration by simulation.rest_speed
   std::optional<double> restRmsSpeed;  ///< the grains' RMS speed at the last rest check (unit: m/s)
   FillMeasure fill;
+  FrontMeasure front;
   PileMeasure pile;
   std::vector<std::string> files;   ///< files written in the output directory, by name
 };

@@ -55,6 +55,10 @@ void PrintSummary(std::FILE* out, const RunReport& report, const SceneFile& file
     std::fprintf(out, "fill    before the lift: bulk density %.4g kg/m^3, height %.4g m, mass %.4g kg\n",
                  *report.fill.bulkDensity, report.fill.heightM.value_or(0.0), report.fill.massKg.value_or(0.0));
   }
+  if (report.front.halfTimeS) {
+    std::fprintf(out, "front   while lifting: half time %.3g s, radius %.4g m to %.4g m\n", *report.front.halfTimeS,
+                 report.front.radiusM.front(), report.front.radiusM.back());
+  }
   std::string files;
   for (const std::string& name : report.files) files += (files.empty() ? "" : ", ") + outDir + "/" + name;
   std::fprintf(out, "wrote   %s\n", files.c_str());

@@ -46,4 +46,12 @@ struct FillMeasure {
   std::optional<double> bulkDensity;  ///< massKg / (tube cross-section x heightM) (unit: kg/m^3)
 };
 
+/// How the grains spread over the floor while the tube lifts (repose/front_spread.h): the front's
+/// radius at fixed times from the lift's start, and its half time; empty for other scenes.
+struct FrontMeasure {
+  std::vector<double> timeS;            ///< after the lift starts (unit: s)
+  std::vector<double> radiusM;          ///< R_f at each time (unit: m)
+  std::optional<double> halfTimeS;      ///< R_f halfway from its start to its end (unit: s)
+};
+
 }  // namespace repose

@@ -104,12 +104,14 @@ PileReading MeasurePileExtent(const std::vector<PileSphere>& spheres, const std:
     radiusSum += s.radius;
   }
   out.bottomSpheres = static_cast<std::int64_t>(rho.size());
+  out.footprintDiameterM = 2.0 * DiscRadius(rho, radiusSum / static_cast<double>(rho.size()));
+  return out;
+}
+
+double DiscRadius(std::vector<double> rho, double meanRadius) {
   std::sort(rho.begin(), rho.end());
   const auto at = static_cast<std::size_t>(std::ceil(cFootprintShare * static_cast<double>(rho.size()))) - 1;
-  const double quantile = rho[std::min(at, rho.size() - 1)];
-  out.footprintDiameterM =
-      2.0 * (quantile / std::sqrt(cFootprintShare) + radiusSum / static_cast<double>(rho.size()));
-  return out;
+  return rho[std::min(at, rho.size() - 1)] / std::sqrt(cFootprintShare) + meanRadius;
 }
 
 }  // namespace repose

@@ -68,6 +68,10 @@ struct PileReading {
   std::int64_t bottomSpheres = 0;   ///< bottom-layer spheres behind footprintDiameterM
 };
 
+/// The radius of the disc that centres at distances `rho` (not empty) from its middle cover, out to
+/// the spheres' edge: rho_90 / sqrt(0.9) + meanRadius (the footprint's rule above).
+double DiscRadius(std::vector<double> rho, double meanRadius);
+
 /// The pile's top height and footprint; `inPile` (one per sphere, 1 for the pile) is
 /// MeasurePileAngles's.
 PileReading MeasurePileExtent(const std::vector<PileSphere>& spheres, const std::vector<std::uint8_t>& inPile);

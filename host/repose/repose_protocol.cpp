@@ -14,6 +14,7 @@
 
 #include "common/input_error.h"
 #include "repose/repose_angle.h"
+#include "repose/front_spread.h"
 #include "repose/repose_fill.h"
 #include "repose/repose_measures.h"
 
@@ -100,6 +101,8 @@ FillMeasure MeasureFillInTube(const dem::World& world, const ReposeSettings& set
   }
   return out;
 }
+
+double MeasureFrontRadius(const dem::World& world) { return FrontRadius(SpheresOf(world)); }
 
 PileMeasure MeasurePile(const dem::World& world, const ReposeSettings& settings, MeasuredPile* outPile) {
   std::vector<PileSphere> spheres = SpheresOf(world);

@@ -23,6 +23,9 @@ dem::SceneDesc BuildReposeScene(const SceneFile& file);
 /// The fill in the tube in the world's state at settle_time (the tube not yet lifted).
 FillMeasure MeasureFillInTube(const dem::World& world, const ReposeSettings& settings);
 
+/// The front radius R_f (repose/front_spread.h) of the world's grains (unit: m).
+double MeasureFrontRadius(const dem::World& world);
+
 /// The pile as MeasurePile saw it: what pile.svg draws.
 struct MeasuredPile {
   std::vector<PileSphere> spheres;   ///< every sphere of the final state

@@ -17,7 +17,10 @@ class World;
 namespace repose {
 
 /// The checkpoint format this build writes and reads.
-inline constexpr std::uint32_t cCheckpointVersion = 1;
+inline constexpr std::uint32_t cCheckpointVersion = 2;
+
+/// Readings of the front's spread a checkpoint holds (FrontReading's samples and the final one).
+inline constexpr int cFrontSamples = 64;
 
 /// The run loop's state besides the world's: the loop's clock and each observer's part
 /// (run_observer.h), by the observer that saves it.
@@ -31,6 +34,12 @@ struct RunLoopState {
   double watchdogSeconds = 0.0;     ///< WatchdogGuard (unit: s)
   std::uint64_t traceBytes = 0;     ///< TraceRows: trace.csv's length at the checkpoint (0: no trace)
   std::int64_t lastTraced = -1;     ///< TraceRows: step of the last trace rows
+  /// FillReading: the fill, once read (a bit each: mass, height, bulk density; 0 before settle_time).
+  std::uint32_t fillRead = 0;
+  double fillMassKg = 0.0, fillHeightM = 0.0, fillBulkDensity = 0.0;
+  std::int32_t frontCount = 0;      ///< FrontReading: samples taken so far
+  double frontTimeS[cFrontSamples] = {};    ///< FrontReading (unit: s)
+  double frontRadiusM[cFrontSamples] = {};  ///< FrontReading (unit: m)
 };
 
 /// FNV-1a, 64 bits: the scene hash and the checksum.

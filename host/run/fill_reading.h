@@ -1,7 +1,8 @@
 #pragma once
 /// The repose test's fill reading as an observer of the run loop. When: at the first step at or
 /// after settle_time, the moment the tube starts to lift. What: the fill in the tube
-/// (report.fill). Nothing is saved in a checkpoint: a run resumed past settle_time has no reading.
+/// (report.fill). Saved in a checkpoint: the reading, once made, so that a run resumed past
+/// settle_time keeps it.
 
 #include <cstdint>
 #include <optional>
@@ -18,6 +19,7 @@ class FillReading final : public RunObserver {
   void Start(const RunLoopState* resumed) override;
   std::int64_t NextStep(std::int64_t done) const override;
   bool Act(std::int64_t done, bool stateWritten) override;
+  void Save(RunLoopState& out) override;
 
  private:
   void ReadIfDue(std::int64_t done);

@@ -29,6 +29,7 @@
 #include "run/checkpoint_writer.h"
 #include "run/owned_world.h"
 #include "run/fill_reading.h"
+#include "run/front_reading.h"
 #include "run/rest_stop.h"
 #include "run/run_observer.h"
 #include "run/setup_checks.h"
@@ -138,7 +139,10 @@ Observers MakeObservers(const RunContext& run, const dem::SceneDesc& scene, Chec
   if (file.output.traceInterval) observers.push_back(std::make_unique<TraceRows>(run, *file.output.traceInterval));
   std::vector<std::int64_t> snapshots = SnapshotSteps(file.output, file.run.duration, run.report.dt);
   if (!snapshots.empty()) observers.push_back(std::make_unique<VtkSnapshots>(run, std::move(snapshots), scene));
-  if (file.repose) observers.push_back(std::make_unique<FillReading>(run));
+  if (file.repose) {
+    observers.push_back(std::make_unique<FillReading>(run));
+    observers.push_back(std::make_unique<FrontReading>(run));
+  }
   // The repose test's tube is wall 1 (BuildReposeScene puts the floor and the tube first).
   if (file.run.restSpeed)
     observers.push_back(std::make_unique<RestStop>(run, file.repose ? std::optional<int>(1) : std::nullopt));

@@ -23,6 +23,7 @@
 #include "support/run_repose.h"
 
 #include "common/exit_codes.h"
+#include "run/checkpoint.h"
 
 namespace {
 
@@ -73,7 +74,9 @@ int RunAndStop(const std::vector<std::string>& args, const fs::path& out, int si
 /// The physics of a result.json, which a resumed run must reproduce.
 void CheckSamePhysics(const nlohmann::json& a, const nlohmann::json& b) {
   for (const char* key : {"state_hash", "alpha_deg", "alpha_x_deg", "alpha_z_deg", "steps", "simulated_s",
-                          "kinetic_energy_j", "excluded_grains", "pile_height_m", "neighbour_rebuilds"}) {
+                          "kinetic_energy_j", "excluded_grains", "pile_height_m", "neighbour_rebuilds",
+                          // the readings made before the stop: kept by the checkpoint
+                          "bulk_density_kg_m3", "fill_height_m", "spread_half_time_s", "front_radius_by_time"}) {
     INFO(key);
     CHECK(a[key] == b[key]);
   }
@@ -157,7 +160,7 @@ TEST_CASE("bad checkpoints are refused with one line naming the problem", "[host
   refused(flipped, "corrupt (the checksum does not match)");
   std::string version = good;
   version[8] = 9;  // the format version follows the 8-byte magic
-  refused(version, "checkpoint format version 9; this build reads version 1");
+  refused(version, "checkpoint format version 9; this build reads version " + std::to_string(repose::cCheckpointVersion));
   // Another build: the build string sits at bytes 16-111 and the checksum at 136-143 (checkpoint.cpp).
   const auto withBuild = [&](const std::string& build) {
     std::string bytes = good;

@@ -26,7 +26,7 @@ TEST_CASE("a small repose run writes the fill's density and the pile's extent", 
   REQUIRE(outcome.exitCode == 0);
   const nlohmann::json result = nlohmann::json::parse(ReadText(dir.path / "out" / "result.json"));
   for (const char* key : {"bulk_density_kg_m3", "fill_height_m", "fill_mass_kg", "pile_top_height_m",
-                          "pile_footprint_diameter_m", "stray_share"}) {
+                          "pile_footprint_diameter_m", "stray_share", "spread_half_time_s"}) {
     INFO("key " << key);
     REQUIRE(result.contains(key));
     REQUIRE(result[key].is_number());
@@ -59,6 +59,16 @@ TEST_CASE("a small repose run writes the fill's density and the pile's extent", 
   CHECK(top <= result["pile_height_m"].get<double>() + r);
   CHECK(footprint > tubeDiameter);
   CHECK(footprint <= 2.0 * result["pile_radius_m"].get<double>() + 2.0 * r);
+  // The front: from about the tube's radius at the lift's start to the footprint's edge or past it
+  // (strays count in the front, not in the footprint), its half time inside the lift.
+  const nlohmann::json& front = result["front_radius_by_time"];
+  REQUIRE(front.size() >= 3);
+  CHECK(front[0][0].get<double>() == Approx(0.0).margin(1e-4));
+  CHECK(front[0][1].get<double>() == Approx(0.5 * tubeDiameter).epsilon(0.15));
+  CHECK(front.back()[1].get<double>() >= 0.45 * footprint);
+  const double half = result["spread_half_time_s"].get<double>();
+  CHECK(half > 0.0);
+  CHECK(half < front.back()[0].get<double>());
   // The stray share is the angle's own excluded grains over all grains.
   CHECK(result["stray_share"].get<double>() ==
         Approx(result["excluded_grains"].get<double>() / result["grains"].get<double>()));
