@@ -137,15 +137,6 @@ std::string AnswerLine(const CalibrateOptions& o, const CurveSearch& c) {
   return line;
 }
 
-/// The cheap setting's keys must suit this scene; says where the early runs go.
-void CheckCheap(const CalibrateOptions& o, const CheapFidelity& cheap) {
-  std::vector<std::string> withCheap = o.overrides;
-  withCheap.insert(withCheap.end(), cheap.sets.begin(), cheap.sets.end());
-  ParseBatchScene(o.scenePath, withCheap);
-  SayLine(o.progress, "calibrate: early runs at " + cheap.name + " (" + cheap.source + "), " + std::to_string(cheap.seeds.size()) +
-                          " seed(s) a grid value; the answer rests on runs at the scene's own settings");
-}
-
 /// The settings of every search of the calibration.
 SearchSettings SearchSettingsOf(const CalibrateOptions& o, const std::optional<CheapFidelity>& cheap, const SceneFile& reference) {
   SearchSettings settings;

@@ -105,4 +105,12 @@ ScatterPrior MapScatter(const CalibrateOptions& o, const SceneFile& reference) {
   return {};
 }
 
+void CheckCheap(const CalibrateOptions& o, const CheapFidelity& cheap) {
+  std::vector<std::string> withCheap = o.overrides;
+  withCheap.insert(withCheap.end(), cheap.sets.begin(), cheap.sets.end());
+  ParseBatchScene(o.scenePath, withCheap);
+  SayLine(o.progress, "calibrate: early runs at " + cheap.name + " (" + cheap.source + "), " + std::to_string(cheap.seeds.size()) +
+                          " seed(s) a grid value; the answer rests on runs at the scene's own settings");
+}
+
 }  // namespace repose

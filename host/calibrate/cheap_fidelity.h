@@ -27,6 +27,10 @@ struct CheapFidelity {
 /// settings at every seed). Throws InputError for a map without a pick or an unknown variant.
 std::optional<CheapFidelity> ResolveFidelity(const CalibrateOptions& o, const SceneFile& reference);
 
+/// The cheap setting's keys must suit this scene (InputError names the one that does not); says
+/// where the early runs go.
+void CheckCheap(const CalibrateOptions& o, const CheapFidelity& cheap);
+
 /// The fidelity map's scatter of one run at the scene's own settings, as a prior, where the map
 /// ran this very scene (its overrides but d) at this d: the reference's sd at that d with its
 /// degrees of freedom. None when the parameter is d itself, or the map is elsewhere.

@@ -13,6 +13,7 @@
 #include "batch/finished_runs.h"
 #include "batch/growing_plan.h"
 #include "calibrate/calibrate_params.h"
+#include "calibrate/cheap_fidelity.h"
 #include "calibrate/joint_outputs.h"
 #include "calibrate/joint_search.h"
 #include "calibrate/response_model.h"
@@ -63,33 +64,54 @@ void CheckJointOptions(const CalibrateOptions& o) {
   CheckRunOptions(o);
 }
 
+/// The overrides of one run at `value` of the two parameters: the cheap setting's first (a
+/// coarse-grained one scales the grain's d with its radius, whether d is a parameter or the
+/// scene's), then the two values and the seed.
+std::vector<std::string> JointOverrides(const CalibrateOptions& o, const Point2& value, std::uint64_t seed, const CheapFidelity* cheap,
+                                        double sceneD) {
+  std::vector<std::string> own = cheap ? cheap->sets : std::vector<std::string>{};
+  const double scale = cheap ? cheap->dScale : 1.0;
+  const bool dIsParam = o.params[0].key == "repose.d" || o.params[1].key == "repose.d";
+  if (scale != 1.0 && !dIsParam) own.push_back(Override("repose.d", sceneD * scale));
+  for (int a = 0; a < 2; ++a) own.push_back(Override(o.params[a].key, o.params[a].key == "repose.d" ? value[a] * scale : value[a]));
+  own.push_back("simulation.seed=" + std::to_string(seed));
+  return CaseOverrides(o.overrides, own);
+}
+
 /// Finished runs under --reuse whose scene is this calibration's at some point of the two ranges
 /// and some seed (the same scene text, byte for byte): draws of the same measurements, so every fit
 /// takes them (phase "known").
-std::vector<JointRun> KnownJointRuns(const CalibrateOptions& o) {
+std::vector<JointRun> KnownJointRuns(const CalibrateOptions& o, const std::optional<CheapFidelity>& cheap, double sceneD) {
   std::vector<JointRun> known;
   if (o.reuse.empty()) return known;
   const FinishedRuns finished(std::vector<fs::path>(o.reuse.begin(), o.reuse.end()));
   for (const auto& [text, dir] : finished.Runs()) {
     const std::optional<ReusedPoint> point = ReadReusedPoint(text, o.params);
     if (!point) continue;
-    const double v0 = point->values[0], v1 = point->values[1];
-    const std::vector<std::string> own{Override(o.params[0].key, v0), Override(o.params[1].key, v1),
-                                       "simulation.seed=" + std::to_string(point->seed)};
-    if (ParseBatchScene(o.scenePath, CaseOverrides(o.overrides, own)).effectiveToml != text) continue;
-    BatchCase c;
-    c.dir = dir;
-    std::string why;
-    const std::optional<CaseResult> r = ReadCaseResult(c, /*failedRunsCount=*/true, why);
-    if (!r) continue;
-    known.push_back({{SnapValue(v0), SnapValue(v1)}, point->seed, MeasuresOf(*r, o.targets), "known"});
+    for (const bool atCheap : {false, true}) {
+      if (atCheap && !cheap) continue;
+      Point2 value{point->values[0], point->values[1]};
+      for (int a = 0; a < 2; ++a)
+        if (atCheap && o.params[a].key == "repose.d") value[a] /= cheap->dScale;
+      value = {SnapValue(value[0]), SnapValue(value[1])};
+      const CheapFidelity* level = atCheap ? &*cheap : nullptr;
+      if (ParseBatchScene(o.scenePath, JointOverrides(o, value, point->seed, level, sceneD)).effectiveToml != text) continue;
+      BatchCase c;
+      c.dir = dir;
+      std::string why;
+      const std::optional<CaseResult> r = ReadCaseResult(c, /*failedRunsCount=*/true, why);
+      if (r) known.push_back({value, point->seed, MeasuresOf(*r, o.targets), "known", atCheap});
+      break;
+    }
   }
   return known;
 }
 
 class JointCalibration {
  public:
-  JointCalibration(const CalibrateOptions& o, BatchRunner& runner, JointFiles& files) : mO(o), mRunner(runner), mFiles(files) {}
+  JointCalibration(const CalibrateOptions& o, const std::optional<CheapFidelity>& cheap, double sceneD, BatchRunner& runner,
+                   JointFiles& files)
+      : mO(o), mCheap(cheap), mSceneD(sceneD), mRunner(runner), mFiles(files) {}
 
   /// Runs the search to its end; false when stopped by a signal or when runs could not be made.
   bool Search(JointSearch& search) {
@@ -103,7 +125,7 @@ class JointCalibration {
       for (std::size_t k = 0; k < step.runs.size(); ++k) {
         const std::optional<CaseResult>& r = mState.results[cases[k]];
         if (!r) return false;  // a run could not be made: the batch's closing lines say which
-        made.push_back({step.runs[k].value, step.runs[k].seed, MeasuresOf(*r, mO.targets), step.phase});
+        made.push_back({step.runs[k].value, step.runs[k].seed, MeasuresOf(*r, mO.targets), step.phase, step.runs[k].cheap});
       }
       step = search.Next(made);
       if (step.kind == JointStep::EKind::Evaluate && step.phase != "answer" && mO.maxCpuHours > 0.0 && !budgetSaid &&
@@ -125,20 +147,23 @@ class JointCalibration {
     std::vector<std::size_t> out;
     const CalibrateParam &p = mO.params[0], &q = mO.params[1];
     for (const JointStep::Run& run : step.runs) {
-      const std::vector<std::string> own{Override(p.key, run.value[0]), Override(q.key, run.value[1]),
-                                         "simulation.seed=" + std::to_string(run.seed)};
-      std::string name = "joint_" + DirKey(p.key) + "_" + FormatG(run.value[0], 6);
+      const CheapFidelity* level = run.cheap ? &*mCheap : nullptr;
+      std::string name = std::string(run.cheap ? "cheap_" : "joint_") + DirKey(p.key) + "_" + FormatG(run.value[0], 6);
       // Appended piece by piece: GCC 12 warns falsely (-Wrestrict) on "_" + std::string here.
       name.append("_").append(DirKey(q.key)).append("_").append(FormatG(run.value[1], 6)).append("_s").append(std::to_string(run.seed));
       const std::string label = ShortKey(p.key) + " " + FormatG(run.value[0], 6) + ", " + ShortKey(q.key) + " " +
-                                FormatG(run.value[1], 6) + ", seed " + std::to_string(run.seed) + ", " + step.phase;
-      out.push_back(mPlan.Add(mO.scenePath, CaseOverrides(mO.overrides, own), fs::path(mO.outDir) / "cases", name, label));
+                                FormatG(run.value[1], 6) + ", seed " + std::to_string(run.seed) + ", " + step.phase +
+                                (run.cheap ? " at " + mCheap->name : std::string());
+      out.push_back(mPlan.Add(mO.scenePath, JointOverrides(mO, run.value, run.seed, level, mSceneD), fs::path(mO.outDir) / "cases", name,
+                              label));
     }
     mWhat = "a joint search of " + p.key + " and " + q.key;
     return out;
   }
 
   const CalibrateOptions& mO;
+  const std::optional<CheapFidelity>& mCheap;
+  double mSceneD;
   BatchRunner& mRunner;
   JointFiles& mFiles;
   GrowingPlan mPlan;
@@ -147,13 +172,14 @@ class JointCalibration {
   std::string mWhat;
 };
 
-JointSettings SettingsOf(const CalibrateOptions& o) {
+JointSettings SettingsOf(const CalibrateOptions& o, const std::optional<CheapFidelity>& cheap) {
   JointSettings s;
   for (int a = 0; a < 2; ++a) s.lo[a] = o.params[a].lo, s.hi[a] = o.params[a].hi;
   s.targets = o.targets;
   s.toleranceShare = o.toleranceShare;
   s.gridPoints = o.jointGrid;
-  s.gridSeeds = std::max(1, o.gridSeeds);
+  s.gridSeeds = o.gridSeeds > 0 ? o.gridSeeds : (cheap ? static_cast<int>(cheap->seeds.size()) : 1);
+  s.cheapGrid = cheap.has_value();
   s.seeds = o.seeds;
   s.maxRuns = o.maxRuns;
   return s;
@@ -169,15 +195,16 @@ int RunJointCalibrate(const CalibrateOptions& options) {
                      ": has no [repose] table; the calibration matches the repose test's measurements");
   }
   CheckParamKeys(options);
-  if (options.fidelity != "map" && options.fidelity != "none") {
-    SayLine(options.progress, "calibrate: a joint calibration makes every run at the scene's own settings; --fidelity " +
-                                  options.fidelity + " is not used");
-  }
+  // A cheap setting that only takes fewer seeds ("reference x1") is the scene's own.
+  std::optional<CheapFidelity> cheap = ResolveFidelity(options, reference);
+  if (cheap && cheap->sets.empty() && cheap->dScale == 1.0) cheap.reset();
+  if (cheap) CheckCheap(options, *cheap);
+  const double sceneD = reference.repose->d;
   BatchRunner runner(options, "calibration", /*failedRunsCount=*/true);
   JointFiles files(options);
-  JointCalibration calibration(options, runner, files);
-  JointSearch search(SettingsOf(options));
-  const std::vector<JointRun> known = KnownJointRuns(options);
+  JointCalibration calibration(options, cheap, sceneD, runner, files);
+  JointSearch search(SettingsOf(options, cheap));
+  const std::vector<JointRun> known = KnownJointRuns(options, cheap, sceneD);
   search.AddKnownRuns(known);
   if (!known.empty()) SayLine(options.progress, "calibrate: " + std::to_string(known.size()) + " finished runs of this scene taken from --reuse");
   const bool finished = calibration.Search(search);

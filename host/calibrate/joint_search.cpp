@@ -25,6 +25,8 @@ namespace {
 constexpr double cWindowSteps = 1.5;  ///< the window's half-width in grid steps
 constexpr double cRoundSteps = 0.5;   ///< a round's offsets from the estimate in grid steps
 constexpr int cRoundRuns = 5;
+/// Which fit a region came from when it may place runs but not answer.
+constexpr const char* cPlacementFit = "every run at the cheap setting (placement only)";
 
 /// A quadratic once its covariance would have k + 1 degrees of freedom, the fewest with which
 /// Hotelling's bound for k measurements is finite and usable: a plane through a response that
@@ -66,27 +68,28 @@ void JointSearch::AddKnownRuns(const std::vector<JointRun>& runs) {
 
 double LackOfFitLevel(int k) { return 0.05 / std::max(1, k); }
 
-std::vector<SurfacePoint> JointSearch::PointsOf(const std::vector<JointRun>& runs) const {
+std::vector<SurfacePoint> JointSearch::PointsOf(const std::vector<JointRun>& runs, bool cheap) const {
   std::vector<SurfacePoint> points;
   for (const JointRun& r : runs)
-    if (r.measures && r.phase != "answer") points.push_back({U(r.value), *r.measures});
+    if (r.measures && r.phase != "answer" && r.cheap == cheap) points.push_back({U(r.value), *r.measures});
   return points;
 }
 
 std::vector<SurfacePoint> JointSearch::PointsIn(const Point2& lo, const Point2& hi) const {
-  std::vector<SurfacePoint> points = PointsOf(mHistory);
+  std::vector<SurfacePoint> points = PointsOf(mHistory, CheapAnswers());
   points.erase(std::remove_if(points.begin(), points.end(), [&](const SurfacePoint& p) { return !Inside(p.u, lo, hi); }),
                points.end());
   return points;
 }
 
-JointModel JointSearch::ModelOf(const std::vector<JointRun>& runs) const {
-  const std::vector<SurfacePoint> points = PointsOf(runs);
+JointModel JointSearch::ModelOf(const std::vector<JointRun>& runs, bool cheap) const {
+  const std::vector<SurfacePoint> points = PointsOf(runs, cheap);
   const int k = static_cast<int>(mSettings.targets.size());
   return JointModel(FitSurfaceAuto(points, QuadraticFrom(k)), mSettings.targets, U(mSettings.lo), U(mSettings.hi));
 }
 
-JointModel JointSearch::GlobalModel() const { return ModelOf(mHistory); }
+JointModel JointSearch::GlobalModel() const { return ModelOf(mHistory, CheapAnswers()); }
+JointModel JointSearch::MapModel() const { return ModelOf(mHistory, mSettings.cheapGrid); }
 
 JointStep JointSearch::Start() {
   JointStep step;
@@ -95,7 +98,8 @@ JointStep JointSearch::Start() {
   for (int b = 0; b < mSettings.gridPoints[1]; ++b)
     for (int a = 0; a < mSettings.gridPoints[0]; ++a) {
       const Point2 u{U(0, mSettings.lo[0]) + mStep[0] * a, U(1, mSettings.lo[1]) + mStep[1] * b};
-      for (int s = 0; s < seeds; ++s) step.runs.push_back({{SnapValue(FromU(0, u[0])), SnapValue(FromU(1, u[1]))}, mSettings.seeds[s]});
+      for (int s = 0; s < seeds; ++s)
+        step.runs.push_back({{SnapValue(FromU(0, u[0])), SnapValue(FromU(1, u[1]))}, mSettings.seeds[s], mSettings.cheapGrid});
     }
   mSearchRuns += static_cast<int>(step.runs.size());
   return step;
@@ -104,7 +108,8 @@ JointStep JointSearch::Start() {
 JointStep JointSearch::Next(const std::vector<JointRun>& made) {
   for (const JointRun& r : made) {
     const auto knownEnd = mHistory.begin() + static_cast<std::ptrdiff_t>(mKnown);
-    const auto same = std::find_if(mHistory.begin(), knownEnd, [&](const JointRun& k) { return k.value == r.value && k.seed == r.seed; });
+    const auto same = std::find_if(mHistory.begin(), knownEnd,
+                                   [&](const JointRun& k) { return k.value == r.value && k.seed == r.seed && k.cheap == r.cheap; });
     if (same != knownEnd) mHistory.erase(same), --mKnown;  // a known run of the very same scene counts once
     mHistory.push_back(r);
   }
@@ -128,11 +133,15 @@ JointRegion JointSearch::CurrentRegion(std::string& fitOf, int& fitRuns, JointMo
   const JointModel global = GlobalModel();
   const JointRegion whole = global.Region(
       mSettings.lattice, mPhase == EPhase::Grid ? Point2{0.5 * (boxLo[0] + boxHi[0]), 0.5 * (boxLo[1] + boxHi[1])} : mEstimate);
-  // A band is a statement about the whole ranges, so the fit of every run judges it.
-  if (mPhase == EPhase::Rounds && mRounds > 0 && !whole.band) {
+  // A band is a statement about the whole ranges, so the fit of every run judges it, unless that
+  // fit was doubted and the window has narrowed since.
+  // With a cheap grid the runs at the scene's own settings lie about the estimate only: the
+  // window's fit answers, contained or not (its region then runs to the window's edge).
+  const bool windowOnly = mSettings.cheapGrid && mRounds > 0;
+  if (mPhase == EPhase::Rounds && mRounds > 0 && (!whole.band || mZooms > 0 || windowOnly)) {
     Point2 lo{}, hi{};
     for (int a = 0; a < 2; ++a) {
-      const double half = cWindowSteps * mStep[a];
+      const double half = cWindowSteps * Zoom() * mStep[a];
       lo[a] = std::max(boxLo[a], std::min(mEstimate[a] - half, boxHi[a] - 2.0 * half));
       hi[a] = std::min(boxHi[a], lo[a] + 2.0 * half);
     }
@@ -147,15 +156,24 @@ JointRegion JointSearch::CurrentRegion(std::string& fitOf, int& fitRuns, JointMo
       for (int a = 0; a < 2 && contained; ++a) {
         contained = (r.lo95Bounded[a] || lo[a] <= boxLo[a]) && (r.hi95Bounded[a] || hi[a] >= boxHi[a]);
       }
-      if (contained) {
-        fitOf = "the runs within " + FormatG(cWindowSteps, 2) + " grid steps of the estimate";
+      if (contained || windowOnly) {
+        fitOf = "the runs within " + FormatG(cWindowSteps * Zoom(), 3) + " grid steps of the estimate";
         fitRuns = static_cast<int>(points.size());
         if (used) *used = window;
         return r;
       }
     }
   }
-  fitOf = "every run";
+  if (windowOnly) {
+    // Too few runs at the scene's own settings about the estimate for a fit: the cheap grid's places
+    // the next round, and answers nothing.
+    const JointModel map = MapModel();
+    fitOf = cPlacementFit;
+    fitRuns = map.Fit().runs;
+    if (used) *used = map;
+    return map.Region(mSettings.lattice, mEstimate);
+  }
+  fitOf = CheapAnswers() ? cPlacementFit : "every run";
   fitRuns = global.Fit().runs;
   if (used) *used = global;
   return whole;
@@ -179,6 +197,20 @@ std::string JointSearch::Closest(const JointRegion& r) const {
     text += " " + mSettings.targets[i].name + " " + FormatG(r.predicted[i], 5) + " for " + FormatG(mSettings.targets[i].value, 5);
   }
   return text;
+}
+
+std::vector<LackOfFit> JointSearch::LackOfFitOf(const JointModel& model) const {
+  // The test needs the very runs of the fit: every run's, or the window's (its box).
+  const bool whole = model.BoxLo() == U(mSettings.lo) && model.BoxHi() == U(mSettings.hi);
+  const std::vector<SurfacePoint> points = whole ? PointsOf(mHistory, CheapAnswers()) : PointsIn(model.BoxLo(), model.BoxHi());
+  std::vector<LackOfFit> tests;
+  for (int i = 0; i < model.Fit().responses; ++i) tests.push_back(LackOfFitTest(points, model.Fit(), i));
+  return tests;
+}
+
+bool JointSearch::Doubted(const std::vector<LackOfFit>& tests) const {
+  const int k = static_cast<int>(tests.size());
+  return std::any_of(tests.begin(), tests.end(), [&](const LackOfFit& t) { return t.tested && t.p < LackOfFitLevel(k); });
 }
 
 JointStep JointSearch::Fail(std::string error) const {
@@ -207,11 +239,21 @@ JointStep JointSearch::Round() {
   if (mRounds > 0) {
     std::string fitOf;
     int fitRuns = 0;
-    const JointRegion r = CurrentRegion(fitOf, fitRuns);
+    JointModel used = GlobalModel();
+    const JointRegion r = CurrentRegion(fitOf, fitRuns, &used);
     if (!r.found) return Fail("after " + std::to_string(mRounds) + " rounds no point gives the targets together; " + Closest(r));
     mEstimate = r.estimate;
     const double share = WidthShare(r);
-    if (mRounds >= mSettings.minRounds) {
+    // A band is a statement about the whole ranges: a narrower window cannot judge it, so only a
+    // closed region's doubted fit narrows the window (on synthetic bands, narrowing moved the
+    // rounds off the truth and the regions covered less).
+    const bool zoom = mZooms < cMaxZooms && !r.band && fitOf != cPlacementFit && Doubted(LackOfFitOf(used));
+    if (zoom) {
+      ++mZooms;
+      mPlannedRounds = 0;  // planned from a scatter the misfit inflated: planned again at the new size
+      mRoundsAtZoom = 0;
+    }
+    if (!zoom && mRoundsAtZoom >= mSettings.minRounds && fitOf != cPlacementFit) {
       if (r.band) {
         return AnswerRuns("the 95% region is a band across the ranges: these measurements do not fix both parameters", false);
       }
@@ -238,12 +280,13 @@ JointStep JointSearch::Round() {
   }
   JointStep step;
   step.phase = "round";
+  ++mRoundsAtZoom;
   const Point2 boxLo = U(mSettings.lo), boxHi = U(mSettings.hi);
   const Point2 offsets[cRoundRuns] = {{0, 0}, {-1, 0}, {1, 0}, {0, -1}, {0, 1}};
   for (const Point2& o : offsets) {
     Point2 u{};
     for (int a = 0; a < 2; ++a) {
-      const double d = cRoundSteps * mStep[a];
+      const double d = cRoundSteps * Zoom() * mStep[a];
       const double centre = std::clamp(mEstimate[a], boxLo[a] + d, boxHi[a] - d);
       u[a] = centre + o[a] * d;
     }
@@ -267,6 +310,10 @@ JointStep JointSearch::AnswerRuns(std::string reason, bool converged) {
   JointModel model = GlobalModel();
   JointAnswer a;
   a.region = CurrentRegion(a.fitOf, a.fitRuns, &model);
+  if (a.fitOf == cPlacementFit) {
+    return Fail(reason + "; the runs at the scene's own settings about the estimate are too few for a fit, and the cheap "
+                         "setting's runs only place them");
+  }
   a.value = {SnapValue(FromU(0, a.region.estimate[0])), SnapValue(FromU(1, a.region.estimate[1]))};
   for (int k = 0; k < 2; ++k) {
     a.lo95[k] = FromU(k, a.region.lo95[k]), a.hi95[k] = FromU(k, a.region.hi95[k]);
@@ -288,13 +335,9 @@ JointStep JointSearch::AnswerRuns(std::string reason, bool converged) {
     a.meanLo.push_back(a.region.predicted[i] - half);
     a.meanHi.push_back(a.region.predicted[i] + half);
   }
-  // The test needs the very runs of the fit: every run, or the window's.
-  const std::vector<SurfacePoint> points =
-      fit.runs == GlobalModel().Fit().runs ? PointsOf(mHistory) : PointsIn(model.BoxLo(), model.BoxHi());
-  for (int i = 0; i < k; ++i) {
-    a.lackOfFit.push_back(LackOfFitTest(points, fit, i));
-    if (a.lackOfFit.back().tested && a.lackOfFit.back().p < LackOfFitLevel(k)) a.fitHolds = false;
-  }
+  a.lackOfFit = LackOfFitOf(model);
+  a.fitHolds = !Doubted(a.lackOfFit);
+  a.zooms = mZooms;
   mAnswer = a;
   mPhase = EPhase::Answer;
   JointStep step;

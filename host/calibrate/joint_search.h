@@ -9,13 +9,22 @@
 ///     each parameter, fitted with the grid's points about it (a window of three grid steps each
 ///     way, where a quadratic holds well); the region from the window's fit while it lies inside
 ///     the window, else from every run;
+///  2b. when the fit a closed region comes from fails the lack-of-fit test against its replicate
+///     runs (its shape does not hold over its span), the window and the rounds' offsets halve
+///     about the estimate (at most cMaxZooms times), the rounds' plan starts again and a band is
+///     not yet an answer: a region from a fit whose shape is wrong covers less than it says;
 ///  3. after two rounds, the rounds the tolerance needs (the 95% half-width in each parameter a
 ///     share of its range as searched) planned from the scatter so far and then made, unless the
 ///     region is a band (the targets do not fix both parameters: more runs narrow the band, they
 ///     do not close it) or the run budget ends first;
 ///  4. the answer run at the seeds asked, beside the measurements it predicts there.
+/// With a cheap setting (--fidelity), the grid runs at it: its fit places the first round and draws
+/// the sensitivity map, and every region after that comes from the runs at the scene's own settings
+/// within the window alone (a cheap level's response may differ from the scene's by an offset the
+/// map bounds but does not remove), so the answer never rests on a cheap run.
 
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -32,6 +41,7 @@ struct JointSettings {
   double toleranceShare = 0.05;        ///< the stop: the 95% half-width as a share of each range searched
   std::array<int, 2> gridPoints{4, 4};
   int gridSeeds = 1;
+  bool cheapGrid = false;              ///< the grid runs at a cheap setting, which only places the rounds
   std::vector<std::uint64_t> seeds{1, 2, 3};  ///< the grid's and the answer's
   int minRounds = 2;
   int maxRuns = 60;                    ///< runs of the search (the answer's own aside)
@@ -46,6 +56,7 @@ struct JointRun {
   std::uint64_t seed = 0;
   std::optional<std::vector<double>> measures;  ///< one per target; none: the run broke
   std::string phase;                            ///< "known", "grid", "round", "answer"
+  bool cheap = false;                           ///< made at the cheap setting
 };
 
 struct JointStep {
@@ -53,6 +64,7 @@ struct JointStep {
   struct Run {
     Point2 value{};
     std::uint64_t seed = 0;
+    bool cheap = false;  ///< at the cheap setting
   };
   std::vector<Run> runs;
   std::string phase;
@@ -77,7 +89,11 @@ struct JointAnswer {
   int ownBroke = 0;
   std::vector<LackOfFit> lackOfFit;    ///< of the fit against its replicate runs, per measurement
   bool fitHolds = true;                ///< no measurement's lack of fit at the 5% level shared over the measurements
+  int zooms = 0;                       ///< times the window halved after a doubted fit
 };
+
+/// Times the search halves its window after a fit that does not hold.
+inline constexpr int cMaxZooms = 2;
 
 /// The level at which one of k lack-of-fit tests says the fit does not hold: 5% shared over the k
 /// measurements (Bonferroni), so that a fit that holds is doubted in at most 5% of calibrations.
@@ -95,8 +111,11 @@ class JointSearch {
   const std::vector<JointRun>& History() const { return mHistory; }
   const std::optional<JointAnswer>& Answer() const { return mAnswer; }
   const JointSettings& Settings() const { return mSettings; }
-  /// The fit of every run (the sensitivity map of the grid and all since).
+  /// The fit of every run at the level that answers now (the cheap setting's until the first
+  /// round is made, then the scene's own).
   JointModel GlobalModel() const;
+  /// The sensitivity map: the fit of every run at the grid's level.
+  JointModel MapModel() const;
 
   double U(int which, double value) const;
   double FromU(int which, double u) const;
@@ -104,9 +123,11 @@ class JointSearch {
   Point2 FromU(const Point2& u) const { return {FromU(0, u[0]), FromU(1, u[1])}; }
 
  private:
-  JointModel ModelOf(const std::vector<JointRun>& runs) const;
-  /// The runs a fit takes (the answer's aside, and broken runs), in u.
-  std::vector<SurfacePoint> PointsOf(const std::vector<JointRun>& runs) const;
+  JointModel ModelOf(const std::vector<JointRun>& runs, bool cheap) const;
+  /// The runs a fit at the level `cheap` takes (the answer's aside, and broken runs), in u.
+  std::vector<SurfacePoint> PointsOf(const std::vector<JointRun>& runs, bool cheap) const;
+  /// Whether the fits that answer now are the cheap setting's (the grid's, before any round).
+  bool CheapAnswers() const { return mSettings.cheapGrid && mRounds == 0; }
   /// Those of every run inside lo..hi (a window's).
   std::vector<SurfacePoint> PointsIn(const Point2& lo, const Point2& hi) const;
   JointStep AfterGrid();
@@ -118,6 +139,11 @@ class JointSearch {
   /// The worst of the 95% half-widths over the tolerance (inf: the region runs to a range's end).
   double WidthShare(const JointRegion& r) const;
   std::string Closest(const JointRegion& r) const;
+  double Zoom() const { return std::ldexp(1.0, -mZooms); }
+  /// The lack-of-fit test of `model`'s fit on the runs it was fitted to, per measurement.
+  std::vector<LackOfFit> LackOfFitOf(const JointModel& model) const;
+  /// Whether any tested measurement says the fit does not hold.
+  bool Doubted(const std::vector<LackOfFit>& tests) const;
 
   JointSettings mSettings;
   std::vector<JointRun> mHistory;
@@ -128,6 +154,8 @@ class JointSearch {
   int mRounds = 0;
   int mPlannedRounds = 0;  ///< the rounds the tolerance needs, planned once (0: not yet)
   int mSearchRuns = 0;
+  int mZooms = 0;          ///< the window and the rounds' offsets are Zoom() of their first size
+  int mRoundsAtZoom = 0;   ///< rounds made since the last zoom
   std::uint64_t mNextSeed = 0;
   std::optional<JointAnswer> mAnswer;
 };

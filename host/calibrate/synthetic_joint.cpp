@@ -1,5 +1,6 @@
 #include "calibrate/synthetic_joint.h"
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -12,8 +13,9 @@ JointTally RunJointCoverage(const SyntheticJoint& response, int trials, std::uin
   const std::size_t k = response.gradient.size();
   const JointSearch coordinates(response.settings);
   const Point2 uStar = coordinates.U(response.truth);
-  const auto measure = [&](const Point2& value) {
+  const auto measure = [&](const Point2& value, bool cheap) {
     const Point2 u = coordinates.U(value);
+    const double scatter = cheap ? response.cheapSigmaScale : 1.0;
     const double d1 = u[0] - uStar[0], d2 = u[1] - uStar[1];
     const double z0 = normal(random), z1 = normal(random);
     std::vector<double> m(k);
@@ -22,8 +24,9 @@ JointTally RunJointCoverage(const SyntheticJoint& response, int trials, std::uin
       const std::array<double, 3>& c = response.curvature[i];
       double z = i == 0 ? z0 : (i == 1 ? response.rho * z0 + std::sqrt(1.0 - response.rho * response.rho) * z1 : normal(random));
       m[i] = response.settings.targets[i].value + g[0] * d1 + g[1] * d2 + c[0] * d1 * d1 + c[1] * d1 * d2 + c[2] * d2 * d2 +
-             response.sigma[i] * z;
+             scatter * response.sigma[i] * z;
       if (i < response.cubic.size()) m[i] += response.cubic[i][0] * d1 * d1 * d1 + response.cubic[i][1] * d2 * d2 * d2;
+      if (cheap && i < response.cheapOffset.size()) m[i] += response.cheapOffset[i];
     }
     return m;
   };
@@ -40,7 +43,7 @@ JointTally RunJointCoverage(const SyntheticJoint& response, int trials, std::uin
     int runs = 0;
     for (int guard = 0; guard < 1000 && step.kind == JointStep::EKind::Evaluate; ++guard) {
       std::vector<JointRun> made;
-      for (const JointStep::Run& r : step.runs) made.push_back({r.value, r.seed, measure(r.value), step.phase}), ++runs;
+      for (const JointStep::Run& r : step.runs) made.push_back({r.value, r.seed, measure(r.value, r.cheap), step.phase, r.cheap}), ++runs;
       step = search.Next(made);
     }
     tally.runs += runs;
@@ -81,10 +84,10 @@ std::vector<SyntheticJoint> JointCoverageCases() {
   const Point2 truth{4.3, 0.013};
   const auto make = [&](std::string name, std::vector<std::array<double, 2>> g, std::vector<std::array<double, 3>> c,
                         std::vector<double> sigma, double rho, std::vector<double> lab, bool band) {
-    return SyntheticJoint{std::move(name), truth, std::move(g), std::move(c), {}, std::move(sigma), rho, std::move(lab), band, base};
+    return SyntheticJoint{std::move(name), truth, std::move(g), std::move(c), {}, std::move(sigma), rho, std::move(lab), band, base, {}, 1.0};
   };
   const std::array<double, 3> flat{0.0, 0.0, 0.0};
-  return {
+  std::vector<SyntheticJoint> cases{
       make("planes, separated", {{2.0, 4.0}, {-10.0, 15.0}}, {flat, flat}, {0.2, 4.0}, 0.0, {}, false),
       make("planes, nearly parallel", {{2.0, 4.0}, {-10.0, -12.0}}, {flat, flat}, {0.2, 4.0}, 0.0, {}, false),
       make("quadratics", {{2.0, 4.0}, {-4.0, 15.0}}, {{{0.1, 0.3, 1.0}}, {{-3.0, 0.0, 4.0}}}, {0.2, 4.0}, 0.0, {}, false),
@@ -94,6 +97,17 @@ std::vector<SyntheticJoint> JointCoverageCases() {
       make("band: density flat", {{2.0, 4.0}, {0.0, 0.0}}, {flat, flat}, {0.2, 4.0}, 0.0, {}, true),
       make("band: density parallel", {{2.0, 4.0}, {-10.0, -20.0}}, {flat, flat}, {0.2, 4.0}, 0.0, {}, true),
   };
+  // The grid at a cheap setting off the scene's by 0.5 deg and 10 kg/m^3 (the fidelity map's bound
+  // is 0.5 deg), with 1.5 x its scatter: it only places the rounds.
+  for (const char* name : {"planes, separated", "quadratics"}) {
+    SyntheticJoint c = *std::find_if(cases.begin(), cases.end(), [&](const SyntheticJoint& s) { return s.name == name; });
+    c.name += ", a cheap grid";
+    c.settings.cheapGrid = true;
+    c.cheapOffset = {0.5, 10.0};
+    c.cheapSigmaScale = 1.5;
+    cases.push_back(c);
+  }
+  return cases;
 }
 
 std::vector<SyntheticJoint> LackOfFitCases() {

@@ -29,6 +29,10 @@ struct SyntheticJoint {
   std::vector<double> labSd;
   bool band = false;                         ///< the targets cannot fix both parameters
   JointSettings settings;                    ///< ranges, target names and values (y_i), grid, stop
+  /// With settings.cheapGrid: the cheap setting's runs are m_i(u) + cheapOffset_i, their scatter
+  /// cheapSigmaScale x sigma_i (a fidelity level that keeps the shape within an offset).
+  std::vector<double> cheapOffset;
+  double cheapSigmaScale = 1.0;
 };
 
 struct JointTally {
@@ -46,7 +50,7 @@ struct JointTally {
 JointTally RunJointCoverage(const SyntheticJoint& response, int trials, std::uint64_t seed);
 
 /// The cases the coverage test and bench run: lines and quadratics, correlated scatter, a lab
-/// uncertainty, a weak second measurement and a band.
+/// uncertainty, a weak second measurement, a band, and grids at a cheap setting.
 std::vector<SyntheticJoint> JointCoverageCases();
 
 /// The cases of the lack-of-fit test, each grid made twice (--grid-seeds 2): quadratics, whose fit
