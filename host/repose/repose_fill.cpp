@@ -8,7 +8,9 @@
 
 #include "common/input_error.h"
 #include "common/quat_rotate.h"
+#include "dem/clump_volume.h"
 #include "repose/seeded_random.h"
+#include "scene/grain_sizes.h"
 
 namespace repose {
 
@@ -90,39 +92,14 @@ class PlacementGrid {
   std::vector<Placed> mSpheres;
 };
 
-/// Volume of one sphere (unit: m^3).
-double SphereVolume(double r) { return 4.0 / 3.0 * std::numbers::pi * r * r * r; }
-
-/// Volume of the grain: its spheres less the lens each pair shares (exact for two spheres).
-double GrainVolume(const GrainShape& shape) {
-  double volume = 0.0;
-  for (std::size_t i = 0; i < shape.spheres.size(); ++i) {
-    const dem::ClumpSphere& a = shape.spheres[i];
-    volume += SphereVolume(a.radius);
-    for (std::size_t j = i + 1; j < shape.spheres.size(); ++j) {
-      const dem::ClumpSphere& b = shape.spheres[j];
-      const double d = std::hypot(a.offset.x - b.offset.x, a.offset.y - b.offset.y, a.offset.z - b.offset.z);
-      const double r1 = a.radius, r2 = b.radius;
-      if (d >= r1 + r2) continue;
-      if (d <= std::fabs(r1 - r2)) {  // one inside the other
-        volume -= SphereVolume(std::min(r1, r2));
-        continue;
-      }
-      volume -= std::numbers::pi * (r1 + r2 - d) * (r1 + r2 - d) *
-                (d * d + 2.0 * d * (r1 + r2) - 3.0 * (r1 - r2) * (r1 - r2)) / (12.0 * d);
-    }
-  }
-  return volume;
-}
-
-/// Refuses a tube too small for one grain (`margin`: a sphere's radius and the clearance; `reach`:
-/// the grain's bounding radius), or for `count` grains of volume `solid` even once settled; what
-/// can fit once settled is placed, if need be in the column above the tube.
+/// Refuses a tube too small for one grain (`margin`: the largest sphere's radius and the clearance;
+/// `reach`: the largest grain's bounding radius), or for `count` grains of total volume `solid`
+/// even once settled; what can fit once settled is placed, if need be in the column above the tube.
 void CheckTubeHolds(const FillRegion& region, double margin, double reach, double solid, std::int64_t count) {
   if (region.radius - margin <= 0.0 || region.height - margin <= margin || 2.0 * reach > 2.0 * region.radius)
     throw InputError("repose.cylinder_diameter: the tube is too small for one grain");
   const double tubeVolume = std::numbers::pi * region.radius * region.radius * region.height;
-  const auto settledCapacity = static_cast<std::int64_t>(cSettledPacking * tubeVolume / solid);
+  const auto settledCapacity = static_cast<std::int64_t>(cSettledPacking * tubeVolume / (solid / static_cast<double>(count)));
   if (count > settledCapacity) {
     throw InputError("repose.total_mass: the tube holds only about " + std::to_string(settledCapacity) + " of the " +
                      std::to_string(count) + " grains asked for even when settled (solid fraction " +
@@ -147,94 +124,150 @@ dem::BodyDesc GrainBody(const GrainShape& shape, int material, const dem::Vec3& 
   return body;
 }
 
+/// What the fill needs of a shape: how far its spheres reach from its reference point, and the
+/// band kept free of centres at the tube's shell, floor and top (its largest sphere and the clearance).
+struct ShapeReach {
+  double reach = 0.0, maxRadius = 0.0, margin = 0.0;
+};
+
+ShapeReach ReachOf(const GrainShape& shape, double clearance) {
+  ShapeReach out;
+  for (const dem::ClumpSphere& s : shape.spheres) {
+    out.reach = std::max(out.reach, std::hypot(s.offset.x, s.offset.y, s.offset.z) + s.radius);
+    out.maxRadius = std::max(out.maxRadius, s.radius);
+  }
+  out.margin = out.maxRadius + clearance;
+  return out;
+}
+
+/// Random sequential addition into the tube and, once it stalls, into layers of a virtual column.
+class Filler {
+ public:
+  Filler(const std::vector<GrainShape>& shapes, const FillRegion& region, std::int64_t spheres, std::uint64_t seed)
+      : mShapes(shapes), mRegion(region), mRandom(seed), mColumnTop(region.height), mSphereCapacity(spheres) {
+    for (const GrainShape& shape : shapes) {
+      mReach.push_back(ReachOf(shape, region.clearance));
+      mCellRadius = std::max(mCellRadius, mReach.back().maxRadius);
+    }
+    mPlacedSpheres.reserve(static_cast<std::size_t>(spheres));
+    mGrid = MakeGrid();
+  }
+
+  /// Places one grain of shape `k` in the current layer; false when cTriesPerGrain tries all failed.
+  bool TryPlace(std::size_t k, int material, std::vector<dem::BodyDesc>& bodies) {
+    const GrainShape& shape = mShapes[k];
+    const ShapeReach& reach = mReach[k];
+    // Centres are drawn where a grain could fit in some orientation; each sphere is then checked
+    // against the tube itself, so a long grain may lie close along the wall.
+    const double across = mRegion.radius - reach.margin;
+    mCandidate.resize(shape.spheres.size());
+    for (int attempt = 0; attempt < cTriesPerGrain; ++attempt) {
+      // Uniform over the disc (sqrt of a uniform radius) and the height.
+      const double rho = across * std::sqrt(mRandom.Uniform());
+      const double phi = 2.0 * std::numbers::pi * mRandom.Uniform();
+      const dem::Vec3 centre{rho * std::cos(phi), mRandom.Uniform(mLayerBase + reach.margin, mColumnTop - reach.margin),
+                             rho * std::sin(phi)};
+      const dem::Quat q = shape.spheres.size() > 1 ? RandomOrientation(mRandom) : dem::Quat{};
+      bool free = true;
+      for (std::size_t s = 0; s < shape.spheres.size() && free; ++s) {
+        const dem::Vec3 o = Rotate(q, shape.spheres[s].offset);
+        mCandidate[s] = {centre.x + o.x, centre.y + o.y, centre.z + o.z, shape.spheres[s].radius};
+        free = Inside(mCandidate[s]) && !mGrid.Overlaps(mCandidate[s], mRegion.clearance);
+      }
+      if (!free) continue;
+      for (const Placed& s : mCandidate) {
+        mGrid.Add(s);
+        mPlacedSpheres.push_back(s);
+      }
+      bodies.push_back(GrainBody(shape, material, centre, q));
+      return true;
+    }
+    return false;
+  }
+
+  /// Opens one more tube height of column above the last; false when cMaxLayers are open.
+  bool AddLayer() {
+    if (mLayers == cMaxLayers) return false;
+    mLayerBase = mColumnTop;
+    mColumnTop += mRegion.height;
+    ++mLayers;
+    mGrid = MakeGrid();
+    return true;
+  }
+
+ private:
+  PlacementGrid MakeGrid() const {
+    PlacementGrid grid(FillRegion{mRegion.radius, mColumnTop, mRegion.clearance}, 2.0 * mCellRadius + mRegion.clearance,
+                       mSphereCapacity);
+    for (const Placed& s : mPlacedSpheres) grid.Add(s);
+    return grid;
+  }
+
+  bool Inside(const Placed& p) const {
+    return std::hypot(p.x, p.z) + p.r <= mRegion.radius - mRegion.clearance && p.y - p.r >= mRegion.clearance &&
+           p.y + p.r <= mColumnTop - mRegion.clearance;
+  }
+
+  const std::vector<GrainShape>& mShapes;
+  FillRegion mRegion;
+  SeededRandom mRandom;
+  std::vector<ShapeReach> mReach;
+  double mCellRadius = 0.0;
+  double mLayerBase = 0.0;  ///< new grains are drawn above this: the floor, then each new layer's bottom
+  double mColumnTop;        ///< grows by a tube height each time random insertion stalls
+  int mLayers = 1;
+  std::int64_t mSphereCapacity;
+  std::vector<Placed> mPlacedSpheres, mCandidate;
+  PlacementGrid mGrid{FillRegion{}, 1.0, 0};
+};
+
 }  // namespace
 
 GrainShape TwoSphereGrain(double radius, double d) {
   GrainShape shape;
-  if (d == 0.0) {
-    shape.spheres.push_back({{0.0, 0.0, 0.0}, radius});
-  } else {
-    shape.spheres.push_back({{-0.5 * d, 0.0, 0.0}, radius});
-    shape.spheres.push_back({{0.5 * d, 0.0, 0.0}, radius});
-  }
+  shape.spheres = TwoSpheres(radius, d);
+  shape.volume = dem::UnionVolume(shape.spheres);
   return shape;
 }
 
-std::vector<dem::BodyDesc> FillCylinder(const GrainShape& shape, std::int64_t count, const FillRegion& region,
-                                        int material, std::uint64_t seed) {
-  double reach = 0.0, maxRadius = 0.0;  // bounding radius of the grain about its reference point
-  for (const dem::ClumpSphere& s : shape.spheres) {
-    reach = std::max(reach, std::hypot(s.offset.x, s.offset.y, s.offset.z) + s.radius);
-    maxRadius = std::max(maxRadius, s.radius);
+std::vector<dem::BodyDesc> FillCylinder(const std::vector<GrainShape>& shapes, const std::vector<std::int32_t>& order,
+                                        const FillRegion& region, int material, std::uint64_t seed) {
+  const auto count = static_cast<std::int64_t>(order.size());
+  double margin = 0.0, reach = 0.0, solid = 0.0;
+  std::int64_t spheres = 0;
+  for (const std::int32_t k : order) {
+    const GrainShape& shape = shapes[static_cast<std::size_t>(k)];
+    const ShapeReach r = ReachOf(shape, region.clearance);
+    margin = std::max(margin, r.margin), reach = std::max(reach, r.reach);
+    solid += shape.volume;
+    spheres += static_cast<std::int64_t>(shape.spheres.size());
   }
-  // Centres are drawn where a grain could fit in some orientation; each sphere is then checked
-  // against the tube itself, so a long grain may lie close along the wall.
-  const double margin = maxRadius + region.clearance;
-  const double across = region.radius - margin;
-  CheckTubeHolds(region, margin, reach, GrainVolume(shape), count);
+  CheckTubeHolds(region, margin, reach, solid, count);
 
-  SeededRandom random(seed);
-  double columnTop = region.height;  // grows by a tube height each time random insertion stalls
-  int layers = 1;
-  std::vector<Placed> placedSpheres;
-  placedSpheres.reserve(static_cast<std::size_t>(count) * shape.spheres.size());
-  auto makeGrid = [&] {
-    PlacementGrid grid(FillRegion{region.radius, columnTop, region.clearance}, 2.0 * maxRadius + region.clearance,
-                       count * static_cast<std::int64_t>(shape.spheres.size()));
-    for (const Placed& s : placedSpheres) grid.Add(s);
-    return grid;
-  };
-  PlacementGrid grid = makeGrid();
-  double bottom = margin;  // new grains are drawn in [bottom, columnTop - margin]: the tube, then each new layer
-  auto inside = [&](const Placed& p) {
-    return std::hypot(p.x, p.z) + p.r <= region.radius - region.clearance && p.y - p.r >= region.clearance &&
-           p.y + p.r <= columnTop - region.clearance;
-  };
-
+  Filler filler(shapes, region, spheres, seed);
   std::vector<dem::BodyDesc> bodies;
-  bodies.reserve(static_cast<std::size_t>(count));
-  std::vector<Placed> candidate(shape.spheres.size());
+  bodies.reserve(order.size());
   for (std::int64_t placed = 0; placed < count;) {
-    bool done = false;
-    for (int attempt = 0; attempt < cTriesPerGrain && !done; ++attempt) {
-      // Uniform over the disc (sqrt of a uniform radius) and the height.
-      const double rho = across * std::sqrt(random.Uniform());
-      const double phi = 2.0 * std::numbers::pi * random.Uniform();
-      const dem::Vec3 centre{rho * std::cos(phi), random.Uniform(bottom, columnTop - margin), rho * std::sin(phi)};
-      const dem::Quat q = shape.spheres.size() > 1 ? RandomOrientation(random) : dem::Quat{};
-      bool free = true;
-      for (std::size_t k = 0; k < shape.spheres.size() && free; ++k) {
-        const dem::Vec3 o = Rotate(q, shape.spheres[k].offset);
-        candidate[k] = {centre.x + o.x, centre.y + o.y, centre.z + o.z, shape.spheres[k].radius};
-        free = inside(candidate[k]) && !grid.Overlaps(candidate[k], region.clearance);
-      }
-      if (!free) continue;
-      for (const Placed& s : candidate) {
-        grid.Add(s);
-        placedSpheres.push_back(s);
-      }
-      bodies.push_back(GrainBody(shape, material, centre, q));
-      done = true;
-    }
-    if (done) {
+    if (filler.TryPlace(static_cast<std::size_t>(order[static_cast<std::size_t>(placed)]), material, bodies)) {
       ++placed;
       continue;
     }
     // Stalled: the rest go in a virtual column above the tube's top, a tube height at a time; they
     // fall into the open tube while it settles. The paper's fill never gets here, so its grains
     // (and its bits) are those of the plain fill.
-    if (layers == cMaxLayers) {
+    if (!filler.AddLayer()) {
       throw InputError("repose.total_mass: random insertion placed only " + std::to_string(placed) + " of the " +
                        std::to_string(count) + " grains in the tube and " + std::to_string(cMaxLayers - 1) +
                        " tube heights above it; lower repose.total_mass or repose.count, or raise "
                        "repose.cylinder_height");
     }
-    bottom = columnTop + margin;
-    columnTop += region.height;
-    ++layers;
-    grid = makeGrid();
   }
   return bodies;
+}
+
+std::vector<dem::BodyDesc> FillCylinder(const GrainShape& shape, std::int64_t count, const FillRegion& region,
+                                        int material, std::uint64_t seed) {
+  return FillCylinder({shape}, std::vector<std::int32_t>(static_cast<std::size_t>(count), 0), region, material, seed);
 }
 
 }  // namespace repose

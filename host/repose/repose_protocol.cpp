@@ -7,12 +7,12 @@
 #include "repose/repose_protocol.h"
 
 #include <cmath>
-#include <numbers>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "common/input_error.h"
+#include "repose/grain_mix.h"
 #include "repose/repose_angle.h"
 #include "repose/repose_fill.h"
 #include "repose/repose_measures.h"
@@ -23,13 +23,6 @@ namespace {
 
 /// Kept free between inserted grains and from the tube, so that nothing starts in contact.
 constexpr double cFillClearance = 1.0e-5;
-
-/// Volume of the union of two spheres of radius r with centres d apart (docs/design.md section 3).
-double GrainVolume(double r, double d) {
-  const double sphere = 4.0 / 3.0 * std::numbers::pi * r * r * r;
-  if (d == 0.0) return sphere;
-  return 2.0 * sphere - std::numbers::pi * (4.0 * r + d) * (2.0 * r - d) * (2.0 * r - d) / 12.0;
-}
 
 /// Every sphere of the world's state, as the pile and fill readings take them.
 std::vector<PileSphere> SpheresOf(const dem::World& world) {
@@ -44,14 +37,7 @@ std::vector<PileSphere> SpheresOf(const dem::World& world) {
 
 }  // namespace
 
-std::int64_t ReposeGrainCount(const SceneFile& file) {
-  const ReposeSettings& s = *file.repose;
-  if (s.count > 0) return s.count;
-  const double density = file.scene.materials[static_cast<std::size_t>(s.grainMaterial)].density;
-  const double grainMass = density * GrainVolume(s.sphereRadius, s.d);
-  const double mass = s.totalMass * s.scale * s.scale * s.scale;
-  return std::max<std::int64_t>(1, std::llround(mass / grainMass));
-}
+std::int64_t ReposeGrainCount(const SceneFile& file) { return ReposeGrainMix(file).Total(); }
 
 dem::SceneDesc BuildReposeScene(const SceneFile& file) {
   const ReposeSettings& s = *file.repose;
@@ -76,8 +62,8 @@ dem::SceneDesc BuildReposeScene(const SceneFile& file) {
   tube.motion.velocity = {0.0, s.liftSpeed, 0.0};
   scene.walls.insert(scene.walls.begin(), {floor, tube});
 
-  const std::int64_t count = ReposeGrainCount(file);
-  scene.bodies = FillCylinder(TwoSphereGrain(s.sphereRadius, s.d), count, FillRegion{radius, height, cFillClearance},
+  const GrainMix mix = ReposeGrainMix(file);
+  scene.bodies = FillCylinder(mix.shapes, PlacementOrder(mix, file.run.seed), FillRegion{radius, height, cFillClearance},
                               s.grainMaterial, file.run.seed);
   return scene;
 }

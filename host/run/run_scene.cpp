@@ -216,8 +216,13 @@ void MeasureFinalPile(const RunContext& run) {
   const ReposeSettings& repose = *run.file.repose;
   MeasuredPile pile;
   char title[160];
-  std::snprintf(title, sizeof title, "The pile at t = %.3g s: d = %.3g mm, seed %llu", world.Time(), repose.d * 1000.0,
-                static_cast<unsigned long long>(run.file.run.seed));
+  if (repose.grainSpheres.empty()) {
+    std::snprintf(title, sizeof title, "The pile at t = %.3g s: d = %.3g mm, seed %llu", world.Time(), repose.d * 1000.0,
+                  static_cast<unsigned long long>(run.file.run.seed));
+  } else {
+    std::snprintf(title, sizeof title, "The pile at t = %.3g s: a %zu-sphere grain, seed %llu", world.Time(),
+                  repose.grainSpheres.size(), static_cast<unsigned long long>(run.file.run.seed));
+  }
   run.report.pile = MeasurePile(world, repose, &pile);
   WriteFileAtomically(run.dir / "pile.svg", PileSvgText(pile.spheres, pile.inPile, pile.angles, title));
   run.report.files.push_back("pile.svg");

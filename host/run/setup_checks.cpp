@@ -25,6 +25,7 @@
 #include "common/input_error.h"
 #include "common/text_format.h"
 #include "dem/world.h"
+#include "repose/grain_mix.h"
 #include "repose/repose_protocol.h"
 
 namespace repose {
@@ -237,22 +238,26 @@ void CheckMemory(const dem::SceneDesc& scene, const dem::Capacity& capacity, std
 
 void CheckReposeMemory(const SceneFile& file) {
   const ReposeSettings& s = *file.repose;
-  const std::int64_t grains = ReposeGrainCount(file);
-  const std::int64_t perGrain = s.d > 0.0 ? 2 : 1;
-  // A stand-in with one grain and the repose walls (floor and tube first) lays out the same arrays
-  // as the real scene; the capacity carries the counts.
+  const GrainMix mix = ReposeGrainMix(file);
+  std::int64_t spheres = 0;
+  for (std::size_t k = 0; k < mix.shapes.size(); ++k) spheres += mix.counts[k] * static_cast<std::int64_t>(mix.shapes[k].spheres.size());
+  const std::int64_t grains = mix.Total();
+  // A stand-in with one grain of each shape and the repose walls (floor and tube first) lays out the
+  // same arrays as the real scene; the capacity carries the counts.
   dem::SceneDesc layout = file.scene;
   layout.walls.resize(layout.walls.size() + 2);
-  dem::BodyDesc grain;
-  grain.material = s.grainMaterial;
-  grain.radius = s.sphereRadius;
-  if (perGrain == 2) grain.spheres = {{{-0.5 * s.d, 0.0, 0.0}, s.sphereRadius}, {{0.5 * s.d, 0.0, 0.0}, s.sphereRadius}};
-  layout.bodies.push_back(grain);
-  const dem::Capacity capacity = dem::CapacityForCounts(grains * perGrain, grains, static_cast<std::int64_t>(layout.walls.size()));
+  for (const GrainShape& shape : mix.shapes) {
+    dem::BodyDesc grain;
+    grain.material = s.grainMaterial;
+    grain.radius = shape.spheres[0].radius;
+    if (shape.spheres.size() > 1) grain.spheres = shape.spheres;
+    layout.bodies.push_back(grain);
+  }
+  const dem::Capacity capacity = dem::CapacityForCounts(spheres, grains, static_cast<std::int64_t>(layout.walls.size()));
   // The fill keeps each grain's description and each sphere's placement (centre, radius, grid link).
   constexpr std::uint64_t cFillBytesPerSphere = 48;
-  const std::uint64_t host = static_cast<std::uint64_t>(grains) *
-                             (sizeof(dem::BodyDesc) + static_cast<std::uint64_t>(perGrain) * (sizeof(dem::ClumpSphere) + cFillBytesPerSphere));
+  const std::uint64_t host = static_cast<std::uint64_t>(grains) * sizeof(dem::BodyDesc) +
+                             static_cast<std::uint64_t>(spheres) * (sizeof(dem::ClumpSphere) + cFillBytesPerSphere);
   CheckMemory(layout, capacity, host, s.count > 0 ? "repose.count" : "repose.total_mass");
 }
 

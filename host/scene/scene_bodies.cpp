@@ -27,18 +27,6 @@ const toml::table& Entry(const toml::array& array, std::size_t i, const std::str
   return *table;
 }
 
-std::vector<dem::ClumpSphere> ReadClumpSpheres(const toml::array& spheres, const std::string& path) {
-  if (spheres.empty()) Fail(path, "must list at least one sphere [x, y, z, r]");
-  std::vector<dem::ClumpSphere> result;
-  for (std::size_t s = 0; s < spheres.size(); ++s) {
-    const std::string spherePath = IndexPath(path, s);
-    const std::vector<double> v = NumberArray(*spheres.get(s), spherePath, 4);
-    if (!(v[3] > 0.0)) Fail(spherePath, "radius (4th number) must be > 0, got " + DescribeValue(*spheres.get(s)));
-    result.push_back({dem::Vec3{v[0], v[1], v[2]}, v[3]});
-  }
-  return result;
-}
-
 dem::BodyDesc ReadBody(const toml::table& table, const std::string& path, const dem::SceneDesc& scene) {
   TableReader reader(table, path);
   dem::BodyDesc body;
@@ -111,6 +99,18 @@ dem::WallDesc ReadWall(const toml::table& table, const std::string& path, const 
 }
 
 }  // namespace
+
+std::vector<dem::ClumpSphere> ReadClumpSpheres(const toml::array& spheres, const std::string& path) {
+  if (spheres.empty()) Fail(path, "must list at least one sphere [x, y, z, r]");
+  std::vector<dem::ClumpSphere> result;
+  for (std::size_t s = 0; s < spheres.size(); ++s) {
+    const std::string spherePath = IndexPath(path, s);
+    const std::vector<double> v = NumberArray(*spheres.get(s), spherePath, 4);
+    if (!(v[3] > 0.0)) Fail(spherePath, "radius (4th number) must be > 0, got " + DescribeValue(*spheres.get(s)));
+    result.push_back({dem::Vec3{v[0], v[1], v[2]}, v[3]});
+  }
+  return result;
+}
 
 void ReadBodies(const toml::array* bodies, dem::SceneDesc& outScene) {
   if (bodies == nullptr) return;

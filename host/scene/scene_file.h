@@ -28,10 +28,27 @@ struct RunSettings {
   bool allowInitialOverlap = false;
 };
 
+/// [repose.size]: how the grains' sizes spread (docs/repose-test.md, "The grain and its sizes"). Each
+/// kind becomes a few size classes, each one scale factor of the grain: one template each.
+struct GrainSizeSpec {
+  enum class EKind { Single, Sieve, Uniform, Lognormal };
+  EKind kind = EKind::Single;        ///< Single: every grain as given
+  std::vector<double> sieveMm;       ///< sieve apertures, ascending (unit: mm)
+  std::vector<double> massFraction;  ///< mass retained between consecutive sieves (sums to 1)
+  double min = 0.0;                  ///< smallest scale factor (uniform; lognormal: truncation, 0 = none)
+  double max = 0.0;                  ///< largest scale factor (uniform; lognormal: truncation, 0 = none)
+  double median = 1.0;               ///< lognormal: median scale factor
+  double spread = 0.0;               ///< lognormal: standard deviation of the log of the scale factor
+  int classes = 8;                   ///< uniform and lognormal: classes of equal number
+};
+
 /// [repose]: the paper's test (docs/design.md section 4). Defaults are the paper's values.
 struct ReposeSettings {
   double d = 0.0;                  ///< centre distance of a grain's two spheres (unit: m); 0 = one sphere
   double sphereRadius = 0.0038;    ///< R of each sphere of a grain (unit: m)
+  /// [repose.grain].spheres: the grain in its own frame; empty: the two spheres of d and sphereRadius.
+  std::vector<dem::ClumpSphere> grainSpheres;
+  GrainSizeSpec size;              ///< [repose.size]
   double cylinderDiameter = 0.2;   ///< inner diameter of the tube (unit: m)
   double cylinderHeight = 0.75;    ///< (unit: m)
   double totalMass = 5.56;         ///< mass of all grains (unit: kg); used when count == 0

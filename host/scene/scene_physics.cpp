@@ -11,6 +11,7 @@
 
 #include "common/quat_rotate.h"
 #include "common/text_format.h"
+#include "scene/grain_sizes.h"
 #include "scene/scene_sections.h"
 #include "scene/toml_reader.h"
 
@@ -19,14 +20,14 @@ namespace repose::detail {
 namespace {
 
 /// The Rayleigh step the kernel uses (docs/design.md section 2) for the scene's grains: its [[bodies]],
-/// or the repose test's grain sphere.
+/// or the smallest sphere of the repose test's grains (the step follows the smallest).
 double GrainRayleighStep(const SceneFile& file) {
   if (!file.repose) return dem::RayleighTimeStep(file.scene);
   dem::SceneDesc grain;
   grain.materials = file.scene.materials;
   dem::BodyDesc sphere;
   sphere.material = file.repose->grainMaterial;
-  sphere.radius = file.repose->sphereRadius;
+  sphere.radius = SmallestGrainSphere(*file.repose);
   grain.bodies.push_back(sphere);
   return dem::RayleighTimeStep(grain);
 }

@@ -1,6 +1,7 @@
 // [repose]: the paper's test (docs/design.md section 4). Every key has the paper's value as its default,
 // so `[repose]` alone is the paper's scene given the paper's materials.
 
+#include "scene/grain_sizes.h"
 #include "scene/scene_sections.h"
 #include "scene/toml_reader.h"
 
@@ -13,20 +14,24 @@ ReposeSettings ReadRepose(const toml::table& table, const dem::SceneDesc& scene)
     ioValue = reader.Number(key).value_or(ioValue);
   };
 
-  number("sphere_radius", settings.sphereRadius);
-  CheckPositive(reader.KeyPath("sphere_radius"), settings.sphereRadius);
-  number("d", settings.d);
-  // d_max = 2R: the two spheres touch in one point; beyond that the grain would fall apart.
-  const double dMax = 2.0 * settings.sphereRadius;
-  if (!(settings.d >= 0.0 && settings.d <= dMax)) {
-    Fail(reader.KeyPath("d"), "must be in [0, 2 x sphere_radius] = [0, " + FormatNumber(dMax) + "], got " +
-                                  FormatNumber(settings.d));
+  ReadGrainShape(reader, settings);
+  if (settings.grainSpheres.empty()) {
+    number("sphere_radius", settings.sphereRadius);
+    CheckPositive(reader.KeyPath("sphere_radius"), settings.sphereRadius);
+    number("d", settings.d);
+    // d_max = 2R: the two spheres touch in one point; beyond that the grain would fall apart.
+    const double dMax = 2.0 * settings.sphereRadius;
+    if (!(settings.d >= 0.0 && settings.d <= dMax)) {
+      Fail(reader.KeyPath("d"), "must be in [0, 2 x sphere_radius] = [0, " + FormatNumber(dMax) + "], got " +
+                                    FormatNumber(settings.d));
+    }
   }
+  ReadGrainSizes(reader, settings);
+  const double grainWidth = LargestGrainWidth(settings);
   number("cylinder_diameter", settings.cylinderDiameter);
   CheckPositive(reader.KeyPath("cylinder_diameter"), settings.cylinderDiameter);
-  if (!(settings.cylinderDiameter > 2.0 * settings.sphereRadius + settings.d)) {
-    Fail(reader.KeyPath("cylinder_diameter"), "must be wider than one grain (" +
-                                                  FormatNumber(2.0 * settings.sphereRadius + settings.d) + " m), got " +
+  if (!(settings.cylinderDiameter > grainWidth)) {
+    Fail(reader.KeyPath("cylinder_diameter"), "must be wider than one grain (" + FormatNumber(grainWidth) + " m), got " +
                                                   FormatNumber(settings.cylinderDiameter));
   }
   number("cylinder_height", settings.cylinderHeight);
@@ -51,7 +56,7 @@ ReposeSettings ReadRepose(const toml::table& table, const dem::SceneDesc& scene)
   CheckNonNegative(reader.KeyPath("pile_gap_ratio"), settings.pileGapRatio);
   number("scale", settings.scale);
   CheckPositive(reader.KeyPath("scale"), settings.scale);
-  if (!(settings.cylinderDiameter * settings.scale > 2.0 * settings.sphereRadius + settings.d)) {
+  if (!(settings.cylinderDiameter * settings.scale > grainWidth)) {
     Fail(reader.KeyPath("scale"), "makes the tube narrower than one grain, got " + FormatNumber(settings.scale));
   }
 

@@ -8,6 +8,7 @@
 #include <toml++/toml.h>
 
 #include "scene/scene_file.h"
+#include "scene/toml_reader.h"
 
 namespace repose::detail {
 
@@ -23,8 +24,16 @@ void ReadInteractions(const toml::array* interactions, dem::SceneDesc& outScene)
 /// [[bodies]]: single spheres and clumps.
 void ReadBodies(const toml::array* bodies, dem::SceneDesc& outScene);
 
+/// The spheres of a clump, `[[x, y, z, r], ...]` at `path`: at least one, each radius > 0.
+std::vector<dem::ClumpSphere> ReadClumpSpheres(const toml::array& spheres, const std::string& path);
+
 /// [[walls]]: planes and cylinders, optionally moving.
 void ReadWalls(const toml::array* walls, dem::SceneDesc& outScene);
+
+/// [repose.grain] (the grain's spheres, refusing repose.d and repose.sphere_radius beside them) and
+/// [repose.size] (the size distribution) of the [repose] table `reader` reads.
+void ReadGrainShape(TableReader& reader, ReposeSettings& ioSettings);
+void ReadGrainSizes(TableReader& reader, ReposeSettings& ioSettings);
 
 /// [repose]: the paper's test settings, with the paper's defaults.
 ReposeSettings ReadRepose(const toml::table& repose, const dem::SceneDesc& scene);

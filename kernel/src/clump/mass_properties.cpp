@@ -1,5 +1,7 @@
 #include "clump/mass_properties.h"
 
+#include "dem/clump_volume.h"
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -137,5 +139,7 @@ MassProperties UnionMassProperties(const std::vector<ClumpSphere>& spheres, doub
   }
   return NumericalUnion(spheres, density);
 }
+
+double UnionVolume(const std::vector<ClumpSphere>& spheres) { return UnionMassProperties(spheres, 1.0).volume; }
 
 }  // namespace dem

@@ -24,7 +24,9 @@ struct MassProperties {
 MassProperties TwoSphereUnion(double radius, double d, double density);
 
 /// Any union, by integration over a `resolution` x `resolution` grid of lines parallel to x
-/// (the chord lengths are exact, so the error comes only from the rim of the silhouette).
+/// (the chord lengths are exact, so the error comes only from the rim of the silhouette). At the
+/// default 1000 the error is within 1e-5 of the volume, the grain's length and its largest moment
+/// (docs/design.md section 3; tests/unit/test_clump_mass.cpp holds it to that against exact values).
 MassProperties NumericalUnion(const std::vector<ClumpSphere>& spheres, double density, int resolution = 1000);
 
 /// The mass properties the kernel uses: the closed form for two equal spheres (in any
