@@ -92,6 +92,17 @@ void ReadGrainSizes(TableReader& reader, ReposeSettings& ioSettings) {
   TableReader sizeReader(*table, reader.KeyPath("size"));
   GrainSizeSpec& size = ioSettings.size;
   const std::string kind = sizeReader.RequiredString("distribution");
+  // A misspelt key is the likelier fault than a missing one: name it first.
+  const std::string_view takes = kind == "sieve"     ? "a sieve distribution takes sieve_mm and mass_fraction"
+                                 : kind == "uniform" ? "a uniform distribution takes min, max and classes"
+                                                     : "a lognormal distribution takes median, spread, min, max and classes";
+  const auto keysOf = [&]() -> std::vector<const char*> {
+    if (kind == "sieve") return {"sieve_mm", "mass_fraction"};
+    if (kind == "uniform") return {"min", "max", "classes"};
+    return {"median", "spread", "min", "max", "classes"};
+  };
+  for (const char* key : keysOf()) sizeReader.Has(key);
+  if (kind == "sieve" || kind == "uniform" || kind == "lognormal") sizeReader.RejectUnknown(takes);
   if (kind == "sieve") {
     size.kind = GrainSizeSpec::EKind::Sieve;
     ReadSieve(sizeReader, size);
@@ -110,10 +121,6 @@ void ReadGrainSizes(TableReader& reader, ReposeSettings& ioSettings) {
   } else {
     Fail(sizeReader.KeyPath("distribution"), "must be \"sieve\", \"uniform\" or \"lognormal\", got \"" + EscapeControl(kind) + "\"");
   }
-  const std::string_view takes = kind == "sieve"     ? "a sieve distribution takes sieve_mm and mass_fraction"
-                                 : kind == "uniform" ? "a uniform distribution takes min, max and classes"
-                                                     : "a lognormal distribution takes median, spread, min, max and classes";
-  sizeReader.RejectUnknown(takes);
 }
 
 }  // namespace repose::detail

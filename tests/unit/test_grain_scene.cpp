@@ -179,6 +179,9 @@ TEST_CASE("bad size keys are errors naming the key, also through --set", "[host]
   CheckNames(ErrorOf(PaperWith(""), {"repose.size.spread=0.2"}), "repose.size.distribution: missing key");
   CheckNames(ErrorOf(PaperWith(cLognormal), {"repose.size.sprad=0.2"}),
              "repose.size.sprad: unknown key (a lognormal distribution takes median, spread");
+  CheckNames(ErrorOf(PaperWith(""), {"repose.size.distribution=lognormal", "repose.size.sprad=0.2"}),
+             "repose.size.sprad: unknown key");  // the typo, not the spread it leaves missing
+  CheckNames(ErrorOf(PaperWith(""), {"repose.size.distribution=lognormal"}), "repose.size.spread: missing key");
   CheckNames(ErrorOf(PaperWith(cLognormal), {"repose.size.spread=-1"}), "repose.size.spread: must be > 0");
   CheckNames(ErrorOf(PaperWith(cLognormal), {"repose.size.classes=17"}), "repose.size.classes: must be in [1, 16], got 17");
   CheckNames(ErrorOf(PaperWith(cSieve), {"repose.size.mass_fraction=[0.25, 0.5]"}),
