@@ -129,7 +129,7 @@ json JsonOf(const CalibrateOptions& o, const std::vector<JointRun>& runs, const 
     ja["band"] = a.region.band;
     ja["converged"] = a.converged;
     ja["stop_reason"] = a.stopReason;
-    ja["fit"] = {{"of", a.fitOf}, {"runs", a.fitRuns}, {"degree", a.fit.degree}, {"dof", a.fit.dof}, {"window_halvings", a.zooms}};
+    ja["fit"] = {{"of", a.fitOf}, {"runs", a.fitRuns}, {"degree", a.fit.degree}, {"dof", a.fit.dof}};
     ja["statistic"] = a.region.statistic;
     ja["critical95"] = a.region.critical95;
     ja["condition"] = Finite(a.region.condition);
@@ -194,11 +194,7 @@ std::string ReportOf(const CalibrateOptions& o, const std::vector<JointRun>& run
                         : "- The 95% region is closed inside the ranges: the measurements fix both parameters to it.\n";
     md += "- Stop: " + a.stopReason + ". Fit of " + a.fitOf + ": " + std::to_string(a.fitRuns) + " runs, " +
           (a.fit.degree == 2 ? "a quadratic" : "a plane") + ", " + FormatG(a.fit.dof, 3) + " degrees of freedom; T = " +
-          Format("%.2f", a.region.statistic) + " at the answer against the 95% bound " + Format("%.2f", a.region.critical95) + "." +
-          (a.zooms > 0 ? " The window about the estimate halved " + std::to_string(a.zooms) +
-                             (a.zooms == 1 ? " time" : " times") + " after a fit whose shape did not hold against the replicate runs."
-                       : std::string()) +
-          "\n\n";
+          Format("%.2f", a.region.statistic) + " at the answer against the 95% bound " + Format("%.2f", a.region.critical95) + ".\n\n";
     std::vector<std::vector<std::string>> rows;
     for (std::size_t i = 0; i < o.targets.size(); ++i) {
       double mean = 0.0;

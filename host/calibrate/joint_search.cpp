@@ -133,15 +133,15 @@ JointRegion JointSearch::CurrentRegion(std::string& fitOf, int& fitRuns, JointMo
   const JointModel global = GlobalModel();
   const JointRegion whole = global.Region(
       mSettings.lattice, mPhase == EPhase::Grid ? Point2{0.5 * (boxLo[0] + boxHi[0]), 0.5 * (boxLo[1] + boxHi[1])} : mEstimate);
-  // A band is a statement about the whole ranges, so the fit of every run judges it, unless that
-  // fit was doubted and the window has narrowed since.
+  // A band is a statement about the whole ranges, so the fit of every run judges it (a window
+  // inside a band may close about its own runs and leave the truth out).
   // With a cheap grid the runs at the scene's own settings lie about the estimate only: the
   // window's fit answers, contained or not (its region then runs to the window's edge).
   const bool windowOnly = mSettings.cheapGrid && mRounds > 0;
-  if (mPhase == EPhase::Rounds && mRounds > 0 && (!whole.band || mZooms > 0 || windowOnly)) {
+  if (mPhase == EPhase::Rounds && mRounds > 0 && (!whole.band || windowOnly)) {
     Point2 lo{}, hi{};
     for (int a = 0; a < 2; ++a) {
-      const double half = cWindowSteps * Zoom() * mStep[a];
+      const double half = cWindowSteps * mStep[a];
       lo[a] = std::max(boxLo[a], std::min(mEstimate[a] - half, boxHi[a] - 2.0 * half));
       hi[a] = std::min(boxHi[a], lo[a] + 2.0 * half);
     }
@@ -157,7 +157,7 @@ JointRegion JointSearch::CurrentRegion(std::string& fitOf, int& fitRuns, JointMo
         contained = (r.lo95Bounded[a] || lo[a] <= boxLo[a]) && (r.hi95Bounded[a] || hi[a] >= boxHi[a]);
       }
       if (contained || windowOnly) {
-        fitOf = "the runs within " + FormatG(cWindowSteps * Zoom(), 3) + " grid steps of the estimate";
+        fitOf = "the runs within " + FormatG(cWindowSteps, 2) + " grid steps of the estimate";
         fitRuns = static_cast<int>(points.size());
         if (used) *used = window;
         return r;
@@ -244,18 +244,10 @@ JointStep JointSearch::Round() {
     if (!r.found) return Fail("after " + std::to_string(mRounds) + " rounds no point gives the targets together; " + Closest(r));
     mEstimate = r.estimate;
     const double share = WidthShare(r);
-    // A band is a statement about the whole ranges: a narrower window cannot judge it, so only a
-    // closed region's doubted fit narrows the window (on synthetic bands, narrowing moved the
-    // rounds off the truth and the regions covered less).
-    const bool zoom = mZooms < cMaxZooms && !r.band && fitOf != cPlacementFit && Doubted(LackOfFitOf(used));
-    if (zoom) {
-      ++mZooms;
-      mPlannedRounds = 0;  // planned from a scatter the misfit inflated: planned again at the new size
-      mRoundsAtZoom = 0;
-    }
-    if (!zoom && mRoundsAtZoom >= mSettings.minRounds && fitOf != cPlacementFit) {
+    if (mRounds >= mSettings.minRounds && fitOf != cPlacementFit) {
       if (r.band) {
-        return AnswerRuns("the 95% region is a band across the ranges: these measurements do not fix both parameters", false);
+        return AnswerRuns("the 95% region is a band across the ranges: these measurements do not fix both parameters", false,
+                          {r, used, fitOf, fitRuns});
       }
       // The rounds the tolerance needs are planned once, from the scatter of the first rounds
       // (Stein's two-stage idea): a stop at the first narrow region would favour the draws whose
@@ -267,26 +259,25 @@ JointStep JointSearch::Round() {
         mPlannedRounds = mRounds + static_cast<int>(std::clamp(more, 0.0, 1000.0));
       }
       if (mPlannedRounds > 0 && mRounds >= mPlannedRounds) {
-        return share <= 1.0 ? AnswerRuns("the 95% region is within the tolerance", true)
+        return share <= 1.0 ? AnswerRuns("the 95% region is within the tolerance", true, {r, used, fitOf, fitRuns})
                             : AnswerRuns("the planned rounds are done; the 95% region is " + Format("%.1f", share) +
                                              " x the tolerance",
-                                         false);
+                                         false, {r, used, fitOf, fitRuns});
       }
     }
     if (mSearchRuns + cRoundRuns > mSettings.maxRuns) {
       return AnswerRuns("the run budget (" + std::to_string(mSettings.maxRuns) + ") ended before the 95% region reached the tolerance",
-                        share <= 1.0);
+                        share <= 1.0, {r, used, fitOf, fitRuns});
     }
   }
   JointStep step;
   step.phase = "round";
-  ++mRoundsAtZoom;
   const Point2 boxLo = U(mSettings.lo), boxHi = U(mSettings.hi);
   const Point2 offsets[cRoundRuns] = {{0, 0}, {-1, 0}, {1, 0}, {0, -1}, {0, 1}};
   for (const Point2& o : offsets) {
     Point2 u{};
     for (int a = 0; a < 2; ++a) {
-      const double d = cRoundSteps * Zoom() * mStep[a];
+      const double d = cRoundSteps * mStep[a];
       const double centre = std::clamp(mEstimate[a], boxLo[a] + d, boxHi[a] - d);
       u[a] = centre + o[a] * d;
     }
@@ -300,16 +291,19 @@ JointStep JointSearch::Stop(const std::string& reason) {
   if (mPhase == EPhase::Answer || mPhase == EPhase::Done) return {JointStep::EKind::Done, {}, "", ""};
   std::string fitOf;
   int fitRuns = 0;
-  const JointRegion r = CurrentRegion(fitOf, fitRuns);
+  JointModel used = GlobalModel();
+  const JointRegion r = CurrentRegion(fitOf, fitRuns, &used);
   if (!r.found) return Fail(reason + "; no point gives the targets together yet");
   mEstimate = r.estimate;
-  return AnswerRuns(reason, false);
+  return AnswerRuns(reason, false, {r, used, fitOf, fitRuns});
 }
 
-JointStep JointSearch::AnswerRuns(std::string reason, bool converged) {
-  JointModel model = GlobalModel();
+JointStep JointSearch::AnswerRuns(std::string reason, bool converged, const RegionOfFit& current) {
+  const JointModel& model = current.model;
   JointAnswer a;
-  a.region = CurrentRegion(a.fitOf, a.fitRuns, &model);
+  a.region = current.region;
+  a.fitOf = current.fitOf;
+  a.fitRuns = current.fitRuns;
   if (a.fitOf == cPlacementFit) {
     return Fail(reason + "; the runs at the scene's own settings about the estimate are too few for a fit, and the cheap "
                          "setting's runs only place them");
@@ -337,7 +331,6 @@ JointStep JointSearch::AnswerRuns(std::string reason, bool converged) {
   }
   a.lackOfFit = LackOfFitOf(model);
   a.fitHolds = !Doubted(a.lackOfFit);
-  a.zooms = mZooms;
   mAnswer = a;
   mPhase = EPhase::Answer;
   JointStep step;

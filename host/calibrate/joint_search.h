@@ -9,10 +9,6 @@
 ///     each parameter, fitted with the grid's points about it (a window of three grid steps each
 ///     way, where a quadratic holds well); the region from the window's fit while it lies inside
 ///     the window, else from every run;
-///  2b. when the fit a closed region comes from fails the lack-of-fit test against its replicate
-///     runs (its shape does not hold over its span), the window and the rounds' offsets halve
-///     about the estimate (at most cMaxZooms times), the rounds' plan starts again and a band is
-///     not yet an answer: a region from a fit whose shape is wrong covers less than it says;
 ///  3. after two rounds, the rounds the tolerance needs (the 95% half-width in each parameter a
 ///     share of its range as searched) planned from the scatter so far and then made, unless the
 ///     region is a band (the targets do not fix both parameters: more runs narrow the band, they
@@ -24,7 +20,6 @@
 /// map bounds but does not remove), so the answer never rests on a cheap run.
 
 #include <array>
-#include <cmath>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -89,11 +84,8 @@ struct JointAnswer {
   int ownBroke = 0;
   std::vector<LackOfFit> lackOfFit;    ///< of the fit against its replicate runs, per measurement
   bool fitHolds = true;                ///< no measurement's lack of fit at the 5% level shared over the measurements
-  int zooms = 0;                       ///< times the window halved after a doubted fit
 };
 
-/// Times the search halves its window after a fit that does not hold.
-inline constexpr int cMaxZooms = 2;
 
 /// The level at which one of k lack-of-fit tests says the fit does not hold: 5% shared over the k
 /// measurements (Bonferroni), so that a fit that holds is doubted in at most 5% of calibrations.
@@ -132,14 +124,21 @@ class JointSearch {
   std::vector<SurfacePoint> PointsIn(const Point2& lo, const Point2& hi) const;
   JointStep AfterGrid();
   JointStep Round();
-  JointStep AnswerRuns(std::string reason, bool converged);
+  /// A region and the fit it came from (CurrentRegion's).
+  struct RegionOfFit {
+    JointRegion region;
+    JointModel model;
+    std::string fitOf;
+    int fitRuns = 0;
+  };
+  /// The answer from the region the stop was judged on.
+  JointStep AnswerRuns(std::string reason, bool converged, const RegionOfFit& current);
   JointStep Fail(std::string error) const;
   /// The region the runs give now (the window's fit where it holds), and which fit gave it.
   JointRegion CurrentRegion(std::string& fitOf, int& fitRuns, JointModel* used = nullptr) const;
   /// The worst of the 95% half-widths over the tolerance (inf: the region runs to a range's end).
   double WidthShare(const JointRegion& r) const;
   std::string Closest(const JointRegion& r) const;
-  double Zoom() const { return std::ldexp(1.0, -mZooms); }
   /// The lack-of-fit test of `model`'s fit on the runs it was fitted to, per measurement.
   std::vector<LackOfFit> LackOfFitOf(const JointModel& model) const;
   /// Whether any tested measurement says the fit does not hold.
@@ -154,8 +153,6 @@ class JointSearch {
   int mRounds = 0;
   int mPlannedRounds = 0;  ///< the rounds the tolerance needs, planned once (0: not yet)
   int mSearchRuns = 0;
-  int mZooms = 0;          ///< the window and the rounds' offsets are Zoom() of their first size
-  int mRoundsAtZoom = 0;   ///< rounds made since the last zoom
   std::uint64_t mNextSeed = 0;
   std::optional<JointAnswer> mAnswer;
 };
