@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "contact/history_carry.h"
+#include "contact/sphere_sums.h"
 #include "step/worldimpl.h"
 #include "store/kinematic_rows.h"
 
@@ -45,8 +46,13 @@ void PermuteArraysBlock(WorldImpl& w, const WorkBlock& b) {
   if (w.hasClumps) PermuteClumpArrays(w.clumps, w.bodyOrder, scratch, b.index, cWorkBlocks);
 }
 
-/// Block k's kinematic rows (after a re-sort: the rows are not permuted).
-void PackRowsBlock(WorldImpl& w, const WorkBlock& b) { PackKinematicRows(w.store, b.sphereBegin, b.sphereEnd); }
+/// Block k's kinematic rows after a re-sort (the rows are not permuted), and its sums rows, which
+/// hold the next force pass's start of the spheres that were in its slots: restarted for the new
+/// ones where that start differs from slot to slot.
+void PackRowsBlock(WorldImpl& w, const WorkBlock& b) {
+  PackKinematicRows(w.store, b.sphereBegin, b.sphereEnd);
+  if (w.SumsStartVaries()) ResetSphereSums(w.store, w.SumsStart(), b.sphereBegin, b.sphereEnd, w.sphereSums);
+}
 
 /// Block k searches its range of cells into its share of the scratch and counts its pairs of each
 /// segment (PartitionPairs' segments).

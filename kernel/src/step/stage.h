@@ -30,7 +30,7 @@ enum class EStage : std::uint8_t {
   CountHistory,     ///< the old pairs' history counted into the carry's buckets
   CarryHistory,     ///< the old pairs' history saved (no re-sort)
   PermuteArrays,    ///< the history saved and the store's arrays permuted into cell order
-  PackRows,         ///< the kinematic rows from the permuted arrays
+  PackRows,         ///< the kinematic rows from the permuted arrays, and the sums rows restarted
   FindPairs,        ///< each block's range of cells searched for pairs
   PlacePairs,       ///< each block's pairs copied to their segments
   RebuildTail,      ///< the new pairs' history, the reference positions and the wall candidates
@@ -41,7 +41,7 @@ enum class EStage : std::uint8_t {
   FloatPairsInOnePass,  ///< one thread, the float law: every pair onto the store's sums, then into the rows
   PlanPairWork,     ///< each block's share of the pairs (PairWorkPlan)
   CrossingPairs,    ///< the float law on more threads: the pairs across blocks, then the sums into the rows
-  StoreSums,        ///< the store's sums from their rows (a sphere scene's first half kick reads them)
+  StoreSums,        ///< the store's sums from their rows, restarted (a sphere scene's first half kick reads them)
   WallWork,         ///< the moving walls' power and work of the step
 };
 

@@ -99,7 +99,6 @@ void Neighbours(WorldImpl& w, StepStatus& ioStatus) {
 }
 
 void PairsInOnePass(WorldImpl& w) {
-  if (!w.sumsRestarted) ResetSphereSums(w.store, w.SumsStart(), 0, w.store.count, w.sphereSums);
   ComputePairForcesWideInRows(w.store, w.pairs, w.materials, w.dt, w.features, w.sphereSums);
 }
 
@@ -120,6 +119,12 @@ void CrossingPairs(WorldImpl& w) {
   LoadSphereSums(w.store, w.features.SumsRolling(), 0, w.store.count, w.sphereSums);
 }
 
+/// The store's sums from their rows, which then restart for the next force pass (WorldImpl::sphereSums).
+void StoreSums(WorldImpl& w) {
+  StoreSphereSums(w.sphereSums, w.features.SumsRolling(), 0, w.store.count, w.store);
+  ResetSphereSums(w.store, w.SumsStart(), 0, w.store.count, w.sphereSums);
+}
+
 /// After a force pass of a scene with moving walls: the blocks' power summed in block order (so
 /// any thread count gives the same bits), and after a step its work by the trapezoid rule,
 /// dt (P_start + P_end) / 2, added to wallWork.
@@ -128,21 +133,6 @@ void WallWork(WorldImpl& w) {
   for (double& p : w.blockWallPower) power += p, p = 0.0;
   if (w.steps > 0) w.wallWork += 0.5 * w.dt * (w.wallPower + power);
   w.wallPower = power;
-}
-
-/// Whether the sums rows hold the next force pass's start after `stage` (WorldImpl::sumsRestarted).
-bool SumsRestartedAfter(EStage stage, bool before) {
-  switch (stage) {
-    case EStage::PairsInOnePass:
-    case EStage::FloatPairsInOnePass:
-    case EStage::PairForces: return false;
-    case EStage::ClumpGather:
-    case EStage::SphereStepEnd:
-    case EStage::SphereCallEnd:
-    case EStage::ClumpStepEnd:
-    case EStage::ClumpCallEnd: return true;
-    default: return before;
-  }
 }
 
 }  // namespace
@@ -155,11 +145,10 @@ void RunStage(WorldImpl& w, EStage stage, StepStatus& ioStatus) {
     case EStage::FloatPairsInOnePass: FloatPairsInOnePass(w); break;
     case EStage::PlanPairWork: PlanPairWork(w); break;
     case EStage::CrossingPairs: CrossingPairs(w); break;
-    case EStage::StoreSums: StoreSphereSums(w.sphereSums, w.features.SumsRolling(), 0, w.store.count, w.store); break;
+    case EStage::StoreSums: StoreSums(w); break;
     case EStage::WallWork: WallWork(w); break;
     default: DEM_ASSERT(RunsOnBlocks(stage)); w.pool.Run(w, stage); break;
   }
-  w.sumsRestarted = SumsRestartedAfter(stage, w.sumsRestarted);
 }
 
 StepStatus AdvanceSteps(WorldImpl& w, std::int64_t count) {

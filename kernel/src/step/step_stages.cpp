@@ -38,7 +38,6 @@ void PairForces(WorldImpl& w, const WorkBlock& b) {
   }
   // The block's sums start in their rows and stay there until the step's end (SumsTail) has
   // added the rows of its tail and of the pairs across.
-  if (!w.sumsRestarted) ResetSphereSums(w.store, w.SumsStart(), b.sphereBegin, b.sphereEnd, w.sphereSums);
   ComputePairForcesWideInRows(w.store, head, w.materials, w.dt, w.features, w.sphereSums);
   plan.ForRowPieces(plan.rowShare[b.index], plan.rowShare[b.index + 1], [&](std::int64_t from, std::int64_t to) {
     PairList part = PairSegment(w.pairs, from, to);

@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "clump/clump_templates.h"
+#include "contact/sphere_sums.h"
 #include "step/clump_motion.h"
 #include "step/clump_place.h"
 #include "step/neighbour_rebuild.h"
@@ -173,7 +174,10 @@ StepStatus InitialiseWorld(WorldImpl& w, const SceneDesc& scene) {
   }
   PackKinematicRows(w.store, 0, w.store.count);
   StepStatus status = RebuildNeighbours(w);
-  if (status.Ok()) RunStages(w, w.plan.firstForces);
+  if (!status.Ok()) return status;
+  // The sums rows start the first force pass (WorldImpl::sphereSums), in the spheres' final slots.
+  ResetSphereSums(w.store, w.SumsStart(), 0, w.store.count, w.sphereSums);
+  RunStages(w, w.plan.firstForces);
   return status;
 }
 

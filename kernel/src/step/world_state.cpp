@@ -13,6 +13,7 @@
 
 #include <cstring>
 
+#include "contact/sphere_sums.h"
 #include "dem/world.h"
 #include "step/worldimpl.h"
 
@@ -126,7 +127,8 @@ void World::RestoreState(const void* image, std::size_t bytes) {
     std::memcpy(base + from, at + (from - w.stateBegin), to - from);
     if (k < tables) from = kept[k].end;
   }
-  w.sumsRestarted = false;  // the sums rows are scratch: the next force pass starts them afresh
+  // The sums rows are scratch, not state: restarted for the restored spheres (WorldImpl::sphereSums).
+  ResetSphereSums(w.store, w.SumsStart(), 0, w.store.count, w.sphereSums);
 }
 
 }  // namespace dem

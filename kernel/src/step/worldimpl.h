@@ -53,11 +53,12 @@ class WorldImpl {
   /// Scenes of more than one thread with the double law: the rows of the pairs each step's plan
   /// does not add directly (pair_work.h), indexed by pair; empty otherwise.
   PairRows crossingRows;
-  SphereSums sphereSums;  ///< the pair pass's sums in rows (double law)
-  /// Whether the rows already hold the next step's start (KickFromSums and GatherClumpForces
-  /// restart them as they take the sums), so the next force pass need not reset them. Not state:
-  /// a restored world resets.
-  bool sumsRestarted = false;
+  /// The pair pass's sums in rows (double law). Outside a force pass they hold the next force
+  /// pass's start (SumsStart), so no pass resets them: whatever takes a pass's sums restarts them
+  /// (KickFromSums, GatherClumpForces, the StoreSums stage), and so do the three things that put
+  /// other spheres in the slots: the setup, a re-sort where the start differs from slot to slot
+  /// (SumsStartVaries) and RestoreState. Scratch, not state.
+  SphereSums sphereSums;
   PairWorkPlan<cWorkBlocks> pairWork;  ///< this step's, from pairSegmentEnd (not state: any thread count)
   double blockMoved2[cWorkBlocks] = {};
   /// Each block's sum of F . v_wall over its spheres' contacts with the moving walls, this step's
@@ -99,6 +100,9 @@ class WorldImpl {
   /// Where each step's sums of a sphere start: m g, or zero in a clump scene (a sphere's mass is
   /// its body's there, so gravity goes onto the bodies).
   Vec3 SumsStart() const { return hasClumps ? Vec3{0.0, 0.0, 0.0} : gravity; }
+  /// Whether that start differs from slot to slot (spheres of unequal masses), so that a re-sort
+  /// must restart the sums rows for the spheres' new slots.
+  bool SumsStartVaries() const { return !hasClumps && !features.alikeSpheres; }
   /// Whether pairs run on every thread through rows (crossingRows): the pairs across blocks, and
   /// the balance of the blocks' own pairs.
   bool CrossingInParallel() const { return crossingRows.capacity > 0 && pool.Threads() > 1; }
