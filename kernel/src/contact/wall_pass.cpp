@@ -80,7 +80,7 @@ DEM_ALWAYS_INLINE void StoreWallHistory(ParticleStore& s, int w, const std::int3
 /// kDense: the batch's cLanes slots are consecutive (a bed's floor layer, which the cell order
 /// stores first), so every per-sphere array is one plain load and the histories go back with
 /// plain stores. The kinematics come from the rows (the spheres' state within a call: the arrays
-/// lag behind them, WorldImpl::rowsAreState).
+/// lag behind them, StepPlan::rowsAreState).
 /// The power F . v_wall of a batch's touching lanes, added onto ioPower lane by lane: in slot
 /// order, as the candidates come, so the sum does not depend on the lane width.
 DEM_ALWAYS_INLINE void AddWallPower(const V3W& force, const V3W& wallVel, int lanes, unsigned touching,

@@ -149,7 +149,7 @@ enum class EKickSweep {
 /// behind the first one group after another would leave the CPU waiting on one chain, so each
 /// kick is taken for all N groups before the next. Every group gets the expressions of two
 /// separate sweeps: the same bits. The kinematics are read from the rows and written to them;
-/// without kRowsOnly also to the store's arrays (WorldImpl::rowsAreState).
+/// without kRowsOnly also to the store's arrays (StepPlan::rowsAreState).
 template <class T, bool kRolling, bool kRowsOnly, int N>
 DEM_ALWAYS_INLINE void KickKickDriftAt(ParticleStore& s, SphereSums& sums, std::int64_t i, const Vec3& gravity,
                                        const T& h, const T& dt, MoveSinceBuild& ioLargest) {
@@ -157,7 +157,7 @@ DEM_ALWAYS_INLINE void KickKickDriftAt(ParticleStore& s, SphereSums& sums, std::
   // The store's sums are not written: the next force pass replaces them unread.
   SumsAt<T> f[N];
   for (int u = 0; u < N; ++u) f[u] = TakeSums<T, kRolling, false>(s, sums, i + u * cGroup, gravity);
-  // The rows hold the state in every scene (the arrays may lag: WorldImpl::rowsAreState).
+  // The rows hold the state in every scene (the arrays may lag: StepPlan::rowsAreState).
   T place[N][cPlaceRow], vel[N][3], spin[N][3];
   for (int u = 0; u < N; ++u) LoadRowState<T>(s, i + u * cGroup, place[u], vel[u], spin[u]);
   for (int kick = 0; kick < 2; ++kick)

@@ -22,7 +22,7 @@ std::int64_t ScratchShare(const PairList& l) { return l.capacity / cWorkBlocks; 
 
 }  // namespace
 
-/// Block k's position, velocity and spin arrays from its rows (WorldImpl::rowsAreState).
+/// Block k's position, velocity and spin arrays from its rows (StepPlan::rowsAreState).
 void UnpackRowsBlock(WorldImpl& w, const WorkBlock& b) { UnpackKinematicRows(w.store, b.sphereBegin, b.sphereEnd); }
 
 void CountHistoryBlock(WorldImpl& w, const WorkBlock& b) {
@@ -43,7 +43,7 @@ void PermuteArraysBlock(WorldImpl& w, const WorkBlock& b) {
   CarryHistoryBlock(w, b);
   auto* scratch = static_cast<std::uint64_t*>(w.permuteScratch) + b.index * w.store.capacity;
   PermuteParticleArrays(w.store, w.cells.order, scratch, b.index, cWorkBlocks);
-  if (w.hasClumps) PermuteClumpArrays(w.clumps, w.bodyOrder, scratch, b.index, cWorkBlocks);
+  if (w.plan.clumps) PermuteClumpArrays(w.clumps, w.bodyOrder, scratch, b.index, cWorkBlocks);
 }
 
 /// Block k's kinematic rows after a re-sort (the rows are not permuted), and its sums rows, which
@@ -140,14 +140,14 @@ void Resort(WorldImpl& w) {
   // The bodies follow their first spheres: a block's bodies are then the ones whose spheres it
   // holds, and each thread's clump stages touch little of what the other one has just written.
   // Per-body arithmetic does not depend on the slots, so the bits do not either.
-  if (w.hasClumps) {
+  if (w.plan.clumps) {
     OrderBodiesBySpheres(w.clumps, store, w.cells.order, w.sphereBlock, cWorkBlocks, w.bodyOrder, w.bodyBlock);
     RelabelOwners(store, w.clumps.id);
   }
   w.pool.Run(w, EStage::PermuteArrays);
   w.pool.Run(w, EStage::PackRows);  // the rows are not permuted: packed again from the new slots
   IndexSlotsById(store);
-  if (w.hasClumps) {
+  if (w.plan.clumps) {
     IndexBodySlotsById(w.clumps);
     RelabelOwners(store, w.clumps.slotOf);
   }
@@ -158,7 +158,7 @@ void Resort(WorldImpl& w) {
 
 StepStatus RebuildNeighbours(WorldImpl& w) {
   ParticleStore& store = w.store;
-  if (w.rowsAreState) w.pool.Run(w, EStage::UnpackRows);  // the cell list and the re-sort read the arrays
+  if (w.plan.rowsAreState) w.pool.Run(w, EStage::UnpackRows);  // the cell list and the re-sort read the arrays
   StepStatus status = BuildCellList(store.posX, store.posY, store.posZ, store.id, store.count, w.cells);
   if (!status.Ok()) return status;
   w.peak.cells = std::max(w.peak.cells, w.cells.cellCount);

@@ -76,10 +76,19 @@ struct StageList {
   const EStage* end() const { return stages + count; }
 };
 
-/// The stages of one scene's steps. Small (23 bytes): the plan fits in the room the arena's
-/// alignment leaves after the world's other members, so the state keeps its place in the block
-/// (World::SaveState).
+/// The stages of one scene's steps, and the two facts of its kind that choose them and that the
+/// stages read. Small (25 bytes): the plan fits in the room the arena's alignment leaves after the
+/// world's other members.
 struct StepPlan {
+  /// The bodies are clumps: a ClumpStore moves them, and their spheres are placed from their poses.
+  bool clumps = false;
+  /// The sphere-sphere law is the double one, whose passes read the spheres' kinematics from their
+  /// rows only: within a call the rows are the spheres' state. The sweeps between two steps (the
+  /// sphere kicks and drift, a clump scene's placement) write the rows alone, and the store's
+  /// position, velocity and spin arrays (read by the rebuild, the host and checkpoints) are
+  /// unpacked from them at a rebuild and for the call's end (a sphere scene's last half kick takes
+  /// the arrays).
+  bool rowsAreState = false;
   /// The forces of the state World::Create builds, after its first neighbour list.
   StageList<7> firstForces;
   /// A call's first half kick and drift.

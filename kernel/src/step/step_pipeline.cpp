@@ -11,7 +11,7 @@
 // and the walls, the pair rows' scatter and that sweep run block by block in one stage
 // (SphereStepEnd); the call's last step ends with the second half kick alone (SphereCallEnd),
 // which gives the store its sums. In a scene of the double law the sweeps between steps write the
-// kinematic rows alone (the spheres' state within a call, WorldImpl::rowsAreState); the rebuild and
+// kinematic rows alone (the spheres' state within a call, StepPlan::rowsAreState); the rebuild and
 // the call's end unpack the arrays. A clump scene's step end gathers its bodies' sums, kicks them
 // twice and drifts them in one sweep (ClumpStepEnd); the spheres are placed in the next step's
 // first stage (ClumpPlace). Nothing here allocates: every array is carved in Create.
@@ -54,26 +54,27 @@ void AddPairStages(const WorldImpl& w, StageList<7>& ioList) {
 
 StepPlan PlanSteps(const WorldImpl& w) {
   StepPlan plan;
+  plan.clumps = w.plan.clumps, plan.rowsAreState = w.plan.rowsAreState;
   // The walls add onto the sums rows. They stay there: a sphere scene's second half kick takes
   // them (KickFromSums; StoreSums at the start), a clump scene's gather reads them onto the
   // bodies; both restart the rows for the next step. The store's sphere sums are not written in
   // a clump scene: nothing reads them there.
   AddPairStages(w, plan.firstForces);
   plan.firstForces.Add(EStage::SumsTail);
-  if (w.hasClumps) plan.firstForces.Add(EStage::ClumpGather);
+  if (plan.clumps) plan.firstForces.Add(EStage::ClumpGather);
   if (w.walls.anyMoving) plan.firstForces.Add(EStage::WallWork);
-  if (!w.hasClumps) plan.firstForces.Add(EStage::StoreSums);  // the first half kick reads them
+  if (!plan.clumps) plan.firstForces.Add(EStage::StoreSums);  // the first half kick reads them
 
-  plan.callStart = w.hasClumps ? EStage::ClumpKickDrift : EStage::SphereKickDrift;
-  if (w.hasClumps) plan.forces.Add(EStage::ClumpPlace);
+  plan.callStart = plan.clumps ? EStage::ClumpKickDrift : EStage::SphereKickDrift;
+  if (plan.clumps) plan.forces.Add(EStage::ClumpPlace);
   plan.forces.Add(EStage::Clock);
   plan.forces.Add(EStage::Neighbours);
   AddPairStages(w, plan.forces);
   // A sphere scene's step end takes the walls in its own stage (SphereStepEnd); a clump scene's
   // gather needs every sphere's sums first.
-  if (w.hasClumps) plan.forces.Add(EStage::SumsTail);
-  plan.stepEnd.Add(w.hasClumps ? EStage::ClumpStepEnd : EStage::SphereStepEnd);
-  plan.callEnd.Add(w.hasClumps ? EStage::ClumpCallEnd : EStage::SphereCallEnd);
+  if (plan.clumps) plan.forces.Add(EStage::SumsTail);
+  plan.stepEnd.Add(plan.clumps ? EStage::ClumpStepEnd : EStage::SphereStepEnd);
+  plan.callEnd.Add(plan.clumps ? EStage::ClumpCallEnd : EStage::SphereCallEnd);
   if (w.walls.anyMoving) plan.stepEnd.Add(EStage::WallWork), plan.callEnd.Add(EStage::WallWork);
   return plan;
 }

@@ -10,7 +10,8 @@
 
 namespace dem {
 
-/// The lists of `world`'s scene: its bodies, law and walls laid out and its workers started.
+/// The plan of `world`'s scene: the kind its layout chose (world.plan's clumps and rowsAreState)
+/// and the lists for it, its law and its walls, its workers started.
 StepPlan PlanSteps(const WorldImpl& world);
 
 /// Runs `stage`: a parallel one over the work blocks up to its barrier, or one on the caller. The

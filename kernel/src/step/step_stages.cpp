@@ -26,7 +26,7 @@ void ClumpKickDrift(WorldImpl& w, const WorkBlock& b) {
 }
 
 void ClumpPlace(WorldImpl& w, const WorkBlock& b) {
-  w.blockMoved2[b.index] = PlaceClumpSpheres(w.store, w.clumps, !w.rowsAreState, b.sphereBegin, b.sphereEnd);
+  w.blockMoved2[b.index] = PlaceClumpSpheres(w.store, w.clumps, !w.plan.rowsAreState, b.sphereBegin, b.sphereEnd);
 }
 
 void PairForces(WorldImpl& w, const WorkBlock& b) {
@@ -73,13 +73,13 @@ void ClumpGather(WorldImpl& w, const WorkBlock& b) {
 void SphereStepEnd(WorldImpl& w, const WorkBlock& b) {
   SumsTail(w, b);
   w.blockMoved2[b.index] =
-      KickKickDrift(w.store, w.sphereSums, w.SumsStart(), 0.5 * w.dt, w.dt, w.rowsAreState, b.sphereBegin, b.sphereEnd);
+      KickKickDrift(w.store, w.sphereSums, w.SumsStart(), 0.5 * w.dt, w.dt, w.plan.rowsAreState, b.sphereBegin, b.sphereEnd);
 }
 
 /// A sphere scene's end of a call's last step: the sums' tail and the second half kick alone.
 void SphereCallEnd(WorldImpl& w, const WorkBlock& b) {
   SumsTail(w, b);
-  if (w.rowsAreState) UnpackKinematicRows(w.store, b.sphereBegin, b.sphereEnd);  // the arrays take over
+  if (w.plan.rowsAreState) UnpackKinematicRows(w.store, b.sphereBegin, b.sphereEnd);  // the arrays take over
   KickFromSums(w.store, w.sphereSums, w.SumsStart(), 0.5 * w.dt, b.sphereBegin, b.sphereEnd);
 }
 
@@ -95,7 +95,7 @@ void ClumpStepEnd(WorldImpl& w, const WorkBlock& b) {
 void ClumpCallEnd(WorldImpl& w, const WorkBlock& b) {
   GatherClumpForces(w.clumps, w.store, w.sphereSums, w.gravity, b.bodyBegin, b.bodyEnd);
   KickClumps(w.clumps, 0.5 * w.dt, b.bodyBegin, b.bodyEnd);
-  if (w.rowsAreState) UnpackKinematicRows(w.store, b.sphereBegin, b.sphereEnd);
+  if (w.plan.rowsAreState) UnpackKinematicRows(w.store, b.sphereBegin, b.sphereEnd);
 }
 
 }  // namespace

@@ -70,7 +70,7 @@ std::int64_t World::NeighbourRebuilds() const { return mImpl->rebuilds; }
 int World::Threads() const { return mImpl->pool.Threads(); }
 
 BodyState World::Body(std::int64_t id) const {
-  if (mImpl->hasClumps) {
+  if (mImpl->plan.clumps) {
     const ClumpStore& c = mImpl->clumps;
     const std::int32_t k = c.slotOf[id];
     BodyState b;
@@ -101,7 +101,7 @@ Vec3 World::WallOffset(int wall) const {
 }
 
 double World::KineticEnergy() const {
-  if (mImpl->hasClumps) {
+  if (mImpl->plan.clumps) {
     const ClumpStore& c = mImpl->clumps;
     double energy = 0.0;
     // In id order: the sum does not depend on the bodies' slots (the rest rule reads it).

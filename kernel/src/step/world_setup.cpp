@@ -20,19 +20,20 @@ namespace dem {
 void LayoutWorld(WorldImpl& w, Arena& arena, const SceneDesc& scene, const Capacity& cap) {
   w.stateBegin = arena.Used();
   const int wallCount = static_cast<int>(scene.walls.size());
-  w.hasClumps = false;
+  // The kind of the steps first: the layout follows it (PlanSteps adds the stages later).
+  w.plan = StepPlan{};
   std::int64_t spheres = 0;
   for (const BodyDesc& b : scene.bodies) {
-    w.hasClumps |= !b.spheres.empty();
+    w.plan.clumps |= !b.spheres.empty();
     spheres += b.spheres.empty() ? 1 : static_cast<std::int64_t>(b.spheres.size());
   }
-  w.features = ContactFeaturesOf(scene, w.hasClumps);
-  w.rowsAreState = !w.features.floatPairs;
+  w.features = ContactFeaturesOf(scene, w.plan.clumps);
+  w.plan.rowsAreState = !w.features.floatPairs;
   LayoutParticleStore(arena, cap.maxSpheres, wallCount, w.features.SumsRolling(), w.features.recordContacts,
-                      w.hasClumps, w.store, w.features.BodyLever());
+                      w.plan.clumps, w.store, w.features.BodyLever());
   w.store.count = spheres;
-  if (w.hasClumps) LayoutClumpStore(arena, cap.maxBodies, w.clumps);
-  w.clumps.count = w.hasClumps ? static_cast<std::int64_t>(scene.bodies.size()) : 0;
+  if (w.plan.clumps) LayoutClumpStore(arena, cap.maxBodies, w.clumps);
+  w.clumps.count = w.plan.clumps ? static_cast<std::int64_t>(scene.bodies.size()) : 0;
   LayoutWallStore(arena, scene, w.walls);
   LayoutWallCandidates(arena, wallCount, cap.maxSpheres, w.wallCandidates);
   LayoutMaterialTable(arena, scene, w.materials);
@@ -47,7 +48,7 @@ void LayoutWorld(WorldImpl& w, Arena& arena, const SceneDesc& scene, const Capac
   if (scene.threads > 1 && !w.features.floatPairs) LayoutPairRows(arena, cap.maxPairs, w.crossingRows);
   w.permuteScratch = arena.Allocate<std::uint64_t>(w.store.capacity * cWorkBlocks);
   w.wallPartCount = arena.Allocate<std::int64_t>(static_cast<std::int64_t>(wallCount) * cWorkBlocks);
-  if (w.hasClumps) w.bodyOrder = arena.Allocate<std::int32_t>(PadToLanes(cap.maxBodies));
+  if (w.plan.clumps) w.bodyOrder = arena.Allocate<std::int32_t>(PadToLanes(cap.maxBodies));
 }
 
 namespace {
@@ -152,7 +153,7 @@ void InitialiseClumps(WorldImpl& w, const SceneDesc& scene, double& minRadius, d
 StepStatus InitialiseWorld(WorldImpl& w, const SceneDesc& scene) {
   w.bodyCount = static_cast<std::int64_t>(scene.bodies.size());
   double minRadius = INFINITY, maxRadius = 0.0;
-  if (w.hasClumps) InitialiseClumps(w, scene, minRadius, maxRadius);
+  if (w.plan.clumps) InitialiseClumps(w, scene, minRadius, maxRadius);
   else InitialiseSpheres(w, scene, minRadius, maxRadius);
   w.features.alikeSpheres = SpheresAlike(w.store);
   w.gravity = scene.gravity;
@@ -168,7 +169,7 @@ StepStatus InitialiseWorld(WorldImpl& w, const SceneDesc& scene) {
   }
   w.pool.Start(scene.threads);
   w.plan = PlanSteps(w);
-  if (w.hasClumps) {
+  if (w.plan.clumps) {
     RefreshClumpFrames(w.clumps);
     PlaceClumpSpheres(w.store, w.clumps, true, 0, w.store.count);
   }

@@ -26,14 +26,7 @@ namespace dem {
 class WorldImpl {
  public:
   ParticleStore store;
-  ClumpStore clumps;       ///< empty unless the scene has clumps
-  bool hasClumps = false;
-  /// A scene of the double law, whose passes read the spheres' kinematics from their rows only:
-  /// within a call the rows are the spheres' state. The sweeps between two steps (the sphere
-  /// kicks and drift, a clump scene's placement) write the rows alone, and the store's position,
-  /// velocity and spin arrays (read by the rebuild, the host and checkpoints) are unpacked from
-  /// them at a rebuild and for the call's end (a sphere scene's last half kick takes the arrays).
-  bool rowsAreState = false;
+  ClumpStore clumps;       ///< empty unless the scene has clumps (plan.clumps)
   WallStore walls;
   WallCandidates wallCandidates;
   MaterialTable materials;
@@ -90,7 +83,8 @@ class WorldImpl {
   std::size_t stateBegin = 0, stateEnd = 0;
   PeakUsage peak;
 
-  /// The stages of this scene's steps, chosen once when it is set up (PlanSteps).
+  /// The kind of this scene's steps and their stages, chosen once when it is set up: the kind by
+  /// the layout (LayoutWorld), the stages by PlanSteps.
   StepPlan plan;
 
   /// Pair segment k < cWorkBlocks (pairs inside block k) or cWorkBlocks (pairs across blocks).
@@ -99,16 +93,16 @@ class WorldImpl {
   }
   /// Where each step's sums of a sphere start: m g, or zero in a clump scene (a sphere's mass is
   /// its body's there, so gravity goes onto the bodies).
-  Vec3 SumsStart() const { return hasClumps ? Vec3{0.0, 0.0, 0.0} : gravity; }
+  Vec3 SumsStart() const { return plan.clumps ? Vec3{0.0, 0.0, 0.0} : gravity; }
   /// Whether that start differs from slot to slot (spheres of unequal masses), so that a re-sort
   /// must restart the sums rows for the spheres' new slots.
-  bool SumsStartVaries() const { return !hasClumps && !features.alikeSpheres; }
+  bool SumsStartVaries() const { return !plan.clumps && !features.alikeSpheres; }
   /// Whether pairs run on every thread through rows (crossingRows): the pairs across blocks, and
   /// the balance of the blocks' own pairs.
   bool CrossingInParallel() const { return crossingRows.capacity > 0 && pool.Threads() > 1; }
   /// Stable id of the body that owns the sphere in `slot`.
   std::int64_t BodyIdOfSlot(std::int32_t slot) const {
-    return hasClumps ? clumps.id[store.owner[slot]] : store.id[slot];
+    return plan.clumps ? clumps.id[store.owner[slot]] : store.id[slot];
   }
 };
 

@@ -15,7 +15,7 @@
 /// rebuild after it re-sorts the store (PackKinematicRows). Every pass of a step reads them: the
 /// range test, the wide pair passes, the walls, the wall candidates.
 ///
-/// In a scene of the double law they are the spheres' state within a call (WorldImpl::rowsAreState):
+/// In a scene of the double law they are the spheres' state within a call (StepPlan::rowsAreState):
 /// the sweeps between steps write them alone, and the arrays, which the rebuild's cell list and
 /// re-sort, the host and checkpoints read, are unpacked from them (UnpackKinematicRows) at a
 /// rebuild and for the call's end. The float law's passes read the arrays, which its scenes keep
