@@ -17,7 +17,7 @@ class World;
 namespace repose {
 
 /// The checkpoint format this build writes and reads.
-inline constexpr std::uint32_t cCheckpointVersion = 1;
+inline constexpr std::uint32_t cCheckpointVersion = 2;
 
 /// The run loop's state besides the world's: the loop's clock and each observer's part
 /// (run_observer.h), by the observer that saves it.

@@ -157,7 +157,7 @@ TEST_CASE("bad checkpoints are refused with one line naming the problem", "[host
   refused(flipped, "corrupt (the checksum does not match)");
   std::string version = good;
   version[8] = 9;  // the format version follows the 8-byte magic
-  refused(version, "checkpoint format version 9; this build reads version 1");
+  refused(version, "checkpoint format version 9; this build reads version 2");
   // Another build: the build string sits at bytes 16-111 and the checksum at 136-143 (checkpoint.cpp).
   const auto withBuild = [&](const std::string& build) {
     std::string bytes = good;

@@ -31,7 +31,7 @@ TEST_CASE("clump gather: mixed sphere counts, shuffled slots, the scalar sums bi
   ParticleStore s;
   LayoutParticleStore(arena, spheres, 0, true, false, true, s, false);
   ClumpStore c;
-  LayoutClumpStore(arena, cBodies, c);
+  LayoutClumpStore(arena, cBodies, cBodies, 0, c);  // a template of its own mass for every body
   SphereSums sums;
   LayoutSphereSums(arena, spheres, sums);
   s.count = spheres, c.count = cBodies;
@@ -49,7 +49,8 @@ TEST_CASE("clump gather: mixed sphere counts, shuffled slots, the scalar sums bi
   }
   for (int b = 0; b < cBodies; ++b) {
     c.firstSphere[b] = first[b], c.sphereCount[b] = count[b];
-    c.mass[b] = 1.0 + value(random) * value(random);
+    c.templateOf[b] = b;
+    c.templates.mass[b] = 1.0 + value(random) * value(random);
     c.posX[b] = value(random), c.posY[b] = value(random), c.posZ[b] = value(random);
   }
   // Body 0 (one sphere, in a group with bodies of three) gets the force x -0 (m * -0 + -0): the
@@ -63,7 +64,8 @@ TEST_CASE("clump gather: mixed sphere counts, shuffled slots, the scalar sums bi
   std::vector<Expected> expected(cBodies);
   for (int b = 0; b < cBodies; ++b) {
     Expected& e = expected[b];
-    e = {{c.mass[b] * gravity.x, c.mass[b] * gravity.y, c.mass[b] * gravity.z}, {0.0, 0.0, 0.0}, 0.0};
+    const double m = c.templates.mass[b];
+    e = {{m * gravity.x, m * gravity.y, m * gravity.z}, {0.0, 0.0, 0.0}, 0.0};
     for (int k = 0; k < count[b]; ++k) {
       const std::int32_t i = s.slotOf[first[b] + k];
       const double* sum = sums.rows + cSumsRow * i;

@@ -19,14 +19,16 @@ TEST_CASE("bodies take the order of their first spheres, and owners follow them"
   ParticleStore spheres;
   LayoutParticleStore(arena, 5, 0, false, false, true, spheres, false);
   ClumpStore bodies;
-  LayoutClumpStore(arena, 3, bodies);
+  LayoutClumpStore(arena, 3, 2, 5, bodies);
   for (std::int32_t b = 0; b < 3; ++b) {
     bodies.id[b] = bodies.slotOf[b] = b;
     bodies.firstSphere[b] = firstSphere[b], bodies.sphereCount[b] = sphereCount[b];
+    bodies.templateOf[b] = sphereCount[b] - 1;  // the one-sphere template 0, the two-sphere template 1
     bodies.posX[b] = 10.0 * b;
     for (std::int32_t k = 0; k < sphereCount[b]; ++k) {
       const std::int32_t i = firstSphere[b] + k;
       spheres.id[i] = spheres.slotOf[i] = i, spheres.owner[i] = b, spheres.posX[i] = 10.0 * b + k;
+      spheres.component[i] = sphereCount[b] == 1 ? 0 : 1 + k;  // the rows of templates 0 and 1
     }
   }
   // The spheres' new order (new slot k takes old slot order[k]): 4, 2, 0, 3, 1; two blocks of
@@ -53,6 +55,7 @@ TEST_CASE("bodies take the order of their first spheres, and owners follow them"
     CHECK(bodies.posX[slot] == 10.0 * id);
     CHECK(bodies.firstSphere[slot] == firstSphere[id]);
     CHECK(bodies.sphereCount[slot] == sphereCount[id]);
+    CHECK(bodies.templateOf[slot] == sphereCount[id] - 1);
   }
   // Every sphere's owner slot holds the body it belongs to, and its data moved with it.
   for (std::int32_t i = 0; i < 5; ++i) {
@@ -60,5 +63,6 @@ TEST_CASE("bodies take the order of their first spheres, and owners follow them"
     CHECK(i >= firstSphere[owner]);
     CHECK(i < firstSphere[owner] + sphereCount[owner]);
     CHECK(spheres.posX[slot] == 10.0 * owner + (i - firstSphere[owner]));
+    CHECK(spheres.component[slot] == (sphereCount[owner] == 1 ? 0 : 1 + i - firstSphere[owner]));
   }
 }

@@ -20,3 +20,17 @@ TEST_CASE("clump shapes are registered once as templates, wherever they stand in
   CHECK(templates[first].props.mass == props.mass);
   CHECK(templates[first].props.inertia[1] == props.inertia[1]);
 }
+
+TEST_CASE("counting a scene's templates registers the same ones without their mass properties", "[clump]") {
+  const std::vector<ClumpSphere> grain{{{-0.001, 0.0, 0.0}, 0.002}, {{0.001, 0.0, 0.0}, 0.002}};
+  const std::vector<ClumpSphere> other{{{0.0, 0.0, 0.0}, 0.003}};
+  ClumpTemplates counted, registered;
+  for (const auto* shape : {&grain, &other, &grain, &grain}) {
+    CHECK(counted.RegisterShape(*shape, 0) == registered.Register(*shape, 0, 1000.0));
+  }
+  CHECK(counted.Count() == 2);
+  CHECK(counted.SphereCount() == 3);  // the table's rows: two of the grain, one of the other
+  CHECK(registered.SphereCount() == 3);
+  CHECK(counted[0].props.mass == 0.0);
+  CHECK(registered[0].props.mass > 0.0);
+}

@@ -32,16 +32,33 @@ bool SameShape(const std::vector<ClumpSphere>& a, const std::vector<ClumpSphere>
 
 }  // namespace
 
-std::size_t ClumpTemplates::Register(const std::vector<ClumpSphere>& shape, int material, double density) {
-  const std::uint64_t key = KeyOf(shape, material);
+std::size_t ClumpTemplates::Find(const std::vector<ClumpSphere>& shape, int material, std::uint64_t key) const {
   const auto [from, to] = mByKey.equal_range(key);
   for (auto it = from; it != to; ++it) {
     const Template& t = mTemplates[it->second];
     if (t.material == material && SameShape(t.shape, shape)) return it->second;
   }
-  mTemplates.push_back({shape, material, UnionMassProperties(shape, density)});
+  return mTemplates.size();
+}
+
+std::size_t ClumpTemplates::Add(const std::vector<ClumpSphere>& shape, int material, std::uint64_t key,
+                                const MassProperties& props) {
+  mTemplates.push_back({shape, material, props});
   mByKey.emplace(key, mTemplates.size() - 1);
+  mSphereCount += shape.size();
   return mTemplates.size() - 1;
+}
+
+std::size_t ClumpTemplates::Register(const std::vector<ClumpSphere>& shape, int material, double density) {
+  const std::uint64_t key = KeyOf(shape, material);
+  const std::size_t found = Find(shape, material, key);
+  return found < mTemplates.size() ? found : Add(shape, material, key, UnionMassProperties(shape, density));
+}
+
+std::size_t ClumpTemplates::RegisterShape(const std::vector<ClumpSphere>& shape, int material) {
+  const std::uint64_t key = KeyOf(shape, material);
+  const std::size_t found = Find(shape, material, key);
+  return found < mTemplates.size() ? found : Add(shape, material, key, MassProperties{});
 }
 
 }  // namespace dem

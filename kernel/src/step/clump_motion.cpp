@@ -32,6 +32,17 @@ DEM_ALWAYS_INLINE void BodyRotation(const ClumpStore& c, std::int64_t b, T (&out
   RotationOf(LoadLanes<T>(c.qW + b), LoadLanes<T>(c.qX + b), LoadLanes<T>(c.qY + b), LoadLanes<T>(c.qZ + b), outM);
 }
 
+/// 1/M, 1/Ix, 1/Iy, 1/Iz of the bodies at b, from their templates' rows (ClumpTemplateTable).
+template <class T>
+DEM_ALWAYS_INLINE void LoadInverses(const ClumpStore& c, std::int64_t b, T (&outInverse)[cTemplateRow]) {
+  if constexpr (std::is_same_v<T, double>) {
+    const double* row = c.templates.inverseRows + cTemplateRow * static_cast<std::int64_t>(c.templateOf[b]);
+    for (int k = 0; k < cTemplateRow; ++k) outInverse[k] = row[k];
+  } else {
+    LoadRowColumns4(c.templates.inverseRows, cTemplateRow, c.templateOf + b, outInverse);
+  }
+}
+
 /// A body's sums of a step: the force with gravity, the torque about the centre of mass (world
 /// frame) and the rolling size, as the gather makes them and the kicks take them.
 template <class T>
@@ -77,24 +88,24 @@ inline void RotateAbout(const T& t, const T& invI, T& w, T& x, T& y, T& z, T (&m
   mom[b] = -st * la + ct * lb;
 }
 
-/// omega = R (I^-1 L) into angX/Y/Z and outAng.
+/// omega = R (I^-1 L) into angX/Y/Z and outAng; inv: LoadInverses.
 template <class T>
-inline void RefreshAngularVelocity(ClumpStore& c, std::int64_t b, const T (&r)[9], const T (&mom)[3], T (&outAng)[3]) {
-  const T bx = mom[0] * LoadLanes<T>(c.invIx + b), by = mom[1] * LoadLanes<T>(c.invIy + b);
-  const T bz = mom[2] * LoadLanes<T>(c.invIz + b);
+inline void RefreshAngularVelocity(ClumpStore& c, std::int64_t b, const T (&r)[9], const T (&mom)[3],
+                                   const T (&inv)[cTemplateRow], T (&outAng)[3]) {
+  const T bx = mom[0] * inv[1], by = mom[1] * inv[2], bz = mom[2] * inv[3];
   outAng[0] = r[0] * bx + r[1] * by + r[2] * bz;
   outAng[1] = r[3] * bx + r[4] * by + r[5] * bz;
   outAng[2] = r[6] * bx + r[7] * by + r[8] * bz;
   StoreLanes<T>(c.angX + b, outAng[0]), StoreLanes<T>(c.angY + b, outAng[1]), StoreLanes<T>(c.angZ + b, outAng[2]);
 }
 
-/// The kick of the bodies at b (cLanes of them for DoubleW, one for double) by their sums, on their
-/// velocity and principal-frame angular momentum; r: the rotation of their orientation.
+/// The kick of bodies (cLanes of them for DoubleW, one for double) by their sums, on their
+/// velocity and principal-frame angular momentum; r: the rotation of their orientation, inv: their
+/// inverses (LoadInverses).
 template <class T>
-DEM_ALWAYS_INLINE void KickClumpValues(const ClumpStore& c, std::int64_t b, const T& h, const BodySums<T>& sums,
-                                       const T (&r)[9], T (&ioVel)[3], T (&ioMom)[3]) {
-  const auto load = [&](const double* p) { return LoadLanes<T>(p + b); };
-  const T hm = h * load(c.invMass);  // v += h F / M
+DEM_ALWAYS_INLINE void KickClumpValues(const T& h, const BodySums<T>& sums, const T (&r)[9],
+                                       const T (&inv)[cTemplateRow], T (&ioVel)[3], T (&ioMom)[3]) {
+  const T hm = h * inv[0];  // v += h F / M
   ioVel[0] = ioVel[0] + hm * sums.force[0];
   ioVel[1] = ioVel[1] + hm * sums.force[1];
   ioVel[2] = ioVel[2] + hm * sums.force[2];
@@ -109,7 +120,7 @@ DEM_ALWAYS_INLINE void KickClumpValues(const ClumpStore& c, std::int64_t b, cons
   // omega_hat by drop (omega_hat . I^-1 omega_hat); drop is capped so that this component
   // stops at zero instead of flipping (for a sphere: |omega| shrinks and stops at 0).
   const T zero(0.0), one(1.0);
-  const T invIx = load(c.invIx), invIy = load(c.invIy), invIz = load(c.invIz);
+  const T invIx = inv[1], invIy = inv[2], invIz = inv[3];
   const T wx = mom[0] * invIx, wy = mom[1] * invIy, wz = mom[2] * invIz;
   const T spin2 = wx * wx + wy * wy + wz * wz;
   const T roll = sums.roll;
@@ -132,14 +143,15 @@ template <class T>
 DEM_ALWAYS_INLINE void KickClumpAt(ClumpStore& c, std::int64_t b, const T& h, const BodySums<T>& sums) {
   const auto load = [&](const double* p) { return LoadLanes<T>(p + b); };
   const auto store = [&](double* p, const T& v) { StoreLanes<T>(p + b, v); };
-  T r[9];
+  T r[9], inv[cTemplateRow];
   BodyRotation(c, b, r);
+  LoadInverses(c, b, inv);
   T vel[3] = {load(c.velX), load(c.velY), load(c.velZ)}, mom[3] = {load(c.momX), load(c.momY), load(c.momZ)};
-  KickClumpValues<T>(c, b, h, sums, r, vel, mom);
+  KickClumpValues<T>(h, sums, r, inv, vel, mom);
   store(c.velX, vel[0]), store(c.velY, vel[1]), store(c.velZ, vel[2]);
   store(c.momX, mom[0]), store(c.momY, mom[1]), store(c.momZ, mom[2]);
   T ang[3];
-  RefreshAngularVelocity(c, b, r, mom, ang);
+  RefreshAngularVelocity(c, b, r, mom, inv, ang);
 }
 
 /// The pose rows of the bodies at b (cLanes of them for DoubleW, one for double): the rotation
@@ -190,7 +202,7 @@ DEM_ALWAYS_INLINE BodySums<T> GatherBodiesAt(const ClumpStore& c, const SphereSo
   const Vec3& gravity = from.gravity;
   constexpr int cGroup = std::is_same_v<T, double> ? 1 : cLanes;
   const auto load = [&](const double* p) { return LoadLanes<T>(p + b); };
-  const T mass = load(c.mass), zero(0.0);
+  const T mass = GatherLanes<T>(c.templates.mass, LoadIndexLanes<T>(c.templateOf + b)), zero(0.0);
   T fx = mass * T(gravity.x), fy = mass * T(gravity.y), fz = mass * T(gravity.z);
   T tx = zero, ty = zero, tz = zero, roll = zero;
   const T px = load(c.posX), py = load(c.posY), pz = load(c.posZ);
@@ -244,13 +256,14 @@ DEM_ALWAYS_INLINE void DriftClumpsAt(ClumpStore& c, const Start& start, std::int
   constexpr bool kKicks = !std::is_same_v<Start, DriftAlone>;
   constexpr std::int64_t cGroup = std::is_same_v<T, double> ? 1 : cLanes;
   const T h = T(0.5) * dt;
-  T w[N], x[N], y[N], z[N], vel[N][3], mom[N][3], invIx[N], invIy[N], invIz[N];
+  T w[N], x[N], y[N], z[N], vel[N][3], mom[N][3], inv[N][cTemplateRow];
   for (int u = 0; u < N; ++u) {
     const std::int64_t at = b + u * cGroup;
     const auto load = [&](const double* p) { return LoadLanes<T>(p + at); };
     w[u] = load(c.qW), x[u] = load(c.qX), y[u] = load(c.qY), z[u] = load(c.qZ);
     vel[u][0] = load(c.velX), vel[u][1] = load(c.velY), vel[u][2] = load(c.velZ);
     mom[u][0] = load(c.momX), mom[u][1] = load(c.momY), mom[u][2] = load(c.momZ);
+    LoadInverses(c, at, inv[u]);
   }
   if constexpr (kKicks) {
     // The kicks on the values in registers, from the rotation of the stored orientation.
@@ -259,7 +272,7 @@ DEM_ALWAYS_INLINE void DriftClumpsAt(ClumpStore& c, const Start& start, std::int
     T r[N][9];
     for (int u = 0; u < N; ++u) RotationOf(w[u], x[u], y[u], z[u], r[u]);
     for (int kick = 0; kick < 2; ++kick)
-      for (int u = 0; u < N; ++u) KickClumpValues<T>(c, b + u * cGroup, h, sums[u], r[u], vel[u], mom[u]);
+      for (int u = 0; u < N; ++u) KickClumpValues<T>(h, sums[u], r[u], inv[u], vel[u], mom[u]);
   }
   for (int u = 0; u < N; ++u) {
     const std::int64_t at = b + u * cGroup;
@@ -269,13 +282,12 @@ DEM_ALWAYS_INLINE void DriftClumpsAt(ClumpStore& c, const Start& start, std::int
     store(c.posX, load(c.posX) + dt * vel[u][0]);
     store(c.posY, load(c.posY) + dt * vel[u][1]);
     store(c.posZ, load(c.posZ) + dt * vel[u][2]);
-    invIx[u] = load(c.invIx), invIy[u] = load(c.invIy), invIz[u] = load(c.invIz);
   }
-  for (int u = 0; u < N; ++u) RotateAbout<2>(h, invIz[u], w[u], x[u], y[u], z[u], mom[u]);
-  for (int u = 0; u < N; ++u) RotateAbout<1>(h, invIy[u], w[u], x[u], y[u], z[u], mom[u]);
-  for (int u = 0; u < N; ++u) RotateAbout<0>(dt, invIx[u], w[u], x[u], y[u], z[u], mom[u]);
-  for (int u = 0; u < N; ++u) RotateAbout<1>(h, invIy[u], w[u], x[u], y[u], z[u], mom[u]);
-  for (int u = 0; u < N; ++u) RotateAbout<2>(h, invIz[u], w[u], x[u], y[u], z[u], mom[u]);
+  for (int u = 0; u < N; ++u) RotateAbout<2>(h, inv[u][3], w[u], x[u], y[u], z[u], mom[u]);
+  for (int u = 0; u < N; ++u) RotateAbout<1>(h, inv[u][2], w[u], x[u], y[u], z[u], mom[u]);
+  for (int u = 0; u < N; ++u) RotateAbout<0>(dt, inv[u][1], w[u], x[u], y[u], z[u], mom[u]);
+  for (int u = 0; u < N; ++u) RotateAbout<1>(h, inv[u][2], w[u], x[u], y[u], z[u], mom[u]);
+  for (int u = 0; u < N; ++u) RotateAbout<2>(h, inv[u][3], w[u], x[u], y[u], z[u], mom[u]);
   for (int u = 0; u < N; ++u) {
     const std::int64_t at = b + u * cGroup;
     const auto store = [&](double* p, const T& v) { StoreLanes<T>(p + at, v); };
@@ -285,7 +297,7 @@ DEM_ALWAYS_INLINE void DriftClumpsAt(ClumpStore& c, const Start& start, std::int
     store(c.momX, mom[u][0]), store(c.momY, mom[u][1]), store(c.momZ, mom[u][2]);
     T r[9], ang[3];
     RotationOf(qw, qx, qy, qz, r);
-    RefreshAngularVelocity(c, at, r, mom[u], ang);
+    RefreshAngularVelocity(c, at, r, mom[u], inv[u], ang);
     PackPoseRowsAt<T>(c, at, r, ang);  // the pose is final for the step: the sphere placement reads it
   }
 }

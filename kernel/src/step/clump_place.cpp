@@ -16,7 +16,6 @@ namespace {
 /// of mass.
 template <class T, bool kComOffsets, bool kArrays>
 inline void PlaceSpheresAt(ParticleStore& s, const ClumpStore& c, std::int64_t i, MoveSinceBuild& ioLargest) {
-  const auto load = [&](const double* p) { return LoadLanes<T>(p + i); };
   const auto store = [&](double* p, const T& v) { StoreLanes<T>(p + i, v); };
   // The bodies' pose rows, as columns: rotation (9), pos, vel, ang (ClumpStore::poseRows).
   T pose[cPoseRow];
@@ -30,12 +29,20 @@ inline void PlaceSpheresAt(ParticleStore& s, const ClumpStore& c, std::int64_t i
       for (int k = 0; k < 4; ++k) pose[g + k] = four[k];
     }
   }
+  // The spheres' components, rows of the template table: centre in the principal frame, radius.
+  T part[cTemplateRow];
+  if constexpr (std::is_same_v<T, double>) {
+    const double* row = c.templates.sphereRows + cTemplateRow * static_cast<std::int64_t>(s.component[i]);
+    for (int k = 0; k < cTemplateRow; ++k) part[k] = row[k];
+  } else {
+    LoadRowColumns4(c.templates.sphereRows, cTemplateRow, s.component + i, part);
+  }
   const T (&m)[cPoseRow] = pose;  // the rotation, row-major
-  const T x = load(s.offX), y = load(s.offY), z = load(s.offZ);
+  const T x = part[0], y = part[1], z = part[2];
   const T rx = m[0] * x + m[1] * y + m[2] * z;
   const T ry = m[3] * x + m[4] * y + m[5] * z;
   const T rz = m[6] * x + m[7] * y + m[8] * z;
-  const T place[cPlaceRow] = {pose[9] + rx, pose[10] + ry, pose[11] + rz, load(s.radius)};
+  const T place[cPlaceRow] = {pose[9] + rx, pose[10] + ry, pose[11] + rz, part[3]};
   if constexpr (kComOffsets) store(s.comOffX, rx), store(s.comOffY, ry), store(s.comOffZ, rz);
   const T spin[3] = {pose[15], pose[16], pose[17]};
   const T vel[3] = {pose[12] + (spin[1] * rz - spin[2] * ry), pose[13] + (spin[2] * rx - spin[0] * rz),

@@ -72,16 +72,17 @@ int World::Threads() const { return mImpl->pool.Threads(); }
 BodyState World::Body(std::int64_t id) const {
   if (mImpl->plan.clumps) {
     const ClumpStore& c = mImpl->clumps;
-    const std::int32_t k = c.slotOf[id];
+    const std::int32_t k = c.slotOf[id], t = c.templateOf[k];
+    const ClumpTemplateTable& shape = c.templates;
     BodyState b;
     b.position = {c.posX[k], c.posY[k], c.posZ[k]};
     b.velocity = {c.velX[k], c.velY[k], c.velZ[k]};
     b.angularVelocity = ClumpAngularVelocity(c, k);
     // Report the scene's body frame: q_scene = q_principal_to_world * conj(q_principal_to_scene).
     b.orientation = Normalised(Multiply({c.qW[k], c.qX[k], c.qY[k], c.qZ[k]},
-                                        Conjugate({c.frameW[k], c.frameX[k], c.frameY[k], c.frameZ[k]})));
-    b.radius = c.boundRadius[k];
-    b.mass = c.mass[k];
+                                        Conjugate({shape.frameW[t], shape.frameX[t], shape.frameY[t], shape.frameZ[t]})));
+    b.radius = shape.boundRadius[t];
+    b.mass = shape.mass[t];
     return b;
   }
   const ParticleStore& s = mImpl->store;
@@ -106,10 +107,11 @@ double World::KineticEnergy() const {
     double energy = 0.0;
     // In id order: the sum does not depend on the bodies' slots (the rest rule reads it).
     for (std::int64_t id = 0; id < c.count; ++id) {
-      const std::int32_t b = c.slotOf[id];
+      const std::int32_t b = c.slotOf[id], t = c.templateOf[b];
+      const double* inv = c.templates.inverseRows + cTemplateRow * static_cast<std::int64_t>(t);  // 1/M, 1/I
       const double v2 = c.velX[b] * c.velX[b] + c.velY[b] * c.velY[b] + c.velZ[b] * c.velZ[b];
-      energy += 0.5 * c.mass[b] * v2 + 0.5 * (c.momX[b] * c.momX[b] * c.invIx[b] + c.momY[b] * c.momY[b] * c.invIy[b] +
-                                              c.momZ[b] * c.momZ[b] * c.invIz[b]);
+      energy += 0.5 * c.templates.mass[t] * v2 + 0.5 * (c.momX[b] * c.momX[b] * inv[1] + c.momY[b] * c.momY[b] * inv[2] +
+                                                        c.momZ[b] * c.momZ[b] * inv[3]);
     }
     return energy;
   }

@@ -17,6 +17,24 @@
 
 namespace dem {
 
+namespace {
+
+/// A body's shape as a template sees it: its spheres, or a clump of its one sphere (`single`).
+const std::vector<ClumpSphere>& ShapeOf(const BodyDesc& desc, std::vector<ClumpSphere>& single) {
+  single = {{{0.0, 0.0, 0.0}, desc.radius}};
+  return desc.spheres.empty() ? single : desc.spheres;
+}
+
+/// The clump templates of a scene's bodies, without their mass properties: the table's size.
+ClumpTemplates ShapesOf(const SceneDesc& scene) {
+  ClumpTemplates shapes;
+  std::vector<ClumpSphere> single;
+  for (const BodyDesc& desc : scene.bodies) shapes.RegisterShape(ShapeOf(desc, single), desc.material);
+  return shapes;
+}
+
+}  // namespace
+
 void LayoutWorld(WorldImpl& w, Arena& arena, const SceneDesc& scene, const Capacity& cap) {
   w.stateBegin = arena.Used();
   const int wallCount = static_cast<int>(scene.walls.size());
@@ -32,7 +50,11 @@ void LayoutWorld(WorldImpl& w, Arena& arena, const SceneDesc& scene, const Capac
   LayoutParticleStore(arena, cap.maxSpheres, wallCount, w.features.SumsRolling(), w.features.recordContacts,
                       w.plan.clumps, w.store, w.features.BodyLever());
   w.store.count = spheres;
-  if (w.plan.clumps) LayoutClumpStore(arena, cap.maxBodies, w.clumps);
+  if (w.plan.clumps) {
+    const ClumpTemplates shapes = ShapesOf(scene);
+    LayoutClumpStore(arena, cap.maxBodies, static_cast<std::int64_t>(shapes.Count()),
+                     static_cast<std::int64_t>(shapes.SphereCount()), w.clumps);
+  }
   w.clumps.count = w.plan.clumps ? static_cast<std::int64_t>(scene.bodies.size()) : 0;
   LayoutWallStore(arena, scene, w.walls);
   LayoutWallCandidates(arena, wallCount, cap.maxSpheres, w.wallCandidates);
@@ -75,36 +97,54 @@ void InitialiseSpheres(WorldImpl& w, const SceneDesc& scene, double& minRadius, 
   }
 }
 
-/// The component spheres of body b (its principal frame: props) from sphere slot `first` on;
-/// returns the body's bounding radius about its centre of mass.
-double InitialiseClumpSpheres(WorldImpl& w, const std::vector<ClumpSphere>& shape, const MassProperties& props,
-                              int material, std::int64_t b, std::int32_t first, double& minRadius, double& maxRadius) {
-  ParticleStore& store = w.store;
+/// Row t of the template table from template t, its component spheres from row `firstRow` on.
+void CopyTemplate(ClumpTemplateTable& table, const ClumpTemplates::Template& from, std::int64_t t,
+                  std::int64_t firstRow) {
+  const MassProperties& props = from.props;
+  double* inverse = table.inverseRows + cTemplateRow * t;
+  inverse[0] = 1.0 / props.mass;
+  for (int k = 0; k < 3; ++k) inverse[1 + k] = 1.0 / props.inertia[k];
+  table.mass[t] = props.mass;
+  table.frameW[t] = props.principalToInput.w, table.frameX[t] = props.principalToInput.x;
+  table.frameY[t] = props.principalToInput.y, table.frameZ[t] = props.principalToInput.z;
   const Quat toPrincipal = Conjugate(props.principalToInput);
   double bound = 0.0;
-  std::int32_t sphere = first;
-  for (const ClumpSphere& c : shape) {
+  double* row = table.sphereRows + cTemplateRow * firstRow;
+  for (const ClumpSphere& c : from.shape) {
     const Vec3 off =
         Rotate(toPrincipal, {c.offset.x - props.centre.x, c.offset.y - props.centre.y, c.offset.z - props.centre.z});
-    store.offX[sphere] = off.x, store.offY[sphere] = off.y, store.offZ[sphere] = off.z;
-    store.radius[sphere] = c.radius;
+    row[0] = off.x, row[1] = off.y, row[2] = off.z, row[3] = c.radius;
+    bound = std::fmax(bound, std::sqrt(off.x * off.x + off.y * off.y + off.z * off.z) + c.radius);
+    row += cTemplateRow;
+  }
+  table.boundRadius[t] = bound;
+}
+
+/// The component spheres of body b (of mass `mass`, its shape's spheres from template row
+/// `firstRow` on) from sphere slot `first` on.
+void InitialiseClumpSpheres(WorldImpl& w, const std::vector<ClumpSphere>& shape, double mass, int material,
+                            std::int64_t b, std::int32_t first, std::int64_t firstRow, double& minRadius,
+                            double& maxRadius) {
+  ParticleStore& store = w.store;
+  for (std::size_t k = 0; k < shape.size(); ++k) {
+    const auto sphere = static_cast<std::int32_t>(first + static_cast<std::int64_t>(k));
+    const double radius = shape[k].radius;
+    store.component[sphere] = static_cast<std::int32_t>(firstRow + static_cast<std::int64_t>(k));
+    store.radius[sphere] = radius;
     // Contacts see the body's mass (m* of docs/design.md section 1); inertia lives on the body.
-    store.mass[sphere] = props.mass;
-    store.invMass[sphere] = 1.0 / props.mass;
+    store.mass[sphere] = mass;
+    store.invMass[sphere] = 1.0 / mass;
     store.invInertia[sphere] = 0.0;
     store.material[sphere] = material;
     store.id[sphere] = sphere;
     store.slotOf[sphere] = sphere;
     store.owner[sphere] = static_cast<std::int32_t>(b);
-    bound = std::fmax(bound, std::sqrt(off.x * off.x + off.y * off.y + off.z * off.z) + c.radius);
-    minRadius = std::fmin(minRadius, c.radius);
-    maxRadius = std::fmax(maxRadius, c.radius);
-    ++sphere;
+    minRadius = std::fmin(minRadius, radius);
+    maxRadius = std::fmax(maxRadius, radius);
   }
-  return bound;
 }
 
-/// Body b's pose, velocities and mass properties in its principal frame.
+/// Body b's pose and velocities in its principal frame.
 void InitialiseClumpBody(ClumpStore& clumps, const BodyDesc& desc, const MassProperties& props, std::int64_t b) {
   // Principal frame: world orientation q = q_scene * q_principal; centre of mass in the world.
   const Quat sceneQ = Normalised(desc.orientation);
@@ -114,13 +154,6 @@ void InitialiseClumpBody(ClumpStore& clumps, const BodyDesc& desc, const MassPro
   clumps.posZ[b] = desc.position.z + com.z;
   clumps.velX[b] = desc.velocity.x, clumps.velY[b] = desc.velocity.y, clumps.velZ[b] = desc.velocity.z;
   clumps.qW[b] = q.w, clumps.qX[b] = q.x, clumps.qY[b] = q.y, clumps.qZ[b] = q.z;
-  clumps.frameW[b] = props.principalToInput.w, clumps.frameX[b] = props.principalToInput.x;
-  clumps.frameY[b] = props.principalToInput.y, clumps.frameZ[b] = props.principalToInput.z;
-  clumps.mass[b] = props.mass;
-  clumps.invMass[b] = 1.0 / props.mass;
-  clumps.invIx[b] = 1.0 / props.inertia[0];
-  clumps.invIy[b] = 1.0 / props.inertia[1];
-  clumps.invIz[b] = 1.0 / props.inertia[2];
   // L_body = I (R^T omega_world).
   const Vec3 wBody = Rotate(Conjugate(q), desc.angularVelocity);
   clumps.momX[b] = props.inertia[0] * wBody.x, clumps.momY[b] = props.inertia[1] * wBody.y;
@@ -131,21 +164,31 @@ void InitialiseClumpBody(ClumpStore& clumps, const BodyDesc& desc, const MassPro
   clumps.slotOf[b] = static_cast<std::int32_t>(b);
 }
 
+/// The templates registered as the bodies name them (each new one copied into the table, its
+/// spheres after the last one's), and every body and its spheres pointed at theirs.
 void InitialiseClumps(WorldImpl& w, const SceneDesc& scene, double& minRadius, double& maxRadius) {
   ClumpTemplates templates;
+  std::vector<std::int64_t> firstRow;  // of each template in the table's sphere rows
+  std::vector<ClumpSphere> single;
   std::int32_t sphere = 0;
   for (std::int64_t b = 0; b < w.bodyCount; ++b) {
     const BodyDesc& desc = scene.bodies[static_cast<std::size_t>(b)];
-    const std::vector<ClumpSphere> single{{{0.0, 0.0, 0.0}, desc.radius}};
-    const std::vector<ClumpSphere>& shape = desc.spheres.empty() ? single : desc.spheres;
+    const std::vector<ClumpSphere>& shape = ShapeOf(desc, single);
     const double density = scene.materials[static_cast<std::size_t>(desc.material)].density;
-    const MassProperties& props = templates[templates.Register(shape, desc.material, density)].props;
+    const std::size_t t = templates.Register(shape, desc.material, density);
+    if (t == firstRow.size()) {
+      firstRow.push_back(t == 0 ? 0 : firstRow.back() + static_cast<std::int64_t>(templates[t - 1].shape.size()));
+      CopyTemplate(w.clumps.templates, templates[t], static_cast<std::int64_t>(t), firstRow.back());
+    }
+    const MassProperties& props = templates[t].props;
     InitialiseClumpBody(w.clumps, desc, props, b);
+    w.clumps.templateOf[b] = static_cast<std::int32_t>(t);
     w.clumps.firstSphere[b] = sphere;
     w.clumps.sphereCount[b] = static_cast<std::int32_t>(shape.size());
-    w.clumps.boundRadius[b] = InitialiseClumpSpheres(w, shape, props, desc.material, b, sphere, minRadius, maxRadius);
+    InitialiseClumpSpheres(w, shape, props.mass, desc.material, b, sphere, firstRow[t], minRadius, maxRadius);
     sphere += static_cast<std::int32_t>(shape.size());
   }
+  DEM_ASSERT(static_cast<std::int64_t>(templates.Count()) == w.clumps.templates.count);
 }
 
 }  // namespace

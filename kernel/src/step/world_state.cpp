@@ -5,7 +5,8 @@
 // the block's bytes [stateBegin, stateEnd), which hold every array of the state: positions,
 // velocities, forces of the last step (velocity Verlet continues from them), orientations, the
 // pair list with its tangential history, the wall histories and candidates, the walls' motion,
-// the cell list. A world made from the same scene and capacity carves the same layout, whatever
+// the cell list, the clump template table (written at setup only: a world of the same scene holds
+// the same bytes). A world made from the same scene and capacity carves the same layout, whatever
 // its thread count (the thread-only crossing rows and the step's scratch lie past stateEnd), so
 // the bytes go back where they came from. The few tables of pointers inside that range (the
 // store's per-wall history tables and its list of permuted arrays) point into the block they

@@ -13,11 +13,10 @@ template <class F>
 void ForEachBodyArray(ClumpStore& c, F&& f) {
   for (double** field :
        {&c.posX, &c.posY, &c.posZ, &c.velX, &c.velY, &c.velZ, &c.qW, &c.qX, &c.qY, &c.qZ, &c.momX, &c.momY,
-        &c.momZ, &c.angX, &c.angY, &c.angZ, &c.mass, &c.invMass, &c.invIx, &c.invIy, &c.invIz, &c.frameW, &c.frameX,
-        &c.frameY, &c.frameZ, &c.boundRadius}) {
+        &c.momZ, &c.angX, &c.angY, &c.angZ}) {
     f(*field);
   }
-  f(c.firstSphere), f(c.sphereCount), f(c.id);
+  f(c.firstSphere), f(c.sphereCount), f(c.templateOf), f(c.id);
 }
 
 /// The step's sums, which GatherClumpForces rewrites for every body after each re-sort and before
@@ -29,7 +28,8 @@ void ForEachBodySum(ClumpStore& c, F&& f) {
 
 }  // namespace
 
-void LayoutClumpStore(Arena& arena, std::int64_t bodies, ClumpStore& outStore) {
+void LayoutClumpStore(Arena& arena, std::int64_t bodies, std::int64_t templates, std::int64_t templateSpheres,
+                      ClumpStore& outStore) {
   ClumpStore& c = outStore;
   c = ClumpStore{};
   c.count = bodies;
@@ -38,6 +38,12 @@ void LayoutClumpStore(Arena& arena, std::int64_t bodies, ClumpStore& outStore) {
   ForEachBodySum(c, carve);
   c.slotOf = arena.Allocate<std::int32_t>(PadToLanes(bodies));
   c.poseRows = arena.Allocate<double>(cPoseRow * PadToLanes(bodies));
+  ClumpTemplateTable& t = c.templates;
+  t.count = templates, t.sphereCount = templateSpheres;
+  t.inverseRows = arena.Allocate<double>(cTemplateRow * templates);
+  for (double** field : {&t.mass, &t.frameW, &t.frameX, &t.frameY, &t.frameZ, &t.boundRadius})
+    *field = arena.Allocate<double>(templates);
+  t.sphereRows = arena.Allocate<double>(cTemplateRow * templateSpheres);
 }
 
 void OrderBodiesBySpheres(const ClumpStore& bodies, const ParticleStore& spheres, const std::int32_t* sphereOrder,

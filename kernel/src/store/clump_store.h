@@ -7,14 +7,42 @@
 /// (OrderBodiesBySpheres), so the bodies a work block moves are the ones whose spheres it holds.
 /// Its frame is the principal frame of its union of spheres with the origin at the centre of
 /// mass; its component spheres have the consecutive stable sphere ids [firstSphere, firstSphere +
-/// sphereCount), and the particle store holds each one's owner (body slot) and body-frame offset.
-
+/// sphereCount), and the particle store holds each one's owner (body slot) and component (its row
+/// in the template table).
+///
+/// What every body of one shape and material shares (mass, inertia, principal frame, bound, the
+/// component spheres) lives once in the template table (ClumpTemplateTable; the shapes registered
+/// at setup, clump/clump_templates.h), and each body keeps the index of its template.
 #include <cstdint>
 
 #include "memory/arena.h"
 #include "store/particle_store.h"
 
 namespace dem {
+
+/// Doubles per row of the template table: a template's inverses, a component sphere.
+inline constexpr int cTemplateRow = 4;
+
+/// The clump templates of a scene, carved once at setup and never written after it. A lane group
+/// loads its bodies' or spheres' rows by their template or component indices (LoadRowColumns4):
+/// a scene of a few shapes has a few rows, which stay in L1 whatever the number of bodies.
+struct ClumpTemplateTable {
+  std::int64_t count = 0;        ///< templates
+  std::int64_t sphereCount = 0;  ///< component spheres of all the templates
+  /// Per template: 1/M (unit: 1/kg) and the inverse principal moments 1/Ix, 1/Iy, 1/Iz
+  /// (unit: 1/(kg m^2)), one row of cTemplateRow, for the kicks and the drift.
+  double* inverseRows = nullptr;
+  double* mass = nullptr;    ///< (unit: kg)
+  double* frameW = nullptr;  ///< rotation from the principal frame to the scene's body frame
+  double* frameX = nullptr;
+  double* frameY = nullptr;
+  double* frameZ = nullptr;
+  double* boundRadius = nullptr;  ///< largest distance from the centre of mass to a sphere surface (unit: m)
+  /// Per component sphere: its centre in the principal frame and its radius, x, y, z, R (unit: m),
+  /// one row of cTemplateRow, for the placement; a template's spheres in consecutive rows, in the
+  /// order of its shape.
+  double* sphereRows = nullptr;
+};
 
 struct ClumpStore {
   std::int64_t count = 0;
@@ -41,16 +69,6 @@ struct ClumpStore {
   double* torqueY = nullptr;
   double* torqueZ = nullptr;
   double* rollSum = nullptr;  ///< sum of mu_r |F_n| R_i over the body's contacts (unit: N m)
-  double* mass = nullptr;     ///< (unit: kg)
-  double* invMass = nullptr;
-  double* invIx = nullptr;    ///< inverse principal moments (unit: 1/(kg m^2))
-  double* invIy = nullptr;
-  double* invIz = nullptr;
-  double* frameW = nullptr;   ///< rotation from the principal frame to the scene's body frame
-  double* frameX = nullptr;
-  double* frameY = nullptr;
-  double* frameZ = nullptr;
-  double* boundRadius = nullptr;  ///< largest distance from the centre of mass to a sphere surface (unit: m)
   /// Each body's pose and motion in one row of cPoseRow doubles for the sphere placement, which
   /// loads a lane's row and transposes it (LoadRowColumns4) instead of gathering 18 arrays: the
   /// rotation matrix of q (row-major, 9), pos x, y, z, vel x, y, z, ang x, y, z, 0, 0. Derived,
@@ -58,15 +76,20 @@ struct ClumpStore {
   /// compute the matrix from q, which costs less than keeping it in arrays.
   double* poseRows = nullptr;
   std::int32_t* firstSphere = nullptr;
-  std::int32_t* sphereCount = nullptr;
+  std::int32_t* sphereCount = nullptr;  ///< its template's, kept beside firstSphere for the gather
+  std::int32_t* templateOf = nullptr;   ///< the body's template in `templates`
   std::int32_t* id = nullptr;      ///< stable id of the body in each slot
   std::int32_t* slotOf = nullptr;  ///< slot of each stable id (not permuted: rebuilt by IndexBodySlotsById)
+  ClumpTemplateTable templates;
 };
 
 /// Doubles per pose row (ClumpStore::poseRows), a multiple of four.
 inline constexpr int cPoseRow = 20;
 
-void LayoutClumpStore(Arena& arena, std::int64_t bodies, ClumpStore& outStore);
+/// Carves the store for `bodies` bodies and its table for `templates` templates of
+/// `templateSpheres` component spheres in all.
+void LayoutClumpStore(Arena& arena, std::int64_t bodies, std::int64_t templates, std::int64_t templateSpheres,
+                      ClumpStore& outStore);
 
 /// The order of the bodies after the spheres' permutation `sphereOrder` (new sphere slot k holds
 /// old slot sphereOrder[k]): outOrder[new body slot] = old body slot, the bodies by the new slot

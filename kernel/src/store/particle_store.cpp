@@ -29,8 +29,8 @@ void LayoutParticleStore(Arena& arena, std::int64_t spheres, int walls, bool rol
   s.capacity = PadToLanes(spheres);
   s.wallCount = walls;
   const int wallArrays = walls * (recordContacts ? 6 : 3);
-  // 22 + rollSum + material + id + owner + 3 offsets + 3 offsets from the centre of mass
-  const int maxPermuted = 32 + wallArrays;
+  // 22 + rollSum + material + id + owner + component + 3 offsets from the centre of mass
+  const int maxPermuted = 30 + wallArrays;
   s.permuted = arena.Allocate<PermutedArray>(maxPermuted);
 
   for (double** field : {&s.posX, &s.posY, &s.posZ, &s.velX, &s.velY, &s.velZ, &s.angX, &s.angY,
@@ -47,9 +47,7 @@ void LayoutParticleStore(Arena& arena, std::int64_t spheres, int walls, bool rol
   s.motionRows = arena.Allocate<double>(8 * s.capacity);
   if (clumps) {
     s.owner = PerSphere<std::int32_t>(arena, s);
-    s.offX = PerSphere<double>(arena, s);
-    s.offY = PerSphere<double>(arena, s);
-    s.offZ = PerSphere<double>(arena, s);
+    s.component = PerSphere<std::int32_t>(arena, s);
   }
   if (bodyLevers) {
     s.comOffX = PerSphere<double>(arena, s);

@@ -50,11 +50,10 @@ struct ParticleStore {
   std::int32_t* id = nullptr;
   std::int32_t* slotOf = nullptr;  ///< by stable id: current slot (not permuted itself)
 
-  /// Clump scenes only: the owning body and the sphere's centre in the body's principal frame.
+  /// Clump scenes only: the owning body (its slot) and the sphere's component, its row in the
+  /// template table (ClumpTemplateTable::sphereRows: its centre in the body's principal frame).
   std::int32_t* owner = nullptr;
-  double* offX = nullptr;  ///< (unit: m)
-  double* offY = nullptr;
-  double* offZ = nullptr;
+  std::int32_t* component = nullptr;
   /// Body-lever rolling scenes only: sphere centre minus its body's centre of mass, world frame,
   /// as the last sphere placement left it (unit: m).
   double* comOffX = nullptr;
@@ -86,7 +85,7 @@ struct ParticleStore {
 };
 
 /// Carves the store for `spheres` spheres and `walls` walls; `rolling` adds rollSum,
-/// `recordContacts` the diagnostic arrays, `clumps` the owner and offsets and `bodyLevers` the
+/// `recordContacts` the diagnostic arrays, `clumps` the owner and component and `bodyLevers` the
 /// offsets from the centre of mass (absent features take no memory).
 void LayoutParticleStore(Arena& arena, std::int64_t spheres, int walls, bool rolling,
                          bool recordContacts, bool clumps, ParticleStore& outStore, bool bodyLevers = false);
