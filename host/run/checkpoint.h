@@ -17,7 +17,7 @@ class World;
 namespace repose {
 
 /// The checkpoint format this build writes and reads.
-inline constexpr std::uint32_t cCheckpointVersion = 2;
+inline constexpr std::uint32_t cCheckpointVersion = 3;
 
 /// Readings of the front's spread a checkpoint holds (FrontReading's samples and the final one).
 inline constexpr int cFrontSamples = 64;

@@ -30,7 +30,7 @@ enum class EStage : std::uint8_t {
   CountHistory,     ///< the old pairs' history counted into the carry's buckets
   CarryHistory,     ///< the old pairs' history saved (no re-sort)
   PermuteArrays,    ///< the history saved and the store's arrays permuted into cell order
-  PackRows,         ///< the kinematic rows from the permuted arrays
+  PackRows,         ///< the kinematic rows from the permuted arrays, and the sums rows restarted
   FindPairs,        ///< each block's range of cells searched for pairs
   PlacePairs,       ///< each block's pairs copied to their segments
   RebuildTail,      ///< the new pairs' history, the reference positions and the wall candidates
@@ -41,7 +41,7 @@ enum class EStage : std::uint8_t {
   FloatPairsInOnePass,  ///< one thread, the float law: every pair onto the store's sums, then into the rows
   PlanPairWork,     ///< each block's share of the pairs (PairWorkPlan)
   CrossingPairs,    ///< the float law on more threads: the pairs across blocks, then the sums into the rows
-  StoreSums,        ///< the store's sums from their rows (a sphere scene's first half kick reads them)
+  StoreSums,        ///< the store's sums from their rows, restarted (a sphere scene's first half kick reads them)
   WallWork,         ///< the moving walls' power and work of the step
 };
 
@@ -76,10 +76,19 @@ struct StageList {
   const EStage* end() const { return stages + count; }
 };
 
-/// The stages of one scene's steps. Small (23 bytes): the plan fits in the room the arena's
-/// alignment leaves after the world's other members, so the state keeps its place in the block
-/// (World::SaveState).
+/// The stages of one scene's steps, and the two facts of its kind that choose them and that the
+/// stages read. Small (25 bytes): the plan fits in the room the arena's alignment leaves after the
+/// world's other members.
 struct StepPlan {
+  /// The bodies are clumps: a ClumpStore moves them, and their spheres are placed from their poses.
+  bool clumps = false;
+  /// The sphere-sphere law is the double one, whose passes read the spheres' kinematics from their
+  /// rows only: within a call the rows are the spheres' state. The sweeps between two steps (the
+  /// sphere kicks and drift, a clump scene's placement) write the rows alone, and the store's
+  /// position, velocity and spin arrays (read by the rebuild, the host and checkpoints) are
+  /// unpacked from them at a rebuild and for the call's end (a sphere scene's last half kick takes
+  /// the arrays).
+  bool rowsAreState = false;
   /// The forces of the state World::Create builds, after its first neighbour list.
   StageList<7> firstForces;
   /// A call's first half kick and drift.

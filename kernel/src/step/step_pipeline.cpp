@@ -11,7 +11,7 @@
 // and the walls, the pair rows' scatter and that sweep run block by block in one stage
 // (SphereStepEnd); the call's last step ends with the second half kick alone (SphereCallEnd),
 // which gives the store its sums. In a scene of the double law the sweeps between steps write the
-// kinematic rows alone (the spheres' state within a call, WorldImpl::rowsAreState); the rebuild and
+// kinematic rows alone (the spheres' state within a call, StepPlan::rowsAreState); the rebuild and
 // the call's end unpack the arrays. A clump scene's step end gathers its bodies' sums, kicks them
 // twice and drifts them in one sweep (ClumpStepEnd); the spheres are placed in the next step's
 // first stage (ClumpPlace). Nothing here allocates: every array is carved in Create.
@@ -54,26 +54,27 @@ void AddPairStages(const WorldImpl& w, StageList<7>& ioList) {
 
 StepPlan PlanSteps(const WorldImpl& w) {
   StepPlan plan;
+  plan.clumps = w.plan.clumps, plan.rowsAreState = w.plan.rowsAreState;
   // The walls add onto the sums rows. They stay there: a sphere scene's second half kick takes
   // them (KickFromSums; StoreSums at the start), a clump scene's gather reads them onto the
   // bodies; both restart the rows for the next step. The store's sphere sums are not written in
   // a clump scene: nothing reads them there.
   AddPairStages(w, plan.firstForces);
   plan.firstForces.Add(EStage::SumsTail);
-  if (w.hasClumps) plan.firstForces.Add(EStage::ClumpGather);
+  if (plan.clumps) plan.firstForces.Add(EStage::ClumpGather);
   if (w.walls.anyMoving) plan.firstForces.Add(EStage::WallWork);
-  if (!w.hasClumps) plan.firstForces.Add(EStage::StoreSums);  // the first half kick reads them
+  if (!plan.clumps) plan.firstForces.Add(EStage::StoreSums);  // the first half kick reads them
 
-  plan.callStart = w.hasClumps ? EStage::ClumpKickDrift : EStage::SphereKickDrift;
-  if (w.hasClumps) plan.forces.Add(EStage::ClumpPlace);
+  plan.callStart = plan.clumps ? EStage::ClumpKickDrift : EStage::SphereKickDrift;
+  if (plan.clumps) plan.forces.Add(EStage::ClumpPlace);
   plan.forces.Add(EStage::Clock);
   plan.forces.Add(EStage::Neighbours);
   AddPairStages(w, plan.forces);
   // A sphere scene's step end takes the walls in its own stage (SphereStepEnd); a clump scene's
   // gather needs every sphere's sums first.
-  if (w.hasClumps) plan.forces.Add(EStage::SumsTail);
-  plan.stepEnd.Add(w.hasClumps ? EStage::ClumpStepEnd : EStage::SphereStepEnd);
-  plan.callEnd.Add(w.hasClumps ? EStage::ClumpCallEnd : EStage::SphereCallEnd);
+  if (plan.clumps) plan.forces.Add(EStage::SumsTail);
+  plan.stepEnd.Add(plan.clumps ? EStage::ClumpStepEnd : EStage::SphereStepEnd);
+  plan.callEnd.Add(plan.clumps ? EStage::ClumpCallEnd : EStage::SphereCallEnd);
   if (w.walls.anyMoving) plan.stepEnd.Add(EStage::WallWork), plan.callEnd.Add(EStage::WallWork);
   return plan;
 }
@@ -99,7 +100,6 @@ void Neighbours(WorldImpl& w, StepStatus& ioStatus) {
 }
 
 void PairsInOnePass(WorldImpl& w) {
-  if (!w.sumsRestarted) ResetSphereSums(w.store, w.SumsStart(), 0, w.store.count, w.sphereSums);
   ComputePairForcesWideInRows(w.store, w.pairs, w.materials, w.dt, w.features, w.sphereSums);
 }
 
@@ -120,6 +120,12 @@ void CrossingPairs(WorldImpl& w) {
   LoadSphereSums(w.store, w.features.SumsRolling(), 0, w.store.count, w.sphereSums);
 }
 
+/// The store's sums from their rows, which then restart for the next force pass (WorldImpl::sphereSums).
+void StoreSums(WorldImpl& w) {
+  StoreSphereSums(w.sphereSums, w.features.SumsRolling(), 0, w.store.count, w.store);
+  ResetSphereSums(w.store, w.SumsStart(), 0, w.store.count, w.sphereSums);
+}
+
 /// After a force pass of a scene with moving walls: the blocks' power summed in block order (so
 /// any thread count gives the same bits), and after a step its work by the trapezoid rule,
 /// dt (P_start + P_end) / 2, added to wallWork.
@@ -128,21 +134,6 @@ void WallWork(WorldImpl& w) {
   for (double& p : w.blockWallPower) power += p, p = 0.0;
   if (w.steps > 0) w.wallWork += 0.5 * w.dt * (w.wallPower + power);
   w.wallPower = power;
-}
-
-/// Whether the sums rows hold the next force pass's start after `stage` (WorldImpl::sumsRestarted).
-bool SumsRestartedAfter(EStage stage, bool before) {
-  switch (stage) {
-    case EStage::PairsInOnePass:
-    case EStage::FloatPairsInOnePass:
-    case EStage::PairForces: return false;
-    case EStage::ClumpGather:
-    case EStage::SphereStepEnd:
-    case EStage::SphereCallEnd:
-    case EStage::ClumpStepEnd:
-    case EStage::ClumpCallEnd: return true;
-    default: return before;
-  }
 }
 
 }  // namespace
@@ -155,11 +146,10 @@ void RunStage(WorldImpl& w, EStage stage, StepStatus& ioStatus) {
     case EStage::FloatPairsInOnePass: FloatPairsInOnePass(w); break;
     case EStage::PlanPairWork: PlanPairWork(w); break;
     case EStage::CrossingPairs: CrossingPairs(w); break;
-    case EStage::StoreSums: StoreSphereSums(w.sphereSums, w.features.SumsRolling(), 0, w.store.count, w.store); break;
+    case EStage::StoreSums: StoreSums(w); break;
     case EStage::WallWork: WallWork(w); break;
     default: DEM_ASSERT(RunsOnBlocks(stage)); w.pool.Run(w, stage); break;
   }
-  w.sumsRestarted = SumsRestartedAfter(stage, w.sumsRestarted);
 }
 
 StepStatus AdvanceSteps(WorldImpl& w, std::int64_t count) {

@@ -26,7 +26,7 @@ void ClumpKickDrift(WorldImpl& w, const WorkBlock& b) {
 }
 
 void ClumpPlace(WorldImpl& w, const WorkBlock& b) {
-  w.blockMoved2[b.index] = PlaceClumpSpheres(w.store, w.clumps, !w.rowsAreState, b.sphereBegin, b.sphereEnd);
+  w.blockMoved2[b.index] = PlaceClumpSpheres(w.store, w.clumps, !w.plan.rowsAreState, b.sphereBegin, b.sphereEnd);
 }
 
 void PairForces(WorldImpl& w, const WorkBlock& b) {
@@ -38,7 +38,6 @@ void PairForces(WorldImpl& w, const WorkBlock& b) {
   }
   // The block's sums start in their rows and stay there until the step's end (SumsTail) has
   // added the rows of its tail and of the pairs across.
-  if (!w.sumsRestarted) ResetSphereSums(w.store, w.SumsStart(), b.sphereBegin, b.sphereEnd, w.sphereSums);
   ComputePairForcesWideInRows(w.store, head, w.materials, w.dt, w.features, w.sphereSums);
   plan.ForRowPieces(plan.rowShare[b.index], plan.rowShare[b.index + 1], [&](std::int64_t from, std::int64_t to) {
     PairList part = PairSegment(w.pairs, from, to);
@@ -74,13 +73,13 @@ void ClumpGather(WorldImpl& w, const WorkBlock& b) {
 void SphereStepEnd(WorldImpl& w, const WorkBlock& b) {
   SumsTail(w, b);
   w.blockMoved2[b.index] =
-      KickKickDrift(w.store, w.sphereSums, w.SumsStart(), 0.5 * w.dt, w.dt, w.rowsAreState, b.sphereBegin, b.sphereEnd);
+      KickKickDrift(w.store, w.sphereSums, w.SumsStart(), 0.5 * w.dt, w.dt, w.plan.rowsAreState, b.sphereBegin, b.sphereEnd);
 }
 
 /// A sphere scene's end of a call's last step: the sums' tail and the second half kick alone.
 void SphereCallEnd(WorldImpl& w, const WorkBlock& b) {
   SumsTail(w, b);
-  if (w.rowsAreState) UnpackKinematicRows(w.store, b.sphereBegin, b.sphereEnd);  // the arrays take over
+  if (w.plan.rowsAreState) UnpackKinematicRows(w.store, b.sphereBegin, b.sphereEnd);  // the arrays take over
   KickFromSums(w.store, w.sphereSums, w.SumsStart(), 0.5 * w.dt, b.sphereBegin, b.sphereEnd);
 }
 
@@ -96,7 +95,7 @@ void ClumpStepEnd(WorldImpl& w, const WorkBlock& b) {
 void ClumpCallEnd(WorldImpl& w, const WorkBlock& b) {
   GatherClumpForces(w.clumps, w.store, w.sphereSums, w.gravity, b.bodyBegin, b.bodyEnd);
   KickClumps(w.clumps, 0.5 * w.dt, b.bodyBegin, b.bodyEnd);
-  if (w.rowsAreState) UnpackKinematicRows(w.store, b.sphereBegin, b.sphereEnd);
+  if (w.plan.rowsAreState) UnpackKinematicRows(w.store, b.sphereBegin, b.sphereEnd);
 }
 
 }  // namespace
