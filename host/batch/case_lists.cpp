@@ -72,18 +72,20 @@ std::vector<double> ParseNumberList(const std::string& text, const std::string& 
 }
 
 // Built by appending: GCC 12 warns falsely (-Wrestrict) about "literal" + std::string temporaries.
-std::string CaseDirName(double dMm, std::uint64_t seed) {
-  std::string name(1, 'd');
-  name += FormatG(dMm, 6);
+std::string CaseDirName(CaseGroup dMm, std::uint64_t seed) {
+  std::string name(dMm ? "d" : "grain");
+  if (dMm) name += FormatG(*dMm, 6);
   name += "_s";
   name += std::to_string(seed);
   return name;
 }
 
-std::string DSeedLabel(double dMm, std::uint64_t seed) {
-  std::string label("d = ");
-  label += FormatG(dMm, 6);
-  label += " mm, seed ";
+std::string DSeedLabel(CaseGroup dMm, std::uint64_t seed) {
+  std::string label(dMm ? "d = " : "own grain, seed ");
+  if (dMm) {
+    label += FormatG(*dMm, 6);
+    label += " mm, seed ";
+  }
   label += std::to_string(seed);
   return label;
 }
@@ -92,6 +94,20 @@ std::string DOverride(double dMm) {
   std::string setting("repose.d=");
   setting += FormatG(dMm / 1000.0, 15);
   return setting;
+}
+
+std::vector<std::string> GroupOverrides(CaseGroup dMm) {
+  if (!dMm) return {};
+  return {DOverride(*dMm)};
+}
+
+std::vector<CaseGroup> CaseGroups(const std::vector<double>& dMm, bool dGiven, bool ownGrain, const std::string& sceneName) {
+  if (!ownGrain) return std::vector<CaseGroup>(dMm.begin(), dMm.end());
+  if (dGiven) {
+    throw InputError("--d: sets repose.d, the two-sphere grain's centre distance, but " + sceneName +
+                     " gives its own grain ([repose.grain]); leave out --d: its seeds are the one case group");
+  }
+  return {CaseGroup{}};
 }
 
 std::string JoinNumbers(const std::vector<double>& values) {

@@ -2,6 +2,7 @@
 /// The lists of the batch commands' command lines: --d (mm), --seeds, and the comma lists of others.
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -24,15 +25,26 @@ std::vector<std::uint64_t> ParseSeedList(const std::string& text, const std::str
 /// Parses "0.1,0.25": comma-separated positive numbers, in the order given. Throws InputError.
 std::vector<double> ParseNumberList(const std::string& text, const std::string& option);
 
-/// "d0_s1", "d7.6_s2": a (d, seed) case's directory name.
-std::string CaseDirName(double dMm, std::uint64_t seed);
+/// A batch's case group: a d of the paper's two-sphere grain (unit: mm), or empty for a scene of
+/// its own grain ([repose.grain]), which has no d axis, so its seeds are its one group.
+using CaseGroup = std::optional<double>;
 
-/// "d = 7.6 mm, seed 2".
-std::string DSeedLabel(double dMm, std::uint64_t seed);
+/// "d0_s1", "d7.6_s2": a (d, seed) case's directory name; "grain_s1" for the scene's own grain.
+std::string CaseDirName(CaseGroup dMm, std::uint64_t seed);
+
+/// "d = 7.6 mm, seed 2"; "own grain, seed 2".
+std::string DSeedLabel(CaseGroup dMm, std::uint64_t seed);
 
 /// "repose.d=0.0076": the override of a d given in mm (15 digits print 7.6 mm as 0.0076, the
 /// value the scene validates).
 std::string DOverride(double dMm);
+
+/// The case group's own overrides: its d's, or none for the scene's own grain.
+std::vector<std::string> GroupOverrides(CaseGroup dMm);
+
+/// The groups of a batch: each d of `dMm`, or the one group of a scene of its own grain. A --d
+/// given with such a scene (`dGiven`) is an InputError naming the conflict; `sceneName` names the scene.
+std::vector<CaseGroup> CaseGroups(const std::vector<double>& dMm, bool dGiven, bool ownGrain, const std::string& sceneName);
 
 /// "0,3.8,7.6".
 std::string JoinNumbers(const std::vector<double>& values);

@@ -43,6 +43,7 @@ double CostGuess(const FidelityVariant& v, const SceneFile& reference) {
     else if (key == "repose.scale") factor *= std::pow(value / reference.repose->scale, 3.0);
     else if (key == "simulation.rest_speed") factor *= 1.0;  // unknown until run: a pile may never rest
     else if (key == "repose.sphere_radius") factor *= std::pow(value / reference.repose->sphereRadius, -4.0);
+    else if (key == "repose.grain.spheres") factor *= std::pow(v.dScale, -4.0);
     else if (key.find(".shear_modulus") != std::string::npos) {
       const auto& grain = reference.scene.materials[static_cast<std::size_t>(reference.repose->grainMaterial)];
       factor *= std::sqrt(value / grain.shearModulus);
@@ -72,12 +73,14 @@ void PlanVariants(const FidelityOptions& options, const std::vector<FidelityVari
     for (const std::uint64_t seed : options.seeds) {
       for (const std::size_t v : *group) {
         for (const double d : options.dMm) {
+          // A scene of its own grain has no d: its one group is keyed d = 0 and sets none.
+          const CaseGroup group = options.ownGrain ? CaseGroup{} : CaseGroup{d};
           std::vector<std::string> own = variants[v].sets;
-          own.push_back(DOverride(d * variants[v].dScale));  // coarse graining scales d too
+          if (group) own.push_back(DOverride(*group * variants[v].dScale));  // coarse graining scales d too
           own.push_back("simulation.seed=" + std::to_string(seed));
           ioPlan.cases.push_back(PlanRunCase(options.scenePath, CaseOverrides(options.overrides, own), casesDir,
-                                             variants[v].name + "_" + CaseDirName(d, seed),
-                                             variants[v].name + ", " + DSeedLabel(d, seed)));
+                                             variants[v].name + "_" + CaseDirName(group, seed),
+                                             variants[v].name + ", " + DSeedLabel(group, seed)));
           ioPlan.keys.push_back({v, d, seed});
         }
       }
@@ -134,16 +137,20 @@ std::vector<FidelityVariant> Combinations(const std::vector<FidelityVariant>& va
 
 }  // namespace
 
-int RunFidelity(const FidelityOptions& options) {
-  if (options.dMm.empty()) throw InputError("--d: no d values");
-  if (options.seeds.empty()) throw InputError("--seeds: no seeds");
-  if (!(options.toleranceDeg > 0.0)) throw InputError("--tolerance: must be > 0 deg, got " + FormatG(options.toleranceDeg, 6));
-  RejectBatchKeys(options.overrides, "fidelity map");
-  const SceneFile reference = ParseBatchScene(options.scenePath, options.overrides);
+int RunFidelity(const FidelityOptions& given) {
+  if (given.dMm.empty()) throw InputError("--d: no d values");
+  if (given.seeds.empty()) throw InputError("--seeds: no seeds");
+  if (!(given.toleranceDeg > 0.0)) throw InputError("--tolerance: must be > 0 deg, got " + FormatG(given.toleranceDeg, 6));
+  RejectBatchKeys(given.overrides, "fidelity map");
+  const SceneFile reference = ParseBatchScene(given.scenePath, given.overrides);
   if (!reference.repose) {
-    throw InputError((options.scenePath.empty() ? std::string("scene") : options.scenePath) +
+    throw InputError((given.scenePath.empty() ? std::string("scene") : given.scenePath) +
                      ": has no [repose] table; the fidelity map measures the repose test's angle");
   }
+  FidelityOptions options = given;
+  options.ownGrain = !reference.repose->grainSpheres.empty();
+  CaseGroups(given.dMm, given.dGiven, options.ownGrain, given.scenePath);  // refuses --d beside an own grain
+  if (options.ownGrain) options.dMm = {0.0};
   std::vector<FidelityVariant> variants = SelectVariants(SingleKnobVariants(reference), options.variants);
   std::vector<std::size_t> singles(variants.size());
   for (std::size_t v = 0; v < variants.size(); ++v) singles[v] = v;
@@ -153,8 +160,9 @@ int RunFidelity(const FidelityOptions& options) {
   BatchRunner runner(options, "fidelity", /*failedRunsCount=*/true);
   FidelityFiles files(options, variants, plan.keys);
   BatchState state;
-  const std::string what = std::to_string(variants.size()) + " variants x " + std::to_string(options.dMm.size()) +
-                           " d x " + std::to_string(options.seeds.size()) + " seeds";
+  const std::string what = std::to_string(variants.size()) + " variants x " +
+                           (options.ownGrain ? std::string("own grain") : std::to_string(options.dMm.size()) + " d") +
+                           " x " + std::to_string(options.seeds.size()) + " seeds";
   BatchOutcome outcome = runner.Run(plan.cases, what, files, state);
 
   if (outcome.stopSignal == 0 && options.combine) {

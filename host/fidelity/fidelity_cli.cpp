@@ -13,7 +13,10 @@ CLI::App* AddFidelityCommand(CLI::App& app, FidelityCommandLine& line) {
       "(the cheapest setting within the tolerance at every d, as --set overrides), pareto.svg and report.md. "
       "Resumable like sweep");
   FidelityOptions& o = line.options;
-  fidelity->add_option("--d", line.d, "Centre distances IN MILLIMETRES, comma-separated (as for sweep)")
+  fidelity->add_option("--d", line.d,
+                       "Centre distances IN MILLIMETRES, comma-separated (as for sweep; an error with a scene of its "
+                       "own grain, whose seeds are the map's one group)")
+      ->each([&line](const std::string&) { line.options.dGiven = true; })
       ->type_name("LIST")
       ->capture_default_str();
   fidelity->add_option("--seeds", line.seeds, "Fill seeds, comma-separated: each variant runs every d with each")

@@ -125,7 +125,8 @@ json FidelityJson(const FidelityOptions& options, const std::vector<FidelityVari
   const bool refComplete = !stats.empty() && stats[0].variant == 0 && stats[0].complete;
   json j;
   j["tolerance_deg"] = options.toleranceDeg;
-  j["d_mm"] = options.dMm;
+  j["d_mm"] = options.ownGrain ? json::array() : json(options.dMm);
+  if (options.ownGrain) j["own_grain"] = true;  // [repose.grain]: the seeds are the one group
   j["seeds"] = options.seeds;
   j["scene"] = options.scenePath.empty() ? json("the paper's scene") : json(options.scenePath);
   j["overrides"] = options.overrides;
@@ -180,8 +181,9 @@ std::string ReportRunsAndRule(const FidelityOptions& options, const BatchState& 
   std::string md;
   md += "Runs: " + std::to_string(state.Done()) + " of " + std::to_string(state.results.size()) + " done. Reference: " +
         (options.scenePath.empty() ? std::string("the paper's scene") : options.scenePath) +
-        (options.overrides.empty() ? std::string() : " with `" + SetsText(options.overrides) + "`") + ", d = " +
-        JoinNumbers(options.dMm) + " mm, seeds " + JoinSeeds(options.seeds) + ".\n\n";
+        (options.overrides.empty() ? std::string() : " with `" + SetsText(options.overrides) + "`") + ", " +
+        (options.ownGrain ? "its own grain ([repose.grain]: no d axis)" : "d = " + JoinNumbers(options.dMm) + " mm") +
+        ", seeds " + JoinSeeds(options.seeds) + ".\n\n";
   std::size_t reused = 0;
   for (const std::optional<CaseResult>& r : state.results) reused += r && r->reusedFrom ? 1 : 0;
   if (reused > 0) {
@@ -213,7 +215,7 @@ std::string VariantTable(const FidelityOptions& options, const std::vector<Fidel
                          const std::optional<std::size_t>& pick) {
   std::string md;
   std::vector<std::string> header{"variant", "knobs"};
-  for (const double d : options.dMm) header.push_back("error at d = " + FormatG(d, 6) + " mm [deg]");
+  for (const double d : options.dMm) header.push_back("error at " + GroupText(options, d) + " [deg]");
   header.insert(header.end(), {"max |bias|", "max bound", "pooled sd (dof)", "wall s", "CPU s", "sphere-steps", "speed-up wall", "speed-up run (CPU)", "speed-up sphere-steps",
                                "status"});
   std::vector<std::vector<std::string>> rows;
@@ -262,7 +264,7 @@ std::string ReportFrontAndGaps(const FidelityOptions& options, const std::vector
   for (std::size_t v = 0; v < variants.size(); ++v) {
     const auto first = std::find_if(runs.begin(), runs.end(), [&](const FidelityRun& r) { return r.variant == v && r.result.failed; });
     if (first == runs.end()) continue;
-    broke += "- `" + variants[v].name + "` at d = " + FormatG(first->dMm, 6) + " mm, seed " + std::to_string(first->seed) +
+    broke += "- `" + variants[v].name + "` at " + GroupText(options, first->dMm) + ", seed " + std::to_string(first->seed) +
              ": " + (first->result.refused ? "refused at setup: " : "the run failed: ") + first->result.failure + "\n";
   }
   if (!broke.empty()) md += "\n## Variants that broke\n\n" + broke;

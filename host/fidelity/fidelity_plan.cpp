@@ -4,11 +4,22 @@
 
 #include "common/input_error.h"
 #include "common/text_format.h"
+#include "scene/grain_sizes.h"
 #include "scene/scene_file.h"
 
 namespace repose {
 
 namespace {
+
+/// "[[x, y, z, r], ...]": the TOML array of repose.grain.spheres, to 12 digits as the other levels.
+std::string SpheresToml(const std::vector<dem::ClumpSphere>& spheres) {
+  std::string text = "[";
+  for (const dem::ClumpSphere& s : spheres) {
+    text += (text.size() > 1 ? ", [" : "[") + FormatG(s.offset.x, 12) + ", " + FormatG(s.offset.y, 12) + ", " +
+            FormatG(s.offset.z, 12) + ", " + FormatG(s.radius, 12) + "]";
+  }
+  return text + "]";
+}
 
 FidelityVariant Single(std::string name, std::string knob, std::string set) {
   FidelityVariant v;
@@ -51,8 +62,10 @@ std::vector<FidelityVariant> SingleKnobVariants(const SceneFile& reference) {
     // of grains, so the mass would grow as k^3 instead).
     if (reference.repose->count == 0) {
       for (const double k : {1.25, 1.5, 2.0}) {
+        const std::vector<dem::ClumpSphere>& own = reference.repose->grainSpheres;
         FidelityVariant v = Single("cg" + FormatG(k, 3), "coarse",
-                                   "repose.sphere_radius=" + FormatG(k * reference.repose->sphereRadius, 12));
+                                   own.empty() ? "repose.sphere_radius=" + FormatG(k * reference.repose->sphereRadius, 12)
+                                               : "repose.grain.spheres=" + SpheresToml(Scaled(own, k)));
         v.dScale = k;
         variants.push_back(v);
       }

@@ -18,7 +18,8 @@ struct FidelityVariant {
   std::vector<std::string> sets;  ///< its --set KEY=VALUE overrides, after the user's
   bool combination = false;       ///< planned from the single-knob results
   /// Factor on the case's d (coarse graining scales the grain, both its radius and its d): the
-  /// case at d of the map runs with repose.d = dScale x d, and the map reports it at d.
+  /// case at d of the map runs with repose.d = dScale x d, and the map reports it at d. For a scene
+  /// of its own grain, the factor its spheres are scaled by (it has no d to set).
   double dScale = 1.0;
 };
 
@@ -31,7 +32,8 @@ struct FidelityVariant {
 ///   coarse     grains scaled up by k = 1.25, 1.5, 2 in the same rig ("cg1.25"): repose.sphere_radius
 ///              x k and (dScale) repose.d x k, the shape kept; the total mass stays, so the count
 ///              falls as k^-3, and the Rayleigh step and the default skin (0.2 x the smallest
-///              radius) grow as k: a run costs about k^-4 of the reference's
+///              radius) grow as k: a run costs about k^-4 of the reference's. A scene of its own grain
+///              scales repose.grain.spheres instead, every offset and radius x k (the same shape).
 /// Levels equal to the reference's own are left out. The reference comes first.
 std::vector<FidelityVariant> SingleKnobVariants(const SceneFile& reference);
 

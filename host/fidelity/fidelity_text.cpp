@@ -44,6 +44,14 @@ std::string RunCommand(const FidelityOptions& options, const FidelityVariant& v)
 }
 
 /// "0.42" for a finite bound, "none" when no seed scatter was measured (one seed).
+std::string GroupText(const FidelityOptions& options, double dMm) {
+  if (options.ownGrain) return "the own grain";
+  std::string text("d = ");
+  text += FormatG(dMm, 6);
+  text += " mm";
+  return text;
+}
+
 std::string BoundText(double bound) { return std::isfinite(bound) ? F("%.2f", bound) : std::string("none"); }
 
 std::string ErrorText(const FidelityPoint& p, bool oneSeedForm, bool reference) {

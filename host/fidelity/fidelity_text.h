@@ -15,6 +15,9 @@ std::string Joined(const std::vector<std::string>& items, const char* sep);
 /// The `repose run` command of variant `v` (with the user's scene and overrides).
 std::string RunCommand(const FidelityOptions& options, const FidelityVariant& v);
 
+/// "d = 3.8 mm", or "the own grain" for a scene of its own grain (the map's one group).
+std::string GroupText(const FidelityOptions& options, double dMm);
+
 /// "0.42" for a finite bound, "none" when no seed scatter was measured (one seed).
 std::string BoundText(double bound);
 

@@ -8,6 +8,8 @@
 #include "common/input_error.h"
 #include "common/text_format.h"
 #include "scene/scene_file.h"
+#include "stats/sample_stats.h"
+#include "sweep/sweep_grain.h"
 #include "sweep/sweep_outputs.h"
 #include "sweep/sweep_report.h"
 
@@ -19,7 +21,7 @@ namespace fs = std::filesystem;
 
 /// One (d, seed) of the sweep, beside its batch case.
 struct SweepPoint {
-  double dMm = 0.0;
+  CaseGroup dMm;  ///< empty: the scene's own grain
   std::uint64_t seed = 1;
   double dOverDmax = 0.0;  ///< as the case's scene has it: d / (2 sphere_radius)
 };
@@ -27,10 +29,10 @@ struct SweepPoint {
 const char* Plural(std::size_t n, const char* one, const char* many) { return n == 1 ? one : many; }
 
 /// The command that reproduces the sweep's table (--jobs and --out do not change it).
-std::string SettingsLine(const SweepOptions& options) {
+std::string SettingsLine(const SweepOptions& options, bool ownGrain) {
   std::string line = "repose sweep";
   line += options.scenePath.empty() ? "" : " " + options.scenePath;
-  line += " --d " + JoinNumbers(options.dMm) + " --seeds " + JoinSeeds(options.seeds);
+  line += (ownGrain ? "" : " --d " + JoinNumbers(options.dMm)) + " --seeds " + JoinSeeds(options.seeds);
   for (const std::string& setting : options.overrides) line += " --set " + setting;
   if (options.scenePath.empty()) line += " (the paper's scene)";
   return line;
@@ -38,7 +40,7 @@ std::string SettingsLine(const SweepOptions& options) {
 
 Table3Row RowOf(const SweepPoint& point, const CaseResult& r) {
   Table3Row row;
-  row.dMm = point.dMm;
+  row.dMm = point.dMm.value_or(0.0);
   row.dOverDmax = point.dOverDmax;
   row.alphaXDeg = r.alphaXDeg;
   row.alphaZDeg = r.alphaZDeg;
@@ -60,10 +62,12 @@ Table3Row RowOf(const SweepPoint& point, const CaseResult& r) {
 /// The sweep's four files, from the engine's state.
 class SweepFiles final : public BatchReport {
  public:
-  SweepFiles(const SweepOptions& options, const std::vector<SweepPoint>& points, fs::path dir)
-      : mPoints(points), mDir(std::move(dir)), mSettings(SettingsLine(options)), mMachine(MachineDescription()),
-        mBaselineName(options.comparePath) {
+  SweepFiles(const SweepOptions& options, const std::vector<SweepPoint>& points, bool ownGrain, fs::path dir)
+      : mPoints(points), mDir(std::move(dir)), mSettings(SettingsLine(options, ownGrain)), mMachine(MachineDescription()),
+        mBaselineName(options.comparePath), mOwnGrain(ownGrain) {
     if (options.comparePath.empty()) return;
+    // Another sweep's table3.csv is compared by d, which a scene of its own grain does not have.
+    if (ownGrain) throw InputError("--compare: compares by d, and " + options.scenePath + " gives its own grain ([repose.grain]), which has no d");
     std::error_code error;
     if (!fs::is_regular_file(options.comparePath, error)) throw InputError("--compare " + options.comparePath + ": no such file");
     mBaseline = ParseTable3Csv(ReadWholeFile(options.comparePath), "--compare " + options.comparePath);
@@ -87,6 +91,7 @@ class SweepFiles final : public BatchReport {
     input.unfinished = state.Unfinished();
     input.baseline = mBaseline;
     input.baselineName = mBaselineName;
+    input.ownGrain = mOwnGrain;
     WriteSweepOutputs(mDir, input);
   }
 
@@ -96,8 +101,43 @@ class SweepFiles final : public BatchReport {
   const std::string mSettings;
   const std::string mMachine;
   const std::string mBaselineName;
+  const bool mOwnGrain;
   std::vector<Table3Row> mBaseline;
 };
+
+/// The sweep's cases, seed by seed, all d for each: a sweep stopped half way already has a whole
+/// curve to plot. Every case's scene is parsed here, so bad input fails before DIR exists.
+void PlanSweep(const SweepOptions& options, const std::vector<CaseGroup>& groups, std::vector<BatchCase>& outPlan,
+               std::vector<SweepPoint>& outPoints) {
+  const fs::path casesDir = fs::path(options.outDir) / "cases";
+  for (const std::uint64_t seed : options.seeds) {
+    for (const CaseGroup& dMm : groups) {
+      SceneFile file;
+      std::vector<std::string> own = GroupOverrides(dMm);
+      own.push_back("simulation.seed=" + std::to_string(seed));
+      outPlan.push_back(PlanRunCase(options.scenePath, CaseOverrides(options.overrides, own), casesDir,
+                                    CaseDirName(dMm, seed), DSeedLabel(dMm, seed), &file));
+      outPoints.push_back({dMm, seed, file.repose->d / (2.0 * file.repose->sphereRadius)});
+    }
+  }
+}
+
+/// The console's line of the result: the quadratic in d/d_max, or an own grain's mean over the seeds.
+std::string ResultLine(const std::vector<Table3Row>& rows, bool ownGrain) {
+  if (ownGrain) {
+    const SampleStats s = SeedStats(rows, EAngleReading::Centre);
+    if (s.n == 0) return "angle: none yet";
+    return "angle: " + FormatG(s.mean, 5) + " deg" + (s.n > 1 ? " +- " + FormatG(s.Se(), 3) + " (se)" : "") +
+           " over " + std::to_string(s.n) + " " + Plural(static_cast<std::size_t>(s.n), "seed", "seeds");
+  }
+  const QuadraticFit fit = FitRows(rows);
+  if (!fit.HasCurve()) return "fit:   none: " + fit.reason;
+  const auto term = [](double coefficient, const char* suffix) {
+    return (coefficient < 0.0 ? " - " : " + ") + FormatG(std::fabs(coefficient), 5) + suffix;
+  };
+  return "fit:   alpha = " + FormatG(*fit.a2, 5) + " x^2" + term(*fit.a1, " x") + term(*fit.a0, "") +
+         (fit.r2 ? ", R^2 = " + FormatG(*fit.r2, 4) : "") + " (paper: -12.214 x^2 + 28.052 x + 5.7117, R^2 = 0.9928)";
+}
 
 }  // namespace
 
@@ -108,46 +148,27 @@ int RunSweep(const SweepOptions& options) {
   if (options.seeds.empty()) throw InputError("--seeds: no seeds");
   if (options.jobs < 1) throw InputError("--jobs: must be >= 1, got " + std::to_string(options.jobs));
   RejectBatchKeys(options.overrides, "sweep");
-  if (!ParseBatchScene(options.scenePath, options.overrides).repose) {
+  const SceneFile scene = ParseBatchScene(options.scenePath, options.overrides);
+  if (!scene.repose) {
     throw InputError((options.scenePath.empty() ? std::string("scene") : options.scenePath) +
                      ": has no [repose] table; the sweep runs the repose test");
   }
-
-  // Seed by seed, all d for each: a sweep stopped half way already has a whole curve to plot.
-  // Every case's scene is parsed here, so bad input fails before DIR exists.
-  const fs::path outDir = options.outDir;
+  const bool ownGrain = !scene.repose->grainSpheres.empty();
+  const std::vector<CaseGroup> groups = CaseGroups(options.dMm, options.dGiven, ownGrain, options.scenePath);
   std::vector<BatchCase> plan;
   std::vector<SweepPoint> points;
-  for (const std::uint64_t seed : options.seeds) {
-    for (const double dMm : options.dMm) {
-      SceneFile file;
-      plan.push_back(PlanRunCase(options.scenePath,
-                                 CaseOverrides(options.overrides, {DOverride(dMm), "simulation.seed=" + std::to_string(seed)}),
-                                 outDir / "cases", CaseDirName(dMm, seed), DSeedLabel(dMm, seed), &file));
-      points.push_back({dMm, seed, file.repose->d / (2.0 * file.repose->sphereRadius)});
-    }
-  }
+  PlanSweep(options, groups, plan, points);
 
-  SweepFiles files(options, points, outDir);  // reads --compare's table before anything runs
+  SweepFiles files(options, points, ownGrain, options.outDir);  // reads --compare's table before anything runs
   BatchRunner runner(options, "sweep");
   BatchState state;
-  const std::string what = std::to_string(options.dMm.size()) + " d x " + std::to_string(options.seeds.size()) + " " +
-                           Plural(options.seeds.size(), "seed", "seeds");
+  const std::string what = (ownGrain ? std::string("own grain") : std::to_string(options.dMm.size()) + " d") + " x " +
+                           std::to_string(options.seeds.size()) + " " + Plural(options.seeds.size(), "seed", "seeds");
   const BatchOutcome outcome = runner.Run(plan, what, files, state);
 
   SayLine(options.progress, runner.DoneLine(outcome, state));
-  const QuadraticFit fit = FitRows(files.Rows(state));
-  if (fit.HasCurve()) {
-    const auto term = [](double coefficient, const char* suffix) {
-      return (coefficient < 0.0 ? " - " : " + ") + FormatG(std::fabs(coefficient), 5) + suffix;
-    };
-    SayLine(options.progress, "fit:   alpha = " + FormatG(*fit.a2, 5) + " x^2" + term(*fit.a1, " x") +
-                                  term(*fit.a0, "") + (fit.r2 ? ", R^2 = " + FormatG(*fit.r2, 4) : "") +
-                                  " (paper: -12.214 x^2 + 28.052 x + 5.7117, R^2 = 0.9928)");
-  } else {
-    SayLine(options.progress, "fit:   none: " + fit.reason);
-  }
-  const std::string dir = outDir.string() + "/";
+  SayLine(options.progress, ResultLine(files.Rows(state), ownGrain));
+  const std::string dir = options.outDir + "/";
   SayLine(options.progress, "wrote  " + dir + "table3.csv, " + dir + "fit.json, " + dir + "plot.svg, " + dir + "report.md");
   return runner.Finish(outcome, state);
 }

@@ -17,9 +17,6 @@ namespace repose {
 
 namespace {
 
-/// Keyed by d rounded to 1 um, as the report's other tables.
-std::int64_t DKey(double dMm) { return std::llround(dMm * 1000.0); }
-
 /// Each d's values of `value` over `rows` (rows without it are left out).
 std::map<std::int64_t, std::vector<double>> ByD(const std::vector<Table3Row>& rows,
                                                 const std::function<std::optional<double>(const Table3Row&)>& value) {

@@ -4,6 +4,7 @@
 
 #include "common/files.h"
 #include "dem/world.h"
+#include "sweep/sweep_grain.h"
 #include "sweep/sweep_paper.h"
 #include "sweep/sweep_plot.h"
 #include "sweep/sweep_report.h"
@@ -46,6 +47,9 @@ std::string Note(const std::string& settings) {
   return settings.size() <= cMaxChars ? settings : settings.substr(0, cMaxChars - 3) + "...";
 }
 
+/// The four files of a scene of its own grain (sweep_grain.h), from its sorted rows.
+void WriteGrainSweepOutputs(const std::filesystem::path& dir, const SweepOutputsInput& input, const std::vector<Table3Row>& rows);
+
 }  // namespace
 
 QuadraticFit FitRows(const std::vector<Table3Row>& rows, EAngleReading reading) {
@@ -73,6 +77,7 @@ std::string FitJsonText(const QuadraticFit& ours, const QuadraticFit& oursTop, c
 void WriteSweepOutputs(const std::filesystem::path& dir, const SweepOutputsInput& input) {
   std::vector<Table3Row> rows = input.rows;
   SortTable3Rows(rows);
+  if (input.ownGrain) return WriteGrainSweepOutputs(dir, input, rows);
   const QuadraticFit ours = FitRows(rows);
   const QuadraticFit oursTop = FitRows(rows, EAngleReading::TopOfGrain);
   const QuadraticFit paper = FitRows(PaperTable3Rows());
@@ -105,5 +110,25 @@ void WriteSweepOutputs(const std::filesystem::path& dir, const SweepOutputsInput
   report.build = dem::BuildConfigString();
   WriteFileAtomically(dir / "report.md", ReportMarkdownText(report));
 }
+
+namespace {
+
+void WriteGrainSweepOutputs(const std::filesystem::path& dir, const SweepOutputsInput& input, const std::vector<Table3Row>& rows) {
+  WriteFileAtomically(dir / "table3.csv", Table3CsvText(rows, /*dAxis=*/false));
+  WriteFileAtomically(dir / "fit.json", GrainFitJsonText(rows));
+  WriteFileAtomically(dir / "plot.svg", GrainPlotSvgText(rows, Note(input.settings)));
+  ReportInput report;
+  report.ours = rows;
+  report.settings = input.settings;
+  report.casesPlanned = input.casesPlanned;
+  report.unfinished = input.unfinished;
+  report.sweepSeconds = input.sweepSeconds;
+  report.machine = input.machine;
+  report.build = dem::BuildConfigString();
+  report.ownGrain = true;
+  WriteFileAtomically(dir / "report.md", GrainReportMarkdownText(report));
+}
+
+}  // namespace
 
 }  // namespace repose

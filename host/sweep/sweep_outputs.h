@@ -21,6 +21,7 @@ struct SweepOutputsInput {
   std::string machine;                 ///< MachineDescription()
   std::vector<Table3Row> baseline;     ///< another sweep's rows to compare against (--compare); may be empty
   std::string baselineName;            ///< where they come from, as the report names them
+  bool ownGrain = false;               ///< the scene gives its own grain: one case group (sweep_grain.h)
 };
 
 /// fit.json text: our fit by the paper's rule (top-level a2, a1, a0, r2, n, with null coefficients

@@ -12,6 +12,7 @@
 
 #include "report/markdown_table.h"
 #include "sweep/sweep_compare.h"
+#include "sweep/sweep_report_parts.h"
 #include "stats/sample_stats.h"
 #include "sweep/sweep_paper.h"
 #include "common/text_format.h"
@@ -19,14 +20,6 @@
 namespace repose {
 
 namespace {
-
-std::string OrDash(const std::optional<double>& value, const char* format) {
-  return value ? Format(format, *value) : "–";
-}
-
-/// Rows of one d. Keyed by d rounded to 1 um: ours come from the command line, the paper's from
-/// its table, and both say "7.6".
-std::int64_t DKey(double dMm) { return std::llround(dMm * 1000.0); }
 
 void PointByPoint(std::string& md, const ReportInput& input) {
   struct PerD {
@@ -88,80 +81,11 @@ void Coefficients(std::string& md, const ReportInput& input) {
   }
 }
 
-/// Mean and sample standard deviation, as "m ± s" in `format`; a dash with no values.
-std::string MeanSd(const std::vector<double>& v, const char* format) {
-  if (v.empty()) return "–";
-  const SampleStats s = Summarise(v);
-  const std::string m = Format(format, s.mean);
-  return s.n < 2 ? m : m + " ± " + Format(format, s.sd);
-}
-
-/// Each measurement's seed scatter at each d: its mean and one run's standard deviation.
-void Measurements(std::string& md, const ReportInput& input) {
-  struct PerD {
-    double dMm = 0.0;
-    std::vector<double> alpha, density, height, top, footprint, strays;
-  };
-  std::map<std::int64_t, PerD> byD;
-  for (const Table3Row& row : input.ours) {
-    PerD& e = byD[DKey(row.dMm)];
-    e.dMm = row.dMm;
-    e.alpha.push_back(row.alphaMeanDeg);
-    for (const auto& [value, into, scale] : {std::tuple{&row.bulkDensity, &e.density, 1.0}, std::tuple{&row.fillHeight, &e.height, 1000.0},
-                                             std::tuple{&row.pileTopHeight, &e.top, 1000.0},
-                                             std::tuple{&row.footprintDiameter, &e.footprint, 1000.0},
-                                             std::tuple{&row.strayShare, &e.strays, 100.0}}) {
-      if (*value) into->push_back(scale * **value);
-    }
-  }
-  std::vector<std::vector<std::string>> rows;
-  for (const auto& [key, e] : byD) {
-    rows.push_back({Format("%g", e.dMm), std::to_string(e.alpha.size()), MeanSd(e.alpha, "%.2f"), MeanSd(e.density, "%.1f"),
-                    MeanSd(e.height, "%.1f"), MeanSd(e.top, "%.1f"), MeanSd(e.footprint, "%.1f"), MeanSd(e.strays, "%.2f")});
-  }
-  md += MarkdownTable({"d [mm]", "runs", "alpha [deg]", "bulk density [kg/m³]", "fill height [mm]", "pile top [mm]",
-                       "footprint diameter [mm]", "strays [%]"},
-                      rows, "rrrrrrrr");
-  md += "\nMean ± one run's standard deviation over the seeds of each d (docs/repose-test.md defines each reading).\n";
-}
-
-void RunTable(std::string& md, const ReportInput& input) {
-  std::vector<std::vector<std::string>> rows;
-  for (const Table3Row& row : input.ours) {
-    rows.push_back({Format("%g", row.dMm), Format("%.3f", row.dOverDmax), std::to_string(row.repetition),
-                    Format("%.3f", row.alphaXDeg), Format("%.3f", row.alphaZDeg), Format("%.3f", row.alphaMeanDeg),
-                    OrDash(row.alphaFitDeg, "%.3f"),
-                    row.excludedGrains ? std::to_string(*row.excludedGrains) : std::string("–"),
-                    OrDash(row.wallSeconds, "%.1f")});
-  }
-  md += MarkdownTable({"d [mm]", "d/d_max", "seed", "alpha_x [deg]", "alpha_z [deg]", "mean [deg]", "surface fit [deg]",
-                       "excluded grains", "wall [s]"},
-                      rows, "rrrrrrrrr");
-}
-
 }  // namespace
 
 std::string ReportMarkdownText(const ReportInput& input) {
-  double caseSeconds = 0.0;
-  for (const Table3Row& row : input.ours) caseSeconds += row.wallSeconds.value_or(0.0);
-
   std::string md = "# Angle of repose against grain shape: the Table 3 sweep\n\n";
-  md += "Runs finished: " + std::to_string(input.ours.size()) + " of " + std::to_string(input.casesPlanned);
-  md += input.ours.size() == static_cast<std::size_t>(input.casesPlanned) ? ".\n\n"
-                                                                            : " (a partial sweep: rerun the same "
-                                                                              "command to finish it).\n\n";
-  md += "- Settings: " + input.settings + "\n";
-  md += "- Machine: " + input.machine + "\n";
-  md += "- Build: " + input.build + "\n";
-  md += "- Wall time: " + FormatDuration(caseSeconds) + " of stepping summed over the finished runs; " +
-        FormatDuration(input.sweepSeconds) + " elapsed in this invocation of the sweep\n";
-  md += "- Angle: alpha = mean of alpha_x and alpha_z (paper eqs. 4 and 5) over the pile; x = d/d_max with "
-        "d_max = 2 x sphere radius\n\n";
-  if (!input.unfinished.empty()) {
-    md += "Not finished:\n\n";
-    for (const std::string& line : input.unfinished) md += "- " + line + "\n";
-    md += "\n";
-  }
+  Preamble(md, input, "x = d/d_max with d_max = 2 x sphere radius");
   md += "## Point by point\n\n";
   PointByPoint(md, input);
   md += "\n## Two readings beside the paper\n\n";
@@ -173,9 +97,9 @@ std::string ReportMarkdownText(const ReportInput& input) {
   md += "\n## Quadratic fit, alpha = a2 x² + a1 x + a0\n\n";
   Coefficients(md, input);
   md += "\n## Every measurement, mean and seed scatter\n\n";
-  Measurements(md, input);
+  MeasurementsSection(md, input);
   md += "\n## Our runs\n\n";
-  RunTable(md, input);
+  RunsSection(md, input);
   md += "\nFiles: table3.csv (these runs), fit.json (both fits), plot.svg (both, drawn), cases/ (one directory "
         "per run: result.json, scene.toml, log.txt).\n";
   return md;

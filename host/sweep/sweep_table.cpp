@@ -50,12 +50,13 @@ std::string Number(double value, const char* format) {
 
 }  // namespace
 
-std::string Table3CsvText(const std::vector<Table3Row>& rows) {
+std::string Table3CsvText(const std::vector<Table3Row>& rows, bool dAxis) {
   std::string text(cTable3Header);
   text += '\n';
   for (const Table3Row& row : rows) {
     // Angles to 0.001 deg as the paper prints them; d/d_max to 6 digits since 1/7.6 does not end.
-    text += Number(row.dMm, "%.6g") + ',' + Number(row.dOverDmax, "%.6g") + ',' + Number(row.alphaXDeg, "%.3f") + ',' +
+    text += dAxis ? Number(row.dMm, "%.6g") + ',' + Number(row.dOverDmax, "%.6g") + ',' : std::string(",,");
+    text += Number(row.alphaXDeg, "%.3f") + ',' +
             Number(row.alphaZDeg, "%.3f") + ',' + Number(row.alphaMeanDeg, "%.3f") + ',' +
             std::to_string(row.repetition) + ',';
     if (row.alphaFitDeg) text += Number(*row.alphaFitDeg, "%.3f");

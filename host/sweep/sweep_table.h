@@ -50,7 +50,8 @@ inline constexpr std::string_view cTable3Header =
     "alpha_top_deg";
 
 /// table3.csv text of `rows` in their order, with the header line; empty optionals are empty fields.
-std::string Table3CsvText(const std::vector<Table3Row>& rows);
+/// Without `dAxis` (a scene of its own grain, which has no d) d_mm and d_over_dmax are empty too.
+std::string Table3CsvText(const std::vector<Table3Row>& rows, bool dAxis = true);
 
 /// Parses a Table 3 CSV with at least the first six columns, named as in the header above (in that
 /// order; the optional ones may follow, any leading number of them). `sourceName` prefixes errors. Throws InputError.
