@@ -101,7 +101,7 @@ TEST_CASE("a sweep of a scene of its own grain runs its seeds as one group, and 
   CHECK(fs::last_write_time(out / "cases" / "grain_s1" / "result.json") == stamp);
 }
 
-TEST_CASE("--d beside a scene of its own grain is an error naming repose.d and [repose.grain]", "[host][sweep][fidelity][grain]") {
+TEST_CASE("a --d beside a scene of its own grain is an error naming repose.d and its grain table", "[host][sweep][fidelity][grain]") {
   TempDir dir("own_grain_d");
   const std::string scene = Quote(WriteScene(dir.path));
   const std::string out = " --out " + Quote(dir.path / "out");
