@@ -222,7 +222,10 @@ std::string ReportOf(const CalibrateOptions& o, const std::vector<JointRun>& run
                         rows, "lrrrrr");
     const JointSeparation& sep = sens.separation;
     const auto half = [&](int a) {
+      const CalibrateParam& p = o.params[a];
+      const double range = log[a] ? std::log10(p.hi / p.lo) : p.hi - p.lo;
       if (!std::isfinite(sep.halfWidth95[a])) return std::string("not fixed");
+      if (sep.halfWidth95[a] > range) return std::string("not fixed (the half-width is wider than the range searched)");
       return log[a] ? "a factor of " + Format("%.2f", std::pow(10.0, sep.halfWidth95[a])) : "+-" + FormatG(sep.halfWidth95[a], 3);
     };
     md += "\nThe first two measurements' gradients, each parameter scaled by its range, lie " + Format("%.0f", sep.angleDeg) +
