@@ -173,6 +173,22 @@ json JsonOf(const CalibrateOptions& o, const std::vector<JointRun>& runs, const 
   return j;
 }
 
+/// The ends of the ranges the answer's 95% region runs to ("the lower end of `KEY` (0.0025)"), or
+/// nothing when the measurements bound it everywhere.
+std::string OpenEnds(const CalibrateOptions& o, const JointAnswer& a) {
+  std::string ends;
+  for (int k = 0; k < 2; ++k) {
+    const auto add = [&](bool bounded, const char* which, double at) {
+      if (bounded) return;
+      ends += (ends.empty() ? "" : " and ") + std::string("the ") + which + " end of `" + o.params[k].key + "` (" +
+              FormatG(at, 4) + ")";
+    };
+    add(a.region.lo95Bounded[k], "lower", o.params[k].lo);
+    add(a.region.hi95Bounded[k], "upper", o.params[k].hi);
+  }
+  return ends;
+}
+
 std::string ReportOf(const CalibrateOptions& o, const std::vector<JointRun>& runs, const std::optional<JointAnswer>& answer,
                      const JointSensitivity& sens, const std::string& error, const std::string& machine, const std::array<bool, 2>& log) {
   std::string md = "# Joint calibration of `" + o.params[0].key + "` and `" + o.params[1].key + "`\n\nTargets:";
@@ -191,7 +207,10 @@ std::string ReportOf(const CalibrateOptions& o, const std::vector<JointRun>& run
     }
     md += a.region.band ? "- **The measurements do not fix both parameters**: the 95% region is a band that runs to both ends of a range "
                           "(region.svg). Any point of the band gives the targets within the runs' scatter.\n"
-                        : "- The 95% region is closed inside the ranges: the measurements fix both parameters to it.\n";
+                        : OpenEnds(o, a).empty()
+                        ? "- The 95% region is closed inside the ranges: the measurements fix both parameters to it.\n"
+                        : "- The 95% region is closed except where it reaches " + OpenEnds(o, a) +
+                              ": there the range searched bounds it, not the measurements.\n";
     md += "- Stop: " + a.stopReason + ". Fit of " + a.fitOf + ": " + std::to_string(a.fitRuns) + " runs, " +
           (a.fit.degree == 2 ? "a quadratic" : "a plane") + ", " + FormatG(a.fit.dof, 3) + " degrees of freedom; T = " +
           Format("%.2f", a.region.statistic) + " at the answer against the 95% bound " + Format("%.2f", a.region.critical95) + ".\n\n";
