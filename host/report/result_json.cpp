@@ -12,6 +12,7 @@
 
 #include "common/version.h"
 #include "dem/physics_version.h"
+#include "repose/grain_mix.h"
 
 namespace repose {
 
@@ -101,6 +102,22 @@ void AddRunKeys(const RunReport& report, const SceneFile& file, json& result) {
   result["threads"] = report.threads;
 }
 
+/// The grains the fill made, one entry per size class: how many, and the shape in the grain's own
+/// frame ([x, y, z, r] of each sphere, m) with its volume, so another code can be given the same mix.
+void AddGrainKeys(const SceneFile& file, json& result) {
+  if (!file.repose) return;
+  const GrainMix mix = ReposeGrainMix(file);
+  json classes = json::array();
+  for (std::size_t k = 0; k < mix.shapes.size(); ++k) {
+    json spheres = json::array();
+    for (const dem::ClumpSphere& s : mix.shapes[k].spheres) {
+      spheres.push_back({s.offset.x, s.offset.y, s.offset.z, s.radius});
+    }
+    classes.push_back({{"count", mix.counts[k]}, {"volume_m3", mix.shapes[k].volume}, {"spheres", spheres}});
+  }
+  result["grain_classes"] = classes;
+}
+
 /// The model's choices, in the scene file's words.
 void AddModelKeys(const dem::SceneDesc& scene, json& result) {
   result["precision"] = scene.precision == dem::EPrecision::Float ? "float" : "double";
@@ -148,6 +165,7 @@ std::string ResultJsonText(const RunReport& report, const SceneFile& file) {
   json result;
   AddPileKeys(report, result);
   AddRunKeys(report, file, result);
+  AddGrainKeys(file, result);
   AddModelKeys(file.scene, result);
   AddEndKeys(report, result);
   result["build"] = dem::BuildConfigString();

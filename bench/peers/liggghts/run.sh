@@ -6,9 +6,14 @@
 #   bench/peers/liggghts/run.sh                 # S = 0.4 (1312 spheres), the full 2.5 s
 #   S=0.3 DURATION=1.2 bench/peers/liggghts/run.sh
 #   D=0.0076 bench/peers/liggghts/run.sh        # grains of two spheres 7.6 mm apart (LIGGGHTS multisphere)
+#   SCENE=bench/peers/liggghts/three_sphere_spread.toml S=1.0 bench/peers/liggghts/run.sh   # an own grain
 #   REPOSE=build/bench/host/repose bench/peers/liggghts/run.sh   # use an existing repose build
 #
-# Settings (environment): S (repose.scale), D (repose.d, m; 0 = spheres), MODEL (repose's --model,
+# repose runs first; LIGGGHTS is given what it made (result.json): the grains of every size class as
+# particle templates, the count, the rig, the step and the step count.
+#
+# Settings (environment): S (repose.scale), D (repose.d, m; 0 = spheres; the paper's scene), SCENE (a
+# scene file instead of the paper's: its own grain, sizes and rig; its own step), MODEL (repose's --model,
 # e.g. liggghts for the cross-code check; default: the scene's own), DURATION (s, > 0.6), SEED (repose's fill seed),
 # LIGGGHTS_SEED (its insertion seed), WORK (scratch directory), OUT (the report file).
 set -euo pipefail
@@ -17,15 +22,14 @@ here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 root=$(cd "$here/../../.." && pwd)
 S=${S:-0.4}
 D=${D:-0}
+SCENE=${SCENE:-}
 MODEL=${MODEL:-}
 DURATION=${DURATION:-2.5}
 SEED=${SEED:-1}
 LIGGGHTS_SEED=${LIGGGHTS_SEED:-15485863}
 WORK=${WORK:-$root/build/peer_liggghts}
 OUT=${OUT:-$WORK/report.txt}
-DT=2.0188e-5          # s: 0.25 x the grain's Rayleigh time step (docs/design.md section 2)
-SETTLE=0.6            # s: the tube starts to lift
-RADIUS=0.0038         # m
+DT=2.0188e-5          # s: the paper's scene's step, 0.25 x its Rayleigh time step (docs/design.md section 2)
 export OMP_NUM_THREADS=1
 
 fail() { echo "run.sh: $*" >&2; exit 1; }
@@ -48,7 +52,7 @@ if ! LIGGGHTS=$(find_liggghts); then
   LIGGGHTS=$(find_liggghts) || fail "the liggghts package installed no liggghts or lmp_* binary"
 fi
 
-# --- repose ---------------------------------------------------------------------------------
+# --- the repose binary ----------------------------------------------------------------------
 REPOSE=${REPOSE:-$root/build/release/host/repose}
 if [ ! -x "$REPOSE" ]; then
   echo "run.sh: building repose (cmake --preset release)" >&2
@@ -57,44 +61,61 @@ if [ ! -x "$REPOSE" ]; then
   REPOSE=$root/build/release/host/repose
 fi
 
-# --- the scene ------------------------------------------------------------------------------
-# Same counts as repose: grains round(5.56 S^3 / m_grain) (m_grain: the union of the two spheres,
-# docs/design.md section 3); steps ceil(duration / dt) (with repose's 1e-9 relative slack); the lift
-# starts after ceil(0.6 / dt) steps.
-read -r N STEPS NSETTLE < <(awk -v S="$S" -v D="$D" -v T="$DURATION" -v dt="$DT" -v t0="$SETTLE" -v r="$RADIUS" 'BEGIN {
-  pi = atan2(0, -1); v = 4 / 3 * pi * r ^ 3
-  if (D > 0) v = 2 * v - pi * (4 * r + D) * (2 * r - D) ^ 2 / 12
-  n = int(5.56 * S ^ 3 / (1180 * v) + 0.5); if (n < 1) n = 1
-  e = T / dt * (1 - 1e-9); steps = int(e); if (steps < e) steps++
-  e = t0 / dt * (1 - 1e-9); settle = int(e); if (settle < e) settle++
-  print n, steps, settle }')
-[ "$STEPS" -gt "$NSETTLE" ] || fail "DURATION ($DURATION s) must be longer than the settle time ($SETTLE s)"
-NLIFT=$((STEPS - NSETTLE))
-SPHERES=$N; what="spheres"
-if awk -v D="$D" 'BEGIN { exit !(D > 0) }'; then SPHERES=$((2 * N)); what="grains of two spheres $D m apart"; fi
-
+# --- repose ---------------------------------------------------------------------------------
 rm -rf "$WORK" && mkdir -p "$WORK/repose" "$WORK/liggghts" "$(dirname "$OUT")"
 cpu=$(awk -F': ' '/^model name/ { print $2; exit }' /proc/cpuinfo)
-
-echo "run.sh: repose, S = $S, $N $what, $STEPS steps of $DT s ($DURATION s), 1 thread" >&2
+if [ -n "$SCENE" ]; then
+  [ -f "$SCENE" ] || fail "SCENE=$SCENE: no such file"
+  scene_args=("$SCENE"); what="the grains of $SCENE"
+else
+  scene_args=(--set repose.d="$D" --set simulation.dt="$DT"); what="the paper's grains, d = $D m"
+fi
+echo "run.sh: repose, S = $S, $what, $DURATION s, 1 thread" >&2
 t0=$(date +%s.%N)
-"$REPOSE" run ${MODEL:+--model "$MODEL"} --set repose.scale="$S" --set repose.d="$D" --set simulation.duration="$DURATION" --set simulation.dt="$DT" \
+"$REPOSE" run "${scene_args[@]}" ${MODEL:+--model "$MODEL"} --set repose.scale="$S" --set simulation.duration="$DURATION" \
   --set simulation.seed="$SEED" --set simulation.threads=1 --set output.trace_interval="$DURATION" \
   --out "$WORK/repose" > "$WORK/repose/stdout.txt" 2>&1 || { cat "$WORK/repose/stdout.txt" >&2; fail "repose run failed"; }
 t1=$(date +%s.%N)
 json=$WORK/repose/result.json
 field() { jq -r ".$1" "$json"; }
+[ "$(field end)" = "completed" ] || fail "repose's run ended $(field end), not completed"
 r_spheres=$(field spheres) r_steps=$(field steps) r_wall=$(field wall_s) r_rate=$(field sphere_steps_per_s)
 r_height=$(field pile_height_m) r_alpha=$(field alpha_deg) r_excluded=$(field excluded_grains)
-[ "$r_spheres" = "$SPHERES" ] || fail "repose made $r_spheres spheres, this script expected $SPHERES"
-[ "$r_steps" = "$STEPS" ] || fail "repose ran $r_steps steps, this script expected $STEPS"
+N=$(field grains) SPHERES=$r_spheres STEPS=$r_steps STEP=$(field dt_s)
+
+# --- the same scene for LIGGGHTS --------------------------------------------------------------
+# The lift starts after ceil(settle_time / dt) steps (repose's 1e-9 relative slack); the skin is
+# repose's, the scene's or 0.2 x the smallest sphere radius.
+read -r NSETTLE TUBE_R TUBE_H VLIFT RHO SKIN < <(jq -r '.scene.repose as $r | .scene.simulation as $s |
+  ([.grain_classes[].spheres[][3]] | min) as $rmin |
+  "\(.dt_s) \($r.settle_time) \($r.cylinder_diameter / 2 * $r.scale) \($r.cylinder_height * $r.scale) \($r.lift_speed) \(.scene.materials[$r.grain_material].density) \($s.skin // (0.2 * $rmin))"' "$json" |
+  awk '{ e = $2 / $1 * (1 - 1e-9); n = int(e); if (n < e) n++; print n, $3, $4, $5, $6, $7 }')
+[ "$STEPS" -gt "$NSETTLE" ] || fail "DURATION ($DURATION s) must be longer than the settle time"
+NLIFT=$((STEPS - NSETTLE))
+# One particle template per size class (a seed and a multisphere body type each; seeds are primes
+# > 10000), drawn by repose's share of the number of grains; spheres integrate with nve/sphere,
+# clumps as multisphere bodies.
+jq -r --argjson rho "$RHO" '
+  [15485867, 15485917, 15485927, 15485933, 15485941, 15485959, 15485989, 15485993,
+   15486013, 15486041, 15486047, 15486059, 15486071, 15486101, 15486139, 15486157] as $seed |
+  [.grain_classes[] | select(.count > 0)] as $c | ($c | map(.count) | add) as $n |
+  (if all($c[]; (.spheres | length) == 1) then 0 else 1 end) as $ms |
+  ($c | to_entries[] | .key as $k | .value.spheres as $sp |
+    if $ms == 0 then
+      "fix pt\($k) all particletemplate/sphere \($seed[$k]) atom_type 1 density constant \($rho) radius constant \($sp[0][3])"
+    else
+      "fix pt\($k) all particletemplate/multisphere \($seed[$k]) atom_type 1 density constant \($rho) nspheres \($sp | length) ntry 1000000 spheres \([$sp[][]] | map(tostring) | join(" ")) type \(1 + $k)"
+    end),
+  "fix pdd all particledistribution/discrete/numberbased 32452843 \($c | length) \([$c | to_entries[] | "pt\(.key) \(.value.count / $n)"] | join(" "))",
+  "variable multisphere equal \($ms)"' "$json" > "$WORK/liggghts/grains.in" || fail "could not write LIGGGHTS's grains from $json"
 
 echo "run.sh: LIGGGHTS ($LIGGGHTS), the same scene, 1 MPI process" >&2
-"$here/make_tube_stl.sh" "$WORK/liggghts/tube.stl" 0.1 0.75 48 16
+"$here/make_tube_stl.sh" "$WORK/liggghts/tube.stl" "$TUBE_R" "$TUBE_H" 48 16
 cp "$here/in.repose" "$WORK/liggghts/"
 t2=$(date +%s.%N)
-(cd "$WORK/liggghts" && "$LIGGGHTS" -in in.repose -log log.liggghts -var S "$S" -var N "$N" -var dt "$DT" \
-  -var D "$D" -var nsettle "$NSETTLE" -var nlift "$NLIFT" -var seed "$LIGGGHTS_SEED" -var mesh tube.stl > screen.txt 2>&1) \
+(cd "$WORK/liggghts" && "$LIGGGHTS" -in in.repose -log log.liggghts -var N "$N" -var dt "$STEP" \
+  -var grains grains.in -var nsettle "$NSETTLE" -var nlift "$NLIFT" -var seed "$LIGGGHTS_SEED" -var mesh tube.stl \
+  -var tubeR "$TUBE_R" -var tubeH "$TUBE_H" -var vlift "$VLIFT" -var skin "$SKIN" > screen.txt 2>&1) \
   || { tail -20 "$WORK/liggghts/screen.txt" >&2; fail "LIGGGHTS failed (see $WORK/liggghts/screen.txt)"; }
 t3=$(date +%s.%N)
 log=$WORK/liggghts/log.liggghts
@@ -113,12 +134,12 @@ pile_stats() {  # reads "x y z" lines, prints "ymax r95"
 read -r r_ymax r_r95 < <(awk -F, 'NR > 1 && $1 > 0 { print $3, $4, $5 }' "$WORK/repose/trace.csv" | pile_stats)
 read -r l_ymax l_r95 < <(awk '/^ITEM: ATOMS/ { on = 1; next } on { print $2, $3, $4 }' "$WORK/liggghts/final.dump" | pile_stats)
 # LIGGGHTS's final state by repose's own pile rule (the paper's pile_gap_ratio); in a two-sphere
-# run each sphere counts as a grain (the dump has no body ids), which moves the stray rule only.
+# run of clumps each sphere counts as a grain (the dump has no body ids), which moves the stray rule only.
 "$REPOSE" pile "$WORK/liggghts/final.dump" > "$WORK/liggghts/pile.json" || fail "repose pile could not measure LIGGGHTS's dump"
 l_alpha=$(jq -r .alpha_deg "$WORK/liggghts/pile.json") l_height=$(jq -r .pile_height_m "$WORK/liggghts/pile.json")
 l_excluded=$(jq -r .excluded_grains "$WORK/liggghts/pile.json")
 
-awk -v cpu="$cpu" -v S="$S" -v N="$SPHERES" -v what="$N $what" -v steps="$STEPS" -v dt="$DT" -v T="$DURATION" \
+awk -v cpu="$cpu" -v S="$S" -v N="$SPHERES" -v what="$N grains, $what" -v steps="$STEPS" -v dt="$STEP" -v T="$DURATION" \
     -v rw="$r_wall" -v rr="$r_rate" -v rp="$(awk -v a="$t0" -v b="$t1" 'BEGIN { print b - a }')" -v ra="$r_alpha" -v rh="$r_height" -v rx="$r_excluded" \
     -v lw="$l_loop" -v lp="$(awk -v a="$t2" -v b="$t3" 'BEGIN { print b - a }')" \
     -v rym="$r_ymax" -v rr95="$r_r95" -v lym="$l_ymax" -v lr95="$l_r95" \
