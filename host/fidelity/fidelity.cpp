@@ -141,8 +141,9 @@ int RunFidelity(const FidelityOptions& given) {
   if (given.dMm.empty()) throw InputError("--d: no d values");
   if (given.seeds.empty()) throw InputError("--seeds: no seeds");
   if (!(given.toleranceDeg > 0.0)) throw InputError("--tolerance: must be > 0 deg, got " + FormatG(given.toleranceDeg, 6));
-  RejectBatchKeys(given.overrides, "fidelity map");
+  // Parsed first: a scene of its own grain refuses repose.d with its own message (it has no d).
   const SceneFile reference = ParseBatchScene(given.scenePath, given.overrides);
+  RejectBatchKeys(given.overrides, "fidelity map");
   if (!reference.repose) {
     throw InputError((given.scenePath.empty() ? std::string("scene") : given.scenePath) +
                      ": has no [repose] table; the fidelity map measures the repose test's angle");

@@ -66,11 +66,9 @@ class SweepFiles final : public BatchReport {
       : mPoints(points), mDir(std::move(dir)), mSettings(SettingsLine(options, ownGrain)), mMachine(MachineDescription()),
         mBaselineName(options.comparePath), mOwnGrain(ownGrain) {
     if (options.comparePath.empty()) return;
-    // Another sweep's table3.csv is compared by d, which a scene of its own grain does not have.
-    if (ownGrain) throw InputError("--compare: compares by d, and " + options.scenePath + " gives its own grain ([repose.grain]), which has no d");
     std::error_code error;
     if (!fs::is_regular_file(options.comparePath, error)) throw InputError("--compare " + options.comparePath + ": no such file");
-    mBaseline = ParseTable3Csv(ReadWholeFile(options.comparePath), "--compare " + options.comparePath);
+    mBaseline = ParseTable3Csv(ReadWholeFile(options.comparePath), "--compare " + options.comparePath, /*dAxis=*/!ownGrain);
   }
 
   std::vector<Table3Row> Rows(const BatchState& state) const {
@@ -147,8 +145,9 @@ int RunSweep(const SweepOptions& options) {
   if (options.dMm.empty()) throw InputError("--d: no d values");
   if (options.seeds.empty()) throw InputError("--seeds: no seeds");
   if (options.jobs < 1) throw InputError("--jobs: must be >= 1, got " + std::to_string(options.jobs));
-  RejectBatchKeys(options.overrides, "sweep");
+  // Parsed first: a scene of its own grain refuses repose.d with its own message (it has no d).
   const SceneFile scene = ParseBatchScene(options.scenePath, options.overrides);
+  RejectBatchKeys(options.overrides, "sweep");
   if (!scene.repose) {
     throw InputError((options.scenePath.empty() ? std::string("scene") : options.scenePath) +
                      ": has no [repose] table; the sweep runs the repose test");

@@ -113,11 +113,11 @@ void BaselineSection(std::string& md, const ReportInput& input) {
   for (const auto& [key, dMm] : dOf) {
     const SampleStats c = At(centre, key), bc = At(baseCentre, key);
     const SampleStats t = At(top, key), bt = At(baseTop, key);
-    rows.push_back({Format("%g", dMm), std::to_string(c.n) + " / " + std::to_string(bc.n), MeanSe(bc), DiffCell(c, bc),
-                    MeanSeOf(bt, bc.n), DiffCell(t, bt), DiffCell(t, bc)});
+    rows.push_back({input.ownGrain ? std::string("own grain") : Format("%g", dMm), std::to_string(c.n) + " / " + std::to_string(bc.n),
+                    MeanSe(bc), DiffCell(c, bc), MeanSeOf(bt, bc.n), DiffCell(t, bt), DiffCell(t, bc)});
   }
   md += "This sweep against " + input.baselineName + ":\n\n";
-  md += MarkdownTable({"d [mm]", "runs (here / there)", "there, paper's rule [deg]", "rule: here − there", "there, top of grain [deg]",
+  md += MarkdownTable({input.ownGrain ? "case" : "d [mm]", "runs (here / there)", "there, paper's rule [deg]", "rule: here − there", "there, top of grain [deg]",
                        "top: here − there", "here top − there rule"},
                       rows, "rrrrrrr");
   md += "\nA difference ± the half-width of its 95% interval (Welch), then its standard error. \"here top − there rule\" is the "

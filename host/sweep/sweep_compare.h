@@ -13,8 +13,8 @@ namespace repose {
 /// reading's own effect (top - centre over the same runs).
 void TwoReadingsSection(std::string& md, const ReportInput& input);
 
-/// "## Against <baseline>": per d, this sweep minus the baseline by each reading; nothing when
-/// input.baseline is empty.
+/// "## Against <baseline>": per d (one row for a scene's own grain), this sweep minus the baseline
+/// by each reading; nothing when input.baseline is empty.
 void BaselineSection(std::string& md, const ReportInput& input);
 
 }  // namespace repose

@@ -12,6 +12,7 @@
 #include "common/text_format.h"
 #include "report/markdown_table.h"
 #include "report/svg_canvas.h"
+#include "sweep/sweep_compare.h"
 #include "sweep/sweep_report_parts.h"
 
 namespace repose {
@@ -75,6 +76,10 @@ std::string GrainReportMarkdownText(const ReportInput& input) {
   row("surface fit", fitted);
   md += MarkdownTable({"reading", "runs", "mean [deg]", "sd [deg]", "se [deg]", "spread [deg]"}, rows, "lrrrrr");
   md += "\nsd is one run's standard deviation over the seeds, se = sd / sqrt(runs) that of their mean, spread max − min.\n";
+  if (!input.baseline.empty()) {
+    md += "\n## Against another sweep\n\n";
+    BaselineSection(md, input);
+  }
   md += "\n## Every measurement, mean and seed scatter\n\n";
   MeasurementsSection(md, input);
   md += "\n## Our runs\n\n";

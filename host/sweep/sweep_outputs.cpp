@@ -47,6 +47,22 @@ std::string Note(const std::string& settings) {
   return settings.size() <= cMaxChars ? settings : settings.substr(0, cMaxChars - 3) + "...";
 }
 
+/// What both kinds of report take from the sweep: its runs, the baseline, how it was run, on what.
+ReportInput ReportInputOf(const SweepOutputsInput& input, const std::vector<Table3Row>& rows) {
+  ReportInput report;
+  report.ours = rows;
+  report.baseline = input.baseline;
+  report.baselineName = input.baselineName;
+  report.settings = input.settings;
+  report.casesPlanned = input.casesPlanned;
+  report.unfinished = input.unfinished;
+  report.sweepSeconds = input.sweepSeconds;
+  report.machine = input.machine;
+  report.build = dem::BuildConfigString();
+  report.ownGrain = input.ownGrain;
+  return report;
+}
+
 /// The four files of a scene of its own grain (sweep_grain.h), from its sorted rows.
 void WriteGrainSweepOutputs(const std::filesystem::path& dir, const SweepOutputsInput& input, const std::vector<Table3Row>& rows);
 
@@ -94,20 +110,11 @@ void WriteSweepOutputs(const std::filesystem::path& dir, const SweepOutputsInput
   plot.note = Note(input.settings);
   WriteFileAtomically(dir / "plot.svg", PlotSvgText(plot));
 
-  ReportInput report;
-  report.ours = rows;
+  ReportInput report = ReportInputOf(input, rows);
   report.ourFit = ours;
   report.ourTopFit = oursTop;
-  report.baseline = input.baseline;
-  report.baselineName = input.baselineName;
   report.paper = PaperTable3Rows();
   report.paperFit = paper;
-  report.settings = input.settings;
-  report.casesPlanned = input.casesPlanned;
-  report.unfinished = input.unfinished;
-  report.sweepSeconds = input.sweepSeconds;
-  report.machine = input.machine;
-  report.build = dem::BuildConfigString();
   WriteFileAtomically(dir / "report.md", ReportMarkdownText(report));
 }
 
@@ -117,16 +124,7 @@ void WriteGrainSweepOutputs(const std::filesystem::path& dir, const SweepOutputs
   WriteFileAtomically(dir / "table3.csv", Table3CsvText(rows, /*dAxis=*/false));
   WriteFileAtomically(dir / "fit.json", GrainFitJsonText(rows));
   WriteFileAtomically(dir / "plot.svg", GrainPlotSvgText(rows, Note(input.settings)));
-  ReportInput report;
-  report.ours = rows;
-  report.settings = input.settings;
-  report.casesPlanned = input.casesPlanned;
-  report.unfinished = input.unfinished;
-  report.sweepSeconds = input.sweepSeconds;
-  report.machine = input.machine;
-  report.build = dem::BuildConfigString();
-  report.ownGrain = true;
-  WriteFileAtomically(dir / "report.md", GrainReportMarkdownText(report));
+  WriteFileAtomically(dir / "report.md", GrainReportMarkdownText(ReportInputOf(input, rows)));
 }
 
 }  // namespace

@@ -81,7 +81,7 @@ std::string Table3CsvText(const std::vector<Table3Row>& rows, bool dAxis) {
   return text;
 }
 
-std::vector<Table3Row> ParseTable3Csv(std::string_view text, std::string_view sourceName) {
+std::vector<Table3Row> ParseTable3Csv(std::string_view text, std::string_view sourceName, bool dAxis) {
   std::vector<std::string_view> lines;
   std::size_t begin = 0;
   while (begin < text.size()) {
@@ -112,8 +112,18 @@ std::vector<Table3Row> ParseTable3Csv(std::string_view text, std::string_view so
                        std::to_string(fields.size()));
     }
     Table3Row row;
-    row.dMm = ParseNumber(fields[0], where, header[0]);
-    row.dOverDmax = ParseNumber(fields[1], where, header[1]);
+    if (dAxis && (fields[0].empty() || fields[1].empty())) {
+      throw InputError(where + ": d_mm and d_over_dmax are empty: a table of a scene's own grain, which has no d; "
+                               "compare it with a sweep of an own grain");
+    }
+    if (!dAxis && (!fields[0].empty() || !fields[1].empty())) {
+      throw InputError(where + ": d_mm is " + std::string(fields[0]) + ": a table of the paper's grain by d; a sweep of a "
+                               "scene's own grain compares with another of its kind (d_mm and d_over_dmax empty)");
+    }
+    if (dAxis) {
+      row.dMm = ParseNumber(fields[0], where, header[0]);
+      row.dOverDmax = ParseNumber(fields[1], where, header[1]);
+    }
     row.alphaXDeg = ParseNumber(fields[2], where, header[2]);
     row.alphaZDeg = ParseNumber(fields[3], where, header[3]);
     row.alphaMeanDeg = ParseNumber(fields[4], where, header[4]);

@@ -55,7 +55,9 @@ std::string Table3CsvText(const std::vector<Table3Row>& rows, bool dAxis = true)
 
 /// Parses a Table 3 CSV with at least the first six columns, named as in the header above (in that
 /// order; the optional ones may follow, any leading number of them). `sourceName` prefixes errors. Throws InputError.
-std::vector<Table3Row> ParseTable3Csv(std::string_view text, std::string_view sourceName);
+/// With `dAxis` every row has d_mm and d_over_dmax; without it (a scene of its own grain) both are
+/// empty in every row and read as 0; a table of the other kind is an error that says so.
+std::vector<Table3Row> ParseTable3Csv(std::string_view text, std::string_view sourceName, bool dAxis = true);
 
 /// Sorts by d, then repetition: the order of the paper's table.
 void SortTable3Rows(std::vector<Table3Row>& rows);

@@ -12,7 +12,10 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "common/input_error.h"
+#include "report/result_json.h"
 #include "repose/grain_mix.h"
 #include "repose/repose_protocol.h"
 #include "scene/grain_sizes.h"
@@ -193,4 +196,22 @@ TEST_CASE("bad size keys are errors naming the key, also through --set", "[host]
   CheckNames(ErrorOf(PaperWith("[repose.size]\ndistribution = \"uniform\"\nmin = 1.2\nmax = 0.8\n")),
              "repose.size.max: must be > min (1.2), got 0.8");
   CheckNames(ErrorOf(PaperWith(cSieve), {"repose.size.spread=0.2"}), "repose.size.spread: unknown key (a sieve distribution");
+}
+
+TEST_CASE("result.json names each size class's count and spheres, what a peer code is given", "[host][grain]") {
+  const SceneFile file = ParseSceneText(
+      PaperWith("[repose.size]\ndistribution = \"uniform\"\nmin = 0.8\nmax = 1.2\nclasses = 2\n"), "u.toml", {"repose.count=101"});
+  const nlohmann::json result = nlohmann::json::parse(ResultJsonText(RunReport{}, file));
+  const nlohmann::json& classes = result["grain_classes"];
+  REQUIRE(classes.size() == 2);
+  std::int64_t total = 0;
+  for (std::size_t k = 0; k < 2; ++k) {
+    const double r = 0.0038 * (k == 0 ? 0.9 : 1.1);  // the classes' medians of U(0.8, 1.2), by number
+    REQUIRE(classes[k]["spheres"].size() == 1);
+    CHECK(classes[k]["spheres"][0][3].get<double>() == Approx(r).epsilon(1e-12));
+    CHECK(classes[k]["volume_m3"].get<double>() == Approx(4.0 / 3.0 * std::numbers::pi * r * r * r).epsilon(1e-12));
+    total += classes[k]["count"].get<std::int64_t>();
+  }
+  CHECK(total == 101);
+  CHECK(std::abs(classes[0]["count"].get<std::int64_t>() - classes[1]["count"].get<std::int64_t>()) == 1);
 }

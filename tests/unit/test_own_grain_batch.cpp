@@ -1,7 +1,8 @@
 // The batch commands with a scene of its own grain ([repose.grain]): it has no d axis, so `repose
 // sweep` runs its seeds as one case group and reports their mean angle, `repose fidelity` maps the
 // one group and coarse-grains the grain's own spheres, and a --d beside it is an error naming the
-// conflict. Every case is a tiny tube stopped a moment after the lift starts.
+// conflict; an own grain's table3.csv reads back as another such sweep's --compare baseline. Every
+// case is a tiny tube stopped a moment after the lift starts.
 
 #include <catch2/catch.hpp>
 
@@ -99,9 +100,22 @@ TEST_CASE("a sweep of a scene of its own grain runs its seeds as one group, and 
   CHECK(second.exitCode == repose::cExitOk);
   CHECK(second.out.find("2 cases done, 0 to run") != std::string::npos);
   CHECK(fs::last_write_time(out / "cases" / "grain_s1" / "result.json") == stamp);
+
+  // Its table3.csv reads back as another own-grain sweep's baseline: the same runs against
+  // themselves differ by nothing (to the table's rounding), in one row for the group.
+  const std::string table3 = (out / "table3.csv").string();
+  const Outcome compared = RunRepose(command + " --compare " + Quote(table3), dir.path);
+  INFO("compare stdout: " << compared.out << "\nstderr: " << compared.err);
+  CHECK(compared.exitCode == repose::cExitOk);
+  const std::string against = ReadText(out / "report.md");
+  CHECK(against.find("## Against another sweep") != std::string::npos);
+  CHECK(against.find("| own grain | 2 / 2 |") != std::string::npos);
+  INFO(against);  // table3.csv keeps 3 decimals, so the mean read back differs by less than 0.0005
+  CHECK((against.find("| +0.000 ± ") != std::string::npos || against.find("| -0.000 ± ") != std::string::npos));
 }
 
-TEST_CASE("a --d beside a scene of its own grain is an error naming repose.d and its grain table", "[host][sweep][fidelity][grain]") {
+TEST_CASE("a --d, a --set repose.d or a table by d beside a scene of its own grain is an error naming the conflict",
+          "[host][sweep][fidelity][grain]") {
   TempDir dir("own_grain_d");
   const std::string scene = Quote(WriteScene(dir.path));
   const std::string out = " --out " + Quote(dir.path / "out");
@@ -112,9 +126,21 @@ TEST_CASE("a --d beside a scene of its own grain is an error naming repose.d and
     CHECK(run.err.find("--d: sets repose.d") != std::string::npos);
     CHECK(run.err.find("[repose.grain]") != std::string::npos);
   }
-  const Outcome compare = RunRepose("sweep " + scene + " --compare " + scene + out, dir.path);
+  // A table of the paper's grain (by d) is no baseline for an own grain, and says so.
+  const fs::path byD = dir.path / "by_d.csv";
+  WriteText(byD, "d_mm,d_over_dmax,alpha_x_deg,alpha_z_deg,alpha_mean_deg,repetition\n3.8,0.5,20,21,20.5,1\n");
+  const Outcome compare = RunRepose("sweep " + scene + " --compare " + Quote(byD) + out, dir.path);
   CHECK(compare.exitCode == repose::cExitBadInput);
   CHECK(compare.err.find("--compare") != std::string::npos);
+  CHECK(compare.err.find("a table of the paper's grain by d") != std::string::npos);
+  // repose.d is not a key of such a scene: the error names its grain table, not --d.
+  for (const char* command : {"sweep ", "fidelity "}) {
+    const Outcome run = RunRepose(command + scene + " --set repose.d=0.003" + out, dir.path);
+    INFO(command << run.err);
+    CHECK(run.exitCode == repose::cExitBadInput);
+    CHECK(run.err.find("repose.grain.spheres") != std::string::npos);
+    CHECK(run.err.find("use --d") == std::string::npos);
+  }
   CHECK_FALSE(fs::exists(dir.path / "out"));
 }
 

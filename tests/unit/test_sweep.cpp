@@ -216,6 +216,19 @@ TEST_CASE("a malformed table is an error naming the line", "[host][sweep]") {
                     Catch::Contains("t.csv:2: expected 6 fields, got 3"));
 }
 
+TEST_CASE("a table of an own grain reads back without d, and neither kind reads as the other", "[host][sweep][grain]") {
+  const char* const header = "d_mm,d_over_dmax,alpha_x_deg,alpha_z_deg,alpha_mean_deg,repetition\n";
+  const std::vector<Table3Row> own = ParseTable3Csv(std::string(header) + ",,14,15,14.5,1\n,,13,14,13.5,2\n", "own.csv", false);
+  REQUIRE(own.size() == 2);
+  CHECK(own[1].alphaMeanDeg == 13.5);
+  CHECK(own[1].repetition == 2);
+  CHECK(own[1].dMm == 0.0);
+  CHECK_THROWS_WITH(ParseTable3Csv(std::string(header) + ",,14,15,14.5,1\n", "own.csv"),
+                    Catch::Contains("own.csv:2: d_mm and d_over_dmax are empty"));
+  CHECK_THROWS_WITH(ParseTable3Csv(std::string(header) + "3.8,0.5,20,21,20.5,1\n", "d.csv", false),
+                    Catch::Contains("d.csv:2: d_mm is 3.8: a table of the paper's grain by d"));
+}
+
 TEST_CASE("the d and seed lists of the command line: sorted, deduplicated, strict", "[host][sweep]") {
   CHECK(ParseDListMm("7.6, 0,1,0", "--d") == std::vector<double>{0.0, 1.0, 7.6});
   CHECK(ParseDListMm("0,1,2,3,4,5,6,7,7.6", "--d") == PaperDValuesMm());
