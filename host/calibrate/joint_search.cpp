@@ -128,7 +128,7 @@ JointStep JointSearch::Next(const std::vector<JointRun>& made) {
   return {JointStep::EKind::Done, {}, "", ""};
 }
 
-JointRegion JointSearch::CurrentRegion(std::string& fitOf, int& fitRuns, JointModel* used) const {
+JointSearch::RegionOfFit JointSearch::CurrentRegion() const {
   const Point2 boxLo = U(mSettings.lo), boxHi = U(mSettings.hi);
   const JointModel global = GlobalModel();
   const JointRegion whole = global.Region(
@@ -157,10 +157,8 @@ JointRegion JointSearch::CurrentRegion(std::string& fitOf, int& fitRuns, JointMo
         contained = (r.lo95Bounded[a] || lo[a] <= boxLo[a]) && (r.hi95Bounded[a] || hi[a] >= boxHi[a]);
       }
       if (contained || windowOnly) {
-        fitOf = "the runs within " + FormatG(cWindowSteps, 2) + " grid steps of the estimate";
-        fitRuns = static_cast<int>(points.size());
-        if (used) *used = window;
-        return r;
+        return {r, window, "the runs within " + FormatG(cWindowSteps, 2) + " grid steps of the estimate",
+                static_cast<int>(points.size())};
       }
     }
   }
@@ -168,15 +166,9 @@ JointRegion JointSearch::CurrentRegion(std::string& fitOf, int& fitRuns, JointMo
     // Too few runs at the scene's own settings about the estimate for a fit: the cheap grid's places
     // the next round, and answers nothing.
     const JointModel map = MapModel();
-    fitOf = cPlacementFit;
-    fitRuns = map.Fit().runs;
-    if (used) *used = map;
-    return map.Region(mSettings.lattice, mEstimate);
+    return {map.Region(mSettings.lattice, mEstimate), map, cPlacementFit, map.Fit().runs};
   }
-  fitOf = CheapAnswers() ? cPlacementFit : "every run";
-  fitRuns = global.Fit().runs;
-  if (used) *used = global;
-  return whole;
+  return {whole, global, CheapAnswers() ? cPlacementFit : "every run", global.Fit().runs};
 }
 
 double JointSearch::WidthShare(const JointRegion& r) const {
@@ -221,10 +213,9 @@ JointStep JointSearch::Fail(std::string error) const {
 }
 
 JointStep JointSearch::AfterGrid() {
-  std::string fitOf;
-  int fitRuns = 0;
-  JointModel model = GlobalModel();
-  const JointRegion r = CurrentRegion(fitOf, fitRuns, &model);
+  const RegionOfFit current = CurrentRegion();
+  const JointModel& model = current.model;
+  const JointRegion& r = current.region;
   if (!model.Usable()) {
     return Fail("the grid's " + std::to_string(model.Fit().runs) + " runs with every measurement cannot carry a fit of " +
                 std::to_string(mSettings.targets.size()) + " measurements (too few runs, or runs broke)");
@@ -237,17 +228,16 @@ JointStep JointSearch::AfterGrid() {
 
 JointStep JointSearch::Round() {
   if (mRounds > 0) {
-    std::string fitOf;
-    int fitRuns = 0;
-    JointModel used = GlobalModel();
-    const JointRegion r = CurrentRegion(fitOf, fitRuns, &used);
+    const RegionOfFit current = CurrentRegion();
+    const JointRegion& r = current.region;
+    const int fitRuns = current.fitRuns;
     if (!r.found) return Fail("after " + std::to_string(mRounds) + " rounds no point gives the targets together; " + Closest(r));
     mEstimate = r.estimate;
     const double share = WidthShare(r);
-    if (mRounds >= mSettings.minRounds && fitOf != cPlacementFit) {
+    if (mRounds >= mSettings.minRounds && current.fitOf != cPlacementFit) {
       if (r.band) {
         return AnswerRuns("the 95% region is a band across the ranges: these measurements do not fix both parameters", false,
-                          {r, used, fitOf, fitRuns});
+                          current);
       }
       // The rounds the tolerance needs are planned once, from the scatter of the first rounds
       // (Stein's two-stage idea): a stop at the first narrow region would favour the draws whose
@@ -259,15 +249,15 @@ JointStep JointSearch::Round() {
         mPlannedRounds = mRounds + static_cast<int>(std::clamp(more, 0.0, 1000.0));
       }
       if (mPlannedRounds > 0 && mRounds >= mPlannedRounds) {
-        return share <= 1.0 ? AnswerRuns("the 95% region is within the tolerance", true, {r, used, fitOf, fitRuns})
+        return share <= 1.0 ? AnswerRuns("the 95% region is within the tolerance", true, current)
                             : AnswerRuns("the planned rounds are done; the 95% region is " + Format("%.1f", share) +
                                              " x the tolerance",
-                                         false, {r, used, fitOf, fitRuns});
+                                         false, current);
       }
     }
     if (mSearchRuns + cRoundRuns > mSettings.maxRuns) {
       return AnswerRuns("the run budget (" + std::to_string(mSettings.maxRuns) + ") ended before the 95% region reached the tolerance",
-                        share <= 1.0, {r, used, fitOf, fitRuns});
+                        share <= 1.0, current);
     }
   }
   JointStep step;
@@ -289,13 +279,10 @@ JointStep JointSearch::Round() {
 
 JointStep JointSearch::Stop(const std::string& reason) {
   if (mPhase == EPhase::Answer || mPhase == EPhase::Done) return {JointStep::EKind::Done, {}, "", ""};
-  std::string fitOf;
-  int fitRuns = 0;
-  JointModel used = GlobalModel();
-  const JointRegion r = CurrentRegion(fitOf, fitRuns, &used);
-  if (!r.found) return Fail(reason + "; no point gives the targets together yet");
-  mEstimate = r.estimate;
-  return AnswerRuns(reason, false, {r, used, fitOf, fitRuns});
+  const RegionOfFit current = CurrentRegion();
+  if (!current.region.found) return Fail(reason + "; no point gives the targets together yet");
+  mEstimate = current.region.estimate;
+  return AnswerRuns(reason, false, current);
 }
 
 JointStep JointSearch::AnswerRuns(std::string reason, bool converged, const RegionOfFit& current) {

@@ -135,7 +135,7 @@ class JointSearch {
   JointStep AnswerRuns(std::string reason, bool converged, const RegionOfFit& current);
   JointStep Fail(std::string error) const;
   /// The region the runs give now (the window's fit where it holds), and which fit gave it.
-  JointRegion CurrentRegion(std::string& fitOf, int& fitRuns, JointModel* used = nullptr) const;
+  RegionOfFit CurrentRegion() const;
   /// The worst of the 95% half-widths over the tolerance (inf: the region runs to a range's end).
   double WidthShare(const JointRegion& r) const;
   std::string Closest(const JointRegion& r) const;

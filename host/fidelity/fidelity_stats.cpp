@@ -22,6 +22,7 @@
 #include <cmath>
 #include <map>
 
+#include "stats/sample_stats.h"
 #include "stats/student_t.h"
 
 namespace repose {
@@ -68,17 +69,6 @@ Pooled PooledSd(const std::map<std::int64_t, std::vector<double>>& byD) {
   return {dof > 0.0 ? std::sqrt(ss / dof) : 0.0, dof};
 }
 
-/// Welch-Satterthwaite degrees of freedom of sum_k c_k s_k^2 (terms {c_k s_k^2, dof_k}).
-double Satterthwaite(std::initializer_list<std::pair<double, double>> terms) {
-  double sum = 0.0, denominator = 0.0, dofs = 0.0;
-  for (const auto& [variance, dof] : terms) {
-    sum += variance;
-    dofs += dof;
-    if (variance > 0.0) denominator += variance * variance / dof;
-  }
-  return denominator > 0.0 ? sum * sum / denominator : dofs;  // no scatter: t does not matter
-}
-
 }  // namespace
 
 std::string VariantStats::Name(const std::vector<FidelityVariant>& variants) const {
@@ -98,12 +88,12 @@ void PredictionBound(double sdV, double dofV, double runsV, double sdRef, double
   } else {
     const double vV = sdV * sdV;
     p.seErrorDeg = std::sqrt(vV / runsV + vRef / runsRef);
-    const double biasDof = Satterthwaite({{vV / runsV, dofV}, {vRef / runsRef, dofRef}});
+    const double biasDof = SatterthwaiteDof({{vV / runsV, dofV}, {vRef / runsRef, dofRef}});
     p.withinScatter =
         dofV > 0.0 && dofRef > 0.0 && std::fabs(p.errorDeg) <= StudentTTwoSided(cFidelityLevel, biasDof) * p.seErrorDeg;
     const double a = 1.0 / runsV + 1.0 / n;
     p.predictionSdDeg = std::sqrt(a * vV + vRef / runsRef);
-    p.dof = dofV > 0.0 && dofRef > 0.0 ? Satterthwaite({{a * vV, dofV}, {vRef / runsRef, dofRef}}) : 0.0;
+    p.dof = dofV > 0.0 && dofRef > 0.0 ? SatterthwaiteDof({{a * vV, dofV}, {vRef / runsRef, dofRef}}) : 0.0;
   }
   if (!(p.dof > 0.0)) {  // no seed scatter measured (one seed): nothing bounds a fresh run
     p.dof = 0.0;

@@ -19,6 +19,10 @@
 
 namespace repose {
 
+/// The most samples of R_f a run takes: its reading's interval stretches so that the lift's time
+/// needs one fewer, and the end takes the last (a checkpoint holds them all).
+inline constexpr int cFrontSamples = 64;
+
 /// Height above the floor, in sphere radii, up to which a centre counts in the floor layer.
 inline constexpr double cFloorLayerRadii = 1.5;
 

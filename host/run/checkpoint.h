@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include "repose/front_spread.h"
+
 namespace dem {
 class World;
 }
@@ -18,9 +20,6 @@ namespace repose {
 
 /// The checkpoint format this build writes and reads.
 inline constexpr std::uint32_t cCheckpointVersion = 3;
-
-/// Readings of the front's spread a checkpoint holds (FrontReading's samples and the final one).
-inline constexpr int cFrontSamples = 64;
 
 /// The run loop's state besides the world's: the loop's clock and each observer's part
 /// (run_observer.h), by the observer that saves it.

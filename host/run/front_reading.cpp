@@ -30,7 +30,6 @@ void FrontReading::Start(const RunLoopState* resumed) {
     mSamples.clear();
     for (std::int32_t k = 0; k < std::min(resumed->frontCount, cFrontSamples); ++k)
       mSamples.push_back({resumed->frontTimeS[k], resumed->frontRadiusM[k]});
-    mLastSampled = mSamples.empty() ? -1 : SampleStep(mSamples.size() - 1);
   }
   SampleIfDue(mRun.Done());
 }
@@ -52,7 +51,6 @@ void FrontReading::SampleIfDue(std::int64_t done) {
 void FrontReading::Sample(std::int64_t done) {
   const double since = static_cast<double>(done) * mRun.report.dt - mLiftStart;
   mSamples.push_back({since, MeasureFrontRadius(mRun.world)});
-  mLastSampled = done;
 }
 
 void FrontReading::Save(RunLoopState& out) {
@@ -65,8 +63,9 @@ void FrontReading::Save(RunLoopState& out) {
 
 void FrontReading::Finish() {
   const std::int64_t done = mRun.Done();
-  // The end is a sample of its own unless the last one was taken there (or the lift never began).
-  if (!mSamples.empty() && done > mLastSampled) Sample(done);
+  // The end is a sample of its own unless the last one was taken there (or the lift never began);
+  // every sample before the end's was taken at its scheduled step.
+  if (!mSamples.empty() && done > SampleStep(mSamples.size() - 1)) Sample(done);
   FrontMeasure& front = mRun.report.front;
   for (const FrontSample& s : mSamples) front.timeS.push_back(s.timeS), front.radiusM.push_back(s.radiusM);
   front.halfTimeS = SpreadHalfTime(mSamples);

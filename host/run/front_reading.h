@@ -34,7 +34,6 @@ class FrontReading final : public RunObserver {
   double mLiftStart = 0.0;  ///< (unit: s)
   double mInterval = 0.0;   ///< (unit: s)
   std::vector<FrontSample> mSamples;
-  std::int64_t mLastSampled = -1;
 };
 
 }  // namespace repose

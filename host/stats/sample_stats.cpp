@@ -29,12 +29,22 @@ MeanDifference Difference(const SampleStats& a, const SampleStats& b) {
   const double va = a.n < 2 ? 0.0 : a.Se() * a.Se();
   const double vb = b.n < 2 ? 0.0 : b.Se() * b.Se();
   d.se = std::sqrt(va + vb);
-  // Welch-Satterthwaite: a side without a scatter estimate adds nothing to the error or its dof.
-  double denominator = 0.0;
-  if (a.n >= 2) denominator += va * va / static_cast<double>(a.n - 1);
-  if (b.n >= 2) denominator += vb * vb / static_cast<double>(b.n - 1);
-  if (denominator > 0.0) d.dof = (va + vb) * (va + vb) / denominator;
+  // A side without a scatter estimate adds nothing to the error or its dof.
+  std::vector<VarianceTerm> terms;
+  if (a.n >= 2) terms.push_back({va, static_cast<double>(a.n - 1)});
+  if (b.n >= 2) terms.push_back({vb, static_cast<double>(b.n - 1)});
+  d.dof = SatterthwaiteDof(terms);
   return d;
+}
+
+double SatterthwaiteDof(const std::vector<VarianceTerm>& terms) {
+  double sum = 0.0, denominator = 0.0, dofs = 0.0;
+  for (const VarianceTerm& t : terms) {
+    sum += t.variance;
+    dofs += t.dof;
+    if (t.variance > 0.0) denominator += t.variance * t.variance / t.dof;
+  }
+  return denominator > 0.0 ? sum * sum / denominator : dofs;
 }
 
 double MeanDifference::HalfWidth95() const { return StudentTTwoSided(0.95, dof) * se; }

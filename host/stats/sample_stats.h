@@ -35,4 +35,14 @@ struct MeanDifference {
 
 MeanDifference Difference(const SampleStats& a, const SampleStats& b);
 
+/// One independent variance estimate of a sum of them, with its degrees of freedom.
+struct VarianceTerm {
+  double variance = 0.0;
+  double dof = 0.0;
+};
+
+/// Welch-Satterthwaite degrees of freedom of the sum of `terms`: (sum v)^2 / sum (v^2 / dof); the
+/// sum of the dofs when every variance is 0 (no scatter, so the t quantile does not matter), 0 for none.
+double SatterthwaiteDof(const std::vector<VarianceTerm>& terms);
+
 }  // namespace repose
