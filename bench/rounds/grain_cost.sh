@@ -48,6 +48,7 @@ echo "grain_cost.sh: $cpu; $("$REPOSE" --version); scale $SCALE, $DURATION s, on
 for round in $(seq "$ROUNDS"); do
   for c in "${cases[@]}"; do
     dir="$WORK/$round/${c/:/to}"
+    mkdir -p "$WORK/$round"
     # shellcheck disable=SC2086  # the options are words on purpose
     "$REPOSE" run ${scene[$c]} --no-progress --set simulation.threads=1 --set repose.scale="$SCALE" \
       --set simulation.duration="$DURATION" --out "$dir" > "$dir.log" 2>&1 || fail "case $c failed: see $dir.log"
