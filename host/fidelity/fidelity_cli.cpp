@@ -24,7 +24,8 @@ CLI::App* AddFidelityCommand(CLI::App& app, FidelityCommandLine& line) {
       ->capture_default_str();
   fidelity->add_option("--variants", line.variants,
                        "Ladder entries to run besides the reference, comma-separated (default: all): dt0.1, dt0.4, "
-                       "dt0.6, dt0.8, float, scale0.4, scale0.6, scale0.8, G1e7, G3e6, G1e6, rest0.05, cg1.25, cg1.5, cg2")
+                       "dt0.6, dt0.8, float, scale0.4, scale0.6, scale0.8, G1e7, G3e6, G1e6, rest0.05, cg1.25, cg1.5, cg2; with "
+                       "[repose.size] also size1, spread0.5")
       ->type_name("LIST");
   fidelity->add_flag("--no-combine", line.noCombine, "Run the single knobs only, no combinations");
   fidelity->add_option("--tolerance", o.toleranceDeg, "Largest 95% prediction bound of a fresh run's angle error (|bias| + t x its scatter, as the variant is used) at every d that the pick may have, deg")

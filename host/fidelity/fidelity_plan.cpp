@@ -29,6 +29,34 @@ FidelityVariant Single(std::string name, std::string knob, std::string set) {
   return v;
 }
 
+/// The size knob's levels for `size` (none for one size).
+void AddSizeVariants(const GrainSizeSpec& size, std::vector<FidelityVariant>& variants) {
+  using EKind = GrainSizeSpec::EKind;
+  if (size.kind == EKind::Sieve) {
+    if (size.massFraction.size() < 2) return;
+    // The class in which the cumulative mass passes one half.
+    std::size_t k = 0;
+    for (double below = 0.0; k + 1 < size.massFraction.size() && below + size.massFraction[k] < 0.5; ++k) {
+      below += size.massFraction[k];
+    }
+    FidelityVariant v = Single("size1", "size", "repose.size.sieve_mm=[" + FormatG(size.sieveMm[k], 12) + ", " +
+                                                    FormatG(size.sieveMm[k + 1], 12) + "]");
+    v.sets.push_back("repose.size.mass_fraction=[1]");
+    variants.push_back(v);
+    return;
+  }
+  if (size.kind == EKind::Single) return;
+  if (size.classes > 1) variants.push_back(Single("size1", "size", "repose.size.classes=1"));
+  if (size.kind == EKind::Uniform) {
+    const double middle = 0.5 * (size.min + size.max), half = 0.25 * (size.max - size.min);
+    FidelityVariant v = Single("spread0.5", "size", "repose.size.min=" + FormatG(middle - half, 12));
+    v.sets.push_back("repose.size.max=" + FormatG(middle + half, 12));
+    variants.push_back(v);
+  } else if (size.spread > 0.0) {
+    variants.push_back(Single("spread0.5", "size", "repose.size.spread=" + FormatG(0.5 * size.spread, 12)));
+  }
+}
+
 }  // namespace
 
 std::vector<FidelityVariant> SingleKnobVariants(const SceneFile& reference) {
@@ -70,6 +98,7 @@ std::vector<FidelityVariant> SingleKnobVariants(const SceneFile& reference) {
         variants.push_back(v);
       }
     }
+    AddSizeVariants(reference.repose->size, variants);
   }
   if (!reference.run.restSpeed) {
     // One level: at the paper's 2.5 s the grains' RMS speed is still about 0.02 m/s for two-sphere

@@ -34,6 +34,11 @@ struct FidelityVariant {
 ///              falls as k^-3, and the Rayleigh step and the default skin (0.2 x the smallest
 ///              radius) grow as k: a run costs about k^-4 of the reference's. A scene of its own grain
 ///              scales repose.grain.spheres instead, every offset and radius x k (the same shape).
+///   size       only for a scene with [repose.size]: "size1", one size class (uniform and lognormal:
+///              classes = 1, the median by number; sieve: the class holding the mass median alone),
+///              and "spread0.5", half the spread (uniform: min and max halfway to their middle;
+///              lognormal: spread / 2). The smallest sphere sets the step and the largest the cells,
+///              so a narrower spread is cheaper; the map says what the angle loses by it.
 /// Levels equal to the reference's own are left out. The reference comes first.
 std::vector<FidelityVariant> SingleKnobVariants(const SceneFile& reference);
 

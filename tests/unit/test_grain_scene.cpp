@@ -15,6 +15,7 @@
 #include <nlohmann/json.hpp>
 
 #include "common/input_error.h"
+#include "fidelity/fidelity_plan.h"
 #include "report/result_json.h"
 #include "repose/grain_mix.h"
 #include "repose/repose_protocol.h"
@@ -214,4 +215,33 @@ TEST_CASE("result.json names each size class's count and spheres, what a peer co
   }
   CHECK(total == 101);
   CHECK(std::abs(classes[0]["count"].get<std::int64_t>() - classes[1]["count"].get<std::int64_t>()) == 1);
+}
+
+TEST_CASE("the fidelity map's size knob: one class, or half the spread, as scenes that parse", "[host][grain][fidelity]") {
+  const auto levels = [](const SceneFile& file) {
+    std::map<std::string, std::vector<std::string>> out;
+    for (const FidelityVariant& v : SingleKnobVariants(file)) {
+      if (!v.knobs.empty() && v.knobs.front() == "size") out[v.name] = v.sets;
+    }
+    return out;
+  };
+  CHECK(levels(ParseSceneText(PaperWith(""), "paper.toml")).empty());
+
+  const std::string uniformText = PaperWith("[repose.size]\ndistribution = \"uniform\"\nmin = 0.8\nmax = 1.2\n");
+  const auto uniform = levels(ParseSceneText(uniformText, "u.toml"));
+  REQUIRE(uniform.size() == 2);
+  CHECK(uniform.at("size1") == std::vector<std::string>{"repose.size.classes=1"});
+  const SceneFile half = ParseSceneText(uniformText, "u.toml", uniform.at("spread0.5"));
+  CHECK(half.repose->size.min == Approx(0.9));
+  CHECK(half.repose->size.max == Approx(1.1));
+
+  const auto lognormal = levels(ParseSceneText(PaperWith(cLognormal), "l.toml"));
+  CHECK(ParseSceneText(PaperWith(cLognormal), "l.toml", lognormal.at("spread0.5")).repose->size.spread == Approx(0.05));
+
+  // Sieve: the mass median lies in the 5.6-8.0 mm class (0.3 below it), which the variant keeps alone.
+  const auto sieve = levels(ParseSceneText(PaperWith(cSieve), "s.toml"));
+  REQUIRE(sieve.size() == 1);
+  const SceneFile one = ParseSceneText(PaperWith(cSieve), "s.toml", sieve.at("size1"));
+  CHECK(one.repose->size.sieveMm == std::vector<double>{5.6, 8.0});
+  CHECK(GrainSizeClasses(*one.repose).classes.size() == 1);
 }
