@@ -1,6 +1,7 @@
 #include "step/worker_pool.h"
 
 #include <chrono>
+#include <thread>
 
 namespace dem {
 
@@ -11,7 +12,10 @@ inline bool Owns(int thread, int threads, int block) { return block % threads ==
 
 /// Polls `done` for up to cSpin before the caller sleeps on a futex. The phases of a step are
 /// tens of microseconds to milliseconds apart and a futex wake-up costs about as much on a VM,
-/// so a short spin (a few microseconds) made a sleeping thread the common case.
+/// so a short spin (a few microseconds) made a sleeping thread the common case. Between polls the
+/// thread yields its core: when the threads outnumber the free cores (another run beside this one,
+/// a CPU set of one core) the thread it waits for may be queued behind it, and a pure spin would
+/// hold every barrier for the whole cSpin; with a core each, the yield returns at once.
 constexpr auto cSpin = std::chrono::microseconds(200);
 template <class Done>
 inline void SpinUntil(Done&& done) {
@@ -20,6 +24,7 @@ inline void SpinUntil(Done&& done) {
     for (int k = 0; k < 256; ++k)
       if (done()) return;
     if (std::chrono::steady_clock::now() > until) return;
+    std::this_thread::yield();
   }
 }
 
