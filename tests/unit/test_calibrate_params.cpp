@@ -3,6 +3,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <filesystem>
 #include <optional>
 #include <string>
 #include <vector>
@@ -40,4 +41,16 @@ TEST_CASE("ReadReusedPoint takes no scene that no run of the calibration has", "
   CHECK_FALSE(repose::ReadReusedPoint(cScene, {{"repose.d", 0.001, 0.01}}));                        // no such key
   CHECK_FALSE(repose::ReadReusedPoint("[[interactions]]\nrolling_friction = 0.01\n", {rolling}));    // no seed
   CHECK_FALSE(repose::ReadReusedPoint("[simulation]\nseed = -1\n[[interactions]]\nrolling_friction = 0.01\n", {rolling}));
+}
+
+TEST_CASE("a size distribution's keys are parameters of an own-grain scene; the absent d is not", "[calibrate][grain]") {
+  repose::CalibrateOptions options;
+  // DEM_TEST_DATA_DIR is <source>/tests/data (which need not exist): go up lexically.
+  options.scenePath =
+      (std::filesystem::path(DEM_TEST_DATA_DIR).parent_path().parent_path() / "host" / "scenes" / "wheat_repose.toml").string();
+  options.overrides = {"repose.size.distribution=lognormal", "repose.size.spread=0.1"};
+  options.params = {{"repose.size.spread", 0.05, 0.3}, {"repose.size.median", 0.8, 1.2}};
+  CHECK_NOTHROW(repose::CheckParamKeys(options));
+  options.params = {{"repose.d", 0.001, 0.005}};
+  CHECK_THROWS_WITH(repose::CheckParamKeys(options), Catch::Contains("repose.d"));
 }
