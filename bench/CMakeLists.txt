@@ -13,6 +13,11 @@ if(TARGET repose_host)
   target_compile_definitions(bench_step PRIVATE DEM_BENCH_HOST=1)
 endif()
 
+# What the two cores pay to hand data to each other (docs/performance.md): no kernel, two pinned threads.
+find_package(Threads REQUIRED)
+add_executable(core_handoff limits/core_handoff.cpp)
+target_link_libraries(core_handoff PRIVATE Threads::Threads)
+
 # The stability map (docs/stability.md): impacts over G, e, speed and step, with the host's guards
 # run on each, so it links the host library rather than the kernel's internals.
 if(TARGET repose_host)
