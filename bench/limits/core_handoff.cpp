@@ -97,7 +97,6 @@ double OneAtATime(std::vector<double>& buffer, int phases, bool inTurn) {
   double* const end = begin + buffer.size();
   Barrier barrier;
   std::atomic<int> turn{0};
-  double seconds = 0.0;
   std::thread other([&] {
     PinTo(1);
     barrier.Wait();
@@ -121,7 +120,7 @@ double OneAtATime(std::vector<double>& buffer, int phases, bool inTurn) {
     }
     Sweep(begin, end);
   }
-  seconds = Seconds(start, Clock::now());
+  const double seconds = Seconds(start, Clock::now());
   other.join();
   return 8e-9 * static_cast<double>(buffer.size()) * phases / seconds;
 }
@@ -159,13 +158,9 @@ double BothAtOnce(std::vector<double>& buffer, int phases, bool swapped) {
 
 int main(int argc, char** argv) {
   const int rounds = argc > 1 ? std::atoi(argv[1]) : 7;
-  std::printf("cache line round trip between CPU 0 and CPU 1: %.0f ns (median of %d)\n",
-              Median([&] {
-                std::vector<double> v;
-                for (int r = 0; r < rounds; ++r) v.push_back(PingPongNs(200000));
-                return v;
-              }()),
-              rounds);
+  std::vector<double> trips;
+  for (int r = 0; r < rounds; ++r) trips.push_back(PingPongNs(200000));
+  std::printf("cache line round trip between CPU 0 and CPU 1: %.0f ns (median of %d)\n", Median(trips), rounds);
   std::printf("%10s %10s %10s %10s %10s   GB/s read, median of %d rounds\n", "bytes", "alone", "handoff", "kept",
               "swapped", rounds);
   for (std::size_t bytes : {std::size_t(256) << 10, std::size_t(1) << 20, std::size_t(4) << 20, std::size_t(16) << 20,
